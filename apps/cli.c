@@ -1,0 +1,372 @@
+/* Shared app plumbing; see cli.h. */
+#include "cli.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include <gsl/gsl_errno.h>
+
+const char cli_common_help[] =
+    "Common options:\n"
+    "  --aircraft NAME|PATH   aircraft file (default p11); a NAME is looked up as\n"
+    "                         NAME.ini in $JETPACK_AIRCRAFT_PATH, the source tree's\n"
+    "                         studies/aircraft and the installed data directory\n"
+    "  --set SECTION.KEY=VAL  override one aircraft-file value (repeatable), e.g.\n"
+    "                         --set duct.position=0,0.55,0.1 or --set duct.position.z=0.1\n"
+    "                         (units as in the file: SI, angles in degrees)\n"
+    "  --format table|csv|json  output format (default table)\n"
+    "  -o FILE                write the output to FILE (atomically) instead of stdout\n"
+    "  -h, --help             this help\n";
+
+const char *const cli_xdot_names[JP_NX] = {
+    "u_dot_mps2",    "v_dot_mps2",      "w_dot_mps2",    "p_dot_radps2", "q_dot_radps2",
+    "r_dot_radps2",  "phi_dot_radps",   "theta_dot_radps", "psi_dot_radps", "xg_dot_mps",
+    "yg_dot_mps",    "zg_dot_mps",      "Pe_dot_Wps"};
+
+void cli_init(struct cli *c, const char *prog)
+{
+    memset(c, 0, sizeof *c);
+    const char *slash = strrchr(prog, '/');
+    c->prog = slash ? slash + 1 : prog;
+    c->aircraft = "p11";
+    c->format = FMT_TABLE;
+    /* GSL's default handler aborts; the library checks return codes */
+    gsl_set_error_handler_off();
+}
+
+void cli_die(const struct cli *c, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "%s: ", c->prog);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+    exit(2);
+}
+
+const char *cli_value(const struct cli *c, int argc, char **argv, int *i)
+{
+    const char *opt = argv[*i];
+    if (*i + 1 >= argc)
+        cli_die(c, "option %s needs a value (see --help)", opt);
+    return argv[++*i];
+}
+
+int cli_common(struct cli *c, int argc, char **argv, int *i)
+{
+    const char *a = argv[*i];
+    if (!strcmp(a, "--aircraft")) {
+        c->aircraft = cli_value(c, argc, argv, i);
+    } else if (!strcmp(a, "--set")) {
+        if (c->nsets >= CLI_MAX_SETS)
+            cli_die(c, "at most %d --set options", CLI_MAX_SETS);
+        c->sets[c->nsets++] = cli_value(c, argc, argv, i);
+    } else if (!strcmp(a, "--format")) {
+        const char *v = cli_value(c, argc, argv, i);
+        if (!strcmp(v, "table"))
+            c->format = FMT_TABLE;
+        else if (!strcmp(v, "csv"))
+            c->format = FMT_CSV;
+        else if (!strcmp(v, "json"))
+            c->format = FMT_JSON;
+        else
+            cli_die(c, "--format %s: expected table, csv or json", v);
+    } else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
+        c->output = cli_value(c, argc, argv, i);
+    } else {
+        return 0;
+    }
+    return 1;
+}
+
+struct jp_model *cli_model(struct cli *c)
+{
+    char err[8192];
+    if (jp_aircraft_find(c->aircraft, c->aircraft_path, sizeof c->aircraft_path, err,
+                         sizeof err) != JP_OK)
+        cli_die(c, "%s", err);
+    struct jp_params p;
+    if (jp_aircraft_load(c->aircraft_path, c->sets, c->nsets, &p, err, sizeof err) != JP_OK) {
+        fprintf(stderr, "%s\n", err);
+        fprintf(stderr, "%s: the aircraft file has errors (see above)\n", c->prog);
+        exit(2);
+    }
+    struct jp_model *m = jp_model_new(&p, err, sizeof err);
+    if (!m)
+        cli_die(c, "%s: %s", c->aircraft_path, err);
+    return m;
+}
+
+void cli_numbers(const struct cli *c, const char *opt, const char *s, double *out, int n)
+{
+    const char *p = s;
+    for (int k = 0; k < n; k++) {
+        char *e;
+        errno = 0;
+        out[k] = strtod(p, &e);
+        if (e == p || !isfinite(out[k]) || errno == ERANGE)
+            cli_die(c, "%s %s: value %d is not a number (expected %d comma-separated numbers)",
+                    opt, s, k + 1, n);
+        while (*e == ' ')
+            e++;
+        if (k < n - 1) {
+            if (*e != ',')
+                cli_die(c, "%s %s: expected %d comma-separated numbers, got %d", opt, s, n, k + 1);
+            p = e + 1;
+        } else if (*e != '\0') {
+            cli_die(c, "%s %s: expected %d comma-separated numbers, got more", opt, s, n);
+        }
+    }
+}
+
+int cli_range(const struct cli *c, const char *opt, const char *s, double **out)
+{
+    double a, b, step;
+    char *e;
+    a = strtod(s, &e);
+    if (e == s)
+        cli_die(c, "%s %s: expected A:B:STEP or a single value", opt, s);
+    if (*e == '\0') {
+        *out = malloc(sizeof(double));
+        (*out)[0] = a;
+        return 1;
+    }
+    const char *p = e + 1;
+    if (*e != ':' || (b = strtod(p, &e), e == p) || *e != ':'
+        || (p = e + 1, step = strtod(p, &e), e == p) || *e != '\0')
+        cli_die(c, "%s %s: expected A:B:STEP (e.g. 0:30:1) or a single value", opt, s);
+    if (!(step > 0.0) || !(b >= a) || !isfinite(a) || !isfinite(b))
+        cli_die(c, "%s %s: expected A <= B and STEP > 0", opt, s);
+    const double nf = floor((b - a) / step + 1e-9) + 1.0;
+    if (nf > 1e6)
+        cli_die(c, "%s %s: more than a million points", opt, s);
+    const int n = (int)nf;
+    *out = malloc(sizeof(double) * (size_t)n);
+    for (int k = 0; k < n; k++)
+        (*out)[k] = a + k * step;
+    return n;
+}
+
+/* tables ---------------------------------------------------------------- */
+
+struct table {
+    int ncol, nrow, cap;
+    char **names;
+    int *is_text;
+    double *num;   /* nrow x ncol */
+    char **text;   /* nrow x ncol, NULL for number cells */
+};
+
+struct table *table_new(int ncol, const char *const *names, const int *is_text)
+{
+    struct table *t = calloc(1, sizeof *t);
+    t->ncol = ncol;
+    t->names = calloc((size_t)ncol, sizeof(char *));
+    t->is_text = calloc((size_t)ncol, sizeof(int));
+    for (int i = 0; i < ncol; i++) {
+        t->names[i] = strdup(names[i]);
+        t->is_text[i] = is_text ? is_text[i] : 0;
+    }
+    return t;
+}
+
+void table_free(struct table *t)
+{
+    if (!t)
+        return;
+    for (int i = 0; i < t->ncol; i++)
+        free(t->names[i]);
+    for (long i = 0; i < (long)t->nrow * t->ncol; i++)
+        free(t->text[i]);
+    free(t->names);
+    free(t->is_text);
+    free(t->num);
+    free(t->text);
+    free(t);
+}
+
+void table_row(struct table *t, const double *values, const char *const *texts)
+{
+    if (t->nrow == t->cap) {
+        t->cap = t->cap ? 2 * t->cap : 64;
+        t->num = realloc(t->num, sizeof(double) * (size_t)t->cap * (size_t)t->ncol);
+        t->text = realloc(t->text, sizeof(char *) * (size_t)t->cap * (size_t)t->ncol);
+        if (!t->num || !t->text) {
+            fprintf(stderr, "out of memory\n");
+            exit(2);
+        }
+    }
+    const long base = (long)t->nrow * t->ncol;
+    for (int i = 0; i < t->ncol; i++) {
+        t->num[base + i] = values ? values[i] : 0.0;
+        t->text[base + i] = t->is_text[i] && texts && texts[i] ? strdup(texts[i]) : NULL;
+    }
+    t->nrow++;
+}
+
+int table_rows(const struct table *t) { return t->nrow; }
+
+static void json_string(FILE *out, const char *s)
+{
+    fputc('"', out);
+    for (; *s; s++) {
+        if (*s == '"' || *s == '\\')
+            fprintf(out, "\\%c", *s);
+        else if ((unsigned char)*s < 0x20)
+            fprintf(out, "\\u%04x", *s);
+        else
+            fputc(*s, out);
+    }
+    fputc('"', out);
+}
+
+static void csv_text(FILE *out, const char *s)
+{
+    if (strpbrk(s, ",\"\n")) {
+        fputc('"', out);
+        for (; *s; s++) {
+            if (*s == '"')
+                fputc('"', out);
+            fputc(*s, out);
+        }
+        fputc('"', out);
+    } else {
+        fputs(s, out);
+    }
+}
+
+static void json_number(FILE *out, double v)
+{
+    if (isfinite(v))
+        fprintf(out, "%.17g", v + 0.0);
+    else
+        fputs("null", out);
+}
+
+void table_print(const struct table *t, enum cli_format f, FILE *out)
+{
+    const int nc = t->ncol;
+    if (f == FMT_CSV) {
+        for (int i = 0; i < nc; i++) {
+            if (i)
+                fputc(',', out);
+            fputs(t->names[i], out);
+        }
+        fputc('\n', out);
+        for (int r = 0; r < t->nrow; r++) {
+            for (int i = 0; i < nc; i++) {
+                const long k = (long)r * nc + i;
+                if (i)
+                    fputc(',', out);
+                if (t->is_text[i])
+                    csv_text(out, t->text[k] ? t->text[k] : "");
+                else
+                    fprintf(out, "%.17g", t->num[k] + 0.0); /* no "-0" */
+            }
+            fputc('\n', out);
+        }
+    } else if (f == FMT_JSON) {
+        fputs("[\n", out);
+        for (int r = 0; r < t->nrow; r++) {
+            fputs("  {", out);
+            for (int i = 0; i < nc; i++) {
+                const long k = (long)r * nc + i;
+                if (i)
+                    fputs(", ", out);
+                json_string(out, t->names[i]);
+                fputs(": ", out);
+                if (t->is_text[i])
+                    json_string(out, t->text[k] ? t->text[k] : "");
+                else
+                    json_number(out, t->num[k]);
+            }
+            fputs(r + 1 < t->nrow ? "},\n" : "}\n", out);
+        }
+        fputs("]\n", out);
+    } else {
+        /* aligned: numbers %.6g, each column as wide as its widest cell */
+        int *w = calloc((size_t)nc, sizeof(int));
+        char cell[64];
+        for (int i = 0; i < nc; i++)
+            w[i] = (int)strlen(t->names[i]);
+        for (int r = 0; r < t->nrow; r++)
+            for (int i = 0; i < nc; i++) {
+                const long k = (long)r * nc + i;
+                int l;
+                if (t->is_text[i])
+                    l = (int)strlen(t->text[k] ? t->text[k] : "");
+                else
+                    l = snprintf(cell, sizeof cell, "%.6g", t->num[k] + 0.0);
+                if (l > w[i])
+                    w[i] = l;
+            }
+        for (int i = 0; i < nc; i++)
+            fprintf(out, "%s%*s", i ? "  " : "", t->is_text[i] ? -w[i] : w[i], t->names[i]);
+        fputc('\n', out);
+        for (int r = 0; r < t->nrow; r++) {
+            for (int i = 0; i < nc; i++) {
+                const long k = (long)r * nc + i;
+                if (t->is_text[i]) {
+                    fprintf(out, "%s%-*s", i ? "  " : "", w[i], t->text[k] ? t->text[k] : "");
+                } else {
+                    snprintf(cell, sizeof cell, "%.6g", t->num[k] + 0.0);
+                    fprintf(out, "%s%*s", i ? "  " : "", w[i], cell);
+                }
+            }
+            fputc('\n', out);
+        }
+        free(w);
+    }
+}
+
+/* atomic output ------------------------------------------------------- */
+
+FILE *out_open(struct out *o, const struct cli *c)
+{
+    o->target = c->output;
+    o->tmp[0] = '\0';
+    if (!c->output || !strcmp(c->output, "-")) {
+        o->fp = stdout;
+        o->target = NULL;
+        return o->fp;
+    }
+    snprintf(o->tmp, sizeof o->tmp, "%s.tmp.XXXXXX", c->output);
+    const int fd = mkstemp(o->tmp);
+    if (fd < 0)
+        cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output,
+                strerror(errno));
+    o->fp = fdopen(fd, "w");
+    if (!o->fp)
+        cli_die(c, "-o %s: %s", c->output, strerror(errno));
+    return o->fp;
+}
+
+int out_commit(struct out *o, const struct cli *c)
+{
+    if (!o->target)
+        return fflush(stdout) == 0 ? 0 : -1;
+    const int bad = ferror(o->fp) | (fclose(o->fp) != 0);
+    o->fp = NULL;
+    if (bad || rename(o->tmp, o->target) != 0) {
+        const int e = errno;
+        unlink(o->tmp);
+        fprintf(stderr, "%s: -o %s: cannot write: %s\n", c->prog, o->target, strerror(e));
+        return -1;
+    }
+    return 0;
+}
+
+void out_abort(struct out *o)
+{
+    if (!o->target)
+        return;
+    if (o->fp)
+        fclose(o->fp);
+    o->fp = NULL;
+    unlink(o->tmp);
+}

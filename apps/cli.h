@@ -1,0 +1,80 @@
+/* What every app shares: the common options (--aircraft, --set, --format,
+ * -o), loading the model, and output as an aligned table, CSV or JSON,
+ * written atomically. */
+#ifndef JETPACK_APPS_CLI_H
+#define JETPACK_APPS_CLI_H
+
+#include <stdio.h>
+
+#include "jetpack/jetpack.h"
+
+#define CLI_MAX_SETS 64
+
+enum cli_format { FMT_TABLE, FMT_CSV, FMT_JSON };
+
+struct cli {
+    const char *prog;
+    const char *aircraft;          /* NAME or PATH, default "p11" */
+    const char *sets[CLI_MAX_SETS];
+    int nsets;
+    enum cli_format format;
+    const char *output;            /* -o FILE, or NULL for stdout */
+    char aircraft_path[1024];
+};
+
+/* The help text of the common options. */
+extern const char cli_common_help[];
+
+/* Initialises c with the defaults. */
+void cli_init(struct cli *c, const char *prog);
+
+/* If argv[*i] is a common option, consumes it (and its value), advancing
+ * *i, and returns 1; returns 0 if it is not one; exits with status 2 and a
+ * message for a bad value. */
+int cli_common(struct cli *c, int argc, char **argv, int *i);
+
+/* Loads the aircraft with the overrides and builds the model, or prints
+ * every problem to stderr and exits with status 2. */
+struct jp_model *cli_model(struct cli *c);
+
+/* Prints "prog: message" to stderr and exits with status 2. */
+void cli_die(const struct cli *c, const char *fmt, ...)
+#ifdef __GNUC__
+    __attribute__((format(printf, 2, 3), noreturn))
+#endif
+    ;
+
+/* The value of an option, or dies naming the option. */
+const char *cli_value(const struct cli *c, int argc, char **argv, int *i);
+
+/* Parses exactly n comma-separated numbers, or dies naming the option. */
+void cli_numbers(const struct cli *c, const char *opt, const char *s, double *out, int n);
+
+/* Parses A:B:STEP (or a single value A) into a list; returns the count.
+ * Dies for a bad range.  *out is malloc'ed. */
+int cli_range(const struct cli *c, const char *opt, const char *s, double **out);
+
+/* A table of numbers and strings, printed in one of the three formats. */
+struct table;
+struct table *table_new(int ncol, const char *const *names, const int *is_text);
+void table_free(struct table *t);
+/* Adds a row; values[i] is used for number columns, texts[i] for text ones. */
+void table_row(struct table *t, const double *values, const char *const *texts);
+int table_rows(const struct table *t);
+void table_print(const struct table *t, enum cli_format f, FILE *out);
+
+/* Atomic output: the file is written under a temporary name beside the
+ * target and renamed into place by out_commit; out_abort removes it. */
+struct out {
+    FILE *fp;
+    char tmp[1100];
+    const char *target;
+};
+FILE *out_open(struct out *o, const struct cli *c);
+int out_commit(struct out *o, const struct cli *c);
+void out_abort(struct out *o);
+
+/* Names with units of the 13 state derivatives, e.g. "u_dot_mps2". */
+extern const char *const cli_xdot_names[JP_NX];
+
+#endif

@@ -1,0 +1,255 @@
+/* jp-eval: evaluates the model xdot = f(x, u) at one point or at many
+ * points read from stdin, optionally with the per-component breakdown. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+
+static const char usage[] =
+    "Usage: jp-eval [OPTIONS] --state X --control U\n"
+    "       jp-eval [OPTIONS] --hover [ALT]\n"
+    "       jp-eval [OPTIONS] < points.csv\n"
+    "\n"
+    "Evaluates the jetpack model xdot = f(x, u) and prints the 13 state\n"
+    "derivatives (SI units: m/s^2, rad/s^2, rad/s, m/s, W/s).\n"
+    "\n"
+    "  --state X      13 comma-separated values, in the order of MODEL.md 1:\n"
+    "                 u,v,w [m/s], p,q,r [rad/s], phi,theta,psi [rad],\n"
+    "                 xg,yg,zg [m, earth axes, z down], Pe [W]\n"
+    "  --control U    xi,eta,zeta [rad],thr [0..1] (default 0,0,0,0)\n"
+    "  --hover [ALT]  the closed-form hover point at ALT m above ground (default 10):\n"
+    "                 at rest, level, throttle for hover; its derivatives are ~0\n"
+    "  --breakdown    also print the force and moment of every component\n"
+    "                 (body axes, N and N m about the CG); they sum to 'total'\n"
+    "Without --state or --hover, lines of 17 comma-separated values (13 states,\n"
+    "then 4 controls) are read from stdin; blank lines and lines starting with\n"
+    "'#' are skipped, any other malformed line is an error naming its number.\n"
+    "\n"
+    "%s"
+    "\n"
+    "Examples:\n"
+    "  jp-eval --hover\n"
+    "  jp-eval --state 10,0,0,0,0,0,0,-0.1,0,0,0,-10,100000 --control 0,0.05,0,0.7 --breakdown\n"
+    "  jp-eval --format csv < points.csv > xdot.csv\n";
+
+static const char *const load_cols[] = {"point", "component", "Fx_N", "Fy_N", "Fz_N",
+                                        "Mx_Nm", "My_Nm", "Mz_Nm"};
+static const int load_text[] = {0, 1, 0, 0, 0, 0, 0, 0};
+
+static void add_load(struct table *t, double point, const char *name, const struct jp_load *L)
+{
+    const double v[8] = {point, 0, L->F[0], L->F[1], L->F[2], L->M[0], L->M[1], L->M[2]};
+    const char *tx[8] = {NULL, name};
+    table_row(t, v, tx);
+}
+
+static void add_breakdown(struct table *t, double point, const struct jp_breakdown *b)
+{
+    static const char *const side[2] = {"rh", "lh"};
+    static const char *const vane[JP_NVANE] = {"roll", "pitch", "yaw"};
+    char name[64];
+    for (int d = 0; d < 2; d++) {
+        snprintf(name, sizeof name, "duct_%s_thrust", side[d]);
+        add_load(t, point, name, &b->thrust[d]);
+        snprintf(name, sizeof name, "duct_%s_momentum_drag", side[d]);
+        add_load(t, point, name, &b->momentum_drag[d]);
+        snprintf(name, sizeof name, "duct_%s_cp_moment", side[d]);
+        add_load(t, point, name, &b->cp[d]);
+        for (int k = 0; k < JP_NVANE; k++) {
+            snprintf(name, sizeof name, "vane_%s_%s", vane[k], side[d]);
+            add_load(t, point, name, &b->vane[d][k]);
+        }
+    }
+    add_load(t, point, "body_drag", &b->body);
+    for (int i = 0; i < b->n_gear; i++) {
+        snprintf(name, sizeof name, "gear_%d", i + 1);
+        add_load(t, point, name, &b->gear[i]);
+    }
+    add_load(t, point, "gyro", &b->gyro);
+    add_load(t, point, "total", &b->total);
+}
+
+static const char *const duct_cols[] = {"point", "duct", "V1_mps", "thrust_N", "Vr_mps",
+                                        "V4_mps", "mass_flow_kgps", "cp_height_x_m",
+                                        "cp_height_y_m"};
+static const int duct_text[] = {0, 1, 0, 0, 0, 0, 0, 0, 0};
+
+static void add_ducts(struct table *t, double point, const struct jp_breakdown *b)
+{
+    static const char *const side[2] = {"rh", "lh"};
+    for (int d = 0; d < 2; d++) {
+        const struct jp_duct_info *di = &b->duct[d];
+        const double v[9] = {point, 0, di->flow.V1, di->flow.Td, di->flow.Vr, di->flow.V4,
+                             di->flow.mdot, di->cp_height[0], di->cp_height[1]};
+        const char *tx[9] = {NULL, side[d]};
+        table_row(t, v, tx);
+    }
+}
+
+/* Parses one stdin line of 17 numbers; returns the count parsed or -1. */
+static int parse_line(char *s, double *v, int *bad_field)
+{
+    int n = 0;
+    char *p = s;
+    for (;;) {
+        char *e;
+        errno = 0;
+        const double x = strtod(p, &e);
+        if (e == p || errno == ERANGE) {
+            *bad_field = n + 1;
+            return -1;
+        }
+        while (*e == ' ' || *e == '\t' || *e == '\r' || *e == '\n')
+            e++;
+        if (n < 17)
+            v[n] = x;
+        n++;
+        if (*e == '\0')
+            return n;
+        if (*e != ',') {
+            *bad_field = n;
+            return -1;
+        }
+        p = e + 1;
+    }
+}
+
+int main(int argc, char **argv)
+{
+    struct cli c;
+    cli_init(&c, argv[0]);
+    double x[JP_NX] = {0}, u[JP_NU] = {0};
+    int have_state = 0, have_control = 0, hover = 0, breakdown = 0;
+    double alt = 10.0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (cli_common(&c, argc, argv, &i))
+            continue;
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+            printf(usage, cli_common_help);
+            return 0;
+        } else if (!strcmp(a, "--state")) {
+            cli_numbers(&c, a, cli_value(&c, argc, argv, &i), x, JP_NX);
+            have_state = 1;
+        } else if (!strcmp(a, "--control")) {
+            cli_numbers(&c, a, cli_value(&c, argc, argv, &i), u, JP_NU);
+            have_control = 1;
+        } else if (!strcmp(a, "--hover")) {
+            hover = 1;
+            if (i + 1 < argc && argv[i + 1][0] != '-') {
+                char *e;
+                alt = strtod(argv[++i], &e);
+                if (*e || !isfinite(alt))
+                    cli_die(&c, "--hover %s: expected an altitude in m", argv[i]);
+            }
+        } else if (!strcmp(a, "--breakdown")) {
+            breakdown = 1;
+        } else {
+            cli_die(&c, "unknown option '%s' (see --help)", a);
+        }
+    }
+    if (hover && (have_state || have_control))
+        cli_die(&c, "--hover sets the state and controls: do not combine it with --state or "
+                    "--control");
+    if (have_control && !have_state)
+        cli_die(&c, "--control needs --state");
+    struct jp_model *m = cli_model(&c);
+    if (hover && jp_hover_point(m, alt, x, u) != JP_OK)
+        fprintf(stderr, "%s: warning: this aircraft cannot hover (throttle %.4f needed)\n",
+                c.prog, u[JP_THR]);
+
+    const char *cols[JP_NX + 1];
+    cols[0] = "point";
+    for (int i = 0; i < JP_NX; i++)
+        cols[i + 1] = cli_xdot_names[i];
+    struct table *tx = table_new(JP_NX + 1, cols, NULL);
+    struct table *tb = breakdown ? table_new(8, load_cols, load_text) : NULL;
+    struct table *td = breakdown ? table_new(9, duct_cols, duct_text) : NULL;
+    struct jp_breakdown b;
+    char msg[256];
+    double row[JP_NX + 1];
+
+    if (have_state || hover) {
+        const int st = jp_f(m, x, u, row + 1, breakdown ? &b : NULL);
+        if (st != JP_OK) {
+            jp_check_input(x, u, msg, sizeof msg);
+            cli_die(&c, "cannot evaluate: %s", msg);
+        }
+        row[0] = 1;
+        table_row(tx, row, NULL);
+        if (breakdown) {
+            add_breakdown(tb, 1, &b);
+            add_ducts(td, 1, &b);
+        }
+    } else {
+        if (isatty(STDIN_FILENO))
+            cli_die(&c, "give --state, --hover, or points on stdin (see --help)");
+        char *line = NULL;
+        size_t cap = 0;
+        long lineno = 0;
+        while (getline(&line, &cap, stdin) > 0) {
+            lineno++;
+            char *s = line;
+            while (*s == ' ' || *s == '\t')
+                s++;
+            if (*s == '\n' || *s == '\r' || *s == '\0' || *s == '#')
+                continue;
+            double v[17];
+            int bad = 0;
+            const int n = parse_line(s, v, &bad);
+            if (n < 0)
+                cli_die(&c, "stdin:%ld: field %d is not a number (expected 17 comma-separated "
+                            "numbers: 13 states, 4 controls)", lineno, bad);
+            if (n != 17)
+                cli_die(&c, "stdin:%ld: expected 17 comma-separated numbers (13 states, 4 "
+                            "controls), got %d", lineno, n);
+            const int st = jp_f(m, v, v + JP_NX, row + 1, breakdown ? &b : NULL);
+            if (st != JP_OK) {
+                jp_check_input(v, v + JP_NX, msg, sizeof msg);
+                cli_die(&c, "stdin:%ld: %s", lineno, msg);
+            }
+            row[0] = (double)lineno;
+            table_row(tx, row, NULL);
+            if (breakdown) {
+                add_breakdown(tb, (double)lineno, &b);
+                add_ducts(td, (double)lineno, &b);
+            }
+        }
+        free(line);
+        if (ferror(stdin))
+            cli_die(&c, "stdin: read error: %s", strerror(errno));
+        if (table_rows(tx) == 0)
+            cli_die(&c, "stdin: no points (expected lines of 17 comma-separated numbers)");
+    }
+
+    struct out o;
+    FILE *fp = out_open(&o, &c);
+    if (c.format == FMT_JSON) {
+        fputs("{\"xdot\":\n", fp);
+        table_print(tx, FMT_JSON, fp);
+        if (breakdown) {
+            fputs(",\"breakdown\":\n", fp);
+            table_print(tb, FMT_JSON, fp);
+            fputs(",\"ducts\":\n", fp);
+            table_print(td, FMT_JSON, fp);
+        }
+        fputs("}\n", fp);
+    } else {
+        table_print(tx, c.format, fp);
+        if (breakdown) {
+            fputc('\n', fp);
+            table_print(tb, c.format, fp);
+            fputc('\n', fp);
+            table_print(td, c.format, fp);
+        }
+    }
+    const int rc = out_commit(&o, &c);
+    table_free(tx);
+    table_free(tb);
+    table_free(td);
+    jp_model_free(m);
+    return rc == 0 ? 0 : 1;
+}

@@ -1,0 +1,7 @@
+cli_lib = static_library('jpcli', 'cli.c',
+  include_directories: inc,
+  dependencies: [jetpack_dep])
+cli_dep = declare_dependency(link_with: cli_lib, include_directories: inc,
+  dependencies: [jetpack_dep])
+
+jp_eval = executable('jp-eval', 'jp-eval.c', dependencies: cli_dep, install: true)

@@ -1,0 +1,34 @@
+/* Ducted-fan momentum theory (MODEL.md section 4), exposed for analyses
+ * and tests. */
+#ifndef JETPACK_DUCT_H
+#define JETPACK_DUCT_H
+
+#include "jetpack/export.h"
+#include "jetpack/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Thrust and flow of one duct with rotor area Ar (m^2), expansion ratio eps,
+ * air density rho, shaft power into the duct Pd >= 0 (W) and axial inflow V1
+ * (m/s): the root of the cubic of (13) found with gsl_poly_solve_cubic, the
+ * smallest Td >= 0 satisfying the unsquared (13), polished by Newton steps;
+ * Pd = 0 is the limit Pd -> 0+.  Fills out; returns JP_OK or JP_EPARAM for
+ * Pd < 0 or non-positive rho, Ar, eps. */
+JP_API int jp_duct_momentum(double rho, double Ar, double eps, double Pd, double V1,
+                            struct jp_duct_flow *out);
+
+/* The same from the exit-velocity form V4^3 - V1^2 V4 - 2 Pd / k = 0
+ * (k = rho Ar eps), root V4 >= |V1|: the independent cross-check. */
+JP_API int jp_duct_momentum_exit_form(double rho, double Ar, double eps, double Pd,
+                                      double V1, struct jp_duct_flow *out);
+
+/* The ideal power of (13) for thrust Td at inflow V1. */
+JP_API double jp_duct_power(double rho, double Ar, double eps, double Td, double V1);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

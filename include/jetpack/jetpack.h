@@ -1,0 +1,11 @@
+/* Umbrella header of libjetpack: the twin ducted-fan jetpack model. */
+#ifndef JETPACK_JETPACK_H
+#define JETPACK_JETPACK_H
+
+#include "jetpack/export.h"
+#include "jetpack/model.h"
+#include "jetpack/params.h"
+#include "jetpack/aircraft.h"
+#include "jetpack/duct.h"
+
+#endif

@@ -1,0 +1,2 @@
+install_headers('jetpack.h', 'export.h', 'model.h', 'params.h', 'aircraft.h', 'duct.h',
+  subdir: 'jetpack')

@@ -1,0 +1,210 @@
+/* The jetpack force and moment model: xdot = f(x, u).
+ *
+ * Conventions are those of MODEL.md: body axes x forward, y right, z down;
+ * earth axes north, east, down; 3-2-1 Euler angles; SI units and radians
+ * throughout (degrees only in aircraft files and on command lines).
+ */
+#ifndef JETPACK_MODEL_H
+#define JETPACK_MODEL_H
+
+#include <stddef.h>
+
+#include "jetpack/export.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* State vector indices (MODEL.md section 1). */
+enum jp_state_index {
+    JP_U, JP_V, JP_W,          /* m/s, CG velocity relative to earth, body axes */
+    JP_P, JP_Q, JP_R,          /* rad/s, body rates */
+    JP_PHI, JP_THETA, JP_PSI,  /* rad, Euler angles 3-2-1 */
+    JP_XG, JP_YG, JP_ZG,       /* m, position, earth axes, zg down */
+    JP_PE,                     /* W, engine shaft power delivered */
+    JP_NX
+};
+
+/* Control vector indices. */
+enum jp_control_index {
+    JP_XI,    /* rad, roll vane */
+    JP_ETA,   /* rad, pitch vane */
+    JP_ZETA,  /* rad, yaw vane */
+    JP_THR,   /* -, throttle 0..1 */
+    JP_NU
+};
+
+/* Names of the states and controls as in MODEL.md ("u", ..., "Pe"; "xi",
+ * ..., "thr"), and their SI units ("m/s", "rad/s", ...). */
+JP_API const char *jp_state_name(int i);
+JP_API const char *jp_state_unit(int i);
+JP_API const char *jp_control_name(int i);
+JP_API const char *jp_control_unit(int i);
+
+#define JP_MAX_TABLE 32   /* vane table points (0 .. max deflection) */
+#define JP_MAX_GEAR 16    /* landing gear contact points */
+
+enum jp_vane_kind { JP_VANE_ROLL, JP_VANE_PITCH, JP_VANE_YAW, JP_NVANE };
+
+struct jp_vane_params {
+    double area;       /* m^2, planform area of one vane */
+    double offset[3];  /* m, from the duct quarter chord (RH duct; y mirrored for LH) */
+    double factor;     /* -, dynamic-pressure factor for the place in the wake */
+};
+
+/* Every parameter of an aircraft and its environment, in SI units and
+ * radians.  Plain data: fill it from an aircraft file (aircraft.h) or by
+ * hand, then build a model from it. */
+struct jp_params {
+    char name[64];
+    /* [mass] */
+    double mass;                  /* kg */
+    double ixx, iyy, izz, ixz;    /* kg m^2, Ixz = int(x z dm) */
+    /* [engine] */
+    double power_max;             /* W */
+    double time_constant;         /* s */
+    double duct_efficiency;       /* -, share of engine power reaching the air */
+    /* [duct] */
+    double rotor_diameter;        /* m */
+    double expansion_ratio;       /* -, Ad / Ar */
+    double duct_position[3];      /* m, RH duct quarter chord from the CG */
+    double cp_height_max;         /* m, cap of the CP height */
+    int local_velocity;           /* 0: CG airspeed at the ducts (paper), 1: V0 + omega x l */
+    /* [vanes] */
+    int n_table;
+    double deflection[JP_MAX_TABLE]; /* rad, strictly increasing from 0 */
+    double cl[JP_MAX_TABLE];
+    double cd[JP_MAX_TABLE];
+    double max_deflection;        /* rad */
+    struct jp_vane_params vane[JP_NVANE];
+    /* [body] */
+    double body_cda[3];           /* m^2 */
+    double body_position[3];      /* m, drag centre from the CG */
+    /* [gyro] */
+    double gyro_inertia;          /* kg m^2 */
+    double gyro_speed;            /* rad/s, H = [0, 0, gyro_inertia * gyro_speed] in body axes */
+    /* [gear] */
+    double gear_stiffness;        /* N/m */
+    double gear_damping;          /* N s/m */
+    double gear_friction;         /* N s/m, isotropic sliding damper */
+    int n_gear;
+    double gear_point[JP_MAX_GEAR][3]; /* m, body axes */
+    /* [environment] */
+    double density;               /* kg/m^3 */
+    double gravity;               /* m/s^2 */
+    double wind[3];               /* m/s, earth axes */
+    double ground;                /* m, earth z (down positive) of the ground plane */
+};
+
+/* Status codes of the library.  Zero is success. */
+enum jp_status {
+    JP_OK = 0,
+    JP_ENONFINITE = 1,  /* a state or control is NaN or infinite */
+    JP_ESINGULAR = 2,   /* theta within 1e-6 rad of +-90 deg */
+    JP_ENEGPOWER = 3,   /* engine power state is negative */
+    JP_EPARAM = 4,      /* an invalid parameter */
+    JP_ENOMEM = 5,
+    JP_ENOTFOUND = 6    /* unknown name */
+};
+
+/* A short text for a status code. */
+JP_API const char *jp_status_string(int status);
+
+/* The model: parameters, environment and everything derived from them.
+ * Opaque; f never changes it, so one model may be shared by threads. */
+struct jp_model;
+
+/* Validates p and builds a model.  Returns NULL on failure and, if err is
+ * not NULL, writes one line saying which parameter is wrong and why.
+ * The caller owns the model and frees it with jp_model_free. */
+JP_API struct jp_model *jp_model_new(const struct jp_params *p, char *err, size_t errlen);
+
+/* An independent copy (for another thread that changes parameters). */
+JP_API struct jp_model *jp_model_clone(const struct jp_model *m);
+
+/* NULL-safe. */
+JP_API void jp_model_free(struct jp_model *m);
+
+/* The parameters the model was built from (read only). */
+JP_API const struct jp_params *jp_model_params(const struct jp_model *m);
+
+/* Replaces all parameters and recomputes the derived quantities.  On error
+ * the model is unchanged and err says why.  Not to be called while another
+ * thread evaluates f on the same model. */
+JP_API int jp_model_set_params(struct jp_model *m, const struct jp_params *p,
+                               char *err, size_t errlen);
+
+/* Force and moment of one component, body axes, moment about the CG. */
+struct jp_load {
+    double F[3]; /* N */
+    double M[3]; /* N m */
+};
+
+/* The flow through one duct. */
+struct jp_duct_flow {
+    double V1;    /* m/s, axial inflow (positive into the inlet) */
+    double Td;    /* N, thrust (10) */
+    double Vr;    /* m/s, velocity at the rotor */
+    double V4;    /* m/s, exit velocity */
+    double mdot;  /* kg/s */
+};
+
+struct jp_duct_info {
+    double V0b[3];       /* m/s, airspeed the duct sees, body axes */
+    struct jp_duct_flow flow;
+    double cp_height[2]; /* m, capped CP heights h~x, h~y */
+};
+
+/* Per-component forces and moments.  Duct index 0 is RH (+y), 1 is LH. */
+struct jp_breakdown {
+    struct jp_duct_info duct[2];
+    struct jp_load thrust[2];         /* [0, 0, -Td] at the quarter chord */
+    struct jp_load momentum_drag[2];  /* [-mdot V0x, -mdot V0y, 0] at the quarter chord */
+    struct jp_load cp[2];             /* moment of the CP offset (22), F = 0 */
+    struct jp_load vane[2][JP_NVANE]; /* per duct, roll, pitch, yaw */
+    struct jp_load body;              /* body drag */
+    int n_gear;
+    struct jp_load gear[JP_MAX_GEAR];
+    struct jp_load gyro;              /* gyroscopic moment, F = 0 */
+    struct jp_load total;             /* sum of all the above */
+};
+
+/* Checks x and u for valid input (finite, theta away from +-90 deg,
+ * Pe >= 0).  Returns JP_OK or the status f would return, and writes a
+ * message naming the offending input into msg (if not NULL). */
+JP_API int jp_check_input(const double x[JP_NX], const double u[JP_NU],
+                          char *msg, size_t msglen);
+
+/* The model: writes the 13 state derivatives to xdot.  If bd is not NULL it
+ * also fills the breakdown.  Pure: no globals, no allocation, thread-safe
+ * for a shared model.  Controls are not clamped.  On invalid input returns a
+ * non-zero status (see jp_check_input) and xdot is all zeros. */
+JP_API int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
+                double xdot[JP_NX], struct jp_breakdown *bd);
+
+/* Earth-to-body direction cosine matrix of (3), 3-2-1 Euler angles. */
+JP_API void jp_dcm(double phi, double theta, double psi, double C[3][3]);
+
+/* Vane lift and drag coefficients at a deflection (rad): the table mirrored
+ * (CL odd, CD even), Steffen interpolation, end values held beyond it. */
+JP_API void jp_vane_coefficients(const struct jp_model *m, double delta,
+                                 double *cl, double *cd);
+
+/* The capped CP height of MODEL.md 5 for one axis: r = sqrt(mdot/(pi rho V0)),
+ * h = r tan(alpha/2), alpha = atan2(|Vn|, V1), h~ = hmax tanh(h/hmax),
+ * h~ = hmax at V0 = 0. */
+JP_API double jp_cp_height(double mdot, double rho, double V0, double Vn, double V1,
+                           double hmax);
+
+/* A hover state and controls at rest, level, at altitude alt (m above the
+ * ground), with the throttle from the closed-form hover thrust (vane drag at
+ * zero deflection included).  Returns JP_OK, or JP_EPARAM if the engine
+ * cannot hover the aircraft (thr > 1 is still written). */
+JP_API int jp_hover_point(const struct jp_model *m, double alt, double x[JP_NX],
+                          double u[JP_NU]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,478 @@
+/* Aircraft files: INI read with inih, every key checked against the
+ * parameter table (params.c), then the whole set validated.  Each problem
+ * becomes one line "FILE:LINE: [section] key: expected ..., got ...". */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include <ini.h>
+
+#include "jetpack/aircraft.h"
+#include "jetpack/params.h"
+#include "params_table.h"
+
+#ifndef JP_AIRCRAFT_SRC_DIR
+#define JP_AIRCRAFT_SRC_DIR ""
+#endif
+#ifndef JP_AIRCRAFT_INSTALL_DIR
+#define JP_AIRCRAFT_INSTALL_DIR ""
+#endif
+
+#define DEG (M_PI / 180.0)
+#define MAX_SECTIONS 64
+
+struct loader {
+    const char *file;     /* name used in messages */
+    struct jp_params p;
+    /* where each table row was last set: source name and line (0: unset) */
+    const char *src[64];
+    int line[64];
+    int n_list[64];       /* list lengths as read, per row */
+    int points_reset;     /* a --set of gear.point replaces the file's points */
+    /* section headers seen: name and line */
+    char sec_name[MAX_SECTIONS][64];
+    int sec_line[MAX_SECTIONS];
+    int n_sec;
+    int cur_line;         /* line being parsed (reader) */
+    int at_line_start;
+    FILE *fp;
+    const char *cur_src;  /* file name or "--set N" */
+    int nerr;
+    char *err;
+    size_t errlen, errused;
+};
+
+static void report(struct loader *L, const char *src, int line, const char *fmt, ...)
+{
+    char msg[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, sizeof msg, fmt, ap);
+    va_end(ap);
+    L->nerr++;
+    if (!L->err || L->errused + 1 >= L->errlen)
+        return;
+    int w;
+    if (line > 0)
+        w = snprintf(L->err + L->errused, L->errlen - L->errused, "%s%s:%d: %s",
+                     L->errused ? "\n" : "", src, line, msg);
+    else
+        w = snprintf(L->err + L->errused, L->errlen - L->errused, "%s%s: %s",
+                     L->errused ? "\n" : "", src, msg);
+    if (w > 0)
+        L->errused += (size_t)w < L->errlen - L->errused ? (size_t)w : L->errlen - L->errused - 1;
+}
+
+static int known_section(const char *s)
+{
+    for (int i = 0; i < jp_psections_n; i++)
+        if (strcmp(jp_psections[i], s) == 0)
+            return 1;
+    return 0;
+}
+
+static void list_sections(char *out, size_t n)
+{
+    size_t used = 0;
+    out[0] = '\0';
+    for (int i = 0; i < jp_psections_n && used < n; i++) {
+        const int w = snprintf(out + used, n - used, "%s[%s]", i ? ", " : "", jp_psections[i]);
+        if (w < 0)
+            break;
+        used += (size_t)w;
+    }
+}
+
+static void list_keys(const char *section, char *out, size_t n)
+{
+    size_t used = 0;
+    out[0] = '\0';
+    for (int i = 0; i < jp_ptable_n && used < n; i++) {
+        if (strcmp(jp_ptable[i].section, section) != 0)
+            continue;
+        const int w = snprintf(out + used, n - used, "%s%s", used ? ", " : "", jp_ptable[i].key);
+        if (w < 0)
+            break;
+        used += (size_t)w;
+    }
+}
+
+/* The fgets-style reader: counts lines and records section headers, so
+ * that every message can name its line (inih's handler is not told it). */
+static char *reader(char *str, int num, void *stream)
+{
+    struct loader *L = stream;
+    char *s = fgets(str, num, L->fp);
+    if (!s)
+        return NULL;
+    if (L->at_line_start)
+        L->cur_line++;
+    const size_t len = strlen(s);
+    L->at_line_start = len > 0 && s[len - 1] == '\n';
+    const char *t = s;
+    while (isspace((unsigned char)*t))
+        t++;
+    if (*t == '[') {
+        const char *e = strchr(t, ']');
+        if (e && L->n_sec < MAX_SECTIONS) {
+            size_t l = (size_t)(e - t - 1);
+            if (l >= sizeof L->sec_name[0])
+                l = sizeof L->sec_name[0] - 1;
+            memcpy(L->sec_name[L->n_sec], t + 1, l);
+            L->sec_name[L->n_sec][l] = '\0';
+            L->sec_line[L->n_sec] = L->cur_line;
+            if (!known_section(L->sec_name[L->n_sec])) {
+                char secs[512];
+                list_sections(secs, sizeof secs);
+                report(L, L->file, L->cur_line, "unknown section [%s]: expected one of %s",
+                       L->sec_name[L->n_sec], secs);
+            }
+            L->n_sec++;
+        }
+    }
+    return s;
+}
+
+/* Parses comma-separated numbers; returns the count or -1 (bad token in
+ * *bad) or -2 (more than cap). */
+static int parse_numbers(const char *value, double *out, int cap, char *bad, size_t badlen)
+{
+    int n = 0;
+    const char *s = value;
+    for (;;) {
+        while (isspace((unsigned char)*s))
+            s++;
+        const char *start = s;
+        while (*s && *s != ',')
+            s++;
+        const char *end = s;
+        while (end > start && isspace((unsigned char)end[-1]))
+            end--;
+        char tok[128];
+        size_t l = (size_t)(end - start);
+        if (l >= sizeof tok)
+            l = sizeof tok - 1;
+        memcpy(tok, start, l);
+        tok[l] = '\0';
+        char *e;
+        errno = 0;
+        const double v = strtod(tok, &e);
+        if (l == 0 || *e != '\0' || !isfinite(v) || errno == ERANGE) {
+            snprintf(bad, badlen, "%s", tok);
+            return -1;
+        }
+        if (n >= cap)
+            return -2;
+        out[n++] = v;
+        if (*s != ',')
+            break;
+        s++;
+    }
+    return n;
+}
+
+/* Stores one key's value; src and line name it in messages. */
+static void set_value(struct loader *L, const char *src, int line, int row, const char *value)
+{
+    const struct jp_pdesc *d = &jp_ptable[row];
+    struct jp_params *p = &L->p;
+    double v[JP_MAX_TABLE + 1];
+    char bad[128];
+    int n;
+    const int from_file = src == L->file;
+    if (from_file && L->line[row] && d->kind != JP_K_POINTS) {
+        report(L, src, line, "[%s] %s: duplicate key (first given on line %d)", d->section,
+               d->key, L->line[row]);
+        return;
+    }
+    switch (d->kind) {
+    case JP_K_STR:
+        if (strlen(value) >= sizeof p->name) {
+            report(L, src, line, "[%s] %s: expected at most %zu characters", d->section, d->key,
+                   sizeof p->name - 1);
+            return;
+        }
+        snprintf(p->name, sizeof p->name, "%s", value);
+        break;
+    case JP_K_NUM:
+    case JP_K_DEG:
+        n = parse_numbers(value, v, 1, bad, sizeof bad);
+        if (n != 1) {
+            report(L, src, line, "[%s] %s: expected one number (%s), got \"%s\"", d->section,
+                   d->key, d->unit, value);
+            return;
+        }
+        *jp_pfield(p, d) = d->kind == JP_K_DEG ? v[0] * DEG : v[0];
+        break;
+    case JP_K_BOOL: {
+        int b = -1;
+        if (!strcmp(value, "true") || !strcmp(value, "yes") || !strcmp(value, "on")
+            || !strcmp(value, "1"))
+            b = 1;
+        else if (!strcmp(value, "false") || !strcmp(value, "no") || !strcmp(value, "off")
+                 || !strcmp(value, "0"))
+            b = 0;
+        if (b < 0) {
+            report(L, src, line, "[%s] %s: expected true or false, got \"%s\"", d->section,
+                   d->key, value);
+            return;
+        }
+        *(int *)((char *)p + d->offset) = b;
+        break;
+    }
+    case JP_K_VEC:
+    case JP_K_POINTS:
+        n = parse_numbers(value, v, 3, bad, sizeof bad);
+        if (n == -1) {
+            report(L, src, line, "[%s] %s: expected 3 comma-separated numbers (x, y, z in %s), "
+                   "got \"%s\" in \"%s\"", d->section, d->key, d->unit, bad, value);
+            return;
+        }
+        if (n != 3) {
+            report(L, src, line, "[%s] %s: expected 3 comma-separated numbers (x, y, z in %s), "
+                   "got %s", d->section, d->key, d->unit, n == -2 ? "more than 3" : (n == 1 ? "1" : "2"));
+            return;
+        }
+        if (d->kind == JP_K_VEC) {
+            memcpy(jp_pfield(p, d), v, 3 * sizeof v[0]);
+        } else {
+            if (!from_file && !L->points_reset) {
+                p->n_gear = 0;
+                L->points_reset = 1;
+            }
+            if (p->n_gear >= JP_MAX_GEAR) {
+                report(L, src, line, "[%s] %s: expected at most %d contact points", d->section,
+                       d->key, JP_MAX_GEAR);
+                return;
+            }
+            memcpy(p->gear_point[p->n_gear++], v, 3 * sizeof v[0]);
+        }
+        break;
+    case JP_K_LIST:
+    case JP_K_LIST_DEG:
+        n = parse_numbers(value, v, JP_MAX_TABLE, bad, sizeof bad);
+        if (n == -1) {
+            report(L, src, line, "[%s] %s: expected comma-separated numbers (%s), got \"%s\"",
+                   d->section, d->key, d->unit, bad);
+            return;
+        }
+        if (n == -2) {
+            report(L, src, line, "[%s] %s: expected at most %d values", d->section, d->key,
+                   JP_MAX_TABLE);
+            return;
+        }
+        for (int i = 0; i < n; i++)
+            jp_pfield(p, d)[i] = d->kind == JP_K_LIST_DEG ? v[i] * DEG : v[i];
+        L->n_list[row] = n;
+        break;
+    default:
+        break;
+    }
+    if (!L->line[row] || !from_file || d->kind != JP_K_POINTS) {
+        L->src[row] = src;
+        L->line[row] = line;
+    }
+}
+
+static int handler(void *user, const char *section, const char *name, const char *value)
+{
+    struct loader *L = user;
+    if (!known_section(section)) {
+        if (!section[0])
+            report(L, L->file, L->cur_line, "%s: key before any [section]", name);
+        return 1; /* unknown sections are reported once, at their header */
+    }
+    const int row = jp_pdesc_find(section, name);
+    if (row < 0) {
+        char keys[512];
+        list_keys(section, keys, sizeof keys);
+        report(L, L->file, L->cur_line, "[%s] %s: unknown key: expected one of %s", section,
+               name, keys);
+        return 1;
+    }
+    set_value(L, L->file, L->cur_line, row, value);
+    return 1;
+}
+
+/* "section.key=value" from the command line. */
+static void apply_set(struct loader *L, const char *src, const char *arg)
+{
+    const char *eq = strchr(arg, '=');
+    if (!eq || eq == arg) {
+        report(L, src, 0, "\"%s\": expected section.key=value", arg);
+        return;
+    }
+    char name[256];
+    size_t l = (size_t)(eq - arg);
+    if (l >= sizeof name)
+        l = sizeof name - 1;
+    memcpy(name, arg, l);
+    name[l] = '\0';
+    const char *value = eq + 1;
+    /* a whole key: the same parsing as a file line */
+    for (int i = 0; i < jp_ptable_n; i++) {
+        const struct jp_pdesc *d = &jp_ptable[i];
+        const size_t ls = strlen(d->section);
+        if (strncmp(name, d->section, ls) == 0 && name[ls] == '.'
+            && strcmp(name + ls + 1, d->key) == 0) {
+            set_value(L, src, 0, i, value);
+            return;
+        }
+    }
+    /* a component or element by its parameter name */
+    double v;
+    char *e;
+    errno = 0;
+    v = strtod(value, &e);
+    double probe;
+    if (jp_params_get(&L->p, name, &probe) == JP_OK) {
+        if (e == value || *e != '\0' || !isfinite(v)) {
+            report(L, src, 0, "%s: expected a number, got \"%s\"", name, value);
+            return;
+        }
+        char msg[256];
+        if (jp_params_set(&L->p, name, v, msg, sizeof msg) != JP_OK)
+            report(L, src, 0, "%s", msg);
+        return;
+    }
+    char near[256];
+    jp_params_suggest(&L->p, name, near, sizeof near);
+    report(L, src, 0, "%s: unknown key; closest valid names: %s", name, near);
+}
+
+int jp_aircraft_load(const char *path, const char *const *sets, int nsets,
+                     struct jp_params *out, char *err, size_t errlen)
+{
+    struct loader *L = calloc(1, sizeof *L);
+    if (!L)
+        return JP_ENOMEM;
+    L->file = path;
+    L->err = err;
+    L->errlen = errlen;
+    L->at_line_start = 1;
+    if (err && errlen)
+        err[0] = '\0';
+    L->fp = fopen(path, "r");
+    if (!L->fp) {
+        report(L, path, 0, "cannot open the aircraft file: %s", strerror(errno));
+        free(L);
+        return JP_ENOTFOUND;
+    }
+    const int rc = ini_parse_stream(reader, L, handler, L);
+    fclose(L->fp);
+    if (rc > 0 && L->nerr == 0)
+        report(L, path, rc, "syntax error: expected \"key = value\", \"[section]\" or a comment");
+
+    /* list lengths must match before the overrides (which may fix them) */
+    char srcbuf[64][16];
+    for (int i = 0; i < nsets && i < 64; i++) {
+        snprintf(srcbuf[i], sizeof srcbuf[i], "--set %d", i + 1);
+        apply_set(L, srcbuf[i], sets[i]);
+    }
+
+    /* missing keys */
+    for (int i = 0; i < jp_ptable_n; i++) {
+        if (L->line[i] || L->src[i])
+            continue;
+        const struct jp_pdesc *d = &jp_ptable[i];
+        int sl = 0;
+        for (int s = 0; s < L->n_sec; s++)
+            if (strcmp(L->sec_name[s], d->section) == 0)
+                sl = L->sec_line[s];
+        if (sl)
+            report(L, path, sl, "[%s] %s: missing key (expected the %s, %s)", d->section, d->key,
+                   d->what, d->unit[0] ? d->unit : "text");
+        else
+            report(L, path, 0, "[%s] %s: missing key, and no [%s] section (expected the %s, %s)",
+                   d->section, d->key, d->section, d->what, d->unit[0] ? d->unit : "text");
+    }
+
+    if (L->nerr == 0) {
+        /* table lengths */
+        const int rd = jp_pdesc_find("vanes", "deflection");
+        const int rl = jp_pdesc_find("vanes", "cl");
+        const int rc2 = jp_pdesc_find("vanes", "cd");
+        L->p.n_table = L->n_list[rd];
+        const int rows[2] = {rl, rc2};
+        for (int k = 0; k < 2; k++) {
+            const int r = rows[k];
+            if (L->n_list[r] != L->n_list[rd])
+                report(L, L->src[r], L->line[r],
+                       "[vanes] %s: expected %d values, one per deflection, got %d",
+                       jp_ptable[r].key, L->n_list[rd], L->n_list[r]);
+        }
+    }
+    if (L->nerr == 0) {
+        const char *key = NULL;
+        char msg[256];
+        if (jp_params_validate(&L->p, &key, msg, sizeof msg) != JP_OK) {
+            /* key is "section.key"; find the row to name its line */
+            int row = -1;
+            for (int i = 0; i < jp_ptable_n && row < 0; i++) {
+                char full[128];
+                snprintf(full, sizeof full, "%s.%s", jp_ptable[i].section, jp_ptable[i].key);
+                if (strcmp(full, key) == 0)
+                    row = i;
+            }
+            if (row >= 0)
+                report(L, L->src[row] ? L->src[row] : path, L->line[row], "[%s] %s: %s",
+                       jp_ptable[row].section, jp_ptable[row].key, msg);
+            else
+                report(L, path, 0, "%s: %s", key, msg);
+        }
+    }
+    const int ok = L->nerr == 0;
+    if (ok)
+        *out = L->p;
+    free(L);
+    return ok ? JP_OK : JP_EPARAM;
+}
+
+static int is_file(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+int jp_aircraft_find(const char *spec, char *out, size_t outlen, char *err, size_t errlen)
+{
+    const size_t ls = strlen(spec);
+    if (strchr(spec, '/') || (ls > 4 && strcmp(spec + ls - 4, ".ini") == 0)) {
+        if (is_file(spec)) {
+            snprintf(out, outlen, "%s", spec);
+            return JP_OK;
+        }
+        if (err)
+            snprintf(err, errlen, "%s: no such aircraft file", spec);
+        return JP_ENOTFOUND;
+    }
+    char tried[2048] = "";
+    size_t used = 0;
+    char cand[1024];
+    const char *env = getenv("JETPACK_AIRCRAFT_PATH");
+    char dirs[4096];
+    snprintf(dirs, sizeof dirs, "%s%s%s:%s", env ? env : "", env ? ":" : "", JP_AIRCRAFT_SRC_DIR,
+             JP_AIRCRAFT_INSTALL_DIR);
+    char *save = NULL;
+    for (char *dir = strtok_r(dirs, ":", &save); dir; dir = strtok_r(NULL, ":", &save)) {
+        if (!dir[0])
+            continue;
+        snprintf(cand, sizeof cand, "%s/%s.ini", dir, spec);
+        if (is_file(cand)) {
+            snprintf(out, outlen, "%s", cand);
+            return JP_OK;
+        }
+        const int w = snprintf(tried + used, sizeof tried - used, "%s%s", used ? ", " : "", cand);
+        if (w > 0 && (size_t)w < sizeof tried - used)
+            used += (size_t)w;
+    }
+    if (err)
+        snprintf(err, errlen, "aircraft '%s' not found (looked for %s); give a path to an .ini "
+                 "file or set JETPACK_AIRCRAFT_PATH", spec, tried);
+    return JP_ENOTFOUND;
+}

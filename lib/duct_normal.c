@@ -1,0 +1,43 @@
+/* Duct normal force and centre of pressure, (15)-(22).
+ *
+ * The duct straightens the air that passes it, so the airspeed component
+ * normal to its axis is absorbed: the momentum drag -mdot [V0x, V0y, 0]
+ * acts at the quarter chord.  The stream tube turns through alpha on an
+ * arc of its own radius; the turning point, where the normal force acts,
+ * lies h = r tan(alpha/2) above the quarter chord, r = sqrt(mdot/(pi rho V0)),
+ * capped smoothly at cp_height_max (MODEL.md 5, a choice that keeps hover
+ * linearisable). */
+#include <math.h>
+
+#include "internal.h"
+
+double jp_cp_height(double mdot, double rho, double V0, double Vn, double V1, double hmax)
+{
+    if (V0 <= 0.0)
+        return hmax;
+    const double r = sqrt(mdot / (M_PI * rho * V0));
+    const double alpha = atan2(fabs(Vn), V1);
+    const double h = r * tan(0.5 * alpha);
+    return hmax * tanh(h / hmax);
+}
+
+void jp_duct_normal(const struct jp_model *m, const double l_d[3], const double V0b[3],
+                    const struct jp_duct_flow *flow, struct jp_load *drag,
+                    struct jp_load *cp, double cp_height[2])
+{
+    const double mdot = flow->mdot;
+    const double Fn[3] = {-mdot * V0b[0], -mdot * V0b[1], 0.0};
+    jp_load_at(drag, l_d, Fn);
+
+    const double V0 = sqrt(V0b[0] * V0b[0] + V0b[1] * V0b[1] + V0b[2] * V0b[2]);
+    const double rho = m->p.density, hmax = m->p.cp_height_max;
+    const double hx = jp_cp_height(mdot, rho, V0, V0b[0], flow->V1, hmax);
+    const double hy = jp_cp_height(mdot, rho, V0, V0b[1], flow->V1, hmax);
+    cp_height[0] = hx;
+    cp_height[1] = hy;
+    /* (22): CP points [0, 0, -h] crossed with the normal-force components */
+    cp->F[0] = cp->F[1] = cp->F[2] = 0.0;
+    cp->M[0] = -hy * mdot * V0b[1];
+    cp->M[1] = hx * mdot * V0b[0];
+    cp->M[2] = 0.0;
+}

@@ -1,0 +1,119 @@
+/* Duct thrust: momentum theory with exit expansion, (8)-(13).
+ *
+ * Given the power into a duct and its axial inflow, the thrust is the root
+ * of (13).  Squared, (13) is the cubic
+ *     Td^3 - 2 k V1^2 Td^2 + 6 k Pd V1 Td - 4 k Pd^2 = 0,   k = rho Ar eps,
+ * whose roots GSL returns in order.  Squaring adds roots of
+ * 3/4 Td V1 - sqrt(...) = Pd, so a root is accepted only if it satisfies
+ * the unsquared equation; the physical one is the smallest such Td >= 0.
+ */
+#include <math.h>
+
+#include <gsl/gsl_poly.h>
+
+#include "jetpack/duct.h"
+#include "internal.h"
+
+double jp_duct_power(double rho, double Ar, double eps, double Td, double V1)
+{
+    const double k = rho * Ar * eps;
+    return 0.75 * Td * V1 + sqrt(Td * Td * V1 * V1 / 16.0 + Td * Td * Td / (4.0 * k));
+}
+
+/* Fills the flow from a thrust, (11), (12) and mass conservation. */
+static void flow_from_thrust(double rho, double Ar, double eps, double Td, double V1,
+                             struct jp_duct_flow *out)
+{
+    const double Vr = 0.5 * eps * V1 + sqrt(0.25 * eps * eps * V1 * V1 + eps * Td / (rho * Ar));
+    out->V1 = V1;
+    out->Td = Td;
+    out->Vr = Vr;
+    out->V4 = Vr / eps;
+    out->mdot = rho * Ar * Vr;
+}
+
+static int bad_args(double rho, double Ar, double eps, double Pd, double V1)
+{
+    return !(rho > 0.0) || !(Ar > 0.0) || !(eps > 0.0) || !(Pd >= 0.0) || !isfinite(Pd)
+        || !isfinite(V1);
+}
+
+int jp_duct_momentum(double rho, double Ar, double eps, double Pd, double V1,
+                     struct jp_duct_flow *out)
+{
+    if (bad_args(rho, Ar, eps, Pd, V1))
+        return JP_EPARAM;
+    if (Pd == 0.0)
+        return jp_duct_momentum_exit_form(rho, Ar, eps, Pd, V1, out);
+
+    const double k = rho * Ar * eps;
+    const double a = -2.0 * k * V1 * V1;
+    const double b = 6.0 * k * Pd * V1;
+    const double c = -4.0 * k * Pd * Pd;
+    double r[3];
+    const int n = gsl_poly_solve_cubic(a, b, c, &r[0], &r[1], &r[2]);
+
+    /* Scale for the "root >= 0" test: the roots carry an absolute error of
+     * about eps_machine times the largest coefficient's root scale. */
+    const double scale = fabs(a) + cbrt(fabs(c)) + sqrt(fabs(b));
+    for (int i = 0; i < n; i++) {
+        double T = r[i];
+        if (T < -1e-9 * scale)
+            continue;
+        if (T < 0.0)
+            T = 0.0;
+        /* Newton polish on the cubic: the trigonometric formula loses
+         * digits on a small root next to a large one. */
+        for (int it = 0; it < 4; it++) {
+            const double g = ((T + a) * T + b) * T + c;
+            const double dg = (3.0 * T + 2.0 * a) * T + b;
+            if (dg == 0.0)
+                break;
+            const double Tn = T - g / dg;
+            if (!(Tn >= 0.0) || fabs(Tn - T) > 0.5 * (T + 1e-12))
+                break;
+            const double gn = ((Tn + a) * Tn + b) * Tn + c;
+            if (fabs(gn) >= fabs(g))
+                break;
+            T = Tn;
+        }
+        /* Accept a root of the unsquared (13) only. */
+        const double res = jp_duct_power(rho, Ar, eps, T, V1) - Pd;
+        if (fabs(res) <= 1e-8 * Pd && Pd - 0.75 * T * V1 >= -1e-12 * Pd) {
+            flow_from_thrust(rho, Ar, eps, T, V1, out);
+            return JP_OK;
+        }
+    }
+    /* Not reached for valid input (the physical root always exists); the
+     * exit-velocity form has a unique root and is the safe fallback. */
+    return jp_duct_momentum_exit_form(rho, Ar, eps, Pd, V1, out);
+}
+
+int jp_duct_momentum_exit_form(double rho, double Ar, double eps, double Pd, double V1,
+                               struct jp_duct_flow *out)
+{
+    if (bad_args(rho, Ar, eps, Pd, V1))
+        return JP_EPARAM;
+    const double k = rho * Ar * eps;
+    double V4;
+    if (Pd == 0.0) {
+        V4 = fabs(V1);
+    } else {
+        double r[3];
+        const int n = gsl_poly_solve_cubic(0.0, -V1 * V1, -2.0 * Pd / k, &r[0], &r[1], &r[2]);
+        V4 = r[n - 1]; /* the only root above |V1| is the largest */
+        for (int it = 0; it < 3; it++) {
+            const double g = (V4 * V4 - V1 * V1) * V4 - 2.0 * Pd / k;
+            const double dg = 3.0 * V4 * V4 - V1 * V1;
+            if (dg <= 0.0)
+                break;
+            V4 -= g / dg;
+        }
+    }
+    out->V1 = V1;
+    out->V4 = V4;
+    out->Vr = eps * V4;
+    out->mdot = k * V4;
+    out->Td = k * V4 * (V4 - V1);
+    return JP_OK;
+}

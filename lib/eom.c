@@ -1,0 +1,164 @@
+/* Equations of motion (51), (52): sums what the force sources return and
+ * integrates nothing; xdot = f(x, u). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "jetpack/duct.h"
+#include "internal.h"
+
+/* theta closer than this to +-90 deg makes the Euler rates singular */
+#define JP_THETA_SINGULAR 1e-6
+
+int jp_check_input(const double x[JP_NX], const double u[JP_NU], char *msg, size_t msglen)
+{
+    for (int i = 0; i < JP_NX; i++) {
+        if (!isfinite(x[i])) {
+            if (msg)
+                snprintf(msg, msglen, "state %s (index %d) is %g: expected a finite number",
+                         jp_state_name(i), i, x[i]);
+            return JP_ENONFINITE;
+        }
+    }
+    for (int i = 0; i < JP_NU; i++) {
+        if (!isfinite(u[i])) {
+            if (msg)
+                snprintf(msg, msglen, "control %s (index %d) is %g: expected a finite number",
+                         jp_control_name(i), i, u[i]);
+            return JP_ENONFINITE;
+        }
+    }
+    if (fabs(cos(x[JP_THETA])) < sin(JP_THETA_SINGULAR)) {
+        if (msg)
+            snprintf(msg, msglen,
+                     "theta = %.9g rad is within 1e-6 rad of +-90 deg, where the Euler "
+                     "rates are singular",
+                     x[JP_THETA]);
+        return JP_ESINGULAR;
+    }
+    if (x[JP_PE] < 0.0) {
+        if (msg)
+            snprintf(msg, msglen, "engine power Pe = %g W is negative: expected >= 0", x[JP_PE]);
+        return JP_ENEGPOWER;
+    }
+    if (msg && msglen)
+        msg[0] = '\0';
+    return JP_OK;
+}
+
+int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
+         double xdot[JP_NX], struct jp_breakdown *bd)
+{
+    const int st = jp_check_input(x, u, NULL, 0);
+    if (st != JP_OK) {
+        memset(xdot, 0, JP_NX * sizeof xdot[0]);
+        return st;
+    }
+    struct jp_breakdown local;
+    struct jp_breakdown *b = bd ? bd : &local;
+    const struct jp_params *p = &m->p;
+
+    double C[3][3];
+    jp_dcm(x[JP_PHI], x[JP_THETA], x[JP_PSI], C);
+    const double omega[3] = {x[JP_P], x[JP_Q], x[JP_R]};
+    const double V[3] = {x[JP_U], x[JP_V], x[JP_W]};
+    double V0b[3];
+    jp_airspeed(m, x, (const double(*)[3])C, V0b);
+
+    struct jp_load total = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+
+    /* vane coefficients: the same deflections in both ducts */
+    double cl[JP_NVANE], cd[JP_NVANE];
+    for (int k = 0; k < JP_NVANE; k++)
+        jp_vane_coefficients(m, u[JP_XI + k], &cl[k], &cd[k]);
+
+    const double Pd = jp_engine_duct_power(m, x[JP_PE]);
+    for (int d = 0; d < 2; d++) {
+        const double *l_d = m->l_duct[d];
+        struct jp_duct_info *info = &b->duct[d];
+        if (p->local_velocity) {
+            double wl[3];
+            jp_cross(omega, l_d, wl);
+            for (int i = 0; i < 3; i++)
+                info->V0b[i] = V0b[i] + wl[i];
+        } else {
+            for (int i = 0; i < 3; i++)
+                info->V0b[i] = V0b[i];
+        }
+        jp_duct_momentum(p->density, m->rotor_area, p->expansion_ratio, Pd, -info->V0b[2],
+                         &info->flow);
+        const double Ft[3] = {0.0, 0.0, -info->flow.Td};
+        jp_load_at(&b->thrust[d], l_d, Ft);
+        jp_duct_normal(m, l_d, info->V0b, &info->flow, &b->momentum_drag[d], &b->cp[d],
+                       info->cp_height);
+        jp_vanes(m, d, info->flow.V4, cl, cd, b->vane[d]);
+        jp_load_add(&total, &b->thrust[d]);
+        jp_load_add(&total, &b->momentum_drag[d]);
+        jp_load_add(&total, &b->cp[d]);
+        for (int k = 0; k < JP_NVANE; k++)
+            jp_load_add(&total, &b->vane[d][k]);
+    }
+
+    jp_body_drag(m, V0b, &b->body);
+    jp_load_add(&total, &b->body);
+
+    b->n_gear = jp_gear(m, x, (const double(*)[3])C, b->gear);
+    for (int i = 0; i < b->n_gear; i++)
+        jp_load_add(&total, &b->gear[i]);
+
+    jp_gyro(m, omega, &b->gyro);
+    jp_load_add(&total, &b->gyro);
+    b->total = total;
+
+    /* translational: [u,v,w]_dot = F/m - omega x V + C [0, 0, g] */
+    double wV[3];
+    jp_cross(omega, V, wV);
+    for (int i = 0; i < 3; i++)
+        xdot[JP_U + i] = total.F[i] / p->mass - wV[i] + C[i][2] * p->gravity;
+
+    /* rotational: omega_dot = I^-1 (M - omega x I omega) */
+    double Iw[3], wIw[3], rhs[3];
+    for (int i = 0; i < 3; i++)
+        Iw[i] = m->I[i][0] * omega[0] + m->I[i][1] * omega[1] + m->I[i][2] * omega[2];
+    jp_cross(omega, Iw, wIw);
+    for (int i = 0; i < 3; i++)
+        rhs[i] = total.M[i] - wIw[i];
+    for (int i = 0; i < 3; i++)
+        xdot[JP_P + i] = m->Iinv[i][0] * rhs[0] + m->Iinv[i][1] * rhs[1] + m->Iinv[i][2] * rhs[2];
+
+    /* Euler angle rates */
+    const double sf = sin(x[JP_PHI]), cf = cos(x[JP_PHI]);
+    const double ct = cos(x[JP_THETA]), tt = tan(x[JP_THETA]);
+    const double qr = omega[1] * sf + omega[2] * cf;
+    xdot[JP_PHI] = omega[0] + qr * tt;
+    xdot[JP_THETA] = omega[1] * cf - omega[2] * sf;
+    xdot[JP_PSI] = qr / ct;
+
+    /* position: body to earth is C^T */
+    for (int i = 0; i < 3; i++)
+        xdot[JP_XG + i] = C[0][i] * V[0] + C[1][i] * V[1] + C[2][i] * V[2];
+
+    xdot[JP_PE] = jp_engine_rate(m, x[JP_PE], u[JP_THR]);
+    return JP_OK;
+}
+
+int jp_hover_point(const struct jp_model *m, double alt, double x[JP_NX], double u[JP_NU])
+{
+    const struct jp_params *p = &m->p;
+    memset(x, 0, JP_NX * sizeof x[0]);
+    memset(u, 0, JP_NU * sizeof u[0]);
+    x[JP_ZG] = p->ground - alt;
+    /* Net force per duct at rest: Td minus the drag of its three vanes at
+     * zero deflection, q_d = rho V4^2 / 2 = Td / (2 Ar eps) at V1 = 0. */
+    double cl0, cd0;
+    jp_vane_coefficients(m, 0.0, &cl0, &cd0);
+    double sa = 0.0;
+    for (int k = 0; k < JP_NVANE; k++)
+        sa += p->vane[k].area * p->vane[k].factor;
+    const double net = 1.0 - cd0 * sa / (2.0 * m->rotor_area * p->expansion_ratio);
+    const double Td = 0.5 * p->mass * p->gravity / net;
+    const double Pd = jp_duct_power(p->density, m->rotor_area, p->expansion_ratio, Td, 0.0);
+    x[JP_PE] = 2.0 * Pd / p->duct_efficiency;
+    u[JP_THR] = x[JP_PE] / p->power_max;
+    return net > 0.0 && u[JP_THR] <= 1.0 ? JP_OK : JP_EPARAM;
+}

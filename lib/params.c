@@ -1,0 +1,435 @@
+/* The parameter table: one row per aircraft-file key, shared by the file
+ * reader (aircraft.c), named access (jp_params_get/set) and validation.
+ * Angles are stored in radians and appear in degrees at the edges; the
+ * conversion happens here and nowhere else. */
+#include <math.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "jetpack/params.h"
+#include "params_table.h"
+
+#define DEG (M_PI / 180.0)
+#define OFF(field) offsetof(struct jp_params, field)
+
+const struct jp_pdesc jp_ptable[] = {
+    {"aircraft", "name", JP_K_STR, OFF(name), "", "aircraft name"},
+    {"mass", "mass", JP_K_NUM, OFF(mass), "kg", "mass"},
+    {"mass", "ixx", JP_K_NUM, OFF(ixx), "kg m^2", "moment of inertia about x"},
+    {"mass", "iyy", JP_K_NUM, OFF(iyy), "kg m^2", "moment of inertia about y"},
+    {"mass", "izz", JP_K_NUM, OFF(izz), "kg m^2", "moment of inertia about z"},
+    {"mass", "ixz", JP_K_NUM, OFF(ixz), "kg m^2", "product of inertia int(x z dm)"},
+    {"engine", "power_max", JP_K_NUM, OFF(power_max), "W", "maximum shaft power"},
+    {"engine", "time_constant", JP_K_NUM, OFF(time_constant), "s", "engine lag"},
+    {"engine", "duct_efficiency", JP_K_NUM, OFF(duct_efficiency), "-", "share of power into the air"},
+    {"duct", "rotor_diameter", JP_K_NUM, OFF(rotor_diameter), "m", "rotor diameter"},
+    {"duct", "expansion_ratio", JP_K_NUM, OFF(expansion_ratio), "-", "exit/rotor area ratio"},
+    {"duct", "position", JP_K_VEC, OFF(duct_position), "m", "RH duct quarter chord x, y, z"},
+    {"duct", "cp_height_max", JP_K_NUM, OFF(cp_height_max), "m", "cap of the CP height"},
+    {"duct", "local_velocity", JP_K_BOOL, OFF(local_velocity), "", "local duct airspeed"},
+    {"vanes", "deflection", JP_K_LIST_DEG, OFF(deflection), "deg", "table deflections"},
+    {"vanes", "cl", JP_K_LIST, OFF(cl), "-", "lift coefficients"},
+    {"vanes", "cd", JP_K_LIST, OFF(cd), "-", "drag coefficients"},
+    {"vanes", "max_deflection", JP_K_DEG, OFF(max_deflection), "deg", "vane deflection limit"},
+    {"vane.roll", "area", JP_K_NUM, OFF(vane[JP_VANE_ROLL].area), "m^2", "roll vane area"},
+    {"vane.roll", "offset", JP_K_VEC, OFF(vane[JP_VANE_ROLL].offset), "m", "roll vane offset"},
+    {"vane.roll", "factor", JP_K_NUM, OFF(vane[JP_VANE_ROLL].factor), "-", "roll vane factor"},
+    {"vane.pitch", "area", JP_K_NUM, OFF(vane[JP_VANE_PITCH].area), "m^2", "pitch vane area"},
+    {"vane.pitch", "offset", JP_K_VEC, OFF(vane[JP_VANE_PITCH].offset), "m", "pitch vane offset"},
+    {"vane.pitch", "factor", JP_K_NUM, OFF(vane[JP_VANE_PITCH].factor), "-", "pitch vane factor"},
+    {"vane.yaw", "area", JP_K_NUM, OFF(vane[JP_VANE_YAW].area), "m^2", "yaw vane area"},
+    {"vane.yaw", "offset", JP_K_VEC, OFF(vane[JP_VANE_YAW].offset), "m", "yaw vane offset"},
+    {"vane.yaw", "factor", JP_K_NUM, OFF(vane[JP_VANE_YAW].factor), "-", "yaw vane factor"},
+    {"body", "cda", JP_K_VEC, OFF(body_cda), "m^2", "drag areas x, y, z"},
+    {"body", "position", JP_K_VEC, OFF(body_position), "m", "drag centre"},
+    {"gyro", "inertia", JP_K_NUM, OFF(gyro_inertia), "kg m^2", "rotating inertia"},
+    {"gyro", "speed", JP_K_NUM, OFF(gyro_speed), "rad/s", "rotating speed"},
+    {"gear", "stiffness", JP_K_NUM, OFF(gear_stiffness), "N/m", "gear stiffness"},
+    {"gear", "damping", JP_K_NUM, OFF(gear_damping), "N s/m", "gear damping"},
+    {"gear", "friction", JP_K_NUM, OFF(gear_friction), "N s/m", "sliding damper"},
+    {"gear", "point", JP_K_POINTS, OFF(gear_point), "m", "contact point x, y, z"},
+    {"environment", "density", JP_K_NUM, OFF(density), "kg/m^3", "air density"},
+    {"environment", "gravity", JP_K_NUM, OFF(gravity), "m/s^2", "gravity"},
+    {"environment", "wind", JP_K_VEC, OFF(wind), "m/s", "wind, earth axes"},
+    {"environment", "ground", JP_K_NUM, OFF(ground), "m", "ground height, earth z down"},
+};
+const int jp_ptable_n = (int)(sizeof jp_ptable / sizeof jp_ptable[0]);
+
+const char *const jp_psections[] = {"aircraft", "mass", "engine", "duct", "vanes", "vane.roll",
+                                    "vane.pitch", "vane.yaw", "body", "gyro", "gear",
+                                    "environment"};
+const int jp_psections_n = (int)(sizeof jp_psections / sizeof jp_psections[0]);
+
+double *jp_pfield(struct jp_params *p, const struct jp_pdesc *d)
+{
+    return (double *)((char *)p + d->offset);
+}
+
+int jp_pdesc_find(const char *section, const char *key)
+{
+    for (int i = 0; i < jp_ptable_n; i++)
+        if (strcmp(jp_ptable[i].section, section) == 0 && strcmp(jp_ptable[i].key, key) == 0)
+            return i;
+    return -1;
+}
+
+/* A resolved parameter name: which table row, which element of a list or
+ * point (or -1) and which component x/y/z (or -1). */
+struct pref {
+    const struct jp_pdesc *d;
+    int index;
+    int comp;
+};
+
+static int parse_comp(const char *s)
+{
+    if (s[0] && !s[1]) {
+        if (s[0] == 'x')
+            return 0;
+        if (s[0] == 'y')
+            return 1;
+        if (s[0] == 'z')
+            return 2;
+    }
+    return -1;
+}
+
+static int parse_index(const char *s, const char **end)
+{
+    if (*s < '0' || *s > '9')
+        return -1;
+    char *e;
+    const long v = strtol(s, &e, 10);
+    *end = e;
+    return v > 1000 ? -1 : (int)v;
+}
+
+/* Resolves name against the table; returns 0 on success. */
+static int resolve(const char *name, struct pref *r)
+{
+    for (int i = 0; i < jp_ptable_n; i++) {
+        const struct jp_pdesc *d = &jp_ptable[i];
+        const size_t ls = strlen(d->section), lk = strlen(d->key);
+        if (strncmp(name, d->section, ls) != 0 || name[ls] != '.'
+            || strncmp(name + ls + 1, d->key, lk) != 0)
+            continue;
+        const char *rest = name + ls + 1 + lk;
+        r->d = d;
+        r->index = -1;
+        r->comp = -1;
+        switch (d->kind) {
+        case JP_K_NUM:
+        case JP_K_DEG:
+        case JP_K_BOOL:
+            if (*rest == '\0')
+                return 0;
+            break;
+        case JP_K_VEC:
+            if (*rest == '.' && (r->comp = parse_comp(rest + 1)) >= 0)
+                return 0;
+            break;
+        case JP_K_LIST:
+        case JP_K_LIST_DEG: {
+            const char *e;
+            if (*rest == '.' && (r->index = parse_index(rest + 1, &e)) >= 0 && *e == '\0')
+                return 0;
+            break;
+        }
+        case JP_K_POINTS: {
+            const char *e;
+            if (*rest == '.' && (r->index = parse_index(rest + 1, &e)) >= 0 && *e == '.'
+                && (r->comp = parse_comp(e + 1)) >= 0)
+                return 0;
+            break;
+        }
+        default:
+            break;
+        }
+    }
+    return -1;
+}
+
+static double *element(struct jp_params *p, const struct pref *r)
+{
+    double *f = jp_pfield(p, r->d);
+    switch (r->d->kind) {
+    case JP_K_VEC:
+        return f + r->comp;
+    case JP_K_LIST:
+    case JP_K_LIST_DEG:
+        return f + r->index;
+    case JP_K_POINTS:
+        return f + 3 * r->index + r->comp;
+    default:
+        return f;
+    }
+}
+
+static int index_ok(const struct jp_params *p, const struct pref *r)
+{
+    if (r->d->kind == JP_K_LIST || r->d->kind == JP_K_LIST_DEG)
+        return r->index < p->n_table;
+    if (r->d->kind == JP_K_POINTS)
+        return r->index < p->n_gear;
+    return 1;
+}
+
+int jp_params_get(const struct jp_params *p, const char *name, double *value)
+{
+    struct pref r;
+    if (resolve(name, &r) != 0 || !index_ok(p, &r))
+        return JP_ENOTFOUND;
+    if (r.d->kind == JP_K_BOOL) {
+        *value = *(const int *)((const char *)p + r.d->offset) ? 1.0 : 0.0;
+        return JP_OK;
+    }
+    const double v = *element((struct jp_params *)p, &r);
+    *value = (r.d->kind == JP_K_DEG || r.d->kind == JP_K_LIST_DEG) ? v / DEG : v;
+    return JP_OK;
+}
+
+int jp_params_set(struct jp_params *p, const char *name, double value, char *err, size_t errlen)
+{
+    struct pref r;
+    if (resolve(name, &r) != 0) {
+        if (err)
+            snprintf(err, errlen, "unknown parameter '%s'", name);
+        return JP_ENOTFOUND;
+    }
+    if (!index_ok(p, &r)) {
+        if (err)
+            snprintf(err, errlen, "parameter '%s': index %d out of range (the list has %d)",
+                     name, r.index, r.d->kind == JP_K_POINTS ? p->n_gear : p->n_table);
+        return JP_EPARAM;
+    }
+    if (!isfinite(value)) {
+        if (err)
+            snprintf(err, errlen, "parameter '%s': expected a finite number, got %g", name, value);
+        return JP_EPARAM;
+    }
+    if (r.d->kind == JP_K_BOOL) {
+        if (value != 0.0 && value != 1.0) {
+            if (err)
+                snprintf(err, errlen, "parameter '%s': expected 0 or 1, got %g", name, value);
+            return JP_EPARAM;
+        }
+        *(int *)((char *)p + r.d->offset) = value != 0.0;
+        return JP_OK;
+    }
+    *element(p, &r) = (r.d->kind == JP_K_DEG || r.d->kind == JP_K_LIST_DEG) ? value * DEG : value;
+    return JP_OK;
+}
+
+int jp_params_names(const struct jp_params *p, const char **names, int cap, char *buf,
+                    size_t buflen)
+{
+    static const char xyz[] = "xyz";
+    int n = 0;
+    size_t used = 0;
+    char tmp[128];
+#define EMIT()                                                        \
+    do {                                                              \
+        const size_t len = strlen(tmp) + 1;                           \
+        if (n < cap && used + len <= buflen) {                        \
+            memcpy(buf + used, tmp, len);                             \
+            names[n] = buf + used;                                    \
+            used += len;                                              \
+        }                                                             \
+        n++;                                                          \
+    } while (0)
+    for (int i = 0; i < jp_ptable_n; i++) {
+        const struct jp_pdesc *d = &jp_ptable[i];
+        switch (d->kind) {
+        case JP_K_NUM:
+        case JP_K_DEG:
+        case JP_K_BOOL:
+            snprintf(tmp, sizeof tmp, "%s.%s", d->section, d->key);
+            EMIT();
+            break;
+        case JP_K_VEC:
+            for (int c = 0; c < 3; c++) {
+                snprintf(tmp, sizeof tmp, "%s.%s.%c", d->section, d->key, xyz[c]);
+                EMIT();
+            }
+            break;
+        case JP_K_LIST:
+        case JP_K_LIST_DEG:
+            for (int k = 0; k < p->n_table; k++) {
+                snprintf(tmp, sizeof tmp, "%s.%s.%d", d->section, d->key, k);
+                EMIT();
+            }
+            break;
+        case JP_K_POINTS:
+            for (int k = 0; k < p->n_gear; k++)
+                for (int c = 0; c < 3; c++) {
+                    snprintf(tmp, sizeof tmp, "%s.%s.%d.%c", d->section, d->key, k, xyz[c]);
+                    EMIT();
+                }
+            break;
+        default:
+            break;
+        }
+    }
+#undef EMIT
+    return n;
+}
+
+static int edit_distance(const char *a, const char *b)
+{
+    int prev[128], cur[128];
+    const int la = (int)strlen(a), lb = (int)strlen(b);
+    if (la > 126 || lb > 126)
+        return 1000;
+    for (int j = 0; j <= lb; j++)
+        prev[j] = j;
+    for (int i = 1; i <= la; i++) {
+        cur[0] = i;
+        for (int j = 1; j <= lb; j++) {
+            int v = prev[j - 1] + (a[i - 1] != b[j - 1]);
+            if (prev[j] + 1 < v)
+                v = prev[j] + 1;
+            if (cur[j - 1] + 1 < v)
+                v = cur[j - 1] + 1;
+            cur[j] = v;
+        }
+        memcpy(prev, cur, sizeof(int) * (size_t)(lb + 1));
+    }
+    return prev[lb];
+}
+
+void jp_params_suggest(const struct jp_params *p, const char *name, char *out, size_t outlen)
+{
+    const char *names[512];
+    char buf[16384];
+    int n = jp_params_names(p, names, 512, buf, sizeof buf);
+    if (n > 512)
+        n = 512;
+    int best[3] = {-1, -1, -1}, bd[3] = {1 << 30, 1 << 30, 1 << 30};
+    for (int i = 0; i < n; i++) {
+        const int dist = edit_distance(name, names[i]);
+        for (int k = 0; k < 3; k++) {
+            if (dist < bd[k]) {
+                for (int j = 2; j > k; j--) {
+                    bd[j] = bd[j - 1];
+                    best[j] = best[j - 1];
+                }
+                bd[k] = dist;
+                best[k] = i;
+                break;
+            }
+        }
+    }
+    size_t used = 0;
+    out[0] = '\0';
+    for (int k = 0; k < 3 && best[k] >= 0; k++) {
+        const int w = snprintf(out + used, outlen - used, "%s%s", k ? ", " : "", names[best[k]]);
+        if (w < 0 || (size_t)w >= outlen - used)
+            break;
+        used += (size_t)w;
+    }
+}
+
+/* validation ---------------------------------------------------------- */
+
+#define FAIL(k, ...)                                 \
+    do {                                             \
+        if (key)                                     \
+            *key = (k);                              \
+        if (err)                                     \
+            snprintf(err, errlen, __VA_ARGS__);      \
+        return JP_EPARAM;                            \
+    } while (0)
+
+#define POSITIVE(field, k, unit)                                                    \
+    if (!(p->field > 0.0) || !isfinite(p->field))                                   \
+    FAIL(k, "expected a positive number (%s), got %g", unit, p->field)
+#define NONNEG(field, k, unit)                                                      \
+    if (!(p->field >= 0.0) || !isfinite(p->field))                                  \
+    FAIL(k, "expected a number >= 0 (%s), got %g", unit, p->field)
+#define FINITE(field, k)                                                            \
+    if (!isfinite(p->field))                                                        \
+    FAIL(k, "expected a finite number, got %g", p->field)
+
+int jp_params_validate(const struct jp_params *p, const char **key, char *err, size_t errlen)
+{
+    POSITIVE(mass, "mass.mass", "kg");
+    POSITIVE(ixx, "mass.ixx", "kg m^2");
+    POSITIVE(iyy, "mass.iyy", "kg m^2");
+    POSITIVE(izz, "mass.izz", "kg m^2");
+    FINITE(ixz, "mass.ixz");
+    {
+        /* principal inertias: Iyy, and the eigenvalues of the x-z block */
+        const double mean = 0.5 * (p->ixx + p->izz);
+        const double rad = hypot(0.5 * (p->ixx - p->izz), p->ixz);
+        const double I1 = mean + rad, I2 = p->iyy, I3 = mean - rad;
+        const char *k = p->ixz != 0.0 ? "mass.ixz" : "mass.izz";
+        if (!(I3 > 0.0))
+            FAIL(k, "expected a positive definite inertia tensor: Ixx Izz - Ixz^2 = %g <= 0",
+                 p->ixx * p->izz - p->ixz * p->ixz);
+        if (I1 > I2 + I3 + 1e-12 * I1 || I2 > I1 + I3 + 1e-12 * I2 || I3 > I1 + I2 + 1e-12 * I1)
+            FAIL(k,
+                 "principal inertias %g, %g, %g kg m^2 violate the triangle inequality "
+                 "(each must be at most the sum of the other two)",
+                 I1, I2, I3);
+    }
+    POSITIVE(power_max, "engine.power_max", "W");
+    POSITIVE(time_constant, "engine.time_constant", "s");
+    if (!(p->duct_efficiency > 0.0 && p->duct_efficiency <= 1.0))
+        FAIL("engine.duct_efficiency", "expected a number in (0, 1], got %g", p->duct_efficiency);
+    POSITIVE(rotor_diameter, "duct.rotor_diameter", "m");
+    POSITIVE(expansion_ratio, "duct.expansion_ratio", "-");
+    for (int i = 0; i < 3; i++)
+        FINITE(duct_position[i], "duct.position");
+    POSITIVE(cp_height_max, "duct.cp_height_max", "m");
+    if (p->n_table < 2 || p->n_table > JP_MAX_TABLE)
+        FAIL("vanes.deflection", "expected 2 to %d table points, got %d", JP_MAX_TABLE, p->n_table);
+    if (p->deflection[0] != 0.0)
+        FAIL("vanes.deflection", "expected the table to start at 0 deg, got %g deg",
+             p->deflection[0] / DEG);
+    for (int i = 1; i < p->n_table; i++)
+        if (!(p->deflection[i] > p->deflection[i - 1]) || !isfinite(p->deflection[i]))
+            FAIL("vanes.deflection",
+                 "expected strictly increasing deflections, got %g deg after %g deg",
+                 p->deflection[i] / DEG, p->deflection[i - 1] / DEG);
+    for (int i = 0; i < p->n_table; i++) {
+        FINITE(cl[i], "vanes.cl");
+        FINITE(cd[i], "vanes.cd");
+    }
+    if (p->cl[0] != 0.0)
+        FAIL("vanes.cl", "expected CL = 0 at 0 deg (CL is odd in deflection), got %g", p->cl[0]);
+    POSITIVE(max_deflection, "vanes.max_deflection", "deg");
+    static const char *const vk[JP_NVANE][3] = {
+        {"vane.roll.area", "vane.roll.offset", "vane.roll.factor"},
+        {"vane.pitch.area", "vane.pitch.offset", "vane.pitch.factor"},
+        {"vane.yaw.area", "vane.yaw.offset", "vane.yaw.factor"}};
+    for (int k = 0; k < JP_NVANE; k++) {
+        NONNEG(vane[k].area, vk[k][0], "m^2");
+        for (int i = 0; i < 3; i++)
+            FINITE(vane[k].offset[i], vk[k][1]);
+        NONNEG(vane[k].factor, vk[k][2], "-");
+    }
+    for (int i = 0; i < 3; i++) {
+        NONNEG(body_cda[i], "body.cda", "m^2");
+        FINITE(body_position[i], "body.position");
+    }
+    NONNEG(gyro_inertia, "gyro.inertia", "kg m^2");
+    FINITE(gyro_speed, "gyro.speed");
+    NONNEG(gear_stiffness, "gear.stiffness", "N/m");
+    NONNEG(gear_damping, "gear.damping", "N s/m");
+    NONNEG(gear_friction, "gear.friction", "N s/m");
+    if (p->n_gear < 0 || p->n_gear > JP_MAX_GEAR)
+        FAIL("gear.point", "expected 0 to %d contact points, got %d", JP_MAX_GEAR, p->n_gear);
+    for (int i = 0; i < p->n_gear; i++)
+        for (int c = 0; c < 3; c++)
+            FINITE(gear_point[i][c], "gear.point");
+    POSITIVE(density, "environment.density", "kg/m^3");
+    NONNEG(gravity, "environment.gravity", "m/s^2");
+    for (int i = 0; i < 3; i++)
+        FINITE(wind[i], "environment.wind");
+    FINITE(ground, "environment.ground");
+    if (key)
+        *key = NULL;
+    return JP_OK;
+}

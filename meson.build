@@ -1,0 +1,30 @@
+project('jetpack', 'c',
+  version: '0.1.0',
+  license: 'MIT',
+  meson_version: '>= 1.0.0',
+  default_options: ['c_std=c11', 'warning_level=3', 'buildtype=debugoptimized'])
+
+cc = meson.get_compiler('c')
+m_dep = cc.find_library('m', required: false)
+gsl_dep = dependency('gsl')
+nlopt_dep = dependency('nlopt')
+lapacke_dep = dependency('lapacke')
+inih_dep = dependency('inih')
+
+datadir = get_option('prefix') / get_option('datadir') / 'jetpack'
+aircraft_src_dir = meson.current_source_dir() / 'studies' / 'aircraft'
+aircraft_install_dir = datadir / 'aircraft'
+
+add_project_arguments('-D_DEFAULT_SOURCE', language: 'c')  # POSIX 2008 and M_PI with -std=c11
+
+inc = include_directories('include')
+subdir('include/jetpack')
+subdir('lib')
+if get_option('apps')
+  subdir('apps')
+endif
+subdir('studies')
+if get_option('tests')
+  subdir('tests')
+endif
+subdir('bench')

@@ -190,6 +190,11 @@ static void set_value(struct loader *L, const char *src, int line, int row, cons
                d->key, L->line[row]);
         return;
     }
+    /* seen, even if its value is bad: one error, not also "missing" */
+    if (!L->line[row] || !from_file || d->kind != JP_K_POINTS) {
+        L->src[row] = src;
+        L->line[row] = line;
+    }
     switch (d->kind) {
     case JP_K_STR:
         if (strlen(value) >= sizeof p->name) {
@@ -272,10 +277,6 @@ static void set_value(struct loader *L, const char *src, int line, int row, cons
         break;
     default:
         break;
-    }
-    if (!L->line[row] || !from_file || d->kind != JP_K_POINTS) {
-        L->src[row] = src;
-        L->line[row] = line;
     }
 }
 

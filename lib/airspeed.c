@@ -6,9 +6,11 @@
 
 void jp_dcm(double phi, double theta, double psi, double C[3][3])
 {
-    const double sf = sin(phi), cf = cos(phi);
-    const double st = sin(theta), ct = cos(theta);
-    const double sp = sin(psi), cp = cos(psi);
+    jp_dcm_sc(sin(phi), cos(phi), sin(theta), cos(theta), sin(psi), cos(psi), C);
+}
+
+void jp_dcm_sc(double sf, double cf, double st, double ct, double sp, double cp, double C[3][3])
+{
     C[0][0] = ct * cp;
     C[0][1] = ct * sp;
     C[0][2] = -st;

@@ -16,26 +16,35 @@ double jp_cp_height(double mdot, double rho, double V0, double Vn, double V1, do
     if (V0 <= 0.0)
         return hmax;
     const double r = sqrt(mdot / (M_PI * rho * V0));
-    const double alpha = atan2(fabs(Vn), V1);
-    const double h = r * tan(0.5 * alpha);
-    return hmax * tanh(h / hmax);
+    /* tan(alpha/2) for alpha = atan2(|Vn|, V1), by the half-angle identities
+     * sin a / (1 + cos a) = (1 - cos a) / sin a, each used where it has no
+     * cancellation; alpha = 180 deg (Vn = 0, V1 < 0) gives h = inf, h~ = hmax */
+    const double an = fabs(Vn), hyp = hypot(an, V1);
+    if (an == 0.0 && V1 >= 0.0)
+        return 0.0; /* axial inflow (or none along this axis): alpha = 0 */
+    const double t = V1 >= 0.0 ? an / (hyp + V1) : (an > 0.0 ? (hyp - V1) / an : INFINITY);
+    return hmax * tanh(r * t / hmax);
 }
 
-void jp_duct_normal(const struct jp_model *m, const double l_d[3], const double V0b[3],
-                    const struct jp_duct_flow *flow, struct jp_load *drag,
-                    struct jp_load *cp, double cp_height[2])
+void jp_duct_momentum_drag(const double l_d[3], const double V0b[3],
+                           const struct jp_duct_flow *flow, struct jp_load *drag)
+{
+    const double Fn[3] = {-flow->mdot * V0b[0], -flow->mdot * V0b[1], 0.0};
+    jp_load_at(drag, l_d, Fn);
+}
+
+void jp_duct_cp(const struct jp_model *m, const double V0b[3], const struct jp_duct_flow *flow,
+                struct jp_load *cp, double cp_height[2])
 {
     const double mdot = flow->mdot;
-    const double Fn[3] = {-mdot * V0b[0], -mdot * V0b[1], 0.0};
-    jp_load_at(drag, l_d, Fn);
-
     const double V0 = sqrt(V0b[0] * V0b[0] + V0b[1] * V0b[1] + V0b[2] * V0b[2]);
     const double rho = m->p.density, hmax = m->p.cp_height_max;
     const double hx = jp_cp_height(mdot, rho, V0, V0b[0], flow->V1, hmax);
     const double hy = jp_cp_height(mdot, rho, V0, V0b[1], flow->V1, hmax);
     cp_height[0] = hx;
     cp_height[1] = hy;
-    /* (22): CP points [0, 0, -h] crossed with the normal-force components */
+    /* (22): CP points [0, 0, -h] crossed with the normal-force components;
+     * a pure moment, the same wherever the duct sits */
     cp->F[0] = cp->F[1] = cp->F[2] = 0.0;
     cp->M[0] = -hy * mdot * V0b[1];
     cp->M[1] = hx * mdot * V0b[0];

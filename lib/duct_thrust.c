@@ -32,6 +32,28 @@ static void flow_from_thrust(double rho, double Ar, double eps, double Td, doubl
     out->mdot = rho * Ar * Vr;
 }
 
+/* Newton steps on the cubic T^3 + a T^2 + b T + c, kept while the
+ * residual falls. */
+static double polish(double a, double b, double c, double T)
+{
+    double g = ((T + a) * T + b) * T + c;
+    for (int it = 0; it < 8 && g != 0.0; it++) {
+        const double dg = (3.0 * T + 2.0 * a) * T + b;
+        if (dg == 0.0)
+            break;
+        const double Tn = T - g / dg;
+        const double gn = ((Tn + a) * Tn + b) * Tn + c;
+        if (!(fabs(gn) < fabs(g)))
+            break;
+        const double step = fabs(Tn - T);
+        T = Tn;
+        g = gn;
+        if (step <= 1e-15 * fabs(T))
+            break;
+    }
+    return T;
+}
+
 static int bad_args(double rho, double Ar, double eps, double Pd, double V1)
 {
     return !(rho > 0.0) || !(Ar > 0.0) || !(eps > 0.0) || !(Pd >= 0.0) || !isfinite(Pd)
@@ -53,31 +75,45 @@ int jp_duct_momentum(double rho, double Ar, double eps, double Pd, double V1,
     double r[3];
     const int n = gsl_poly_solve_cubic(a, b, c, &r[0], &r[1], &r[2]);
 
-    /* Scale for the "root >= 0" test: the roots carry an absolute error of
-     * about eps_machine times the largest coefficient's root scale. */
-    const double scale = fabs(a) + cbrt(fabs(c)) + sqrt(fabs(b));
-    for (int i = 0; i < n; i++) {
-        double T = r[i];
-        if (T < -1e-9 * scale)
+    /* The trigonometric formula loses the small roots next to a large one
+     * (at high inflow and low power it may even report them complex), so
+     * keep only the largest root R, polish it, and recover the other two
+     * from Vieta's formulas, which are free of cancellation:
+     * r1 r2 = -c / R, r1 + r2 = (b - r1 r2) / R. */
+    double R = r[0];
+    for (int i = 1; i < n; i++)
+        if (fabs(r[i]) > fabs(R))
+            R = r[i];
+    R = polish(a, b, c, R);
+    double cand[3];
+    int nc = 0;
+    cand[nc++] = R;
+    if (R != 0.0) {
+        const double q = -c / R, s = (b - q) / R;
+        const double disc = s * s - 4.0 * q;
+        if (disc >= -1e-12 * s * s) {
+            const double t1 = 0.5 * (s + copysign(sqrt(fmax(disc, 0.0)), s));
+            cand[nc++] = polish(a, b, c, t1);
+            if (t1 != 0.0)
+                cand[nc++] = polish(a, b, c, q / t1);
+        }
+    }
+    /* ascending */
+    for (int i = 0; i < nc; i++)
+        for (int j = i + 1; j < nc; j++)
+            if (cand[j] < cand[i]) {
+                const double t = cand[i];
+                cand[i] = cand[j];
+                cand[j] = t;
+            }
+    const double scale = cbrt(fabs(c)) + fabs(b) / (fabs(a) + 1.0) + 1e-300;
+    for (int i = 0; i < nc; i++) {
+        double T = cand[i];
+        if (T < -1e-12 * scale)
             continue;
         if (T < 0.0)
             T = 0.0;
-        /* Newton polish on the cubic: the trigonometric formula loses
-         * digits on a small root next to a large one. */
-        for (int it = 0; it < 4; it++) {
-            const double g = ((T + a) * T + b) * T + c;
-            const double dg = (3.0 * T + 2.0 * a) * T + b;
-            if (dg == 0.0)
-                break;
-            const double Tn = T - g / dg;
-            if (!(Tn >= 0.0) || fabs(Tn - T) > 0.5 * (T + 1e-12))
-                break;
-            const double gn = ((Tn + a) * Tn + b) * Tn + c;
-            if (fabs(gn) >= fabs(g))
-                break;
-            T = Tn;
-        }
-        /* Accept a root of the unsquared (13) only. */
+        /* a root of the squared equation; accept one of the unsquared (13) */
         const double res = jp_duct_power(rho, Ar, eps, T, V1) - Pd;
         if (fabs(res) <= 1e-8 * Pd && Pd - 0.75 * T * V1 >= -1e-12 * Pd) {
             flow_from_thrust(rho, Ar, eps, T, V1, out);
@@ -114,6 +150,8 @@ int jp_duct_momentum_exit_form(double rho, double Ar, double eps, double Pd, dou
     out->V4 = V4;
     out->Vr = eps * V4;
     out->mdot = k * V4;
-    out->Td = k * V4 * (V4 - V1);
+    /* V4 - V1 without cancellation: V4 (V4 - V1)(V4 + V1) = 2 Pd / k */
+    const double dV = (V1 > 0.0 && Pd > 0.0) ? 2.0 * Pd / (k * V4 * (V4 + V1)) : V4 - V1;
+    out->Td = k * V4 * dV;
     return JP_OK;
 }

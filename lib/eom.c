@@ -7,6 +7,12 @@
 #include "jetpack/duct.h"
 #include "internal.h"
 
+static inline void sincos_(double a, double *s, double *c)
+{
+    *s = sin(a); /* the compiler fuses these into one sincos */
+    *c = cos(a);
+}
+
 /* theta closer than this to +-90 deg makes the Euler rates singular */
 #define JP_THETA_SINGULAR 1e-6
 
@@ -49,7 +55,24 @@ int jp_check_input(const double x[JP_NX], const double u[JP_NU], char *msg, size
 int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
          double xdot[JP_NX], struct jp_breakdown *bd)
 {
-    const int st = jp_check_input(x, u, NULL, 0);
+    int st = JP_OK;
+    for (int i = 0; i < JP_NX; i++)
+        if (!isfinite(x[i]))
+            st = JP_ENONFINITE;
+    for (int i = 0; i < JP_NU; i++)
+        if (!isfinite(u[i]))
+            st = JP_ENONFINITE;
+    /* the trigonometry of the attitude, once */
+    double sf = 0.0, cf = 1.0, stt = 0.0, ct = 1.0, sp = 0.0, cp = 1.0;
+    if (st == JP_OK) {
+        sincos_(x[JP_PHI], &sf, &cf);
+        sincos_(x[JP_THETA], &stt, &ct);
+        sincos_(x[JP_PSI], &sp, &cp);
+        if (fabs(ct) < sin(JP_THETA_SINGULAR))
+            st = JP_ESINGULAR;
+        else if (x[JP_PE] < 0.0)
+            st = JP_ENEGPOWER;
+    }
     if (st != JP_OK) {
         memset(xdot, 0, JP_NX * sizeof xdot[0]);
         return st;
@@ -59,7 +82,7 @@ int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
     const struct jp_params *p = &m->p;
 
     double C[3][3];
-    jp_dcm(x[JP_PHI], x[JP_THETA], x[JP_PSI], C);
+    jp_dcm_sc(sf, cf, stt, ct, sp, cp, C);
     const double omega[3] = {x[JP_P], x[JP_Q], x[JP_R]};
     const double V[3] = {x[JP_U], x[JP_V], x[JP_W]};
     double V0b[3];
@@ -85,12 +108,20 @@ int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
             for (int i = 0; i < 3; i++)
                 info->V0b[i] = V0b[i];
         }
-        jp_duct_momentum(p->density, m->rotor_area, p->expansion_ratio, Pd, -info->V0b[2],
-                         &info->flow);
+        if (d == 1 && !p->local_velocity) {
+            /* both ducts see the CG airspeed: the same flow and CP, the same bits */
+            info->flow = b->duct[0].flow;
+            info->cp_height[0] = b->duct[0].cp_height[0];
+            info->cp_height[1] = b->duct[0].cp_height[1];
+            b->cp[1] = b->cp[0];
+        } else {
+            jp_duct_momentum(p->density, m->rotor_area, p->expansion_ratio, Pd, -info->V0b[2],
+                             &info->flow);
+            jp_duct_cp(m, info->V0b, &info->flow, &b->cp[d], info->cp_height);
+        }
         const double Ft[3] = {0.0, 0.0, -info->flow.Td};
         jp_load_at(&b->thrust[d], l_d, Ft);
-        jp_duct_normal(m, l_d, info->V0b, &info->flow, &b->momentum_drag[d], &b->cp[d],
-                       info->cp_height);
+        jp_duct_momentum_drag(l_d, info->V0b, &info->flow, &b->momentum_drag[d]);
         jp_vanes(m, d, info->flow.V4, cl, cd, b->vane[d]);
         jp_load_add(&total, &b->thrust[d]);
         jp_load_add(&total, &b->momentum_drag[d]);
@@ -127,8 +158,7 @@ int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
         xdot[JP_P + i] = m->Iinv[i][0] * rhs[0] + m->Iinv[i][1] * rhs[1] + m->Iinv[i][2] * rhs[2];
 
     /* Euler angle rates */
-    const double sf = sin(x[JP_PHI]), cf = cos(x[JP_PHI]);
-    const double ct = cos(x[JP_THETA]), tt = tan(x[JP_THETA]);
+    const double tt = stt / ct;
     const double qr = omega[1] * sf + omega[2] * cf;
     xdot[JP_PHI] = omega[0] + qr * tt;
     xdot[JP_THETA] = omega[1] * cf - omega[2] * sf;

@@ -51,6 +51,9 @@ static inline void jp_load_add(struct jp_load *acc, const struct jp_load *L)
     }
 }
 
+/* airspeed.c: the DCM from the sines and cosines of phi, theta, psi */
+void jp_dcm_sc(double sf, double cf, double st, double ct, double sp, double cp, double C[3][3]);
+
 /* airspeed.c: the airspeed of the CG in body axes (39), V0_b = V - C Vw_g. */
 void jp_airspeed(const struct jp_model *m, const double x[JP_NX], const double C[3][3],
                  double V0b[3]);
@@ -59,10 +62,12 @@ void jp_airspeed(const struct jp_model *m, const double x[JP_NX], const double C
 double jp_engine_rate(const struct jp_model *m, double Pe, double thr);
 double jp_engine_duct_power(const struct jp_model *m, double Pe);
 
-/* duct_normal.c: momentum drag at the quarter chord and the CP moment (15)-(22). */
-void jp_duct_normal(const struct jp_model *m, const double l_d[3], const double V0b[3],
-                    const struct jp_duct_flow *flow, struct jp_load *drag,
-                    struct jp_load *cp, double cp_height[2]);
+/* duct_normal.c: momentum drag at the quarter chord (15)-(18) and the
+ * moment of the CP offset (19)-(22). */
+void jp_duct_momentum_drag(const double l_d[3], const double V0b[3],
+                           const struct jp_duct_flow *flow, struct jp_load *drag);
+void jp_duct_cp(const struct jp_model *m, const double V0b[3], const struct jp_duct_flow *flow,
+                struct jp_load *cp, double cp_height[2]);
 
 /* vanes.c: the three vanes of duct d in its slipstream of exit velocity V4. */
 void jp_vanes(const struct jp_model *m, int d, double V4,

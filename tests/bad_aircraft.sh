@@ -1,0 +1,54 @@
+#!/bin/sh
+# Every malformed aircraft file in tests/aircraft/bad-*.ini must make jp-eval
+# exit with status 2 and print one error line that names the file, the line
+# (given in the file's "; line:" comment) and the text of its "; expect:"
+# comment.  Then --set with an unknown key or a bad value must fail alike.
+# Usage: bad_aircraft.sh JP_EVAL DIR
+eval_bin=$1
+dir=$2
+pass=0
+fail=0
+check() { # name, status, stderr file, expected text
+    if [ "$2" -eq 2 ] && grep -qF -- "$4" "$3"; then
+        pass=$((pass + 1))
+    else
+        fail=$((fail + 1))
+        echo "FAIL: $1: exit $2, expected 2 and the message '$4'; got:" >&2
+        cat "$3" >&2
+    fi
+}
+tmp=$(mktemp)
+trap 'rm -f "$tmp"' EXIT
+for f in "$dir"/bad-*.ini; do
+    expect=$(sed -n 's/^; expect: //p' "$f")
+    line=$(sed -n 's/^; line: //p' "$f")
+    st=0
+    "$eval_bin" --aircraft "$f" --hover >/dev/null 2>"$tmp" || st=$?
+    check "$(basename "$f")" "$st" "$tmp" "$expect"
+    if [ "$line" != "-" ]; then
+        check "$(basename "$f") line" "$st" "$tmp" "$f:$line: "
+    fi
+    # exactly one error line for one error
+    n=$(grep -c "^$f" "$tmp")
+    if [ "$n" -ne 1 ]; then
+        fail=$((fail + 1))
+        echo "FAIL: $(basename "$f"): $n error lines, expected 1" >&2
+    fi
+done
+p11=$dir/../../studies/aircraft/p11.ini
+st=0; "$eval_bin" --aircraft "$p11" --set mass.masss=3 --hover >/dev/null 2>"$tmp" || st=$?
+check "--set unknown key" "$st" "$tmp" "--set 1: mass.masss: unknown key; closest valid names: mass.mass"
+st=0; "$eval_bin" --aircraft "$p11" --set mass.mass=abc --hover >/dev/null 2>"$tmp" || st=$?
+check "--set not a number" "$st" "$tmp" "--set 1: [mass] mass: expected one number (kg), got \"abc\""
+st=0; "$eval_bin" --aircraft "$p11" --set duct.position.z=0.1 --set mass.ixx=-1 --hover >/dev/null 2>"$tmp" || st=$?
+check "--set non-physical" "$st" "$tmp" "--set 2: [mass] ixx: expected a positive number"
+st=0; "$eval_bin" --aircraft "$p11" --set duct.position=1,2 --hover >/dev/null 2>"$tmp" || st=$?
+check "--set vector length" "$st" "$tmp" "--set 1: [duct] position: expected 3 comma-separated numbers"
+st=0; "$eval_bin" --aircraft no-such-aircraft --hover >/dev/null 2>"$tmp" || st=$?
+check "unknown aircraft name" "$st" "$tmp" "aircraft 'no-such-aircraft' not found"
+# a good --set is applied: the hover throttle follows the mass
+out=$("$eval_bin" --aircraft "$p11" --set mass.mass=200 --set vane.pitch.offset.z=0.5 --hover --format csv) || {
+    fail=$((fail + 1)); echo "FAIL: a valid --set was rejected" >&2; }
+[ -n "$out" ] && pass=$((pass + 1))
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,47 @@
+#!/bin/sh
+# jp-eval on stdin: 10^5 points are all evaluated, in order; a malformed
+# line is an error naming its line number, with nothing written.
+# Usage: eval_stdin.sh JP_EVAL AIRCRAFT_INI
+eval_bin=$1
+ac=$2
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*" >&2; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# 10^5 hover-like points with a varying forward speed
+awk 'BEGIN { for (i = 0; i < 100000; i++)
+    printf "%.6f,0,0,0,0,0,0,-0.1,0,0,0,-10,100000,0,0.02,0,0.7\n", (i % 300) / 10.0 }' > "$tmp/in.csv"
+if "$eval_bin" --aircraft "$ac" --format csv < "$tmp/in.csv" > "$tmp/out.csv" 2> "$tmp/err"; then
+    n=$(wc -l < "$tmp/out.csv")
+    [ "$n" -eq 100001 ] && ok || bad "expected 100001 lines (header + 10^5), got $n"
+    last=$(tail -n 1 "$tmp/out.csv" | cut -d, -f1)
+    [ "$last" = "100000" ] && ok || bad "last point numbered $last"
+    # rows with the same input give the same bits
+    a=$(sed -n '2p' "$tmp/out.csv" | cut -d, -f2-)
+    b=$(sed -n '302p' "$tmp/out.csv" | cut -d, -f2-)
+    [ "$a" = "$b" ] && ok || bad "equal inputs gave different outputs"
+else
+    bad "10^5 lines: exit non-zero: $(cat "$tmp/err")"
+fi
+
+# malformed lines
+printf '0,0,0,0,0,0,0,0,0,0,0,-10,100000,0,0,0,0.7\n# comment\n\n0,0,0,0,0,0,0,0,0,0,0,-10,100000,0,0,0\n' > "$tmp/short.csv"
+st=0; "$eval_bin" --aircraft "$ac" < "$tmp/short.csv" > "$tmp/o" 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "stdin:4: expected 17 comma-separated numbers" "$tmp/err" && [ ! -s "$tmp/o" ] \
+    && ok || bad "16 values on line 4: exit $st, $(cat "$tmp/err")"
+printf '0,0,0,0,0,0,0,0,0,0,0,-10,100000,0,0,0,0.7\n0,0,0,x,0,0,0,0,0,0,0,-10,100000,0,0,0,0.7\n' > "$tmp/nan.csv"
+st=0; "$eval_bin" --aircraft "$ac" < "$tmp/nan.csv" > "$tmp/o" 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "stdin:2: field 4 is not a number" "$tmp/err" && ok || bad "bad field: $(cat "$tmp/err")"
+printf '0,0,0,0,0,0,0,0,0,0,0,-10,-5,0,0,0,0.7\n' > "$tmp/neg.csv"
+st=0; "$eval_bin" --aircraft "$ac" < "$tmp/neg.csv" > "$tmp/o" 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "stdin:1: engine power Pe = -5 W is negative" "$tmp/err" && ok || bad "negative power: $(cat "$tmp/err")"
+# -o: nothing left behind on failure, the file on success
+st=0; "$eval_bin" --aircraft "$ac" -o "$tmp/x.csv" < "$tmp/short.csv" 2>/dev/null || st=$?
+[ "$st" -ne 0 ] && [ -z "$(ls "$tmp" | grep x.csv)" ] && ok || bad "-o left a file after a failure"
+"$eval_bin" --aircraft "$ac" --hover --format json -o "$tmp/h.json" && grep -q '"w_dot_mps2": 0' "$tmp/h.json" \
+    && ok || bad "-o h.json"
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,139 @@
+/* Named parameter access, derived quantities, and the vane table. */
+#include <string.h>
+
+#include "check.h"
+
+static void named(void)
+{
+    struct jp_model *m = check_model("p11");
+    double v;
+    CHECK(jp_param_get(m, "duct.position.z", &v) == JP_OK && v == 0.25, "duct.position.z %g", v);
+    CHECK(jp_param_get(m, "vanes.max_deflection", &v) == JP_OK && fabs(v - 30.0) < 1e-12,
+          "max_deflection in degrees: %g", v);
+    CHECK(jp_param_get(m, "vanes.cl.3", &v) == JP_OK && v == 0.72, "vanes.cl.3 %g", v);
+    CHECK(jp_param_get(m, "vanes.deflection.2", &v) == JP_OK && fabs(v - 10.0) < 1e-12,
+          "vanes.deflection.2 %g", v);
+    CHECK(jp_param_get(m, "gear.point.2.x", &v) == JP_OK && v == -0.5, "gear.point.2.x %g", v);
+    CHECK(jp_param_get(m, "duct.local_velocity", &v) == JP_OK && v == 0.0, "local_velocity");
+    CHECK(jp_param_get(m, "vane.pitch.area", &v) == JP_OK && v == 0.06, "vane.pitch.area");
+    CHECK(jp_param_get(m, "vanes.cl.7", &v) == JP_ENOTFOUND, "list index out of range");
+    CHECK(jp_param_get(m, "duct.position", &v) == JP_ENOTFOUND, "vector needs a component");
+    CHECK(jp_param_get(m, "duct.positon.z", &v) == JP_ENOTFOUND, "misspelt");
+
+    char err[512];
+    CHECK(jp_param_set(m, "duct.positon.z", 0.1, err, sizeof err) == JP_ENOTFOUND, "unknown");
+    CHECK(strstr(err, "duct.position.z") != NULL, "suggests the closest name: %s", err);
+
+    /* a non-physical value leaves the model unchanged */
+    CHECK(jp_param_set(m, "mass.mass", -1.0, err, sizeof err) == JP_EPARAM, "negative mass");
+    CHECK(strstr(err, "mass.mass") != NULL, "names the key: %s", err);
+    CHECK(jp_param_get(m, "mass.mass", &v) == JP_OK && v == 220.0, "unchanged: %g", v);
+    CHECK(jp_param_set(m, "mass.izz", 200.0, err, sizeof err) == JP_EPARAM, "triangle");
+    CHECK(strstr(err, "triangle") != NULL, "%s", err);
+
+    /* the number of names matches the table */
+    const char *names[512];
+    char buf[16384];
+    const int n = jp_params_names(jp_model_params(m), names, 512, buf, sizeof buf);
+    CHECK(n > 60 && n < 512, "%d names", n);
+    int found = 0;
+    for (int i = 0; i < n; i++) {
+        double w;
+        CHECK(jp_param_get(m, names[i], &w) == JP_OK, "listed name %s readable", names[i]);
+        found += !strcmp(names[i], "vane.yaw.offset.z");
+    }
+    CHECK(found == 1, "vane.yaw.offset.z listed");
+    jp_model_free(m);
+}
+
+/* Derived quantities follow a parameter change: rotor area (through the
+ * hover power), inverse inertia (through a roll acceleration), vane
+ * positions (through a duct move). */
+static void derived(void)
+{
+    struct jp_model *m = check_model("p11");
+    char err[256];
+    double x[JP_NX], u[JP_NU], xd[JP_NX];
+    CHECK(jp_param_set(m, "duct.rotor_diameter", 0.6, err, sizeof err) == JP_OK, "%s", err);
+    jp_hover_point(m, 10.0, x, u);
+    jp_f(m, x, u, xd, NULL);
+    CHECK_ABS(xd[JP_W], 0.0, 1e-9, "hover with the new rotor");
+    struct jp_breakdown b;
+    jp_f(m, x, u, xd, &b);
+    const double Ar = M_PI * 0.36 / 4.0;
+    const double Pd = 0.5 * 0.65 * x[JP_PE];
+    CHECK_REL(b.duct[0].flow.Td, cbrt(4.0 * 1.225 * Ar * Pd * Pd), 1e-12, "thrust with new Ar");
+
+    /* Ixx from 60 to 90 scales the roll acceleration of a roll vane */
+    jp_hover_point(m, 10.0, x, u);
+    u[JP_XI] = 0.1;
+    jp_f(m, x, u, xd, NULL);
+    const double p1 = xd[JP_P];
+    CHECK(jp_param_set(m, "mass.ixx", 90.0, err, sizeof err) == JP_OK, "%s", err);
+    jp_f(m, x, u, xd, NULL);
+    CHECK_REL(xd[JP_P], p1 * 60.0 / 90.0, 1e-12, "inverse inertia recomputed");
+
+    /* moving the duct moves its vanes: the pitch vane arm grows */
+    jp_hover_point(m, 10.0, x, u);
+    u[JP_ETA] = 0.1;
+    jp_f(m, x, u, xd, &b);
+    const double Fx = b.vane[0][JP_VANE_PITCH].F[0], M1 = b.vane[0][JP_VANE_PITCH].M[1];
+    CHECK_REL(M1, 0.85 * Fx, 1e-12, "pitch vane arm 0.85 m");
+    CHECK(jp_param_set(m, "duct.position.z", 0.45, err, sizeof err) == JP_OK, "%s", err);
+    jp_f(m, x, u, xd, &b);
+    CHECK_REL(b.vane[0][JP_VANE_PITCH].M[1], 1.05 * b.vane[0][JP_VANE_PITCH].F[0], 1e-12,
+              "pitch vane arm 1.05 m after the duct moved");
+
+    /* Ixz: the inertia tensor and its inverse */
+    CHECK(jp_param_set(m, "mass.ixz", 5.0, err, sizeof err) == JP_OK, "%s", err);
+    jp_hover_point(m, 10.0, x, u);
+    u[JP_XI] = 0.1;
+    jp_f(m, x, u, xd, &b);
+    const double L = b.total.M[0], N = b.total.M[2], Ixx = 90, Izz = 40, Ixz = 5;
+    const double det = Ixx * Izz - Ixz * Ixz;
+    CHECK_REL(xd[JP_P], (Izz * L + Ixz * N) / det, 1e-12, "p_dot with Ixz");
+    CHECK_REL(xd[JP_R], (Ixz * L + Ixx * N) / det, 1e-12, "r_dot with Ixz");
+    jp_model_free(m);
+}
+
+static void vane_table(void)
+{
+    struct jp_model *m = check_model("p11");
+    const struct jp_params *p = jp_model_params(m);
+    double cl, cd, cl2, cd2;
+    for (int i = 0; i < p->n_table; i++) {
+        jp_vane_coefficients(m, p->deflection[i], &cl, &cd);
+        CHECK_REL(cl, p->cl[i], 1e-14, "CL at a table point");
+        CHECK_REL(cd, p->cd[i], 1e-14, "CD at a table point");
+    }
+    double prev = -10.0;
+    for (double d = -0.6; d <= 0.6; d += 0.001) {
+        jp_vane_coefficients(m, d, &cl, &cd);
+        jp_vane_coefficients(m, -d, &cl2, &cd2);
+        CHECK_ABS(cl2, -cl, 1e-15, "CL odd");
+        CHECK_ABS(cd2, cd, 1e-15, "CD even");
+        CHECK(cl >= prev, "CL monotone: %g after %g at %g", cl, prev, d);
+        prev = cl;
+    }
+    /* beyond the table: end values held */
+    jp_vane_coefficients(m, 0.7, &cl, &cd);
+    CHECK(cl == 1.15 && cd == 0.42, "held end values %g %g", cl, cd);
+    /* C1 at zero: no slope kink of CD */
+    const double h = 1e-6;
+    double c0, cp, cm, l0;
+    jp_vane_coefficients(m, 0.0, &l0, &c0);
+    jp_vane_coefficients(m, h, &cl, &cp);
+    jp_vane_coefficients(m, -h, &cl, &cm);
+    CHECK(fabs((cp - c0) / h) < 1e-4, "CD slope at 0+: %g", (cp - c0) / h);
+    CHECK(fabs((c0 - cm) / h) < 1e-4, "CD slope at 0-: %g", (c0 - cm) / h);
+    jp_model_free(m);
+}
+
+int main(void)
+{
+    gsl_set_error_handler_off();
+    named();
+    derived();
+    vane_table();
+    return check_done("test_params");
+}

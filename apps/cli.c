@@ -248,6 +248,14 @@ static void json_number(FILE *out, double v)
         fputs("null", out);
 }
 
+/* A number for the aligned table: 6 significant digits, "-" for a blank. */
+static int fmt_cell(char *cell, size_t n, double v)
+{
+    if (!isfinite(v))
+        return snprintf(cell, n, "-");
+    return snprintf(cell, n, "%.6g", v + 0.0);
+}
+
 void table_print(const struct table *t, enum cli_format f, FILE *out)
 {
     const int nc = t->ncol;
@@ -265,8 +273,9 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
                     fputc(',', out);
                 if (t->is_text[i])
                     csv_text(out, t->text[k] ? t->text[k] : "");
-                else
+                else if (isfinite(t->num[k]))
                     fprintf(out, "%.17g", t->num[k] + 0.0); /* no "-0" */
+                /* a blank (NaN) cell stays empty */
             }
             fputc('\n', out);
         }
@@ -301,7 +310,7 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
                 if (t->is_text[i])
                     l = (int)strlen(t->text[k] ? t->text[k] : "");
                 else
-                    l = snprintf(cell, sizeof cell, "%.6g", t->num[k] + 0.0);
+                    l = fmt_cell(cell, sizeof cell, t->num[k]);
                 if (l > w[i])
                     w[i] = l;
             }
@@ -314,7 +323,7 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
                 if (t->is_text[i]) {
                     fprintf(out, "%s%-*s", i ? "  " : "", w[i], t->text[k] ? t->text[k] : "");
                 } else {
-                    snprintf(cell, sizeof cell, "%.6g", t->num[k] + 0.0);
+                    fmt_cell(cell, sizeof cell, t->num[k]);
                     fprintf(out, "%s%*s", i ? "  " : "", w[i], cell);
                 }
             }

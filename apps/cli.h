@@ -58,7 +58,8 @@ int cli_range(const struct cli *c, const char *opt, const char *s, double **out)
 struct table;
 struct table *table_new(int ncol, const char *const *names, const int *is_text);
 void table_free(struct table *t);
-/* Adds a row; values[i] is used for number columns, texts[i] for text ones. */
+/* Adds a row; values[i] is used for number columns, texts[i] for text ones.
+ * A NaN number is a blank cell: "-" in a table, empty in CSV, null in JSON. */
 void table_row(struct table *t, const double *values, const char *const *texts);
 int table_rows(const struct table *t);
 void table_print(const struct table *t, enum cli_format f, FILE *out);

@@ -1,7 +1,8 @@
-cli_lib = static_library('jpcli', 'cli.c',
+cli_lib = static_library('jpcli', 'cli.c', 'trimcli.c',
   include_directories: inc,
   dependencies: [jetpack_dep])
 cli_dep = declare_dependency(link_with: cli_lib, include_directories: inc,
   dependencies: [jetpack_dep])
 
 jp_eval = executable('jp-eval', 'jp-eval.c', dependencies: cli_dep, install: true)
+jp_trim = executable('jp-trim', 'jp-trim.c', dependencies: cli_dep, install: true)

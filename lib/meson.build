@@ -11,9 +11,10 @@ jetpack_sources = files(
   'model.c',         # the model object and derived quantities
   'params.c',        # parameter table, named access, validation
   'aircraft.c',      # INI aircraft files
+  'trim.c',          # analysis: steady-flight trim (NLopt + Newton)
 )
 
-jetpack_deps = [gsl_dep, inih_dep, m_dep]
+jetpack_deps = [gsl_dep, inih_dep, nlopt_dep, m_dep]
 
 libjetpack = library('jetpack', jetpack_sources,
   include_directories: inc,
@@ -33,4 +34,4 @@ pkg.generate(libjetpack,
   name: 'jetpack',
   filebase: 'jetpack',
   description: 'Twin ducted-fan VTOL jetpack flight-dynamics model',
-  requires_private: ['gsl', 'inih'])
+  requires_private: ['gsl', 'inih', 'nlopt'])

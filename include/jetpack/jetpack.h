@@ -7,5 +7,6 @@
 #include "jetpack/params.h"
 #include "jetpack/aircraft.h"
 #include "jetpack/duct.h"
+#include "jetpack/trim.h"
 
 #endif

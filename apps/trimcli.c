@@ -1,0 +1,196 @@
+/* Trim options and rows shared by the apps; see trimcli.h. */
+#include "trimcli.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define DEG (M_PI / 180.0)
+
+const char trimcli_help[] =
+    "Operating points (level flight unless a general option is given):\n"
+    "  --pitch A:B:STEP    pitch-down attitudes in deg (nose down positive), one trim\n"
+    "                      each: unknowns airspeed, eta, throttle (Figure 12)\n"
+    "  --speed A:B:STEP    airspeeds in m/s: unknowns pitch, eta, throttle\n"
+    "General steady flight (6-DOF: unknowns pitch or speed, roll, xi, eta, zeta,\n"
+    "throttle; --speed is then the horizontal speed over the ground):\n"
+    "  --climb VZ          climb rate, m/s (positive up)\n"
+    "  --wind X,Y,Z        wind velocity, earth axes (north, east, down), m/s: the\n"
+    "                      way the air moves; a wind from the right of a north-facing\n"
+    "                      aircraft is 0,-5,0\n"
+    "  --turn-rate R       turn rate psi_dot, deg/s (positive to the right)\n"
+    "  --heading H         heading psi, deg (default 0, north)\n"
+    "  --sideslip B        direction of the ground velocity relative to the nose, deg\n"
+    "                      (the track is heading + sideslip)\n"
+    "  --altitude H        height above the ground, m (default 100: no gear contact)\n"
+    "  --cold              trim every point from the fixed cold guess (no warm start)\n"
+    "  --keep-going        exit 0 even if some points fail (they are still printed)\n";
+
+void trimcli_init(struct trimcli *t)
+{
+    memset(t, 0, sizeof *t);
+    t->altitude = 100.0;
+}
+
+static double number(const struct cli *c, const char *opt, const char *s)
+{
+    double v;
+    cli_numbers(c, opt, s, &v, 1);
+    return v;
+}
+
+int trimcli_option(struct trimcli *t, struct cli *c, int argc, char **argv, int *i)
+{
+    const char *a = argv[*i];
+    if (!strcmp(a, "--pitch")) {
+        if (t->have_pitch || t->have_speed)
+            cli_die(c, "give one of --pitch and --speed, once");
+        t->have_pitch = 1;
+        t->n = cli_range(c, a, cli_value(c, argc, argv, i), &t->values);
+    } else if (!strcmp(a, "--speed")) {
+        if (t->have_pitch || t->have_speed)
+            cli_die(c, "give one of --pitch and --speed, once");
+        t->have_speed = 1;
+        t->n = cli_range(c, a, cli_value(c, argc, argv, i), &t->values);
+    } else if (!strcmp(a, "--climb")) {
+        t->climb = number(c, a, cli_value(c, argc, argv, i));
+        t->general = 1;
+    } else if (!strcmp(a, "--wind")) {
+        cli_numbers(c, a, cli_value(c, argc, argv, i), t->wind, 3);
+        t->have_wind = 1;
+        t->general = 1;
+    } else if (!strcmp(a, "--turn-rate")) {
+        t->turn_rate = number(c, a, cli_value(c, argc, argv, i));
+        t->general = 1;
+    } else if (!strcmp(a, "--heading")) {
+        t->heading = number(c, a, cli_value(c, argc, argv, i));
+        t->general = 1;
+    } else if (!strcmp(a, "--sideslip")) {
+        t->sideslip = number(c, a, cli_value(c, argc, argv, i));
+        t->general = 1;
+    } else if (!strcmp(a, "--altitude")) {
+        t->altitude = number(c, a, cli_value(c, argc, argv, i));
+        if (!(t->altitude >= 0.0))
+            cli_die(c, "--altitude %g: expected a height >= 0 m", t->altitude);
+    } else if (!strcmp(a, "--cold")) {
+        t->cold = 1;
+    } else if (!strcmp(a, "--keep-going")) {
+        t->keep_going = 1;
+    } else {
+        return 0;
+    }
+    return 1;
+}
+
+void trimcli_finish(struct trimcli *t, struct cli *c, const char *default_pitch,
+                    const char *default_speed)
+{
+    if (t->have_pitch || t->have_speed)
+        return;
+    if (t->general || !default_pitch) {
+        t->have_speed = 1;
+        t->n = cli_range(c, "--speed", t->general ? "0" : default_speed, &t->values);
+    } else {
+        t->have_pitch = 1;
+        t->n = cli_range(c, "--pitch", default_pitch, &t->values);
+    }
+}
+
+void trimcli_apply(const struct trimcli *t, const struct cli *c, struct jp_model *m)
+{
+    if (!t->have_wind)
+        return;
+    static const char *const names[3] = {"environment.wind.x", "environment.wind.y",
+                                         "environment.wind.z"};
+    char err[512];
+    for (int k = 0; k < 3; k++)
+        if (jp_param_set(m, names[k], t->wind[k], err, sizeof err) != JP_OK)
+            cli_die(c, "--wind: %s", err);
+}
+
+void trimcli_spec(const struct trimcli *t, const struct jp_model *m, int k, struct jp_opspec *s)
+{
+    const double v = t->values[k];
+    if (t->general) {
+        jp_opspec_init(s, m, JP_TRIM_GENERAL);
+        s->climb = t->climb;
+        s->turn_rate = t->turn_rate * DEG;
+        s->heading = t->heading * DEG;
+        s->track = (t->heading + t->sideslip) * DEG;
+        if (t->have_pitch) {
+            s->fix_pitch = 1;
+            s->theta = -v * DEG;
+        } else {
+            s->speed = v;
+        }
+    } else if (t->have_pitch) {
+        jp_opspec_init(s, m, JP_TRIM_LEVEL_PITCH);
+        s->theta = -v * DEG;
+    } else {
+        jp_opspec_init(s, m, JP_TRIM_LEVEL_SPEED);
+        s->speed = v;
+    }
+    s->altitude = t->altitude;
+}
+
+static const char *const cols_level[] = {
+    "pitch_down_deg", "airspeed_mps", "eta_deg", "throttle", "thrust_per_duct_N",
+    "engine_power_kW", "mass_flow_kgps", "cp_height_m", "residual", "status", "reason"};
+static const char *const cols_general[] = {
+    "pitch_down_deg", "airspeed_mps", "eta_deg", "throttle", "thrust_per_duct_N",
+    "engine_power_kW", "mass_flow_kgps", "cp_height_m", "residual", "status",
+    "phi_deg", "xi_deg", "zeta_deg", "reason"};
+
+int trimcli_columns(int general, const char **names, int *is_text)
+{
+    const int n = general ? 14 : 11;
+    for (int i = 0; i < n; i++) {
+        names[i] = general ? cols_general[i] : cols_level[i];
+        is_text[i] = !strcmp(names[i], "status") || !strcmp(names[i], "reason");
+    }
+    return n;
+}
+
+void trimcli_row(const struct jp_model *m, int general, double input_value,
+                 const struct trimcli *t, const struct jp_trim_result *r, double *v,
+                 const char **texts)
+{
+    const int ok = r->status == JP_TRIM_CONVERGED;
+    struct jp_breakdown b;
+    double xd[JP_NX];
+    if (ok)
+        jp_f(m, r->x, r->u, xd, &b);
+    const double nan = NAN;
+    double air = nan;
+    if (ok) {
+        /* airspeed of the CG: the body velocity less the wind */
+        double C[3][3];
+        jp_dcm(r->x[JP_PHI], r->x[JP_THETA], r->x[JP_PSI], C);
+        const double *w = jp_model_params(m)->wind;
+        double s = 0.0;
+        for (int i = 0; i < 3; i++) {
+            const double a = r->x[JP_U + i] - (C[i][0] * w[0] + C[i][1] * w[1] + C[i][2] * w[2]);
+            s += a * a;
+        }
+        air = sqrt(s);
+    }
+    /* a failed point shows only what identifies it: the given attitude or speed */
+    v[0] = ok ? -r->x[JP_THETA] * 180.0 / M_PI : (t->have_pitch ? input_value : nan);
+    v[1] = ok ? air : (t->have_speed && !t->general ? input_value : nan);
+    v[2] = ok ? r->u[JP_ETA] * 180.0 / M_PI : nan;
+    v[3] = ok ? r->u[JP_THR] : nan;
+    v[4] = ok ? b.duct[0].flow.Td : nan;
+    v[5] = ok ? r->x[JP_PE] / 1000.0 : nan;
+    v[6] = ok ? b.duct[0].flow.mdot : nan;
+    v[7] = ok ? b.duct[0].cp_height[0] : nan;
+    v[8] = r->residual;
+    texts[9] = jp_trim_status_string(r->status);
+    if (general) {
+        v[10] = ok ? r->x[JP_PHI] * 180.0 / M_PI : nan;
+        v[11] = ok ? r->u[JP_XI] * 180.0 / M_PI : nan;
+        v[12] = ok ? r->u[JP_ZETA] * 180.0 / M_PI : nan;
+        texts[13] = ok ? "" : r->reason;
+    } else {
+        texts[10] = ok ? "" : r->reason;
+    }
+}

@@ -1,0 +1,40 @@
+/* The trim options shared by jp-trim, jp-lin and jp-sweep (--pitch,
+ * --speed and the general steady-flight options), and the columns of a
+ * trim row. */
+#ifndef JETPACK_APPS_TRIMCLI_H
+#define JETPACK_APPS_TRIMCLI_H
+
+#include "cli.h"
+
+struct trimcli {
+    int have_pitch, have_speed, general;
+    double *values;  /* pitch-down attitudes (deg) or speeds (m/s) */
+    int n;
+    double climb, turn_rate, heading, sideslip, altitude; /* m/s, deg/s, deg, deg, m */
+    double wind[3];
+    int have_wind;
+    int keep_going, cold;
+};
+
+extern const char trimcli_help[];
+
+void trimcli_init(struct trimcli *t);
+/* Consumes a trim option at argv[*i]; returns 1 if it was one. */
+int trimcli_option(struct trimcli *t, struct cli *c, int argc, char **argv, int *i);
+/* Checks the combination and fills the defaults (default_pitch e.g. "0:30:1"). */
+void trimcli_finish(struct trimcli *t, struct cli *c, const char *default_pitch,
+                    const char *default_speed);
+/* Applies --wind to the model (environment.wind). */
+void trimcli_apply(const struct trimcli *t, const struct cli *c, struct jp_model *m);
+/* The operating-point specification of point k. */
+void trimcli_spec(const struct trimcli *t, const struct jp_model *m, int k,
+                  struct jp_opspec *s);
+
+/* Columns of a trim row; general adds phi_deg, xi_deg, zeta_deg. */
+int trimcli_columns(int general, const char **names, int *is_text);
+/* Fills a row from a result (numbers blank unless converged). */
+void trimcli_row(const struct jp_model *m, int general, double input_value,
+                 const struct trimcli *t, const struct jp_trim_result *r, double *values,
+                 const char **texts);
+
+#endif

@@ -1,0 +1,529 @@
+/* Trim: steady flight by search (NLopt) and Newton polish, through jp_f
+ * only.  See trim.h.
+ *
+ * The free variables are scaled to [0, 1] by their bounds.  The search
+ * minimises the sum of squared residual accelerations with NLopt's BOBYQA:
+ * derivative-free (a finite-difference gradient would cost n + 1
+ * evaluations of f per step), bound-constrained (vanes and throttle have
+ * hard limits that a saturated trim sits on), and it builds a quadratic
+ * model of the objective, which for a least-squares problem with a smooth
+ * residual converges in few evaluations.  Newton steps on the square
+ * residual system (forward-difference Jacobian, GSL's LU) then polish the
+ * answer to the 1e-9 tolerance that BOBYQA alone reaches slowly.  A warm
+ * start (the neighbouring point of a curve) tries Newton first, which is
+ * enough when the start is close; the search runs when it is not.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_linalg.h>
+#include <nlopt.h>
+
+#include "jetpack/trim.h"
+
+#define DEG (M_PI / 180.0)
+#define TOL 1e-9      /* converged: every residual acceleration at most this */
+#define POLISH 1e-12  /* Newton goes on to this while the residual still falls */
+#define NMAX 6
+
+static const char *const var_names[JP_TV_N] = {"airspeed", "theta", "phi", "xi",
+                                               "eta", "zeta", "throttle"};
+
+const char *jp_trim_var_name(int v) { return v >= 0 && v < JP_TV_N ? var_names[v] : "?"; }
+
+const char *jp_trim_status_string(int status)
+{
+    switch (status) {
+    case JP_TRIM_CONVERGED: return "converged";
+    case JP_TRIM_SATURATED: return "saturated";
+    case JP_TRIM_INFEASIBLE: return "infeasible";
+    case JP_TRIM_NOT_CONVERGED: return "not converged";
+    default: return "invalid";
+    }
+}
+
+void jp_opspec_init(struct jp_opspec *spec, const struct jp_model *m, enum jp_trim_kind kind)
+{
+    memset(spec, 0, sizeof *spec);
+    const double dmax = jp_model_params(m)->max_deflection;
+    spec->kind = kind;
+    spec->altitude = 100.0;
+    spec->lo[JP_TV_SPEED] = -80.0;
+    spec->hi[JP_TV_SPEED] = 80.0;
+    spec->lo[JP_TV_THETA] = -80.0 * DEG;
+    spec->hi[JP_TV_THETA] = 80.0 * DEG;
+    spec->lo[JP_TV_PHI] = -60.0 * DEG;
+    spec->hi[JP_TV_PHI] = 60.0 * DEG;
+    for (int v = JP_TV_XI; v <= JP_TV_ZETA; v++) {
+        spec->lo[v] = -dmax;
+        spec->hi[v] = dmax;
+    }
+    spec->lo[JP_TV_THR] = 0.0;
+    spec->hi[JP_TV_THR] = 1.0;
+}
+
+/* The trim problem: which variables are free, their bounds, which
+ * accelerations are the residuals. */
+struct problem {
+    const struct jp_model *m;
+    const struct jp_opspec *s;
+    int n;                  /* free variables = residuals */
+    int var[NMAX];
+    double lo[NMAX], hi[NMAX];
+    int res[NMAX];          /* state indices of the residual derivatives */
+    int fevals;
+    int bad;                /* jp_f failed (invalid input) during the search */
+};
+
+/* The full state and controls from the free variables (unscaled). */
+static void build(const struct problem *P, const double *z, double x[JP_NX], double u[JP_NU])
+{
+    const struct jp_opspec *s = P->s;
+    double val[JP_TV_N] = {0};
+    val[JP_TV_SPEED] = s->speed;
+    val[JP_TV_THETA] = s->theta;
+    for (int i = 0; i < P->n; i++)
+        val[P->var[i]] = z[i];
+    memset(x, 0, JP_NX * sizeof x[0]);
+    const double pmax = jp_model_params(P->m)->power_max;
+    const double ground = jp_model_params(P->m)->ground;
+    const double th = val[JP_TV_THETA];
+    x[JP_THETA] = th;
+    x[JP_ZG] = ground - s->altitude;
+    if (s->kind == JP_TRIM_GENERAL) {
+        const double phi = val[JP_TV_PHI], psi = s->heading, W = s->turn_rate;
+        x[JP_PHI] = phi;
+        x[JP_PSI] = psi;
+        const double Vh = val[JP_TV_SPEED];
+        const double Vg[3] = {Vh * cos(s->track), Vh * sin(s->track), -s->climb};
+        double C[3][3];
+        jp_dcm(phi, th, psi, C);
+        for (int i = 0; i < 3; i++)
+            x[JP_U + i] = C[i][0] * Vg[0] + C[i][1] * Vg[1] + C[i][2] * Vg[2];
+        /* a steady turn at psi_dot = W: the body rates of the Euler kinematics */
+        x[JP_P] = -W * sin(th);
+        x[JP_Q] = W * sin(phi) * cos(th);
+        x[JP_R] = W * cos(phi) * cos(th);
+    } else {
+        const double V = val[JP_TV_SPEED];
+        x[JP_U] = V * cos(th);
+        x[JP_W] = V * sin(th);
+    }
+    u[JP_XI] = val[JP_TV_XI];
+    u[JP_ETA] = val[JP_TV_ETA];
+    u[JP_ZETA] = val[JP_TV_ZETA];
+    u[JP_THR] = val[JP_TV_THR];
+    x[JP_PE] = u[JP_THR] * pmax;
+    if (x[JP_PE] < 0.0)
+        x[JP_PE] = 0.0; /* only while the search explores; thr >= 0 is a bound */
+}
+
+/* Residuals at unscaled z; returns 0, or -1 if f rejected the point. */
+static int residual(struct problem *P, const double *z, double *r, double xdot[JP_NX])
+{
+    double x[JP_NX], u[JP_NU], xd[JP_NX];
+    build(P, z, x, u);
+    P->fevals++;
+    if (jp_f(P->m, x, u, xd, NULL) != JP_OK) {
+        P->bad = 1;
+        for (int i = 0; i < P->n; i++)
+            r[i] = 1e6;
+        return -1;
+    }
+    for (int i = 0; i < P->n; i++)
+        r[i] = xd[P->res[i]];
+    if (xdot)
+        memcpy(xdot, xd, sizeof xd);
+    return 0;
+}
+
+static double norm_inf(const double *r, int n)
+{
+    double v = 0.0;
+    for (int i = 0; i < n; i++)
+        v = fmax(v, fabs(r[i]));
+    return v;
+}
+
+static double sumsq(const double *r, int n)
+{
+    double v = 0.0;
+    for (int i = 0; i < n; i++)
+        v += r[i] * r[i];
+    return v;
+}
+
+static void clamp(const struct problem *P, double *z)
+{
+    for (int i = 0; i < P->n; i++)
+        z[i] = fmin(fmax(z[i], P->lo[i]), P->hi[i]);
+}
+
+/* Damped Newton on the square system, projected onto the bounds.  Returns
+ * the number of iterations; z is updated in place, *rinf is the final
+ * largest residual. */
+static int newton(struct problem *P, double *z, double *rinf, int maxit)
+{
+    const int n = P->n;
+    double r[NMAX], J[NMAX * NMAX], rt[NMAX], zt[NMAX], dz[NMAX];
+    residual(P, z, r, NULL);
+    double f = sumsq(r, n);
+    int it;
+    for (it = 0; it < maxit && norm_inf(r, n) > POLISH; it++) {
+        /* forward-difference Jacobian, step scaled by the bound range */
+        for (int j = 0; j < n; j++) {
+            double h = 1e-7 * (P->hi[j] - P->lo[j]);
+            memcpy(zt, z, sizeof(double) * (size_t)n);
+            if (zt[j] + h > P->hi[j])
+                h = -h;
+            zt[j] += h;
+            residual(P, zt, rt, NULL);
+            for (int i = 0; i < n; i++)
+                J[i * n + j] = (rt[i] - r[i]) / h;
+        }
+        gsl_matrix_view A = gsl_matrix_view_array(J, (size_t)n, (size_t)n);
+        gsl_vector_view b = gsl_vector_view_array(r, (size_t)n);
+        gsl_vector_view d = gsl_vector_view_array(dz, (size_t)n);
+        size_t pdata[NMAX];
+        gsl_permutation perm = {(size_t)n, pdata};
+        int sgn;
+        if (gsl_linalg_LU_decomp(&A.matrix, &perm, &sgn) != 0
+            || gsl_linalg_LU_solve(&A.matrix, &perm, &b.vector, &d.vector) != 0)
+            break;
+        int ok = 0;
+        for (double lam = 1.0; lam > 1e-3; lam *= 0.5) {
+            for (int i = 0; i < n; i++)
+                zt[i] = z[i] - lam * dz[i];
+            clamp(P, zt);
+            residual(P, zt, rt, NULL);
+            const double ft = sumsq(rt, n);
+            if (ft < f) {
+                memcpy(z, zt, sizeof(double) * (size_t)n);
+                memcpy(r, rt, sizeof(double) * (size_t)n);
+                f = ft;
+                ok = 1;
+                break;
+            }
+        }
+        if (!ok)
+            break;
+        /* residual no longer falls */
+        int any = 0;
+        for (int i = 0; i < n; i++)
+            any |= fabs(dz[i]) > 1e-15 * (P->hi[i] - P->lo[i]);
+        if (!any)
+            break;
+    }
+    *rinf = norm_inf(r, n);
+    return it;
+}
+
+/* NLopt objective in scaled variables. */
+struct nlo {
+    struct problem *P;
+    int iters;
+};
+
+static double objective(unsigned n, const double *y, double *grad, void *data)
+{
+    (void)grad; /* BOBYQA is derivative-free */
+    struct nlo *o = data;
+    struct problem *P = o->P;
+    double z[NMAX] = {0}, r[NMAX];
+    for (unsigned i = 0; i < n; i++)
+        z[i] = P->lo[i] + y[i] * (P->hi[i] - P->lo[i]);
+    o->iters++;
+    residual(P, z, r, NULL);
+    return sumsq(r, (int)n);
+}
+
+static int search(struct problem *P, double *z)
+{
+    const int n = P->n;
+    nlopt_opt opt = nlopt_create(NLOPT_LN_BOBYQA, (unsigned)n);
+    if (!opt)
+        return 0;
+    double lo[NMAX], hi[NMAX], y[NMAX], step[NMAX];
+    for (int i = 0; i < n; i++) {
+        lo[i] = 0.0;
+        hi[i] = 1.0;
+        y[i] = (z[i] - P->lo[i]) / (P->hi[i] - P->lo[i]);
+        y[i] = fmin(fmax(y[i], 0.0), 1.0);
+        step[i] = 0.1;
+    }
+    struct nlo o = {P, 0};
+    nlopt_set_lower_bounds(opt, lo);
+    nlopt_set_upper_bounds(opt, hi);
+    nlopt_set_initial_step(opt, step);
+    nlopt_set_min_objective(opt, objective, &o);
+    nlopt_set_stopval(opt, 1e-22);
+    nlopt_set_xtol_rel(opt, 1e-12);
+    nlopt_set_ftol_abs(opt, 1e-26);
+    nlopt_set_maxeval(opt, 4000);
+    double f;
+    nlopt_optimize(opt, y, &f); /* any stop is judged by the residual below */
+    nlopt_destroy(opt);
+    for (int i = 0; i < n; i++)
+        z[i] = P->lo[i] + y[i] * (P->hi[i] - P->lo[i]);
+    return o.iters;
+}
+
+static int setup(struct problem *P, const struct jp_model *m, const struct jp_opspec *s)
+{
+    memset(P, 0, sizeof *P);
+    P->m = m;
+    P->s = s;
+    static const int lvl_pitch[3] = {JP_TV_SPEED, JP_TV_ETA, JP_TV_THR};
+    static const int lvl_speed[3] = {JP_TV_THETA, JP_TV_ETA, JP_TV_THR};
+    static const int lvl_res[3] = {JP_U, JP_W, JP_Q};
+    const int *vars;
+    switch (s->kind) {
+    case JP_TRIM_LEVEL_PITCH:
+        P->n = 3;
+        vars = lvl_pitch;
+        memcpy(P->res, lvl_res, sizeof lvl_res);
+        break;
+    case JP_TRIM_LEVEL_SPEED:
+        P->n = 3;
+        vars = lvl_speed;
+        memcpy(P->res, lvl_res, sizeof lvl_res);
+        break;
+    case JP_TRIM_GENERAL: {
+        static const int gp[6] = {JP_TV_SPEED, JP_TV_PHI, JP_TV_XI, JP_TV_ETA, JP_TV_ZETA, JP_TV_THR};
+        static const int gs[6] = {JP_TV_THETA, JP_TV_PHI, JP_TV_XI, JP_TV_ETA, JP_TV_ZETA, JP_TV_THR};
+        P->n = 6;
+        vars = s->fix_pitch ? gp : gs;
+        for (int i = 0; i < 6; i++)
+            P->res[i] = JP_U + i;
+        break;
+    }
+    default:
+        return -1;
+    }
+    for (int i = 0; i < P->n; i++) {
+        const int v = vars[i];
+        P->var[i] = v;
+        P->lo[i] = s->lo[v];
+        P->hi[i] = s->hi[v];
+        if (s->kind == JP_TRIM_LEVEL_PITCH && v == JP_TV_SPEED) {
+            if (s->theta <= 0.0)
+                P->lo[i] = fmax(P->lo[i], 0.0);
+            else
+                P->hi[i] = fmin(P->hi[i], 0.0);
+        }
+        if (!(P->hi[i] > P->lo[i]) || !isfinite(P->lo[i]) || !isfinite(P->hi[i]))
+            return -2 - i;
+    }
+    return 0;
+}
+
+/* The fixed first guess of a cold start: mid-range vanes, throttle near
+ * hover, attitude level, a modest speed on the side the attitude flies. */
+static void default_guess(const struct problem *P, double *z)
+{
+    for (int i = 0; i < P->n; i++) {
+        double g;
+        switch (P->var[i]) {
+        case JP_TV_SPEED:
+            g = P->s->kind == JP_TRIM_LEVEL_PITCH ? (P->s->theta <= 0.0 ? 10.0 : -10.0)
+                                                  : P->s->speed;
+            break;
+        case JP_TV_THR:
+            g = 0.75;
+            break;
+        default:
+            g = 0.0;
+            break;
+        }
+        z[i] = fmin(fmax(g, P->lo[i]), P->hi[i]);
+    }
+}
+
+/* One attempt from z: Newton first if warm, the search, then Newton. */
+static double attempt(struct problem *P, double *z, int warm, int *iters)
+{
+    double rinf = INFINITY;
+    if (warm) {
+        *iters += newton(P, z, &rinf, 12);
+        if (rinf <= TOL)
+            return rinf;
+    }
+    *iters += search(P, z);
+    *iters += newton(P, z, &rinf, 30);
+    return rinf;
+}
+
+static void finish(struct problem *P, const double *z, double rinf, struct jp_trim_result *R)
+{
+    double x[JP_NX], u[JP_NU], r[NMAX];
+    build(P, z, x, u);
+    memcpy(R->x, x, sizeof x);
+    memcpy(R->u, u, sizeof u);
+    residual(P, z, r, R->xdot);
+    R->n_free = P->n;
+    for (int i = 0; i < P->n; i++) {
+        R->free_var[i] = P->var[i];
+    }
+    for (int v = 0; v < JP_TV_N; v++)
+        R->value[v] = 0.0;
+    R->value[JP_TV_SPEED] = P->s->kind == JP_TRIM_GENERAL || P->s->kind == JP_TRIM_LEVEL_SPEED
+        ? P->s->speed : 0.0;
+    R->value[JP_TV_THETA] = x[JP_THETA];
+    R->value[JP_TV_PHI] = x[JP_PHI];
+    R->value[JP_TV_XI] = u[JP_XI];
+    R->value[JP_TV_ETA] = u[JP_ETA];
+    R->value[JP_TV_ZETA] = u[JP_ZETA];
+    R->value[JP_TV_THR] = u[JP_THR];
+    for (int i = 0; i < P->n; i++)
+        R->value[P->var[i]] = z[i];
+
+    /* every residual acceleration, the lateral ones of a level trim too,
+     * and the engine */
+    double worst = 0.0;
+    int wi = JP_U;
+    for (int i = JP_U; i <= JP_R; i++)
+        if (fabs(R->xdot[i]) > worst) {
+            worst = fabs(R->xdot[i]);
+            wi = i;
+        }
+    if (fabs(R->xdot[JP_PE]) > worst) {
+        worst = fabs(R->xdot[JP_PE]);
+        wi = JP_PE;
+    }
+    R->residual = worst;
+    R->saturated_var = -1;
+    R->saturated_side = 0;
+    (void)rinf;
+    if (worst <= TOL) {
+        R->status = JP_TRIM_CONVERGED;
+        snprintf(R->reason, sizeof R->reason, "converged: largest residual %.2g (%s_dot)", worst,
+                 jp_state_name(wi));
+        return;
+    }
+    if (P->bad && worst >= 1e5) {
+        R->status = JP_TRIM_NOT_CONVERGED;
+        snprintf(R->reason, sizeof R->reason,
+                 "the search left the model's valid range (e.g. theta at 90 deg)");
+        return;
+    }
+    /* which free variables sit on a bound */
+    int thr_hi = -1, vane = -1, other = -1, side[NMAX];
+    for (int i = 0; i < P->n; i++) {
+        const double tol = 1e-7 * (P->hi[i] - P->lo[i]);
+        side[i] = z[i] <= P->lo[i] + tol ? -1 : (z[i] >= P->hi[i] - tol ? 1 : 0);
+        if (!side[i])
+            continue;
+        const int v = P->var[i];
+        if (v == JP_TV_THR)
+            thr_hi = i;
+        else if (v >= JP_TV_XI && v <= JP_TV_ZETA)
+            vane = vane < 0 ? i : vane;
+        else
+            other = other < 0 ? i : other;
+    }
+    const int at = thr_hi >= 0 ? thr_hi : (vane >= 0 ? vane : other);
+    if (at < 0) {
+        R->status = JP_TRIM_NOT_CONVERGED;
+        snprintf(R->reason, sizeof R->reason,
+                 "not converged: the search stopped away from every bound with residual "
+                 "%.3g (%s_dot)", worst, jp_state_name(wi));
+        return;
+    }
+    const int v = P->var[at];
+    R->saturated_var = v;
+    R->saturated_side = side[at];
+    const char *bound = side[at] > 0 ? "upper" : "lower";
+    const double isdeg = (v == JP_TV_SPEED || v == JP_TV_THR) ? 1.0 : 1.0 / DEG;
+    const char *unit = v == JP_TV_SPEED ? " m/s" : (v == JP_TV_THR ? "" : " deg");
+    if (v == JP_TV_THR && side[at] > 0) {
+        R->status = JP_TRIM_INFEASIBLE;
+        snprintf(R->reason, sizeof R->reason,
+                 "infeasible: needs more power than the engine has (throttle at 100 %%, "
+                 "residual %.3g m/s^2 in %s_dot)", worst, jp_state_name(wi));
+    } else if (v == JP_TV_THR) {
+        R->status = JP_TRIM_INFEASIBLE;
+        snprintf(R->reason, sizeof R->reason,
+                 "infeasible: needs less than zero thrust (throttle at 0, residual %.3g in "
+                 "%s_dot)", worst, jp_state_name(wi));
+    } else if (v >= JP_TV_XI && v <= JP_TV_ZETA) {
+        R->status = JP_TRIM_SATURATED;
+        snprintf(R->reason, sizeof R->reason,
+                 "saturated: %s at its %s bound %.4g%s, residual %.3g left in %s_dot",
+                 var_names[v], bound, (side[at] > 0 ? P->hi[at] : P->lo[at]) * isdeg, unit,
+                 worst, jp_state_name(wi));
+    } else {
+        R->status = JP_TRIM_INFEASIBLE;
+        snprintf(R->reason, sizeof R->reason,
+                 "infeasible: no trim with %s within [%.4g, %.4g]%s (at the %s bound, "
+                 "residual %.3g in %s_dot)", var_names[v], P->lo[at] * isdeg, P->hi[at] * isdeg,
+                 unit, bound, worst, jp_state_name(wi));
+    }
+}
+
+static int run(const struct jp_model *m, const struct jp_opspec *spec, const double *z0,
+               int warm, struct jp_trim_result *R)
+{
+    memset(R, 0, sizeof *R);
+    struct problem P;
+    const int st = setup(&P, m, spec);
+    if (st != 0) {
+        R->status = JP_TRIM_EINVAL;
+        R->saturated_var = -1;
+        if (st == -1)
+            snprintf(R->reason, sizeof R->reason, "invalid trim kind %d", (int)spec->kind);
+        else
+            snprintf(R->reason, sizeof R->reason, "invalid bounds of %s: expected lo < hi",
+                     var_names[P.var[-2 - st]]);
+        return R->status;
+    }
+    double z[NMAX] = {0}, best[NMAX];
+    int iters = 0;
+    for (int i = 0; i < P.n; i++)
+        z[i] = z0 ? fmin(fmax(z0[i], P.lo[i]), P.hi[i]) : 0.0;
+    if (!z0)
+        default_guess(&P, z);
+    double rinf = attempt(&P, z, warm, &iters);
+    memcpy(best, z, sizeof z);
+    double rbest = rinf;
+    if (rinf > TOL && z0) {
+        /* not found from the given start: the answer must not depend on
+         * it, so also try the fixed cold guess and keep the better */
+        default_guess(&P, z);
+        rinf = attempt(&P, z, 0, &iters);
+        if (rinf < rbest) {
+            rbest = rinf;
+            memcpy(best, z, sizeof z);
+        }
+    }
+    finish(&P, best, rbest, R);
+    R->iterations = iters;
+    R->fevals = P.fevals;
+    return R->status;
+}
+
+int jp_trim(const struct jp_model *m, const struct jp_opspec *spec,
+            const struct jp_trim_result *start, struct jp_trim_result *result)
+{
+    if (!start)
+        return run(m, spec, NULL, 0, result);
+    struct problem P;
+    double z0[NMAX] = {0};
+    if (setup(&P, m, spec) != 0)
+        return run(m, spec, NULL, 0, result);
+    for (int i = 0; i < P.n; i++)
+        z0[i] = start->value[P.var[i]];
+    return run(m, spec, z0, 1, result);
+}
+
+int jp_trim_from(const struct jp_model *m, const struct jp_opspec *spec,
+                 const double guess[JP_TV_N], struct jp_trim_result *result)
+{
+    struct problem P;
+    double z0[NMAX] = {0};
+    if (setup(&P, m, spec) != 0)
+        return run(m, spec, NULL, 0, result);
+    for (int i = 0; i < P.n; i++)
+        z0[i] = guess[P.var[i]];
+    return run(m, spec, z0, 0, result);
+}

@@ -1,2 +1,8 @@
 bench_f = executable('bench_f', 'bench_f.c', dependencies: [jetpack_dep])
 benchmark('f', bench_f, suite: 'bench', timeout: 300)
+bench_trim = executable('bench_trim', 'bench_trim.c', dependencies: [jetpack_dep])
+benchmark('trim', bench_trim, suite: 'bench', timeout: 300)
+if get_option('apps')
+  benchmark('jp-trim-process', find_program('sh'),
+    args: [files('process.sh'), '20', jp_trim, '--pitch', '0:30:1'], suite: 'bench')
+endif

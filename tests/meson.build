@@ -13,3 +13,4 @@ test('bad-aircraft', sh,
 test('eval-stdin', sh,
   args: [files('eval_stdin.sh'), jp_eval, aircraft_src_dir / 'p11.ini'],
   suite: 'apps')
+test('trim-app', sh, args: [files('trim_app.sh'), jp_trim], suite: 'apps')

@@ -1,0 +1,52 @@
+#!/bin/sh
+# jp-trim as a user meets it: the columns, the exit status with failed
+# points, infeasible points printed without trim numbers, atomic -o.
+# Usage: trim_app.sh JP_TRIM
+trim=$1
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*" >&2; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+"$trim" --format csv > "$tmp/p11.csv" 2> "$tmp/err" && ok || bad "p11 fig12 run failed: $(cat "$tmp/err")"
+head -n 1 "$tmp/p11.csv" | grep -qx "pitch_down_deg,airspeed_mps,eta_deg,throttle,thrust_per_duct_N,engine_power_kW,mass_flow_kgps,cp_height_m,residual,status,reason" \
+    && ok || bad "header: $(head -n 1 "$tmp/p11.csv")"
+[ "$(wc -l < "$tmp/p11.csv")" -eq 32 ] && ok || bad "expected 31 points"
+[ "$(grep -c ',converged,' "$tmp/p11.csv")" -eq 31 ] && ok || bad "not all converged"
+
+# saturated points: exit 1 without --keep-going, 0 with; still printed
+st=0; "$trim" --aircraft p11-original --format csv > "$tmp/orig.csv" 2> "$tmp/err" || st=$?
+[ "$st" -eq 1 ] && ok || bad "p11-original: exit $st, expected 1"
+grep -q "did not trim" "$tmp/err" && ok || bad "no summary on stderr"
+grep '^30,' "$tmp/orig.csv" | grep -q ',saturated,"saturated: eta at its upper bound 30 deg' && ok \
+    || bad "the 30 deg point is not printed as saturated: $(grep '^30,' "$tmp/orig.csv")"
+# the numbers of a saturated point are blank, not a trim
+grep '^30,' "$tmp/orig.csv" | grep -q '^30,,,,,,,,' && ok || bad "numbers printed for a saturated point"
+"$trim" --aircraft p11-original --keep-going > /dev/null 2>&1 && ok || bad "--keep-going exit non-zero"
+
+# infeasible: a 20 m/s climb
+st=0; "$trim" --climb 20 --format json > "$tmp/climb.json" 2>/dev/null || st=$?
+[ "$st" -eq 1 ] && ok || bad "20 m/s climb: exit $st"
+grep -q '"status": "infeasible"' "$tmp/climb.json" && grep -q 'more power than the engine has' "$tmp/climb.json" \
+    && grep -q '"throttle": null' "$tmp/climb.json" && ok || bad "infeasible json: $(cat "$tmp/climb.json")"
+
+# general columns
+"$trim" --wind 0,-5,0 --format csv | head -n 1 | grep -q ',status,phi_deg,xi_deg,zeta_deg,reason$' && ok || bad "general columns"
+
+# -o: atomic; nothing left behind on failure
+"$trim" --speed 0:10:5 -o "$tmp/out.csv" --format csv && [ "$(wc -l < "$tmp/out.csv")" -eq 4 ] && ok || bad "-o"
+st=0; "$trim" --speed 0:10:5 -o "$tmp/nodir/out.csv" 2>/dev/null || st=$?
+[ "$st" -ne 0 ] && ok || bad "-o into a missing directory succeeded"
+[ -z "$(ls "$tmp" | grep '\.tmp\.')" ] && ok || bad "temporary file left behind"
+
+# bad options
+st=0; "$trim" --pitch 0:30 2> "$tmp/err" >/dev/null || st=$?
+[ "$st" -eq 2 ] && grep -q "expected A:B:STEP" "$tmp/err" && ok || bad "bad range: $(cat "$tmp/err")"
+st=0; "$trim" --pitch 0:30:1 --speed 3 2> "$tmp/err" >/dev/null || st=$?
+[ "$st" -eq 2 ] && ok || bad "--pitch with --speed accepted"
+st=0; "$trim" --wind 1,2 2> "$tmp/err" >/dev/null || st=$?
+[ "$st" -eq 2 ] && grep -q "expected 3 comma-separated numbers" "$tmp/err" && ok || bad "--wind 1,2: $(cat "$tmp/err")"
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

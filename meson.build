@@ -2,7 +2,7 @@ project('jetpack', 'c',
   version: '0.1.0',
   license: 'MIT',
   meson_version: '>= 1.0.0',
-  default_options: ['c_std=c11', 'warning_level=3', 'buildtype=debugoptimized'])
+  default_options: ['c_std=c11', 'warning_level=3', 'buildtype=release'])
 
 cc = meson.get_compiler('c')
 m_dep = cc.find_library('m', required: false)

@@ -93,9 +93,9 @@ int jp_duct_momentum(double rho, double Ar, double eps, double Pd, double V1,
         const double disc = s * s - 4.0 * q;
         if (disc >= -1e-12 * s * s) {
             const double t1 = 0.5 * (s + copysign(sqrt(fmax(disc, 0.0)), s));
-            cand[nc++] = polish(a, b, c, t1);
+            cand[nc++] = t1;
             if (t1 != 0.0)
-                cand[nc++] = polish(a, b, c, q / t1);
+                cand[nc++] = q / t1;
         }
     }
     /* ascending */
@@ -109,11 +109,15 @@ int jp_duct_momentum(double rho, double Ar, double eps, double Pd, double V1,
     const double scale = cbrt(fabs(c)) + fabs(b) / (fabs(a) + 1.0) + 1e-300;
     for (int i = 0; i < nc; i++) {
         double T = cand[i];
-        if (T < -1e-12 * scale)
+        if (T < -1e-9 * scale)
             continue;
+        /* a root of the squared equation; the physical one satisfies the
+         * unsquared (13).  The deflated roots are good to ~1e-12 here, and
+         * only the chosen one is polished. */
+        if (T != R)
+            T = polish(a, b, c, T);
         if (T < 0.0)
             T = 0.0;
-        /* a root of the squared equation; accept one of the unsquared (13) */
         const double res = jp_duct_power(rho, Ar, eps, T, V1) - Pd;
         if (fabs(res) <= 1e-8 * Pd && Pd - 0.75 * T * V1 >= -1e-12 * Pd) {
             flow_from_thrust(rho, Ar, eps, T, V1, out);

@@ -1,6 +1,7 @@
 /* The model f(x, u) against closed forms and invariances: hover, free fall,
  * yaw and position invariance, mirror symmetry, vane signs, gyro, gear,
  * the breakdown, the CP height, and invalid input. */
+#include <pthread.h>
 #include <string.h>
 
 #include "check.h"
@@ -377,6 +378,52 @@ static void invalid_input(void)
     jp_model_free(m);
 }
 
+/* One model shared by threads gives the same bits as serial evaluation. */
+#define NTHREAD 4
+#define NPOINT 2000
+struct tjob {
+    const struct jp_model *m;
+    const double (*x)[JP_NX];
+    const double (*u)[JP_NU];
+    double (*out)[JP_NX];
+};
+
+static void *tworker(void *arg)
+{
+    struct tjob *j = arg;
+    for (int k = 0; k < NPOINT; k++)
+        jp_f(j->m, j->x[k], j->u[k], j->out[k], NULL);
+    return NULL;
+}
+
+static void threads(void)
+{
+    struct jp_params p = check_params("p11");
+    p.local_velocity = 1;
+    p.wind[1] = 2.0;
+    struct jp_model *m = jp_model_new(&p, NULL, 0);
+    static double x[NPOINT][JP_NX], u[NPOINT][JP_NU], serial[NPOINT][JP_NX];
+    static double par[NTHREAD][NPOINT][JP_NX];
+    unsigned long long seed = 31337;
+    for (int k = 0; k < NPOINT; k++) {
+        random_state(&seed, x[k], u[k], k % 5 == 0);
+        jp_f(m, x[k], u[k], serial[k], NULL);
+    }
+    pthread_t th[NTHREAD];
+    struct tjob jobs[NTHREAD];
+    for (int i = 0; i < NTHREAD; i++) {
+        jobs[i] = (struct tjob){m, (const double(*)[JP_NX])x, (const double(*)[JP_NU])u, par[i]};
+        pthread_create(&th[i], NULL, tworker, &jobs[i]);
+    }
+    for (int i = 0; i < NTHREAD; i++)
+        pthread_join(th[i], NULL);
+    int same = 1;
+    for (int i = 0; i < NTHREAD; i++)
+        same &= memcmp(par[i], serial, sizeof serial) == 0;
+    CHECK(same, "threads sharing a model gave different bits");
+    jp_model_free(m);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -391,5 +438,6 @@ int main(void)
     breakdown_sums();
     cp_height();
     invalid_input();
+    threads();
     return check_done("test_model");
 }

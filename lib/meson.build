@@ -12,9 +12,11 @@ jetpack_sources = files(
   'params.c',        # parameter table, named access, validation
   'aircraft.c',      # INI aircraft files
   'trim.c',          # analysis: steady-flight trim (NLopt + Newton)
+  'linear.c',        # analysis: finite-difference linearisation
+  'modes.c',         # analysis: eigenvalues, modes, names (LAPACKE)
 )
 
-jetpack_deps = [gsl_dep, inih_dep, nlopt_dep, m_dep]
+jetpack_deps = [gsl_dep, inih_dep, nlopt_dep, lapacke_dep, m_dep]
 
 libjetpack = library('jetpack', jetpack_sources,
   include_directories: inc,
@@ -34,4 +36,4 @@ pkg.generate(libjetpack,
   name: 'jetpack',
   filebase: 'jetpack',
   description: 'Twin ducted-fan VTOL jetpack flight-dynamics model',
-  requires_private: ['gsl', 'inih', 'nlopt'])
+  requires_private: ['gsl', 'inih', 'nlopt', 'lapacke'])

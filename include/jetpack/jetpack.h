@@ -8,5 +8,7 @@
 #include "jetpack/aircraft.h"
 #include "jetpack/duct.h"
 #include "jetpack/trim.h"
+#include "jetpack/linear.h"
+#include "jetpack/modes.h"
 
 #endif

@@ -1,2 +1,2 @@
-install_headers('jetpack.h', 'export.h', 'model.h', 'params.h', 'aircraft.h', 'duct.h', 'trim.h',
+install_headers('jetpack.h', 'export.h', 'model.h', 'params.h', 'aircraft.h', 'duct.h', 'trim.h', 'linear.h', 'modes.h',
   subdir: 'jetpack')

@@ -1,0 +1,81 @@
+/* Modal analysis: eigenvalues and eigenvectors (LAPACKE dgeev), the
+ * damp-style table of each mode, participation factors, dominant states, a
+ * name from them, and names carried across speeds by eigenvector matching.
+ */
+#ifndef JETPACK_MODES_H
+#define JETPACK_MODES_H
+
+#include "jetpack/export.h"
+#include "jetpack/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define JP_MODES_MAXN 16
+
+/* Eigenvalues of the n x n row-major matrix A (n <= JP_MODES_MAXN), with
+ * right (VR) and left (VL) eigenvectors in LAPACK's packing: for a complex
+ * pair j, j+1 the columns j and j+1 hold the real and imaginary parts of
+ * the vector of wr[j] + i wi[j] (wi[j] > 0).  VR, VL may be NULL.  Returns
+ * 0, or LAPACK's info. */
+JP_API int jp_eig(int n, const double *A, double *wr, double *wi, double *VR, double *VL);
+
+/* The damp-style numbers of one eigenvalue, as MATLAB's damp: damping
+ * -cos(angle(lambda)) (1 for a stable real root, -1 for an unstable one
+ * or for 0), natural frequency |lambda|, damped frequency |im|, period
+ * 2 pi / |im| (inf if real), time constant -1 / re (negative if unstable,
+ * inf if re = 0), time to half amplitude ln 2 / -re (inf unless re < 0),
+ * time to double ln 2 / re (inf unless re > 0). */
+struct jp_damp {
+    double damping, wn, wd, period, tau, t_half, t_double;
+};
+JP_API void jp_damp(double re, double im, struct jp_damp *d);
+
+struct jp_mode {
+    double re, im;                     /* eigenvalue; im >= 0 (one per pair) */
+    struct jp_damp d;
+    double participation[JP_MODES_MAXN]; /* per state, summing to 1 */
+    int n_dominant;
+    int dominant[4];                   /* state positions, largest first */
+    double vre[JP_MODES_MAXN], vim[JP_MODES_MAXN]; /* right vector, scaled, unit norm */
+    int id;                            /* tracking identity across points */
+    char name[48];
+};
+
+struct jp_modes {
+    int n;                        /* states */
+    int state[JP_MODES_MAXN];     /* their indices in the model's state vector */
+    int n_modes;                  /* one per real root or complex pair */
+    struct jp_mode mode[JP_MODES_MAXN];
+};
+
+/* Modes of the n x n row-major A over the given states (indices into the
+ * model's state vector, for names), eigenvectors scaled by size[] (the
+ * characteristic size of each state, for comparable units).  Modes are
+ * sorted by real part, largest (least stable) first, and named from their
+ * dominant states.  Returns 0 or LAPACK's info. */
+JP_API int jp_modes_compute(int n, const double *A, const int *state, const double *size,
+                            struct jp_modes *out);
+
+/* The name the rules give a mode from its dominant states: "heave
+ * subsidence", "engine lag", "pitch oscillation", "roll oscillation", "yaw
+ * mode", "pitch-roll gyroscopic coupling", "speed subsidence", ... or an
+ * honest generic name ("real mode (u, theta)"). */
+JP_API void jp_mode_name(const struct jp_modes *ms, const struct jp_mode *m, char *out,
+                         size_t n);
+
+/* Modal assurance criterion |a^H b|^2 / (|a|^2 |b|^2) of two modes' vectors:
+ * 1 for the same shape, 0 for orthogonal. */
+JP_API double jp_mode_mac(const struct jp_mode *a, const struct jp_mode *b, int n);
+
+/* Carries names and ids from prev (a neighbouring point) to cur by the
+ * best eigenvector matches; a mode without a good match (MAC < 0.5) keeps
+ * its rule name and gets a new id (from *next_id). */
+JP_API void jp_modes_track(const struct jp_modes *prev, struct jp_modes *cur, int *next_id);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,260 @@
+/* Modal analysis; see modes.h. */
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <lapacke.h>
+
+#include "jetpack/modes.h"
+
+int jp_eig(int n, const double *A, double *wr, double *wi, double *VR, double *VL)
+{
+    if (n < 1 || n > JP_MODES_MAXN)
+        return -1;
+    double a[JP_MODES_MAXN * JP_MODES_MAXN], vr[JP_MODES_MAXN * JP_MODES_MAXN],
+        vl[JP_MODES_MAXN * JP_MODES_MAXN];
+    memcpy(a, A, sizeof(double) * (size_t)(n * n));
+    const lapack_int info = LAPACKE_dgeev(LAPACK_ROW_MAJOR, VL ? 'V' : 'N', VR ? 'V' : 'N', n, a,
+                                          n, wr, wi, vl, n, vr, n);
+    if (info != 0)
+        return (int)info;
+    if (VR)
+        memcpy(VR, vr, sizeof(double) * (size_t)(n * n));
+    if (VL)
+        memcpy(VL, vl, sizeof(double) * (size_t)(n * n));
+    return 0;
+}
+
+void jp_damp(double re, double im, struct jp_damp *d)
+{
+    const double wn = hypot(re, im);
+    d->wn = wn;
+    d->damping = wn > 0.0 ? -re / wn : -1.0;
+    d->wd = fabs(im);
+    d->period = d->wd > 0.0 ? 2.0 * M_PI / d->wd : INFINITY;
+    d->tau = re != 0.0 ? -1.0 / re : INFINITY;
+    d->t_half = re < 0.0 ? M_LN2 / -re : INFINITY;
+    d->t_double = re > 0.0 ? M_LN2 / re : INFINITY;
+}
+
+/* column j of a packed eigenvector matrix as complex vector */
+static void vec(int n, const double *V, const double *wi, int j, double complex *v)
+{
+    for (int k = 0; k < n; k++) {
+        if (wi[j] > 0.0)
+            v[k] = V[k * n + j] + I * V[k * n + j + 1];
+        else
+            v[k] = V[k * n + j];
+    }
+}
+
+static int is_long(int s)
+{
+    return s == JP_U || s == JP_W || s == JP_Q || s == JP_THETA || s == JP_PE;
+}
+
+static int is_lat(int s) { return s == JP_V || s == JP_P || s == JP_R || s == JP_PHI; }
+
+void jp_mode_name(const struct jp_modes *ms, const struct jp_mode *m, char *out, size_t n)
+{
+    double plong = 0.0, plat = 0.0;
+    int pitchy = 0, rolly = 0;
+    for (int k = 0; k < ms->n; k++) {
+        const int s = ms->state[k];
+        if (is_long(s))
+            plong += m->participation[k];
+        if (is_lat(s))
+            plat += m->participation[k];
+    }
+    for (int k = 0; k < m->n_dominant; k++) {
+        const int s = ms->state[m->dominant[k]];
+        pitchy |= s == JP_Q || s == JP_THETA;
+        rolly |= s == JP_P || s == JP_PHI;
+    }
+    const int top = m->n_dominant ? ms->state[m->dominant[0]] : -1;
+    const int osc = m->im > 0.0;
+    const int stable = m->re < 0.0;
+    if (plong > 0.25 && plat > 0.25 && pitchy && rolly) {
+        snprintf(out, n, "pitch-roll gyroscopic coupling");
+        return;
+    }
+    if (osc) {
+        if (plong >= plat && (pitchy || top == JP_U)) {
+            snprintf(out, n, "pitch oscillation");
+            return;
+        }
+        if (plat > plong && (rolly || top == JP_V)) {
+            snprintf(out, n, "roll oscillation");
+            return;
+        }
+        if (top == JP_R) {
+            snprintf(out, n, "yaw oscillation");
+            return;
+        }
+    } else {
+        switch (top) {
+        case JP_PE: snprintf(out, n, "engine lag"); return;
+        case JP_W: snprintf(out, n, stable ? "heave subsidence" : "heave divergence"); return;
+        case JP_U: snprintf(out, n, stable ? "speed subsidence" : "speed divergence"); return;
+        case JP_R: snprintf(out, n, "yaw mode"); return;
+        case JP_Q:
+        case JP_THETA: snprintf(out, n, stable ? "pitch subsidence" : "pitch divergence"); return;
+        case JP_P:
+        case JP_PHI:
+        case JP_V: snprintf(out, n, stable ? "roll subsidence" : "roll divergence"); return;
+        default: break;
+        }
+    }
+    /* an honest generic name */
+    size_t used = (size_t)snprintf(out, n, "%s mode (", osc ? "oscillatory" : "real");
+    for (int k = 0; k < m->n_dominant && used < n; k++)
+        used += (size_t)snprintf(out + used, n - used, "%s%s", k ? ", " : "",
+                                 jp_state_name(ms->state[m->dominant[k]]));
+    if (used < n)
+        snprintf(out + used, n - used, ")");
+}
+
+int jp_modes_compute(int n, const double *A, const int *state, const double *size,
+                     struct jp_modes *out)
+{
+    memset(out, 0, sizeof *out);
+    double wr[JP_MODES_MAXN], wi[JP_MODES_MAXN], VR[JP_MODES_MAXN * JP_MODES_MAXN],
+        VL[JP_MODES_MAXN * JP_MODES_MAXN];
+    const int info = jp_eig(n, A, wr, wi, VR, VL);
+    if (info)
+        return info;
+    out->n = n;
+    memcpy(out->state, state, sizeof(int) * (size_t)n);
+    int nm = 0;
+    for (int j = 0; j < n; j++) {
+        if (wi[j] < 0.0)
+            continue; /* the conjugate of the previous column */
+        struct jp_mode *m = &out->mode[nm++];
+        m->re = wr[j];
+        m->im = wi[j];
+        jp_damp(m->re, m->im, &m->d);
+        double complex r[JP_MODES_MAXN], l[JP_MODES_MAXN];
+        vec(n, VR, wi, j, r);
+        vec(n, VL, wi, j, l);
+        /* participation |l_k^* r_k|, normalised to sum 1 (scale-free) */
+        double sum = 0.0;
+        for (int k = 0; k < n; k++) {
+            m->participation[k] = cabs(conj(l[k]) * r[k]);
+            sum += m->participation[k];
+        }
+        for (int k = 0; k < n; k++)
+            m->participation[k] = sum > 0.0 ? m->participation[k] / sum : 0.0;
+        /* dominant: participation at least 0.1, largest first, at most 4 */
+        int order[JP_MODES_MAXN];
+        for (int k = 0; k < n; k++)
+            order[k] = k;
+        for (int a = 0; a < n; a++)
+            for (int b = a + 1; b < n; b++)
+                if (m->participation[order[b]] > m->participation[order[a]]) {
+                    const int t = order[a];
+                    order[a] = order[b];
+                    order[b] = t;
+                }
+        m->n_dominant = 0;
+        for (int k = 0; k < n && m->n_dominant < 4; k++)
+            if (m->participation[order[k]] >= 0.1 || k == 0)
+                m->dominant[m->n_dominant++] = order[k];
+        /* the right vector in comparable units, unit norm */
+        double nrm = 0.0;
+        for (int k = 0; k < n; k++) {
+            const double complex v = r[k] / size[k];
+            m->vre[k] = creal(v);
+            m->vim[k] = cimag(v);
+            nrm += creal(v) * creal(v) + cimag(v) * cimag(v);
+        }
+        nrm = sqrt(nrm);
+        for (int k = 0; k < n; k++) {
+            m->vre[k] /= nrm;
+            m->vim[k] /= nrm;
+        }
+        m->id = -1;
+    }
+    out->n_modes = nm;
+    /* least stable first; ties (pairs) by frequency */
+    for (int a = 0; a < nm; a++)
+        for (int b = a + 1; b < nm; b++)
+            if (out->mode[b].re > out->mode[a].re
+                || (out->mode[b].re == out->mode[a].re && out->mode[b].im > out->mode[a].im)) {
+                const struct jp_mode t = out->mode[a];
+                out->mode[a] = out->mode[b];
+                out->mode[b] = t;
+            }
+    for (int k = 0; k < nm; k++)
+        jp_mode_name(out, &out->mode[k], out->mode[k].name, sizeof out->mode[k].name);
+    return 0;
+}
+
+double jp_mode_mac(const struct jp_mode *a, const struct jp_mode *b, int n)
+{
+    double complex s = 0.0;
+    double na = 0.0, nb = 0.0;
+    for (int k = 0; k < n; k++) {
+        const double complex va = a->vre[k] + I * a->vim[k];
+        const double complex vb = b->vre[k] + I * b->vim[k];
+        s += conj(va) * vb;
+        na += creal(conj(va) * va);
+        nb += creal(conj(vb) * vb);
+    }
+    /* a complex vector and its conjugate describe the same mode: compare
+     * with both and keep the better */
+    double complex s2 = 0.0;
+    for (int k = 0; k < n; k++) {
+        const double complex va = a->vre[k] - I * a->vim[k];
+        const double complex vb = b->vre[k] + I * b->vim[k];
+        s2 += conj(va) * vb;
+    }
+    const double m1 = creal(s * conj(s)), m2 = creal(s2 * conj(s2));
+    return (m1 > m2 ? m1 : m2) / (na * nb);
+}
+
+void jp_modes_track(const struct jp_modes *prev, struct jp_modes *cur, int *next_id)
+{
+    const int np = prev ? prev->n_modes : 0, nc = cur->n_modes;
+    int taken_p[JP_MODES_MAXN] = {0}, done_c[JP_MODES_MAXN] = {0};
+    double mac[JP_MODES_MAXN][JP_MODES_MAXN];
+    for (int i = 0; i < nc; i++)
+        for (int j = 0; j < np; j++)
+            mac[i][j] = jp_mode_mac(&cur->mode[i], &prev->mode[j], cur->n);
+    /* greedy: the best remaining pair first */
+    for (;;) {
+        double best = 0.5;
+        int bi = -1, bj = -1;
+        for (int i = 0; i < nc; i++)
+            for (int j = 0; j < np; j++)
+                if (!done_c[i] && !taken_p[j] && mac[i][j] > best) {
+                    best = mac[i][j];
+                    bi = i;
+                    bj = j;
+                }
+        if (bi < 0)
+            break;
+        done_c[bi] = taken_p[bj] = 1;
+        cur->mode[bi].id = prev->mode[bj].id;
+        snprintf(cur->mode[bi].name, sizeof cur->mode[bi].name, "%s", prev->mode[bj].name);
+    }
+    /* the rest: a pair that split into two real roots shares the name of
+     * its best match; anything else is new */
+    for (int i = 0; i < nc; i++) {
+        if (done_c[i])
+            continue;
+        int bj = -1;
+        double best = 0.5;
+        for (int j = 0; j < np; j++)
+            if (mac[i][j] > best) {
+                best = mac[i][j];
+                bj = j;
+            }
+        if (bj >= 0) {
+            snprintf(cur->mode[i].name, sizeof cur->mode[i].name, "%s", prev->mode[bj].name);
+            cur->mode[i].id = prev->mode[bj].id;
+        } else {
+            cur->mode[i].id = (*next_id)++;
+        }
+    }
+}

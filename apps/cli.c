@@ -335,6 +335,13 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
 
 /* atomic output ------------------------------------------------------- */
 
+FILE *out_open_path(struct out *o, const struct cli *c, const char *path)
+{
+    struct cli tmp = *c;
+    tmp.output = path;
+    return out_open(o, &tmp);
+}
+
 FILE *out_open(struct out *o, const struct cli *c)
 {
     o->target = c->output;

@@ -72,6 +72,8 @@ struct out {
     const char *target;
 };
 FILE *out_open(struct out *o, const struct cli *c);
+/* The same for a named file (the target path must outlive o). */
+FILE *out_open_path(struct out *o, const struct cli *c, const char *path);
 int out_commit(struct out *o, const struct cli *c);
 void out_abort(struct out *o);
 

@@ -14,6 +14,8 @@ jetpack_sources = files(
   'trim.c',          # analysis: steady-flight trim (NLopt + Newton)
   'linear.c',        # analysis: finite-difference linearisation
   'modes.c',         # analysis: eigenvalues, modes, names (LAPACKE)
+  'derivatives.c',   # analysis: the stability and control derivative table
+  'envelope.c',      # analysis: trims, linearisations, tracked modes along a curve
 )
 
 jetpack_deps = [gsl_dep, inih_dep, nlopt_dep, lapacke_dep, m_dep]

@@ -75,8 +75,22 @@ void jp_mode_name(const struct jp_modes *ms, const struct jp_mode *m, char *out,
     const int top = m->n_dominant ? ms->state[m->dominant[0]] : -1;
     const int osc = m->im > 0.0;
     const int stable = m->re < 0.0;
-    if (plong > 0.25 && plat > 0.25 && pitchy && rolly) {
+    double pp = 0.0, pq = 0.0;
+    for (int k = 0; k < ms->n; k++) {
+        if (ms->state[k] == JP_P)
+            pp = m->participation[k];
+        if (ms->state[k] == JP_Q)
+            pq = m->participation[k];
+    }
+    /* the rotor's nutation: both rates, exchanged by the gyro */
+    if (pp >= 0.2 && pq >= 0.2) {
         snprintf(out, n, "pitch-roll gyroscopic coupling");
+        return;
+    }
+    /* the pitch and roll modes of a nearly symmetric hover, mixed by it */
+    if (plong > 0.3 && plat > 0.3 && pitchy + rolly > 0) {
+        snprintf(out, n, "coupled pitch-roll %s",
+                 osc ? "oscillation" : (stable ? "subsidence" : "divergence"));
         return;
     }
     if (osc) {
@@ -131,8 +145,9 @@ int jp_modes_compute(int n, const double *A, const int *state, const double *siz
         if (wi[j] < 0.0)
             continue; /* the conjugate of the previous column */
         struct jp_mode *m = &out->mode[nm++];
-        m->re = wr[j];
-        m->im = wi[j];
+        /* below the finite-difference noise of A a root is neutral */
+        m->re = fabs(wr[j]) < JP_MODES_ZERO ? 0.0 : wr[j];
+        m->im = fabs(wi[j]) < JP_MODES_ZERO ? 0.0 : wi[j];
         jp_damp(m->re, m->im, &m->d);
         double complex r[JP_MODES_MAXN], l[JP_MODES_MAXN];
         vec(n, VR, wi, j, r);
@@ -185,8 +200,10 @@ int jp_modes_compute(int n, const double *A, const int *state, const double *siz
                 out->mode[a] = out->mode[b];
                 out->mode[b] = t;
             }
-    for (int k = 0; k < nm; k++)
-        jp_mode_name(out, &out->mode[k], out->mode[k].name, sizeof out->mode[k].name);
+    for (int k = 0; k < nm; k++) {
+        jp_mode_name(out, &out->mode[k], out->mode[k].rule, sizeof out->mode[k].rule);
+        memcpy(out->mode[k].name, out->mode[k].rule, sizeof out->mode[k].name);
+    }
     return 0;
 }
 

@@ -10,5 +10,7 @@
 #include "jetpack/trim.h"
 #include "jetpack/linear.h"
 #include "jetpack/modes.h"
+#include "jetpack/envelope.h"
+#include "jetpack/derivatives.h"
 
 #endif

@@ -14,6 +14,11 @@ extern "C" {
 
 #define JP_MODES_MAXN 16
 
+/* Real and imaginary parts smaller than this (1/s) are reported as 0: a
+ * neutral root (the yaw mode of the paper's model) comes out of a
+ * finite-difference A as +-1e-8 or so, which is noise, not a divergence. */
+#define JP_MODES_ZERO 1e-7
+
 /* Eigenvalues of the n x n row-major matrix A (n <= JP_MODES_MAXN), with
  * right (VR) and left (VL) eigenvectors in LAPACK's packing: for a complex
  * pair j, j+1 the columns j and j+1 hold the real and imaginary parts of
@@ -40,7 +45,8 @@ struct jp_mode {
     int dominant[4];                   /* state positions, largest first */
     double vre[JP_MODES_MAXN], vim[JP_MODES_MAXN]; /* right vector, scaled, unit norm */
     int id;                            /* tracking identity across points */
-    char name[48];
+    char name[48];                     /* carried along a curve by jp_modes_track */
+    char rule[48];                     /* what the rules call it at this point */
 };
 
 struct jp_modes {

@@ -1,0 +1,40 @@
+/* The speed (or attitude) envelope: trims, linearisations and modes along
+ * a list of operating points, with mode names carried from point to point
+ * by eigenvector matching through intermediate points. */
+#ifndef JETPACK_ENVELOPE_H
+#define JETPACK_ENVELOPE_H
+
+#include "jetpack/export.h"
+#include "jetpack/linear.h"
+#include "jetpack/model.h"
+#include "jetpack/modes.h"
+#include "jetpack/trim.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+struct jp_envelope_point {
+    double value;                 /* the swept value: speed (m/s) or theta (rad) */
+    struct jp_trim_result trim;
+    struct jp_linear lin;         /* the full 13-state linearisation */
+    struct jp_modes modes;        /* of the reduced model */
+    int ok;                       /* trimmed and linearised */
+};
+
+/* For each values[k] (speeds for LEVEL_SPEED and GENERAL specs, theta in
+ * rad for LEVEL_PITCH) trims base with that value (warm-started), linearises
+ * and computes the modes of the reduced model `which`.  Between points it
+ * tracks the modes through intermediate operating points no further than
+ * max_step apart (0: no intermediate points), so that a mode keeps its name
+ * while it changes shape.  A point that does not trim has ok = 0 and
+ * restarts the names.  Returns the number of points that are ok. */
+JP_API int jp_envelope(const struct jp_model *m, const struct jp_opspec *base,
+                       const double *values, int n, double max_step, enum jp_reduced which,
+                       struct jp_envelope_point *out);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

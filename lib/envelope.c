@@ -1,0 +1,81 @@
+/* The envelope: trim, linearise and name modes along a curve; see
+ * envelope.h.  Composes the trim, linear and modes modules. */
+#include <math.h>
+#include <string.h>
+
+#include "jetpack/envelope.h"
+
+static void set_value(struct jp_opspec *s, double v)
+{
+    if (s->kind == JP_TRIM_LEVEL_PITCH || (s->kind == JP_TRIM_GENERAL && s->fix_pitch))
+        s->theta = v;
+    else
+        s->speed = v;
+}
+
+/* One operating point: trim (warm from *last if have), linearise, modes. */
+static int point(const struct jp_model *m, struct jp_opspec *s, double v, enum jp_reduced which,
+                 struct jp_trim_result *last, int *have, struct jp_trim_result *tr,
+                 struct jp_linear *lin, struct jp_modes *ms)
+{
+    set_value(s, v);
+    jp_trim(m, s, *have ? last : NULL, tr);
+    if (tr->status != JP_TRIM_CONVERGED)
+        return 0;
+    *last = *tr;
+    *have = 1;
+    if (jp_linearise(m, tr->x, tr->u, JP_STENCIL_4, NULL, 0, lin) != JP_OK)
+        return 0;
+    double A[JP_NX * JP_NX], xs[JP_NX], us[JP_NU], size[JP_NX];
+    int xi[JP_NX], ui[JP_NU], nu;
+    const int n = jp_reduce(lin, which, A, NULL, &nu);
+    jp_reduced_indices(which, xi, ui, &nu);
+    jp_linear_sizes(m, xs, us);
+    for (int k = 0; k < n; k++)
+        size[k] = xs[xi[k]];
+    return jp_modes_compute(n, A, xi, size, ms) == 0;
+}
+
+int jp_envelope(const struct jp_model *m, const struct jp_opspec *base, const double *values,
+                int n, double max_step, enum jp_reduced which, struct jp_envelope_point *out)
+{
+    struct jp_opspec s = *base;
+    struct jp_trim_result last, tr;
+    struct jp_linear lin;
+    struct jp_modes ms, prev;
+    int have = 0, have_prev = 0, next_id = 0, nok = 0;
+    for (int k = 0; k < n; k++) {
+        /* intermediate points from the previous value, for tracking only */
+        if (k > 0 && have_prev && max_step > 0.0) {
+            const double a = values[k - 1], b = values[k];
+            const int nsub = (int)ceil(fabs(b - a) / max_step - 1e-9);
+            for (int j = 1; j < nsub; j++) {
+                const double v = a + (b - a) * j / nsub;
+                if (!point(m, &s, v, which, &last, &have, &tr, &lin, &ms)) {
+                    have_prev = 0;
+                    break;
+                }
+                jp_modes_track(&prev, &ms, &next_id);
+                prev = ms;
+            }
+        }
+        struct jp_envelope_point *P = &out[k];
+        memset(P, 0, sizeof *P);
+        P->value = values[k];
+        P->ok = point(m, &s, values[k], which, &last, &have, &P->trim, &P->lin, &P->modes);
+        if (!P->ok) {
+            have_prev = 0;
+            continue;
+        }
+        if (have_prev) {
+            jp_modes_track(&prev, &P->modes, &next_id);
+        } else {
+            for (int i = 0; i < P->modes.n_modes; i++)
+                P->modes.mode[i].id = next_id++;
+        }
+        prev = P->modes;
+        have_prev = 1;
+        nok++;
+    }
+    return nok;
+}

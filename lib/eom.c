@@ -96,6 +96,7 @@ int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
         jp_vane_coefficients(m, u[JP_XI + k], &cl[k], &cd[k]);
 
     const double Pd = jp_engine_duct_power(m, x[JP_PE]);
+    struct jp_load duct_total[2];
     for (int d = 0; d < 2; d++) {
         const double *l_d = m->l_duct[d];
         struct jp_duct_info *info = &b->duct[d];
@@ -123,12 +124,18 @@ int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
         jp_load_at(&b->thrust[d], l_d, Ft);
         jp_duct_momentum_drag(l_d, info->V0b, &info->flow, &b->momentum_drag[d]);
         jp_vanes(m, d, info->flow.V4, cl, cd, b->vane[d]);
-        jp_load_add(&total, &b->thrust[d]);
-        jp_load_add(&total, &b->momentum_drag[d]);
-        jp_load_add(&total, &b->cp[d]);
+        /* each duct is summed on its own, then the two are added: in
+         * symmetric flight their moments then cancel exactly, bit for bit,
+         * and the longitudinal and lateral Jacobian blocks decouple exactly */
+        struct jp_load *dt = &duct_total[d];
+        *dt = b->thrust[d];
+        jp_load_add(dt, &b->momentum_drag[d]);
+        jp_load_add(dt, &b->cp[d]);
         for (int k = 0; k < JP_NVANE; k++)
-            jp_load_add(&total, &b->vane[d][k]);
+            jp_load_add(dt, &b->vane[d][k]);
     }
+    total = duct_total[0];
+    jp_load_add(&total, &duct_total[1]);
 
     jp_body_drag(m, V0b, &b->body);
     jp_load_add(&total, &b->body);

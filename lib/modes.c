@@ -12,17 +12,31 @@ int jp_eig(int n, const double *A, double *wr, double *wi, double *VR, double *V
 {
     if (n < 1 || n > JP_MODES_MAXN)
         return -1;
+    /* The row-major A is, read column-major, A^T: its eigenvalues are A's,
+     * and its right and left eigenvectors are the conjugates of A's left
+     * and right ones.  This spares LAPACKE's row-major transposes; with a
+     * workspace here, dgeev allocates nothing. */
+    enum { LWORK = 64 * JP_MODES_MAXN };
     double a[JP_MODES_MAXN * JP_MODES_MAXN], vr[JP_MODES_MAXN * JP_MODES_MAXN],
-        vl[JP_MODES_MAXN * JP_MODES_MAXN];
+        vl[JP_MODES_MAXN * JP_MODES_MAXN], work[LWORK];
     memcpy(a, A, sizeof(double) * (size_t)(n * n));
-    const lapack_int info = LAPACKE_dgeev(LAPACK_ROW_MAJOR, VL ? 'V' : 'N', VR ? 'V' : 'N', n, a,
-                                          n, wr, wi, vl, n, vr, n);
+    const lapack_int info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, VR ? 'V' : 'N', VL ? 'V' : 'N',
+                                               n, a, n, wr, wi, vl, n, vr, n, work, LWORK);
     if (info != 0)
         return (int)info;
-    if (VR)
-        memcpy(VR, vr, sizeof(double) * (size_t)(n * n));
-    if (VL)
-        memcpy(VL, vl, sizeof(double) * (size_t)(n * n));
+    /* vl now holds the conjugates of A's right vectors and vr those of its
+     * left ones (u^H A^T = lambda u^H gives A conj(u) = lambda conj(u)),
+     * column-major: element (k, j) at [j * n + k].  Hand them back
+     * row-major, with the imaginary column of each pair negated. */
+    for (int j = 0; j < n; j++) {
+        const double sgn = j > 0 && wi[j - 1] > 0.0 && wi[j] < 0.0 ? -1.0 : 1.0;
+        for (int k = 0; k < n; k++) {
+            if (VR)
+                VR[k * n + j] = sgn * vl[j * n + k];
+            if (VL)
+                VL[k * n + j] = sgn * vr[j * n + k];
+        }
+    }
     return 0;
 }
 

@@ -1,6 +1,6 @@
 test_args = ['-DJP_TEST_AIRCRAFT_DIR="' + aircraft_src_dir + '"']
 
-foreach t : ['duct', 'model', 'params', 'trim']
+foreach t : ['duct', 'model', 'params', 'trim', 'linear']
   exe = executable('test_' + t, 'test_' + t + '.c',
     c_args: test_args, dependencies: [jetpack_dep, inih_dep, dependency('threads')])
   test(t, exe, suite: 'model')

@@ -1,9 +1,11 @@
 test_args = ['-DJP_TEST_AIRCRAFT_DIR="' + aircraft_src_dir + '"']
 
-foreach t : ['duct', 'model', 'params', 'trim', 'linear']
-  exe = executable('test_' + t, 'test_' + t + '.c',
-    c_args: test_args, dependencies: [jetpack_dep, inih_dep, dependency('threads')])
-  test(t, exe, suite: 'model')
+threads_dep = dependency('threads')
+foreach t : [['duct', 'model'], ['model', 'model'], ['params', 'model'],
+             ['trim', 'analysis'], ['linear', 'analysis']]
+  exe = executable('test_' + t[0], 'test_' + t[0] + '.c',
+    c_args: test_args, dependencies: [jetpack_dep, inih_dep, threads_dep])
+  test(t[0], exe, suite: t[1])
 endforeach
 
 sh = find_program('sh')
@@ -14,3 +16,4 @@ test('eval-stdin', sh,
   args: [files('eval_stdin.sh'), jp_eval, aircraft_src_dir / 'p11.ini'],
   suite: 'apps')
 test('trim-app', sh, args: [files('trim_app.sh'), jp_trim], suite: 'apps')
+test('lin-app', sh, args: [files('lin_app.sh'), jp_lin], suite: 'apps')

@@ -3,6 +3,7 @@
 #   csv = 'trim.csv', title = '...', dmax = 30 (deg), sat = first saturated
 #   attitude (deg) or -1
 set datafile separator ","
+set termoption noenhanced
 set key top left box opaque
 set grid
 set xlabel "Pitch down attitude [deg]"

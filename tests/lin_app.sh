@@ -1,0 +1,49 @@
+#!/bin/sh
+# jp-lin as a user meets it: the per-point files of -o DIR (names, units,
+# A of the right size, the Octave file), the modal and derivative tables,
+# and the errors for reserved or bad options.
+# Usage: lin_app.sh JP_LIN
+lin=$1
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*" >&2; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+"$lin" --speed 0:10:10 --outputs airspeed,nz,theta -o "$tmp/out" > "$tmp/tables.txt" 2> "$tmp/err" && ok \
+    || bad "jp-lin failed: $(cat "$tmp/err")"
+for f in V0.00.json V0.00.m V0.00_A.csv V0.00_B.csv V0.00_C.csv V0.00_D.csv V10.00.json modes.csv derivatives.csv modes.json derivatives.json; do
+    [ -s "$tmp/out/$f" ] && ok || bad "missing $f"
+done
+j="$tmp/out/V10.00.json"
+grep -q '"airspeed_mps": 10' "$j" && grep -q '"pitch_down_deg": ' "$j" && ok || bad "json header"
+grep -q '"states": \["u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "xg", "yg", "zg", "Pe"\]' "$j" && ok || bad "json states"
+grep -q '"inputs": \["xi", "eta", "zeta", "thr"\]' "$j" && ok || bad "json inputs"
+grep -q '"trim": {"status": "converged"' "$j" && ok || bad "json trim"
+# A.csv: a header and 13 rows of 13 values with units
+[ "$(wc -l < "$tmp/out/V10.00_A.csv")" -eq 14 ] && ok || bad "A.csv rows"
+head -n 1 "$tmp/out/V10.00_A.csv" | grep -q '^row,u \[m/s\],v \[m/s\]' && ok || bad "A.csv header: $(head -n 1 "$tmp/out/V10.00_A.csv")"
+[ "$(sed -n 2p "$tmp/out/V10.00_A.csv" | awk -F, '{print NF}')" -eq 14 ] && ok || bad "A.csv columns"
+grep -q "^A = \[" "$tmp/out/V10.00.m" && grep -q "^states = {'u', 'v'" "$tmp/out/V10.00.m" && ok || bad ".m file"
+# the Pe_dot row of A: -1/tau on the diagonal
+sed -n 14p "$tmp/out/V10.00_A.csv" | awk -F, '$1 == "Pe_dot [W/s]" && ($14 + 4 < 1e-8 && $14 + 4 > -1e-8) { f = 1 } END { exit !f }' \
+    && ok || bad "Pe row: $(sed -n 14p "$tmp/out/V10.00_A.csv")"
+# tables: modes with names, derivatives with units
+grep -q "engine lag" "$tmp/tables.txt" && grep -q "heave subsidence" "$tmp/tables.txt" && ok || bad "mode names"
+grep -q "^Xu  *1/s" "$tmp/tables.txt" && grep -q "^M_eta  *1/s^2" "$tmp/tables.txt" && ok || bad "derivative rows"
+# csv on stdout: the modes table
+"$lin" --speed 5 --print modes --format csv | head -n 1 | grep -q '^airspeed_mps,pitch_down_deg,mode,class,re_1ps,im_radps,damping,wn_radps,wd_radps,period_s,tau_s,t_half_s,t_double_s,dominant$' \
+    && ok || bad "modes csv header"
+# the local-velocity option adds roll damping: Lp < 0
+lp=$("$lin" --speed 10 --duct-local-velocity --print derivatives --format csv | awk -F, '$1 == "Lp" { print $3 }')
+awk -v v="$lp" 'BEGIN { exit !(v < -0.01) }' && ok || bad "Lp with --duct-local-velocity: $lp"
+lp0=$("$lin" --speed 10 --print derivatives --format csv | awk -F, '$1 == "Lp" { print $3 }')
+awk -v v="$lp0" 'BEGIN { exit !(v == 0) }' && ok || bad "Lp without: $lp0"
+# reserved and bad options
+st=0; "$lin" --closed-loop rate 2> "$tmp/err" > /dev/null || st=$?
+[ "$st" -eq 2 ] && grep -q "not available yet" "$tmp/err" && ok || bad "--closed-loop: $(cat "$tmp/err")"
+st=0; "$lin" --outputs bogus 2> "$tmp/err" > /dev/null || st=$?
+[ "$st" -eq 2 ] && grep -q "unknown output 'bogus'" "$tmp/err" && ok || bad "--outputs bogus"
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

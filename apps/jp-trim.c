@@ -67,12 +67,14 @@ int main(int argc, char **argv)
         struct jp_opspec s;
         trimcli_spec(&t, m, k, &s);
         jp_trim(m, &s, have_last && !t.cold ? &last : NULL, &r);
-        if (r.status == JP_TRIM_CONVERGED) {
+        /* the next point starts from this one, also from a saturated one
+         * (its bound is then tried first) */
+        if (r.status == JP_TRIM_CONVERGED || r.status == JP_TRIM_SATURATED
+            || r.status == JP_TRIM_INFEASIBLE) {
             last = r;
             have_last = 1;
-        } else {
-            failed++;
         }
+        failed += r.status != JP_TRIM_CONVERGED;
         double v[16];
         const char *tx[16] = {0};
         trimcli_row(m, t.general, t.values[k], &t, &r, v, tx);

@@ -160,47 +160,65 @@ static void clamp(const struct problem *P, double *z)
         z[i] = fmin(fmax(z[i], P->lo[i]), P->hi[i]);
 }
 
-/* Damped Newton on the square system, projected onto the bounds.  Returns
- * the number of iterations; z is updated in place, *rinf is the final
- * largest residual. */
-static int newton(struct problem *P, double *z, double *rinf, int maxit)
+/* Damped Newton on a square subsystem: the m free variables vi[] (indices
+ * into z) against the m residuals ri[] (indices into the residual vector),
+ * projected onto the bounds; the other variables stay as they are.
+ * Returns the iterations; z is updated in place, *rinf is the largest of
+ * the m residuals at the end.  It stops early when a variable has sat on
+ * a bound for three steps without the residual converging: the caller
+ * then treats that bound. */
+static int newton_sub(struct problem *P, double *z, int m, const int *vi, const int *ri,
+                      double *rinf, int maxit)
 {
-    const int n = P->n;
-    double r[NMAX], J[NMAX * NMAX], rt[NMAX], zt[NMAX], dz[NMAX];
-    residual(P, z, r, NULL);
-    double f = sumsq(r, n);
-    int it;
-    for (it = 0; it < maxit && norm_inf(r, n) > POLISH; it++) {
+    double rf[NMAX], rt[NMAX], zt[NMAX], dz[NMAX], J[NMAX * NMAX], r[NMAX], b[NMAX];
+    residual(P, z, rf, NULL);
+    for (int i = 0; i < m; i++)
+        r[i] = rf[ri[i]];
+    double f = sumsq(r, m);
+    int it, stuck = 0;
+    for (it = 0; it < maxit && norm_inf(r, m) > POLISH; it++) {
         /* forward-difference Jacobian, step scaled by the bound range */
-        for (int j = 0; j < n; j++) {
+        for (int jj = 0; jj < m; jj++) {
+            const int j = vi[jj];
             double h = 1e-7 * (P->hi[j] - P->lo[j]);
-            memcpy(zt, z, sizeof(double) * (size_t)n);
+            memcpy(zt, z, sizeof(double) * (size_t)P->n);
             if (zt[j] + h > P->hi[j])
                 h = -h;
             zt[j] += h;
             residual(P, zt, rt, NULL);
-            for (int i = 0; i < n; i++)
-                J[i * n + j] = (rt[i] - r[i]) / h;
+            for (int i = 0; i < m; i++)
+                J[i * m + jj] = (rt[ri[i]] - r[i]) / h;
         }
-        gsl_matrix_view A = gsl_matrix_view_array(J, (size_t)n, (size_t)n);
-        gsl_vector_view b = gsl_vector_view_array(r, (size_t)n);
-        gsl_vector_view d = gsl_vector_view_array(dz, (size_t)n);
+        memcpy(b, r, sizeof(double) * (size_t)m);
+        gsl_matrix_view A = gsl_matrix_view_array(J, (size_t)m, (size_t)m);
+        gsl_vector_view bv = gsl_vector_view_array(b, (size_t)m);
+        gsl_vector_view d = gsl_vector_view_array(dz, (size_t)m);
         size_t pdata[NMAX];
-        gsl_permutation perm = {(size_t)n, pdata};
+        gsl_permutation perm = {(size_t)m, pdata};
         int sgn;
         if (gsl_linalg_LU_decomp(&A.matrix, &perm, &sgn) != 0
-            || gsl_linalg_LU_solve(&A.matrix, &perm, &b.vector, &d.vector) != 0)
+            || gsl_linalg_LU_solve(&A.matrix, &perm, &bv.vector, &d.vector) != 0)
             break;
-        int ok = 0;
+        int ok = 0, clamped = 0;
         for (double lam = 1.0; lam > 1e-3; lam *= 0.5) {
-            for (int i = 0; i < n; i++)
-                zt[i] = z[i] - lam * dz[i];
+            memcpy(zt, z, sizeof(double) * (size_t)P->n);
+            for (int i = 0; i < m; i++)
+                zt[vi[i]] = z[vi[i]] - lam * dz[i];
+            clamped = 0;
+            for (int i = 0; i < m; i++) {
+                const int v = vi[i];
+                if (zt[v] <= P->lo[v] || zt[v] >= P->hi[v])
+                    clamped = 1;
+            }
             clamp(P, zt);
             residual(P, zt, rt, NULL);
-            const double ft = sumsq(rt, n);
+            double rs[NMAX];
+            for (int i = 0; i < m; i++)
+                rs[i] = rt[ri[i]];
+            const double ft = sumsq(rs, m);
             if (ft < f) {
-                memcpy(z, zt, sizeof(double) * (size_t)n);
-                memcpy(r, rt, sizeof(double) * (size_t)n);
+                memcpy(z, zt, sizeof(double) * (size_t)P->n);
+                memcpy(r, rs, sizeof(double) * (size_t)m);
                 f = ft;
                 ok = 1;
                 break;
@@ -208,15 +226,125 @@ static int newton(struct problem *P, double *z, double *rinf, int maxit)
         }
         if (!ok)
             break;
-        /* residual no longer falls */
+        stuck = clamped ? stuck + 1 : 0;
+        if (stuck >= 3)
+            break;
+        /* the step has vanished */
         int any = 0;
-        for (int i = 0; i < n; i++)
-            any |= fabs(dz[i]) > 1e-15 * (P->hi[i] - P->lo[i]);
+        for (int i = 0; i < m; i++)
+            any |= fabs(dz[i]) > 1e-15 * (P->hi[vi[i]] - P->lo[vi[i]]);
         if (!any)
             break;
     }
-    *rinf = norm_inf(r, n);
+    *rinf = norm_inf(r, m);
     return it;
+}
+
+static int newton(struct problem *P, double *z, double *rinf, int maxit)
+{
+    int all[NMAX];
+    for (int i = 0; i < P->n; i++)
+        all[i] = i;
+    return newton_sub(P, z, P->n, all, all, rinf, maxit);
+}
+
+/* The residual a control holds: the moment of its vane, the heave force
+ * of the throttle, ... (index into the residual vector, or -1). */
+static int residual_of(const struct problem *P, int var)
+{
+    int want;
+    switch (var) {
+    case JP_TV_ETA: want = JP_Q; break;
+    case JP_TV_XI: want = JP_P; break;
+    case JP_TV_ZETA: want = JP_R; break;
+    case JP_TV_THR: want = JP_W; break;
+    case JP_TV_SPEED:
+    case JP_TV_THETA: want = JP_U; break;
+    case JP_TV_PHI: want = JP_V; break;
+    default: return -1;
+    }
+    for (int i = 0; i < P->n; i++)
+        if (P->res[i] == want)
+            return i;
+    return -1;
+}
+
+/* Which free variable of z sits on a bound (-1 if none): the throttle at
+ * full power first, then a vane, then anything else; *side is -1 or +1. */
+static int at_bound(const struct problem *P, const double *z, int *side)
+{
+    int thr = -1, vane = -1, other = -1;
+    int sd[NMAX];
+    for (int i = 0; i < P->n; i++) {
+        const double tol = 1e-7 * (P->hi[i] - P->lo[i]);
+        sd[i] = z[i] <= P->lo[i] + tol ? -1 : (z[i] >= P->hi[i] - tol ? 1 : 0);
+        if (!sd[i])
+            continue;
+        const int v = P->var[i];
+        if (v == JP_TV_THR && thr < 0)
+            thr = i;
+        else if (v >= JP_TV_XI && v <= JP_TV_ZETA && vane < 0)
+            vane = i;
+        else if (other < 0)
+            other = i;
+    }
+    const int at = thr >= 0 && sd[thr] > 0 ? thr : (vane >= 0 ? vane : (thr >= 0 ? thr : other));
+    *side = at >= 0 ? sd[at] : 0;
+    return at;
+}
+
+/* With variable `at` pinned on its bound, balance every residual but the
+ * one it holds (Newton on the rest).  Returns 1 if that converged and the
+ * unconstrained Newton step from there would push the variable further
+ * out (so no trim lies inside: the bound is active); z is then the
+ * pinned point. */
+static int pinned(struct problem *P, double *z, int at, int side, int *iters)
+{
+    const int drop = residual_of(P, P->var[at]);
+    if (drop < 0)
+        return 0;
+    double zp[NMAX];
+    memcpy(zp, z, sizeof(double) * (size_t)P->n);
+    zp[at] = side > 0 ? P->hi[at] : P->lo[at];
+    int vi[NMAX], ri[NMAX], m = 0, k = 0;
+    for (int i = 0; i < P->n; i++)
+        if (i != at)
+            vi[m++] = i;
+    for (int i = 0; i < P->n; i++)
+        if (i != drop)
+            ri[k++] = i;
+    double rinf;
+    *iters += newton_sub(P, zp, m, vi, ri, &rinf, 20);
+    if (!(rinf <= TOL))
+        return 0;
+    /* the full Newton step's component along the pinned variable */
+    const int n = P->n;
+    double r[NMAX], rt[NMAX], zt[NMAX], J[NMAX * NMAX], dz[NMAX];
+    residual(P, zp, r, NULL);
+    for (int j = 0; j < n; j++) {
+        double h = 1e-7 * (P->hi[j] - P->lo[j]);
+        memcpy(zt, zp, sizeof(double) * (size_t)n);
+        if (zt[j] + h > P->hi[j])
+            h = -h;
+        zt[j] += h;
+        residual(P, zt, rt, NULL);
+        for (int i = 0; i < n; i++)
+            J[i * n + j] = (rt[i] - r[i]) / h;
+    }
+    gsl_matrix_view A = gsl_matrix_view_array(J, (size_t)n, (size_t)n);
+    gsl_vector_view bv = gsl_vector_view_array(r, (size_t)n);
+    gsl_vector_view d = gsl_vector_view_array(dz, (size_t)n);
+    size_t pdata[NMAX];
+    gsl_permutation perm = {(size_t)n, pdata};
+    int sgn;
+    if (gsl_linalg_LU_decomp(&A.matrix, &perm, &sgn) != 0
+        || gsl_linalg_LU_solve(&A.matrix, &perm, &bv.vector, &d.vector) != 0)
+        return 0;
+    /* Newton moves z by -dz */
+    if ((side > 0 && -dz[at] <= 0.0) || (side < 0 && -dz[at] >= 0.0))
+        return 0;
+    memcpy(z, zp, sizeof(double) * (size_t)n);
+    return 1;
 }
 
 /* NLopt objective in scaled variables. */
@@ -407,22 +535,11 @@ static void finish(struct problem *P, const double *z, double rinf, struct jp_tr
                  "the search left the model's valid range (e.g. theta at 90 deg)");
         return;
     }
-    /* which free variables sit on a bound */
-    int thr_hi = -1, vane = -1, other = -1, side[NMAX];
-    for (int i = 0; i < P->n; i++) {
-        const double tol = 1e-7 * (P->hi[i] - P->lo[i]);
-        side[i] = z[i] <= P->lo[i] + tol ? -1 : (z[i] >= P->hi[i] - tol ? 1 : 0);
-        if (!side[i])
-            continue;
-        const int v = P->var[i];
-        if (v == JP_TV_THR)
-            thr_hi = i;
-        else if (v >= JP_TV_XI && v <= JP_TV_ZETA)
-            vane = vane < 0 ? i : vane;
-        else
-            other = other < 0 ? i : other;
-    }
-    const int at = thr_hi >= 0 ? thr_hi : (vane >= 0 ? vane : other);
+    int side1;
+    const int at = at_bound(P, z, &side1);
+    int side[NMAX] = {0};
+    if (at >= 0)
+        side[at] = side1;
     if (at < 0) {
         R->status = JP_TRIM_NOT_CONVERGED;
         snprintf(R->reason, sizeof R->reason,
@@ -462,7 +579,7 @@ static void finish(struct problem *P, const double *z, double rinf, struct jp_tr
 }
 
 static int run(const struct jp_model *m, const struct jp_opspec *spec, const double *z0,
-               int warm, struct jp_trim_result *R)
+               int warm, int start_sat, int start_side, struct jp_trim_result *R)
 {
     memset(R, 0, sizeof *R);
     struct problem P;
@@ -483,10 +600,32 @@ static int run(const struct jp_model *m, const struct jp_opspec *spec, const dou
         z[i] = z0 ? fmin(fmax(z0[i], P.lo[i]), P.hi[i]) : 0.0;
     if (!z0)
         default_guess(&P, z);
-    double rinf = attempt(&P, z, warm, &iters);
+    double rinf = INFINITY;
+    int done = 0;
+    /* a warm start from a point that sat on a bound: if Newton finds no
+     * trim nearby, try that bound first (cheap along a saturated curve) */
+    if (warm && start_sat >= 0) {
+        iters += newton(&P, z, &rinf, 12);
+        if (rinf <= TOL) {
+            done = 1;
+        } else {
+            for (int i = 0; i < P.n; i++)
+                if (P.var[i] == start_sat) {
+                    double zs[NMAX];
+                    memcpy(zs, z, sizeof zs);
+                    if (pinned(&P, zs, i, start_side, &iters)) {
+                        memcpy(z, zs, sizeof zs);
+                        rinf = INFINITY;
+                        done = 2;
+                    }
+                }
+        }
+    }
+    if (!done)
+        rinf = attempt(&P, z, warm, &iters);
     memcpy(best, z, sizeof z);
     double rbest = rinf;
-    if (rinf > TOL && z0) {
+    if (!done && rinf > TOL && z0) {
         /* not found from the given start: the answer must not depend on
          * it, so also try the fixed cold guess and keep the better */
         default_guess(&P, z);
@@ -495,6 +634,15 @@ static int run(const struct jp_model *m, const struct jp_opspec *spec, const dou
             rbest = rinf;
             memcpy(best, z, sizeof z);
         }
+    }
+    if (done != 2 && rbest > TOL) {
+        /* no trim: report the point on the active bound, with every other
+         * residual balanced, so that the failure does not depend on where
+         * the search stopped */
+        int side;
+        const int at = at_bound(&P, best, &side);
+        if (at >= 0)
+            pinned(&P, best, at, side, &iters);
     }
     finish(&P, best, rbest, R);
     R->iterations = iters;
@@ -506,14 +654,16 @@ int jp_trim(const struct jp_model *m, const struct jp_opspec *spec,
             const struct jp_trim_result *start, struct jp_trim_result *result)
 {
     if (!start)
-        return run(m, spec, NULL, 0, result);
+        return run(m, spec, NULL, 0, -1, 0, result);
     struct problem P;
     double z0[NMAX] = {0};
     if (setup(&P, m, spec) != 0)
-        return run(m, spec, NULL, 0, result);
+        return run(m, spec, NULL, 0, -1, 0, result);
     for (int i = 0; i < P.n; i++)
         z0[i] = start->value[P.var[i]];
-    return run(m, spec, z0, 1, result);
+    const int sat = start->status == JP_TRIM_SATURATED || start->status == JP_TRIM_INFEASIBLE
+        ? start->saturated_var : -1;
+    return run(m, spec, z0, 1, sat, start->saturated_side, result);
 }
 
 int jp_trim_from(const struct jp_model *m, const struct jp_opspec *spec,
@@ -522,8 +672,8 @@ int jp_trim_from(const struct jp_model *m, const struct jp_opspec *spec,
     struct problem P;
     double z0[NMAX] = {0};
     if (setup(&P, m, spec) != 0)
-        return run(m, spec, NULL, 0, result);
+        return run(m, spec, NULL, 0, -1, 0, result);
     for (int i = 0; i < P.n; i++)
         z0[i] = guess[P.var[i]];
-    return run(m, spec, z0, 0, result);
+    return run(m, spec, z0, 0, -1, 0, result);
 }

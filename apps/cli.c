@@ -129,8 +129,9 @@ int cli_range(const struct cli *c, const char *opt, const char *s, double **out)
     double a, b, step;
     char *e;
     a = strtod(s, &e);
-    if (e == s)
-        cli_die(c, "%s %s: expected A:B:STEP or a single value", opt, s);
+    if (e == s || !isfinite(a))
+        cli_die(c, "%s %s: not a number (expected A:B:STEP, e.g. 0:30:1, or a single value)",
+                opt, s);
     if (*e == '\0') {
         *out = malloc(sizeof(double));
         (*out)[0] = a;
@@ -138,10 +139,14 @@ int cli_range(const struct cli *c, const char *opt, const char *s, double **out)
     }
     const char *p = e + 1;
     if (*e != ':' || (b = strtod(p, &e), e == p) || *e != ':'
-        || (p = e + 1, step = strtod(p, &e), e == p) || *e != '\0')
-        cli_die(c, "%s %s: expected A:B:STEP (e.g. 0:30:1) or a single value", opt, s);
-    if (!(step > 0.0) || !(b >= a) || !isfinite(a) || !isfinite(b))
-        cli_die(c, "%s %s: expected A <= B and STEP > 0", opt, s);
+        || (p = e + 1, step = strtod(p, &e), e == p) || *e != '\0' || !isfinite(b)
+        || !isfinite(step))
+        cli_die(c, "%s %s: not a range (expected A:B:STEP with three numbers, e.g. 0:30:1)", opt,
+                s);
+    if (step == 0.0)
+        cli_die(c, "%s %s: the step is 0 (expected A:B:STEP with STEP != 0)", opt, s);
+    if (b != a && (b - a > 0.0) != (step > 0.0))
+        cli_die(c, "%s %s: the step has the wrong sign to go from %g to %g", opt, s, a, b);
     const double nf = floor((b - a) / step + 1e-9) + 1.0;
     if (nf > 1e6)
         cli_die(c, "%s %s: more than a million points", opt, s);
@@ -149,6 +154,28 @@ int cli_range(const struct cli *c, const char *opt, const char *s, double **out)
     *out = malloc(sizeof(double) * (size_t)n);
     for (int k = 0; k < n; k++)
         (*out)[k] = a + k * step;
+    return n;
+}
+
+int cli_list(const struct cli *c, const char *opt, const char *s, double **out)
+{
+    if (strchr(s, ':'))
+        return cli_range(c, opt, s, out);
+    int n = 1;
+    for (const char *q = s; *q; q++)
+        n += *q == ',';
+    *out = malloc(sizeof(double) * (size_t)n);
+    const char *q = s;
+    for (int k = 0; k < n; k++) {
+        char *e;
+        (*out)[k] = strtod(q, &e);
+        while (*e == ' ')
+            e++;
+        if (e == q || !isfinite((*out)[k]) || (*e != ',' && *e != '\0'))
+            cli_die(c, "%s %s: value %d is not a number (expected A:B:STEP or v1,v2,...)", opt, s,
+                    k + 1);
+        q = e + 1;
+    }
     return n;
 }
 

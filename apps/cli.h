@@ -51,8 +51,12 @@ const char *cli_value(const struct cli *c, int argc, char **argv, int *i);
 void cli_numbers(const struct cli *c, const char *opt, const char *s, double *out, int n);
 
 /* Parses A:B:STEP (or a single value A) into a list; returns the count.
- * Dies for a bad range.  *out is malloc'ed. */
+ * STEP may be negative to go down; it is an error if it is 0 or has the
+ * wrong sign.  Dies for a bad range.  *out is malloc'ed. */
 int cli_range(const struct cli *c, const char *opt, const char *s, double **out);
+
+/* A:B:STEP, or a list v1,v2,...; as cli_range. */
+int cli_list(const struct cli *c, const char *opt, const char *s, double **out);
 
 /* A table of numbers and strings, printed in one of the three formats. */
 struct table;

@@ -156,33 +156,30 @@ void trimcli_row(const struct jp_model *m, int general, double input_value,
                  const char **texts)
 {
     const int ok = r->status == JP_TRIM_CONVERGED;
-    struct jp_breakdown b;
-    double xd[JP_NX];
-    if (ok)
-        jp_f(m, r->x, r->u, xd, &b);
     const double nan = NAN;
-    double air = nan;
-    if (ok) {
-        /* airspeed of the CG: the body velocity less the wind */
-        double C[3][3];
-        jp_dcm(r->x[JP_PHI], r->x[JP_THETA], r->x[JP_PSI], C);
-        const double *w = jp_model_params(m)->wind;
-        double s = 0.0;
-        for (int i = 0; i < 3; i++) {
-            const double a = r->x[JP_U + i] - (C[i][0] * w[0] + C[i][1] * w[1] + C[i][2] * w[2]);
-            s += a * a;
-        }
-        air = sqrt(s);
-    }
+    struct jp_trim_extras e = {nan, nan, nan, nan};
+    if (ok)
+        jp_trim_extras(m, r, &e);
+    trimcli_row_values(general, input_value, t->have_pitch, t->have_speed && !t->general, r, &e,
+                       v, texts);
+}
+
+void trimcli_row_values(int general, double input_value, int by_pitch, int by_airspeed,
+                        const struct jp_trim_result *r, const struct jp_trim_extras *e,
+                        double *v, const char **texts)
+{
+    const int ok = r->status == JP_TRIM_CONVERGED;
+    const double nan = NAN;
+    const double air = e->airspeed;
     /* a failed point shows only what identifies it: the given attitude or speed */
-    v[0] = ok ? -r->x[JP_THETA] * 180.0 / M_PI : (t->have_pitch ? input_value : nan);
-    v[1] = ok ? air : (t->have_speed && !t->general ? input_value : nan);
+    v[0] = ok ? -r->x[JP_THETA] * 180.0 / M_PI : (by_pitch ? input_value : nan);
+    v[1] = ok ? air : (by_airspeed ? input_value : nan);
     v[2] = ok ? r->u[JP_ETA] * 180.0 / M_PI : nan;
     v[3] = ok ? r->u[JP_THR] : nan;
-    v[4] = ok ? b.duct[0].flow.Td : nan;
+    v[4] = ok ? e->thrust : nan;
     v[5] = ok ? r->x[JP_PE] / 1000.0 : nan;
-    v[6] = ok ? b.duct[0].flow.mdot : nan;
-    v[7] = ok ? b.duct[0].cp_height[0] : nan;
+    v[6] = ok ? e->mdot : nan;
+    v[7] = ok ? e->cp_height : nan;
     v[8] = r->residual;
     texts[9] = jp_trim_status_string(r->status);
     if (general) {

@@ -37,4 +37,11 @@ void trimcli_row(const struct jp_model *m, int general, double input_value,
                  const struct trimcli *t, const struct jp_trim_result *r, double *values,
                  const char **texts);
 
+/* The same from a result and its extras (for results computed elsewhere,
+ * as by a sweep); by_pitch / by_airspeed: the input value is a pitch-down
+ * attitude (deg) or an airspeed (m/s) to show for a failed point. */
+void trimcli_row_values(int general, double input_value, int by_pitch, int by_airspeed,
+                        const struct jp_trim_result *r, const struct jp_trim_extras *e,
+                        double *values, const char **texts);
+
 #endif

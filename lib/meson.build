@@ -16,9 +16,10 @@ jetpack_sources = files(
   'modes.c',         # analysis: eigenvalues, modes, names (LAPACKE)
   'derivatives.c',   # analysis: the stability and control derivative table
   'envelope.c',      # analysis: trims, linearisations, tracked modes along a curve
+  'sweep.c',         # analysis: design sweeps on all cores
 )
 
-jetpack_deps = [gsl_dep, inih_dep, nlopt_dep, lapacke_dep, m_dep]
+jetpack_deps = [gsl_dep, inih_dep, nlopt_dep, lapacke_dep, m_dep, dependency('threads')]
 
 libjetpack = library('jetpack', jetpack_sources,
   include_directories: inc,

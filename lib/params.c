@@ -222,6 +222,14 @@ int jp_params_set(struct jp_params *p, const char *name, double value, char *err
     return JP_OK;
 }
 
+const char *jp_params_unit(const char *name)
+{
+    struct pref r;
+    if (resolve(name, &r) != 0)
+        return NULL;
+    return r.d->unit;
+}
+
 int jp_params_names(const struct jp_params *p, const char **names, int cap, char *buf,
                     size_t buflen)
 {

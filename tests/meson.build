@@ -17,3 +17,4 @@ test('eval-stdin', sh,
   suite: 'apps')
 test('trim-app', sh, args: [files('trim_app.sh'), jp_trim], suite: 'apps')
 test('lin-app', sh, args: [files('lin_app.sh'), jp_lin], suite: 'apps')
+test('sweep-app', sh, args: [files('sweep_app.sh'), jp_sweep, jp_trim], suite: 'apps', timeout: 120)

@@ -12,5 +12,6 @@
 #include "jetpack/modes.h"
 #include "jetpack/envelope.h"
 #include "jetpack/derivatives.h"
+#include "jetpack/sweep.h"
 
 #endif

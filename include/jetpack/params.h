@@ -29,6 +29,10 @@ JP_API int jp_params_get(const struct jp_params *p, const char *name, double *va
 JP_API int jp_params_set(struct jp_params *p, const char *name, double value,
                          char *err, size_t errlen);
 
+/* The unit of a parameter in the aircraft file ("m", "m^2", "deg", "-",
+ * ...; "" for a boolean), or NULL for an unknown name. */
+JP_API const char *jp_params_unit(const char *name);
+
 /* Reads a parameter of a model. */
 JP_API int jp_param_get(const struct jp_model *m, const char *name, double *value);
 

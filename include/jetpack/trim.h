@@ -103,6 +103,15 @@ JP_API int jp_trim(const struct jp_model *m, const struct jp_opspec *spec,
 JP_API int jp_trim_from(const struct jp_model *m, const struct jp_opspec *spec,
                         const double guess[JP_TV_N], struct jp_trim_result *result);
 
+/* What a trim table shows besides the trim itself, from the model at the
+ * trimmed point: airspeed of the CG (m/s), thrust and mass flow of the RH
+ * duct (N, kg/s), and its CP height along x (m). */
+struct jp_trim_extras {
+    double airspeed, thrust, mdot, cp_height;
+};
+JP_API void jp_trim_extras(const struct jp_model *m, const struct jp_trim_result *r,
+                           struct jp_trim_extras *e);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,0 +1,482 @@
+/* jp-sweep: sweeps one or two aircraft parameters, trims a curve at each
+ * design point and summarises it, on all cores. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "trimcli.h"
+
+#define DEG (M_PI / 180.0)
+
+static const char usage[] =
+    "Usage: jp-sweep --param NAME=SPEC [--param NAME=SPEC] [OPTIONS]\n"
+    "\n"
+    "Sweeps one or two aircraft parameters and, at every design point, trims a\n"
+    "curve (--pitch or --speed, as jp-trim) and summarises it: the largest\n"
+    "trimmed |eta| and where, where eta crosses zero, the largest pitch-down\n"
+    "trimmable within the vane limits, the control margin, the airspeed there,\n"
+    "the hover throttle, and with --modes-at the stability at chosen speeds.\n"
+    "Design points run in parallel; the output is the same for any thread count.\n"
+    "\n"
+    "  --param NAME=SPEC   a parameter by its aircraft-file name (SI, angles in deg)\n"
+    "                      and its values, A:B:STEP or v1,v2,...; e.g.\n"
+    "                      --param duct.position.z=-0.4:0.4:0.02\n"
+    "                      --param vane.pitch.area=0.03,0.06,0.09\n"
+    "                      the first --param is the outer loop\n"
+    "  --modes-at LIST     speeds (m/s) for the stability summary, e.g. 0,10,20:\n"
+    "                      largest real part, unstable modes, time to double\n"
+    "  --threads N         worker threads (default: all cores)\n"
+    "  --shard K/N         run only design points K, K+N, K+2N, ... (1 <= K <= N);\n"
+    "                      shard 1 alone prints the CSV header, so the shards' CSV\n"
+    "                      files give the full result with\n"
+    "                      cat shard*.csv | sort -s -t, -k1,1n\n"
+    "  -o DIR              write DIR/summary.{csv,json}, DIR/trims.{csv,json}\n"
+    "  --plot              with -o: draw the plots (gnuplot, PNG and SVG) into DIR:\n"
+    "                      trim-curves (eta and airspeed against pitch-down, one\n"
+    "                      curve per value), summary (figures against the\n"
+    "                      parameter), and for two parameters margin-map (the\n"
+    "                      control margin with its zero contour); the script is\n"
+    "                      kept as DIR/plots.gp\n"
+    "  --format table|csv|json  the summary on stdout\n"
+    "\n"
+    "%s"
+    "  (default: --pitch 0:30:1)\n"
+    "\n"
+    "Common options (-o is the directory above):\n"
+    "  --aircraft NAME|PATH, --set SECTION.KEY=VAL: as in every app\n"
+    "\n"
+    "The control margin is max_deflection - max |eta| (deg) when every point of\n"
+    "the curve trims, and otherwise negative: -max_deflection times the share of\n"
+    "the curve that does not, so that it is continuous across the zero contour.\n"
+    "A value that makes the aircraft non-physical is reported for its design\n"
+    "point (status invalid) and the sweep goes on.\n"
+    "\n"
+    "Examples:\n"
+    "  jp-sweep --param duct.position.z=-0.4:0.4:0.1\n"
+    "  jp-sweep --param duct.position.z=-0.4:0.4:0.02 --param vane.pitch.area=0.03:0.12:0.005 -o map --plot\n";
+
+struct app {
+    struct cli c;
+    struct trimcli t;
+    int n_axes;
+    char *names[2];
+    double *vals[2];
+    int nvals[2];
+    double *modes_at;
+    int n_modes_at;
+    int threads, shard_k, shard_n, plot;
+    const char *dir;
+};
+
+static char *unit_suffix(const char *name)
+{
+    const char *u = jp_params_unit(name);
+    static const char *const map[][2] = {
+        {"m", "m"}, {"m^2", "m2"}, {"kg", "kg"}, {"kg m^2", "kgm2"}, {"W", "W"}, {"s", "s"},
+        {"deg", "deg"}, {"rad/s", "radps"}, {"m/s", "mps"}, {"N/m", "Npm"}, {"N s/m", "Nspm"},
+        {"kg/m^3", "kgpm3"}, {"m/s^2", "mps2"}};
+    char buf[160];
+    const char *suf = "";
+    for (size_t i = 0; u && i < sizeof map / sizeof map[0]; i++)
+        if (!strcmp(u, map[i][0]))
+            suf = map[i][1];
+    snprintf(buf, sizeof buf, "%s%s%s", name, suf[0] ? "_" : "", suf);
+    return strdup(buf);
+}
+
+static void progress(void *ctx, int done, int total)
+{
+    (void)ctx;
+    if (done == total || done % 16 == 0)
+        fprintf(stderr, "\rjp-sweep: %d/%d design points", done, total);
+    if (done == total)
+        fputc('\n', stderr);
+}
+
+static void parse(struct app *a, int argc, char **argv)
+{
+    cli_init(&a->c, argv[0]);
+    trimcli_init(&a->t);
+    for (int i = 1; i < argc; i++) {
+        const char *s = argv[i];
+        if (!strcmp(s, "-o") || !strcmp(s, "--output")) {
+            a->dir = cli_value(&a->c, argc, argv, &i);
+            continue;
+        }
+        if (cli_common(&a->c, argc, argv, &i) || trimcli_option(&a->t, &a->c, argc, argv, &i))
+            continue;
+        if (!strcmp(s, "-h") || !strcmp(s, "--help")) {
+            printf(usage, trimcli_help);
+            exit(0);
+        } else if (!strcmp(s, "--param")) {
+            const char *v = cli_value(&a->c, argc, argv, &i);
+            const char *eq = strchr(v, '=');
+            if (!eq || eq == v || !eq[1])
+                cli_die(&a->c, "--param %s: expected NAME=A:B:STEP or NAME=v1,v2,...", v);
+            if (a->n_axes == 2)
+                cli_die(&a->c, "at most two --param options");
+            a->names[a->n_axes] = strndup(v, (size_t)(eq - v));
+            a->nvals[a->n_axes] = cli_list(&a->c, "--param", eq + 1, &a->vals[a->n_axes]);
+            a->n_axes++;
+        } else if (!strcmp(s, "--modes-at")) {
+            a->n_modes_at = cli_list(&a->c, s, cli_value(&a->c, argc, argv, &i), &a->modes_at);
+        } else if (!strcmp(s, "--threads")) {
+            double v;
+            cli_numbers(&a->c, s, cli_value(&a->c, argc, argv, &i), &v, 1);
+            if (v < 1 || v != floor(v) || v > 1024)
+                cli_die(&a->c, "--threads %g: expected a whole number from 1 to 1024", v);
+            a->threads = (int)v;
+        } else if (!strcmp(s, "--shard")) {
+            const char *v = cli_value(&a->c, argc, argv, &i);
+            char tail;
+            if (sscanf(v, "%d/%d%c", &a->shard_k, &a->shard_n, &tail) != 2 || a->shard_n < 1
+                || a->shard_k < 1 || a->shard_k > a->shard_n)
+                cli_die(&a->c, "--shard %s: expected K/N with 1 <= K <= N, e.g. 2/3", v);
+        } else if (!strcmp(s, "--plot")) {
+            a->plot = 1;
+        } else {
+            cli_die(&a->c, "unknown option '%s' (see --help)", s);
+        }
+    }
+    if (a->n_axes == 0)
+        cli_die(&a->c, "give at least one --param NAME=SPEC (see --help)");
+    if (a->plot && !a->dir)
+        cli_die(&a->c, "--plot needs -o DIR");
+    if (a->c.output)
+        cli_die(&a->c, "-o takes a directory here");
+    trimcli_finish(&a->t, &a->c, "0:30:1", "0:28:2");
+}
+
+/* summary columns */
+static int summary_columns(const struct app *a, char **names, int *is_text)
+{
+    int n = 0;
+#define COL(s, t) (names[n] = strdup(s), is_text[n++] = (t))
+    COL("design", 0);
+    for (int k = 0; k < a->n_axes; k++) {
+        names[n] = unit_suffix(a->names[k]);
+        is_text[n++] = 0;
+    }
+    COL("status", 1);
+    COL("n_trimmed", 0);
+    COL("hover_throttle", 0);
+    COL("eta_max_abs_deg", 0);
+    COL("eta_max_at_pitch_down_deg", 0);
+    COL("eta_zero_cross_pitch_down_deg", 0);
+    COL("max_trimmable_pitch_down_deg", 0);
+    COL("control_margin_deg", 0);
+    COL("airspeed_at_max_trimmable_mps", 0);
+    char buf[96];
+    for (int k = 0; k < a->n_modes_at; k++) {
+        snprintf(buf, sizeof buf, "max_real_%gmps_1ps", a->modes_at[k]);
+        COL(buf, 0);
+        snprintf(buf, sizeof buf, "unstable_modes_%gmps", a->modes_at[k]);
+        COL(buf, 1);
+        snprintf(buf, sizeof buf, "t_double_%gmps_s", a->modes_at[k]);
+        COL(buf, 0);
+    }
+    COL("reason", 1);
+#undef COL
+    return n;
+}
+
+static void summary_row(const struct app *a, const struct jp_sweep_point *p, double *v,
+                        const char **tx)
+{
+    int n = 0;
+    v[n++] = p->design;
+    for (int k = 0; k < a->n_axes; k++)
+        v[n++] = p->value[k];
+    tx[n++] = p->valid ? "ok" : "invalid";
+    v[n++] = p->n_trimmed;
+    v[n++] = p->hover_throttle;
+    v[n++] = p->eta_max_abs / DEG;
+    v[n++] = p->eta_max_at / DEG;
+    v[n++] = p->eta_zero_cross / DEG;
+    v[n++] = p->max_trimmable / DEG;
+    v[n++] = p->margin / DEG;
+    v[n++] = p->airspeed_at_max;
+    for (int k = 0; k < a->n_modes_at; k++) {
+        v[n++] = p->max_real[k];
+        tx[n++] = p->unstable[k];
+        v[n++] = p->t_double[k];
+    }
+    tx[n++] = p->reason;
+}
+
+static void write_table(const struct app *a, struct table *t, const char *file, enum cli_format f)
+{
+    char path[1200];
+    snprintf(path, sizeof path, "%s/%s", a->dir, file);
+    struct out o;
+    table_print(t, f, out_open_path(&o, &a->c, path));
+    if (out_commit(&o, &a->c))
+        exit(2);
+}
+
+/* prints a CSV table without its header line (for shards after the first) */
+static void csv_no_header(const struct table *t, FILE *fp)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *mem = open_memstream(&buf, &len);
+    table_print(t, FMT_CSV, mem);
+    fclose(mem);
+    const char *nl = strchr(buf, '\n');
+    fputs(nl ? nl + 1 : "", fp);
+    free(buf);
+}
+
+/* Data files for gnuplot beside the CSV: reading the full trims.csv once
+ * per curve is slow for big sweeps, so the curves to draw get their own
+ * blocks (one gnuplot index each). */
+static void write_plot_data(const struct app *a, const struct jp_sweep_point *pts, int n,
+                            int n_trim, int *ncurves)
+{
+    char path[1200];
+    struct out o;
+    snprintf(path, sizeof path, "%s/trim-curves.dat", a->dir);
+    FILE *fp = out_open_path(&o, &a->c, path);
+    fputs("# pitch_down_deg eta_deg airspeed_mps, one block per design point of the first\n"
+          "# parameter (at the first value of the second)\n", fp);
+    *ncurves = 0;
+    for (int i = 0; i < n; i++) {
+        if (a->n_axes == 2 && pts[i].value[1] != pts[0].value[1])
+            continue;
+        fprintf(fp, "# design %d: %s = %g\n", pts[i].design, a->names[0], pts[i].value[0]);
+        for (int k = 0; k < n_trim; k++) {
+            const struct jp_trim_result *r = &pts[i].trims[k].r;
+            if (r->status == JP_TRIM_CONVERGED)
+                fprintf(fp, "%.10g %.10g %.10g\n", -r->x[JP_THETA] / DEG, r->u[JP_ETA] / DEG,
+                        pts[i].trims[k].e.airspeed);
+        }
+        fputs("\n\n", fp);
+        (*ncurves)++;
+    }
+    if (out_commit(&o, &a->c))
+        exit(2);
+    snprintf(path, sizeof path, "%s/summary-curve.dat", a->dir);
+    fp = out_open_path(&o, &a->c, path);
+    fputs("# value eta_max_abs_deg control_margin_deg eta_zero_cross_deg max_trimmable_deg "
+          "hover_throttle airspeed_at_max_mps\n", fp);
+    for (int i = 0; i < n; i++) {
+        if (a->n_axes == 2 && pts[i].value[1] != pts[0].value[1])
+            continue;
+        const struct jp_sweep_point *p = &pts[i];
+        fprintf(fp, "%.10g %.10g %.10g %.10g %.10g %.10g %.10g\n", p->value[0],
+                p->eta_max_abs / DEG, p->margin / DEG, p->eta_zero_cross / DEG,
+                p->max_trimmable / DEG, p->hover_throttle, p->airspeed_at_max);
+    }
+    if (out_commit(&o, &a->c))
+        exit(2);
+    if (a->n_axes == 2) {
+        snprintf(path, sizeof path, "%s/margin-grid.dat", a->dir);
+        fp = out_open_path(&o, &a->c, path);
+        fputs("# value1 value2 control_margin_deg, blank lines between rows of value1\n", fp);
+        for (int i = 0; i < n; i++) {
+            if (i > 0 && pts[i].value[0] != pts[i - 1].value[0])
+                fputc('\n', fp);
+            fprintf(fp, "%.10g %.10g %.10g\n", pts[i].value[0], pts[i].value[1],
+                    pts[i].margin / DEG);
+        }
+        if (out_commit(&o, &a->c))
+            exit(2);
+    }
+}
+
+static void write_plots(const struct app *a, const struct jp_sweep_point *pts, int n,
+                        int n_trim, char **snames)
+{
+    char path[1200];
+    struct out o;
+    int nc;
+    write_plot_data(a, pts, n, n_trim, &nc);
+    const char *slice = a->n_axes == 2 ? snames[2] : NULL;
+    snprintf(path, sizeof path, "%s/plots.gp", a->dir);
+    FILE *gp = out_open_path(&o, &a->c, path);
+    fprintf(gp, "# jp-sweep plots: gnuplot %s/plots.gp\n", a->dir);
+    fprintf(gp, "dir = '%s'\nset termoption noenhanced\nset grid\nset key outside right font ',8'\n",
+            a->dir);
+    fputs("titles = '", gp);
+    for (int i = 0, c = 0; i < n; i++) {
+        if (a->n_axes == 2 && pts[i].value[1] != pts[0].value[1])
+            continue;
+        fprintf(gp, "%s%g", c++ ? " " : "", pts[i].value[0]);
+    }
+    fputs("'\n", gp);
+    fputs("do for [fmt in 'png svg'] {\n"
+          "  if (fmt eq 'png') { set terminal pngcairo size 1200,520 font 'Sans,10' } "
+          "else { set terminal svg size 1200,520 font 'Sans,10' }\n"
+          "  set termoption noenhanced\n", gp);
+    fprintf(gp, "  set output dir.'/trim-curves.'.fmt\n  set multiplot layout 1,2 title '%s%s%s%s'\n",
+            "trim curves, one per value of ", snames[1], slice ? ", at the first " : "",
+            slice ? slice : "");
+    fputs("  set xlabel 'Pitch down attitude [deg]'\n", gp);
+    fprintf(gp, "  set ylabel 'Pitch vane deflection [deg]'\n"
+                "  plot for [i=0:%d] dir.'/trim-curves.dat' index i using 1:2 with lines lw 1.5 title word(titles, i+1)\n",
+            nc - 1);
+    fprintf(gp, "  set ylabel 'Airspeed [m/s]'\n"
+                "  plot for [i=0:%d] dir.'/trim-curves.dat' index i using 1:3 with lines lw 1.5 title word(titles, i+1)\n",
+            nc - 1);
+    fputs("  unset multiplot\n", gp);
+    fprintf(gp, "  set output dir.'/summary.'.fmt\n  set multiplot layout 1,2 title 'summary against %s%s%s'\n",
+            snames[1], slice ? ", at the first " : "", slice ? slice : "");
+    fprintf(gp, "  set xlabel '%s'\n", snames[1]);
+    fputs("  set ylabel 'deg'\n"
+          "  plot dir.'/summary-curve.dat' using 1:2 with linespoints title 'max |eta|', \\\n"
+          "    '' using 1:3 with linespoints title 'control margin', \\\n"
+          "    '' using 1:4 with linespoints title 'eta zero crossing (pitch-down)', \\\n"
+          "    '' using 1:5 with linespoints title 'max trimmable pitch-down'\n"
+          "  set ylabel 'hover throttle'\n  set y2label 'm/s'\n  set y2tics\n"
+          "  plot dir.'/summary-curve.dat' using 1:6 with linespoints title 'hover throttle', \\\n"
+          "    '' using 1:7 axes x1y2 with linespoints title 'airspeed at max trimmable [m/s]'\n"
+          "  unset y2tics\n  unset y2label\n  unset multiplot\n", gp);
+    if (a->n_axes == 2) {
+        fputs("  set contour base\n  set cntrparam levels discrete 0\n  unset surface\n"
+              "  set table dir.'/margin-contour.dat'\n  splot dir.'/margin-grid.dat' using 1:2:3 with lines\n"
+              "  unset table\n  unset contour\n  set surface\n", gp);
+        fputs("  set output dir.'/margin-map.'.fmt\n  set view map\n  set pm3d map\n", gp);
+        fprintf(gp, "  set xlabel '%s'\n  set ylabel '%s'\n  set cblabel 'control margin [deg]'\n",
+                snames[1], snames[2]);
+        fputs("  set title 'control margin (negative: share of the curve that does not trim)'\n", gp);
+        fputs("  set palette defined (-30 '#8b0000', -0.01 '#f4a582', 0 '#d1e5f0', 30 '#053061')\n", gp);
+        fputs("  splot dir.'/margin-grid.dat' using 1:2:3 with pm3d notitle, \\\n"
+              "    dir.'/margin-contour.dat' using 1:2:(0) with lines lw 2 lc rgb 'black' title 'zero margin'\n", gp);
+        fputs("  unset view\n  unset pm3d\n  unset title\n", gp);
+    }
+    fputs("}\n", gp);
+    if (out_commit(&o, &a->c))
+        exit(2);
+    char cmd[1400];
+    snprintf(cmd, sizeof cmd, "gnuplot '%s/plots.gp'", a->dir);
+    if (system(cmd) != 0)
+        fprintf(stderr, "%s: gnuplot failed or is missing: data written, plots not (%s)\n",
+                a->c.prog, cmd);
+}
+
+int main(int argc, char **argv)
+{
+    struct app a;
+    memset(&a, 0, sizeof a);
+    parse(&a, argc, argv);
+    struct cli *c = &a.c;
+    struct jp_model *m = cli_model(c);
+    trimcli_apply(&a.t, c, m);
+
+    struct jp_sweep_spec s;
+    memset(&s, 0, sizeof s);
+    s.n_axes = a.n_axes;
+    for (int k = 0; k < a.n_axes; k++) {
+        s.axis[k].name = a.names[k];
+        s.axis[k].n = a.nvals[k];
+        s.axis[k].values = a.vals[k];
+    }
+    trimcli_spec(&a.t, m, 0, &s.trim);
+    double *tv = malloc(sizeof(double) * (size_t)a.t.n);
+    for (int k = 0; k < a.t.n; k++)
+        tv[k] = a.t.have_pitch ? -a.t.values[k] * DEG : a.t.values[k];
+    s.n_trim = a.t.n;
+    s.trim_values = tv;
+    s.n_modes_at = a.n_modes_at;
+    s.modes_at = a.modes_at;
+    s.threads = a.threads;
+    s.shard_k = a.shard_k;
+    s.shard_n = a.shard_n;
+    if (isatty(STDERR_FILENO))
+        s.progress = progress;
+    char err[1024];
+    if (jp_sweep_check(m, &s, err, sizeof err) != JP_OK)
+        cli_die(c, "%s", err);
+    if (a.dir && mkdir(a.dir, 0777) != 0 && errno != EEXIST)
+        cli_die(c, "-o %s: cannot create the directory: %s", a.dir, strerror(errno));
+
+    struct jp_sweep_point *pts;
+    int n;
+    if (jp_sweep_run(m, &s, &pts, &n, err, sizeof err) != JP_OK)
+        cli_die(c, "%s", err);
+
+    char *snames[64];
+    int stext[64];
+    const int nsc = summary_columns(&a, snames, stext);
+    struct table *ts = table_new(nsc, (const char *const *)snames, stext);
+    double v[64];
+    const char *tx[64];
+    int invalid = 0;
+    for (int i = 0; i < n; i++) {
+        memset(tx, 0, sizeof tx);
+        summary_row(&a, &pts[i], v, tx);
+        table_row(ts, v, tx);
+        invalid += !pts[i].valid;
+    }
+    /* per-trim rows */
+    struct table *tt = NULL;
+    if (a.dir) {
+        const char *tnames[32];
+        int ttext[32];
+        tnames[0] = "design";
+        ttext[0] = 0;
+        for (int k = 0; k < a.n_axes; k++) {
+            tnames[1 + k] = snames[1 + k];
+            ttext[1 + k] = 0;
+        }
+        const int off = 1 + a.n_axes;
+        const int ntc = trimcli_columns(a.t.general, tnames + off, ttext + off);
+        tt = table_new(off + ntc, tnames, ttext);
+        for (int i = 0; i < n; i++)
+            for (int k = 0; k < s.n_trim; k++) {
+                double rv[32];
+                const char *rt[32] = {0};
+                rv[0] = pts[i].design;
+                for (int q = 0; q < a.n_axes; q++)
+                    rv[1 + q] = pts[i].value[q];
+                trimcli_row_values(a.t.general, a.t.values[k], a.t.have_pitch,
+                                   a.t.have_speed && !a.t.general, &pts[i].trims[k].r,
+                                   &pts[i].trims[k].e, rv + off, rt + off);
+                table_row(tt, rv, rt);
+            }
+        const int header = s.shard_n <= 1 || s.shard_k == 1;
+        if (header) {
+            write_table(&a, ts, "summary.csv", FMT_CSV);
+            write_table(&a, tt, "trims.csv", FMT_CSV);
+        } else {
+            char path[1200];
+            struct out o;
+            snprintf(path, sizeof path, "%s/summary.csv", a.dir);
+            csv_no_header(ts, out_open_path(&o, c, path));
+            if (out_commit(&o, c))
+                return 2;
+            snprintf(path, sizeof path, "%s/trims.csv", a.dir);
+            csv_no_header(tt, out_open_path(&o, c, path));
+            if (out_commit(&o, c))
+                return 2;
+        }
+        write_table(&a, ts, "summary.json", FMT_JSON);
+        write_table(&a, tt, "trims.json", FMT_JSON);
+        if (a.plot)
+            write_plots(&a, pts, n, s.n_trim, snames);
+    }
+    if (c->format == FMT_CSV && s.shard_n > 1 && s.shard_k > 1)
+        csv_no_header(ts, stdout);
+    else
+        table_print(ts, c->format, stdout);
+    if (invalid)
+        fprintf(stderr, "%s: %d of %d design points are not physical aircraft (status invalid)\n",
+                c->prog, invalid, n);
+    table_free(ts);
+    table_free(tt);
+    for (int k = 0; k < nsc; k++)
+        free(snames[k]);
+    jp_sweep_free(pts, n);
+    free(tv);
+    for (int k = 0; k < a.n_axes; k++) {
+        free(a.names[k]);
+        free(a.vals[k]);
+    }
+    free(a.modes_at);
+    free(a.t.values);
+    jp_model_free(m);
+    return 0;
+}

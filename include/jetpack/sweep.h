@@ -1,0 +1,102 @@
+/* Design sweeps: one or two parameters (by their aircraft-file names)
+ * crossed with a trim set, a trim summary and a stability summary per
+ * design point, on all cores.  The model is pure, so design points are
+ * independent: each worker thread has its own model, each design point
+ * trims its curve from a cold start at its first point, and the results
+ * are the same, bit for bit, for any number of threads and any sharding.
+ */
+#ifndef JETPACK_SWEEP_H
+#define JETPACK_SWEEP_H
+
+#include <stddef.h>
+
+#include "jetpack/export.h"
+#include "jetpack/model.h"
+#include "jetpack/trim.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define JP_SWEEP_MAXAXES 2
+#define JP_SWEEP_MAXMODES 8
+
+struct jp_sweep_axis {
+    const char *name;      /* parameter name, params.h (file units: SI, deg) */
+    int n;
+    const double *values;
+};
+
+struct jp_sweep_spec {
+    int n_axes;                                 /* 1 or 2 */
+    struct jp_sweep_axis axis[JP_SWEEP_MAXAXES];/* the first is the outer loop */
+    struct jp_opspec trim;                      /* the trim set's operating point kind */
+    int n_trim;
+    const double *trim_values;                  /* theta (rad) for LEVEL_PITCH or GENERAL
+                                                   with fix_pitch, else speeds (m/s) */
+    int n_modes_at;
+    const double *modes_at;                     /* speeds (m/s) for the stability summary */
+    int threads;                                /* 0: all online cores */
+    int shard_k, shard_n;                       /* run designs d with d % n == k - 1 (1-based k) */
+    /* called from one thread at a time, may be NULL */
+    void (*progress)(void *ctx, int done, int total);
+    void *progress_ctx;
+};
+
+struct jp_sweep_trim {
+    struct jp_trim_result r;
+    struct jp_trim_extras e;
+};
+
+struct jp_sweep_point {
+    int design;                   /* 1-based index in the full grid */
+    double value[JP_SWEEP_MAXAXES];
+    int valid;                    /* 0: the parameters are not physical (reason says why) */
+    char reason[256];
+    /* trim summary (NaN where it does not exist) */
+    int n_trimmed;
+    double hover_throttle;        /* from a level trim at theta = 0 */
+    double eta_max_abs;           /* rad, largest |eta| over the trimmed points */
+    double eta_max_at;            /* rad, pitch-down attitude where it occurs */
+    double eta_zero_cross;        /* rad, first pitch-down attitude where eta changes sign */
+    double max_trimmable;         /* rad, largest pitch-down of the unbroken run of trims
+                                     from the first point */
+    double margin;                /* rad: max_deflection - eta_max_abs if every point trims,
+                                     else -max_deflection * the share that does not */
+    double airspeed_at_max;       /* m/s, at max_trimmable */
+    /* stability summary, per modes_at speed (NaN / "" if no trim there) */
+    double max_real[JP_SWEEP_MAXMODES];  /* 1/s */
+    double t_double[JP_SWEEP_MAXMODES];  /* s, of the fastest divergence (inf if none) */
+    char unstable[JP_SWEEP_MAXMODES][160]; /* names of unstable modes, "; "-separated */
+    struct jp_sweep_trim *trims;  /* n_trim, owned */
+};
+
+/* Checks the spec against the model (parameter names exist, at most 2
+ * axes, no empty axis, a valid shard); on error returns JP_ENOTFOUND or
+ * JP_EPARAM and writes why, with the closest valid names for an unknown
+ * one. */
+JP_API int jp_sweep_check(const struct jp_model *m, const struct jp_sweep_spec *spec,
+                          char *err, size_t errlen);
+
+/* Number of design points of the full grid, and of this shard. */
+JP_API int jp_sweep_size(const struct jp_sweep_spec *spec, int *in_shard);
+
+/* Runs the sweep: *out gets an array of the shard's design points in
+ * design order (free with jp_sweep_free).  Returns JP_OK or an error from
+ * jp_sweep_check / JP_ENOMEM. */
+JP_API int jp_sweep_run(const struct jp_model *m, const struct jp_sweep_spec *spec,
+                        struct jp_sweep_point **out, int *n_out, char *err, size_t errlen);
+
+JP_API void jp_sweep_free(struct jp_sweep_point *p, int n);
+
+/* The trim summary of one curve of n results, in order (the fields of p
+ * from n_trimmed to airspeed_at_max, except hover_throttle); dmax is the
+ * vane limit (rad). */
+JP_API void jp_trim_summary(const struct jp_sweep_trim *t, int n, double dmax,
+                            struct jp_sweep_point *p);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

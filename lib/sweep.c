@@ -1,0 +1,314 @@
+/* Design sweeps on all cores; see sweep.h.  Composes the parameter
+ * access, trim and envelope modules. */
+#include <math.h>
+#include <pthread.h>
+#include <stdatomic.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "jetpack/envelope.h"
+#include "jetpack/params.h"
+#include "jetpack/sweep.h"
+
+int jp_sweep_size(const struct jp_sweep_spec *spec, int *in_shard)
+{
+    int n = 1;
+    for (int a = 0; a < spec->n_axes; a++)
+        n *= spec->axis[a].n;
+    if (in_shard) {
+        const int k = spec->shard_n > 0 ? spec->shard_k - 1 : 0, N = spec->shard_n > 0 ? spec->shard_n : 1;
+        *in_shard = n > k ? (n - k + N - 1) / N : 0;
+    }
+    return n;
+}
+
+int jp_sweep_check(const struct jp_model *m, const struct jp_sweep_spec *spec, char *err,
+                   size_t errlen)
+{
+    if (spec->n_axes < 1 || spec->n_axes > JP_SWEEP_MAXAXES) {
+        snprintf(err, errlen, "expected 1 or 2 swept parameters, got %d", spec->n_axes);
+        return JP_EPARAM;
+    }
+    for (int a = 0; a < spec->n_axes; a++) {
+        double v;
+        const char *name = spec->axis[a].name;
+        if (jp_params_get(jp_model_params(m), name, &v) != JP_OK) {
+            char near[256];
+            jp_params_suggest(jp_model_params(m), name, near, sizeof near);
+            snprintf(err, errlen, "unknown parameter '%s'; closest valid names: %s", name, near);
+            return JP_ENOTFOUND;
+        }
+        if (spec->axis[a].n < 1) {
+            snprintf(err, errlen, "parameter '%s' has no values", name);
+            return JP_EPARAM;
+        }
+        for (int b = 0; b < a; b++)
+            if (!strcmp(spec->axis[b].name, name)) {
+                snprintf(err, errlen, "parameter '%s' is swept twice", name);
+                return JP_EPARAM;
+            }
+    }
+    if (spec->n_trim < 1) {
+        snprintf(err, errlen, "the trim set is empty");
+        return JP_EPARAM;
+    }
+    if (spec->n_modes_at > JP_SWEEP_MAXMODES) {
+        snprintf(err, errlen, "at most %d --modes-at speeds", JP_SWEEP_MAXMODES);
+        return JP_EPARAM;
+    }
+    if (spec->shard_n < 0 || (spec->shard_n > 0 && (spec->shard_k < 1 || spec->shard_k > spec->shard_n))) {
+        snprintf(err, errlen, "shard %d/%d: expected K/N with 1 <= K <= N", spec->shard_k,
+                 spec->shard_n);
+        return JP_EPARAM;
+    }
+    return JP_OK;
+}
+
+void jp_trim_summary(const struct jp_sweep_trim *t, int n, double dmax, struct jp_sweep_point *p)
+{
+    p->n_trimmed = 0;
+    p->eta_max_abs = p->eta_max_at = p->eta_zero_cross = NAN;
+    p->max_trimmable = p->airspeed_at_max = NAN;
+    int unbroken = 1, prev = -1;
+    for (int k = 0; k < n; k++) {
+        const struct jp_trim_result *r = &t[k].r;
+        if (r->status != JP_TRIM_CONVERGED) {
+            unbroken = 0;
+            continue;
+        }
+        p->n_trimmed++;
+        const double eta = r->u[JP_ETA], pd = -r->x[JP_THETA];
+        if (!(fabs(eta) <= p->eta_max_abs)) {
+            p->eta_max_abs = fabs(eta);
+            p->eta_max_at = pd;
+        }
+        if (unbroken && !(pd <= p->max_trimmable)) {
+            p->max_trimmable = pd;
+            p->airspeed_at_max = t[k].e.airspeed;
+        }
+        /* the first sign change, ignoring the zero of hover (|eta| < 1e-8 rad) */
+        if (fabs(eta) > 1e-8) {
+            if (prev >= 0 && isnan(p->eta_zero_cross)) {
+                const double e0 = t[prev].r.u[JP_ETA], p0 = -t[prev].r.x[JP_THETA];
+                if ((e0 > 0.0) != (eta > 0.0))
+                    p->eta_zero_cross = p0 + (pd - p0) * e0 / (e0 - eta);
+            }
+            prev = k;
+        }
+    }
+    if (p->n_trimmed == n)
+        p->margin = dmax - p->eta_max_abs;
+    else
+        p->margin = -dmax * (double)(n - p->n_trimmed) / n;
+}
+
+struct shared {
+    const struct jp_model *base;
+    const struct jp_sweep_spec *spec;
+    struct jp_sweep_point *pts;
+    int n;             /* points of this shard */
+    atomic_int next;   /* next point to take */
+    atomic_int done;
+    pthread_mutex_t lock;
+    int last_reported;
+};
+
+/* The design index (0-based) of the shard's i-th point. */
+static int design_of(const struct jp_sweep_spec *s, int i)
+{
+    const int k = s->shard_n > 0 ? s->shard_k - 1 : 0, N = s->shard_n > 0 ? s->shard_n : 1;
+    return k + i * N;
+}
+
+static void set_value(struct jp_opspec *s, double v)
+{
+    if (s->kind == JP_TRIM_LEVEL_PITCH || (s->kind == JP_TRIM_GENERAL && s->fix_pitch))
+        s->theta = v;
+    else
+        s->speed = v;
+}
+
+static void one_design(struct jp_model *m, const struct jp_sweep_spec *s, struct jp_sweep_point *p)
+{
+    p->valid = 1;
+    /* the curve: cold at its first point, then each from the last */
+    struct jp_opspec spec = s->trim;
+    struct jp_trim_result *last = NULL;
+    for (int k = 0; k < s->n_trim; k++) {
+        set_value(&spec, s->trim_values[k]);
+        struct jp_sweep_trim *t = &p->trims[k];
+        jp_trim(m, &spec, last, &t->r);
+        if (t->r.status == JP_TRIM_CONVERGED)
+            jp_trim_extras(m, &t->r, &t->e);
+        else
+            t->e.airspeed = t->e.thrust = t->e.mdot = t->e.cp_height = NAN;
+        if (t->r.status == JP_TRIM_CONVERGED || t->r.status == JP_TRIM_SATURATED
+            || t->r.status == JP_TRIM_INFEASIBLE)
+            last = &t->r;
+    }
+    jp_trim_summary(p->trims, s->n_trim, jp_model_params(m)->max_deflection, p);
+    /* hover */
+    struct jp_opspec h;
+    jp_opspec_init(&h, m, JP_TRIM_LEVEL_PITCH);
+    struct jp_trim_result hr;
+    jp_trim(m, &h, NULL, &hr);
+    p->hover_throttle = hr.status == JP_TRIM_CONVERGED ? hr.u[JP_THR] : NAN;
+    /* stability at the chosen speeds */
+    if (s->n_modes_at > 0) {
+        struct jp_opspec ls;
+        jp_opspec_init(&ls, m, JP_TRIM_LEVEL_SPEED);
+        struct jp_envelope_point *E = malloc(sizeof *E * (size_t)s->n_modes_at);
+        if (!E) {
+            p->valid = 0;
+            snprintf(p->reason, sizeof p->reason, "out of memory");
+            return;
+        }
+        jp_envelope(m, &ls, s->modes_at, s->n_modes_at, 0.0, JP_RED_RIGID9, E);
+        for (int k = 0; k < s->n_modes_at; k++) {
+            p->unstable[k][0] = '\0';
+            if (!E[k].ok) {
+                p->max_real[k] = p->t_double[k] = NAN;
+                snprintf(p->unstable[k], sizeof p->unstable[k], "(no trim)");
+                continue;
+            }
+            double mr = -INFINITY;
+            size_t used = 0;
+            for (int i = 0; i < E[k].modes.n_modes; i++) {
+                const struct jp_mode *md = &E[k].modes.mode[i];
+                mr = fmax(mr, md->re);
+                if (md->re > 0.0 && used < sizeof p->unstable[k])
+                    used += (size_t)snprintf(p->unstable[k] + used, sizeof p->unstable[k] - used,
+                                             "%s%s", used ? "; " : "", md->rule);
+            }
+            p->max_real[k] = mr;
+            p->t_double[k] = mr > 0.0 ? M_LN2 / mr : INFINITY;
+        }
+        free(E);
+    }
+}
+
+static void *worker(void *arg)
+{
+    struct shared *S = arg;
+    const struct jp_sweep_spec *s = S->spec;
+    struct jp_model *m = jp_model_clone(S->base);
+    if (!m)
+        return NULL;
+    const struct jp_params base = *jp_model_params(S->base);
+    for (;;) {
+        const int i = atomic_fetch_add(&S->next, 1);
+        if (i >= S->n)
+            break;
+        struct jp_sweep_point *p = &S->pts[i];
+        const int d = design_of(s, i);
+        p->design = d + 1;
+        /* the axis values: the first axis is the outer loop */
+        int rem = d;
+        int idx[JP_SWEEP_MAXAXES] = {0};
+        for (int a = s->n_axes - 1; a >= 0; a--) {
+            idx[a] = rem % s->axis[a].n;
+            rem /= s->axis[a].n;
+        }
+        struct jp_params q = base;
+        char msg[256] = "";
+        int ok = 1;
+        for (int a = 0; a < s->n_axes && ok; a++) {
+            p->value[a] = s->axis[a].values[idx[a]];
+            ok = jp_params_set(&q, s->axis[a].name, p->value[a], msg, sizeof msg) == JP_OK;
+        }
+        if (ok)
+            ok = jp_model_set_params(m, &q, msg, sizeof msg) == JP_OK;
+        if (!ok) {
+            p->valid = 0;
+            snprintf(p->reason, sizeof p->reason, "not a physical aircraft: %s", msg);
+            p->n_trimmed = 0;
+            p->hover_throttle = p->eta_max_abs = p->eta_max_at = p->eta_zero_cross = NAN;
+            p->max_trimmable = p->margin = p->airspeed_at_max = NAN;
+            for (int k = 0; k < s->n_modes_at; k++) {
+                p->max_real[k] = p->t_double[k] = NAN;
+                p->unstable[k][0] = '\0';
+            }
+            for (int k = 0; k < s->n_trim; k++) {
+                p->trims[k].r.status = JP_TRIM_EINVAL;
+                snprintf(p->trims[k].r.reason, sizeof p->trims[k].r.reason, "%s", p->reason);
+                p->trims[k].e.airspeed = NAN;
+            }
+        } else {
+            one_design(m, s, p);
+        }
+        const int done = atomic_fetch_add(&S->done, 1) + 1;
+        if (s->progress) {
+            pthread_mutex_lock(&S->lock);
+            if (done > S->last_reported) {
+                S->last_reported = done;
+                s->progress(s->progress_ctx, done, S->n);
+            }
+            pthread_mutex_unlock(&S->lock);
+        }
+    }
+    jp_model_free(m);
+    return NULL;
+}
+
+int jp_sweep_run(const struct jp_model *m, const struct jp_sweep_spec *spec,
+                 struct jp_sweep_point **out, int *n_out, char *err, size_t errlen)
+{
+    *out = NULL;
+    *n_out = 0;
+    int st = jp_sweep_check(m, spec, err, errlen);
+    if (st != JP_OK)
+        return st;
+    int n;
+    jp_sweep_size(spec, &n);
+    struct jp_sweep_point *pts = calloc((size_t)(n > 0 ? n : 1), sizeof *pts);
+    if (!pts)
+        return JP_ENOMEM;
+    for (int i = 0; i < n; i++) {
+        pts[i].trims = calloc((size_t)spec->n_trim, sizeof *pts[i].trims);
+        if (!pts[i].trims) {
+            jp_sweep_free(pts, i);
+            snprintf(err, errlen, "out of memory for %d design points", n);
+            return JP_ENOMEM;
+        }
+    }
+    struct shared S;
+    S.base = m;
+    S.spec = spec;
+    S.pts = pts;
+    S.n = n;
+    atomic_init(&S.next, 0);
+    atomic_init(&S.done, 0);
+    pthread_mutex_init(&S.lock, NULL);
+    S.last_reported = 0;
+    int nt = spec->threads > 0 ? spec->threads : (int)sysconf(_SC_NPROCESSORS_ONLN);
+    if (nt < 1)
+        nt = 1;
+    if (nt > n)
+        nt = n > 0 ? n : 1;
+    pthread_t *th = malloc(sizeof *th * (size_t)nt);
+    int started = 0;
+    for (int t = 1; t < nt && th; t++)
+        if (pthread_create(&th[t], NULL, worker, &S) == 0)
+            started = t;
+        else
+            break;
+    worker(&S); /* this thread works too */
+    for (int t = 1; t <= started; t++)
+        pthread_join(th[t], NULL);
+    free(th);
+    pthread_mutex_destroy(&S.lock);
+    *out = pts;
+    *n_out = n;
+    return JP_OK;
+}
+
+void jp_sweep_free(struct jp_sweep_point *p, int n)
+{
+    if (!p)
+        return;
+    for (int i = 0; i < n; i++)
+        free(p[i].trims);
+    free(p);
+}

@@ -1,0 +1,72 @@
+#!/bin/sh
+# jp-sweep: a single design point reproduces jp-trim; the results are the
+# same, byte for byte, for 1, 2 and 4 threads and for 3 shards put
+# together; the summary agrees with the trim curve; bad input fails clearly.
+# Usage: sweep_app.sh JP_SWEEP JP_TRIM
+sweep=$1
+trim=$2
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*" >&2; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# one value = jp-trim, for p11 and (by moving the ducts up) p11-original
+"$sweep" --param duct.position.z=0.25 -o "$tmp/one" > /dev/null 2>&1 || bad "single sweep failed"
+"$trim" --format csv > "$tmp/trim.csv" 2>/dev/null
+cut -d, -f3- "$tmp/one/trims.csv" > "$tmp/one.csv"
+cmp -s "$tmp/one.csv" "$tmp/trim.csv" && ok || bad "sweep over one value differs from jp-trim (p11)"
+"$sweep" --param duct.position.z=-0.35 -o "$tmp/orig" > /dev/null 2>&1 || bad "single sweep failed"
+"$trim" --aircraft p11-original --format csv > "$tmp/trim-orig.csv" 2>/dev/null
+cut -d, -f3- "$tmp/orig/trims.csv" > "$tmp/orig.csv"
+cmp -s "$tmp/orig.csv" "$tmp/trim-orig.csv" && ok || bad "sweep over one value differs from jp-trim (p11-original)"
+
+# the summary against the curve: p11 peaks at 5.86 deg near 10 deg, crosses
+# zero between 26 and 27 deg, trims all 31 points (margin 30 - peak);
+# p11-original trims 13 of 31 (margin -30 * 18/31)
+awk -F, 'function near(a, b) { return a - b < 1e-9 && b - a < 1e-9 }
+    NR == 2 { ok = ($4 == 31 && $6 > 5.8 && $6 < 5.9 && near($7, 10) && $8 > 26 && $8 < 27 && near($9, 30) \
+    && near($10, 30 - $6)) } END { exit !ok }' "$tmp/one/summary.csv" \
+    && ok || bad "p11 summary: $(sed -n 2p "$tmp/one/summary.csv")"
+awk -F, 'function near(a, b) { return a - b < 1e-9 && b - a < 1e-9 }
+    NR == 2 { ok = ($4 == 13 && near($9, 12) && near($10, -30 * 18 / 31)) } END { exit !ok }' \
+    "$tmp/orig/summary.csv" && ok || bad "p11-original summary: $(sed -n 2p "$tmp/orig/summary.csv")"
+
+# threads and shards
+args="--param duct.position.z=-0.4:0.4:0.2 --param vane.pitch.area=0.03,0.06,0.09 --pitch 0:30:5 --modes-at 0,10"
+for t in 1 2 4; do
+    "$sweep" $args --threads $t -o "$tmp/t$t" > /dev/null 2>&1 || bad "threads $t failed"
+done
+for f in summary.csv trims.csv summary.json trims.json; do
+    cmp -s "$tmp/t1/$f" "$tmp/t2/$f" && cmp -s "$tmp/t1/$f" "$tmp/t4/$f" && ok || bad "$f differs between thread counts"
+done
+for k in 1 2 3; do
+    "$sweep" $args --shard $k/3 -o "$tmp/s$k" > /dev/null 2>&1 || bad "shard $k/3 failed"
+done
+for f in summary.csv trims.csv; do
+    cat "$tmp/s1/$f" "$tmp/s2/$f" "$tmp/s3/$f" | sort -s -t, -k1,1n > "$tmp/joined-$f"
+    cmp -s "$tmp/joined-$f" "$tmp/t1/$f" && ok || bad "3 shards of $f do not join to the whole"
+done
+[ "$(wc -l < "$tmp/t1/summary.csv")" -eq 16 ] && ok || bad "15 design points expected"
+
+# a non-physical design point is reported and the sweep goes on
+st=0; "$sweep" --param mass.mass=-100,220 --pitch 0:10:5 --format csv > "$tmp/phys.csv" 2> "$tmp/err" || st=$?
+[ "$st" -eq 0 ] && grep -q '^1,-100,invalid,' "$tmp/phys.csv" && grep -q '^2,220,ok,' "$tmp/phys.csv" \
+    && grep -q "not physical" "$tmp/err" && ok || bad "non-physical point: exit $st $(cat "$tmp/phys.csv" "$tmp/err")"
+
+# bad input
+check_err() { # expected text, args...
+    want=$1; shift
+    st=0; "$sweep" "$@" > /dev/null 2> "$tmp/err" || st=$?
+    [ "$st" -eq 2 ] && grep -qF -- "$want" "$tmp/err" && ok || bad "$*: exit $st, '$(cat "$tmp/err")', expected '$want'"
+}
+check_err "closest valid names: duct.position.z" --param duct.positon.z=0:1:0.5
+check_err "the step is 0" --param duct.position.z=0:1:0
+check_err "the step has the wrong sign" --param duct.position.z=0:1:-0.5
+check_err "not a number" --param duct.position.z=abc
+check_err "value 2 is not a number" --param duct.position.z=0.1,x
+check_err "expected K/N with 1 <= K <= N" --param duct.position.z=0 --shard 4/3
+check_err "give at least one --param" --pitch 0:10:5
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -6,6 +6,7 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <gsl/gsl_errno.h>
@@ -267,10 +268,25 @@ static void csv_text(FILE *out, const char *s)
     }
 }
 
+
+/* The shortest of 15, 16 and 17 significant digits that reads back as the
+ * same double: files keep every bit, without 0.1 printed as
+ * 0.10000000000000001. */
+static void exact(FILE *out, double v)
+{
+    char buf[40];
+    for (int prec = 15; prec <= 17; prec++) {
+        snprintf(buf, sizeof buf, "%.*g", prec, v + 0.0);
+        if (strtod(buf, NULL) == v || prec == 17)
+            break;
+    }
+    fputs(buf, out);
+}
+
 static void json_number(FILE *out, double v)
 {
     if (isfinite(v))
-        fprintf(out, "%.17g", v + 0.0);
+        exact(out, v);
     else
         fputs("null", out);
 }
@@ -301,7 +317,7 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
                 if (t->is_text[i])
                     csv_text(out, t->text[k] ? t->text[k] : "");
                 else if (isfinite(t->num[k]))
-                    fprintf(out, "%.17g", t->num[k] + 0.0); /* no "-0" */
+                    exact(out, t->num[k]);
                 /* a blank (NaN) cell stays empty */
             }
             fputc('\n', out);
@@ -358,6 +374,26 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
         }
         free(w);
     }
+}
+
+void cli_mkdir(const struct cli *c, const char *dir)
+{
+    char buf[1024];
+    snprintf(buf, sizeof buf, "%s", dir);
+    for (char *p = buf + 1; ; p++) {
+        const char ch = *p;
+        if (ch == '/' || ch == '\0') {
+            *p = '\0';
+            if (mkdir(buf, 0777) != 0 && errno != EEXIST)
+                cli_die(c, "-o %s: cannot create the directory %s: %s", dir, buf, strerror(errno));
+            *p = ch;
+        }
+        if (ch == '\0')
+            break;
+    }
+    struct stat st;
+    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode))
+        cli_die(c, "-o %s: not a directory", dir);
 }
 
 /* atomic output ------------------------------------------------------- */

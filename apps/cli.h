@@ -81,6 +81,9 @@ FILE *out_open_path(struct out *o, const struct cli *c, const char *path);
 int out_commit(struct out *o, const struct cli *c);
 void out_abort(struct out *o);
 
+/* Creates a directory and its parents (mkdir -p), or dies naming it. */
+void cli_mkdir(const struct cli *c, const char *dir);
+
 /* Names with units of the 13 state derivatives, e.g. "u_dot_mps2". */
 extern const char *const cli_xdot_names[JP_NX];
 

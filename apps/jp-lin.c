@@ -380,10 +380,8 @@ int main(int argc, char **argv)
     const double step = a.t.have_pitch ? a.track_step * DEG : a.track_step;
     const int nok = jp_envelope(m, &base, values, n, step, a.which, P);
 
-    if (a.dir) {
-        if (mkdir(a.dir, 0777) != 0 && errno != EEXIST)
-            cli_die(c, "-o %s: cannot create the directory: %s", a.dir, strerror(errno));
-    }
+    if (a.dir)
+        cli_mkdir(c, a.dir);
     for (int k = 0; k < n; k++) {
         if (!P[k].ok) {
             fprintf(stderr, "%s: %s %g: no linearisation: %s\n", c->prog,

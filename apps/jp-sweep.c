@@ -194,9 +194,12 @@ static void summary_row(const struct app *a, const struct jp_sweep_point *p, dou
     v[n++] = p->n_trimmed;
     v[n++] = p->hover_throttle;
     v[n++] = p->eta_max_abs / DEG;
-    v[n++] = p->eta_max_at / DEG;
+    /* the attitudes of trim-set points as given (exact), when by attitude */
+    v[n++] = a->t.have_pitch && p->eta_max_index >= 0 ? a->t.values[p->eta_max_index]
+                                                      : p->eta_max_at / DEG;
     v[n++] = p->eta_zero_cross / DEG;
-    v[n++] = p->max_trimmable / DEG;
+    v[n++] = a->t.have_pitch && p->max_trimmable_index >= 0 ? a->t.values[p->max_trimmable_index]
+                                                            : p->max_trimmable / DEG;
     v[n++] = p->margin / DEG;
     v[n++] = p->airspeed_at_max;
     for (int k = 0; k < a->n_modes_at; k++) {
@@ -390,8 +393,8 @@ int main(int argc, char **argv)
     char err[1024];
     if (jp_sweep_check(m, &s, err, sizeof err) != JP_OK)
         cli_die(c, "%s", err);
-    if (a.dir && mkdir(a.dir, 0777) != 0 && errno != EEXIST)
-        cli_die(c, "-o %s: cannot create the directory: %s", a.dir, strerror(errno));
+    if (a.dir)
+        cli_mkdir(c, a.dir);
 
     struct jp_sweep_point *pts;
     int n;

@@ -172,7 +172,8 @@ void trimcli_row_values(int general, double input_value, int by_pitch, int by_ai
     const double nan = NAN;
     const double air = e->airspeed;
     /* a failed point shows only what identifies it: the given attitude or speed */
-    v[0] = ok ? -r->x[JP_THETA] * 180.0 / M_PI : (by_pitch ? input_value : nan);
+    /* by attitude, the attitude as given (exact); else the trimmed one */
+    v[0] = by_pitch ? input_value : (ok ? -r->x[JP_THETA] * 180.0 / M_PI : nan);
     v[1] = ok ? air : (by_airspeed ? input_value : nan);
     v[2] = ok ? r->u[JP_ETA] * 180.0 / M_PI : nan;
     v[3] = ok ? r->u[JP_THR] : nan;

@@ -9,4 +9,8 @@ if get_option('apps')
     args: [files('process.sh'), '20', jp_trim, '--pitch', '0:30:1'], suite: 'bench')
   benchmark('jp-lin-process', find_program('sh'),
     args: [files('process.sh'), '10', jp_lin, '--speed', '0:28:2'], suite: 'bench')
+  benchmark('jp-sweep-grid', find_program('sh'),
+    args: [files('process.sh'), '3', jp_sweep, '--param', 'duct.position.z=-0.4:0.4:0.02',
+           '--param', 'vane.pitch.area=0.03:0.12:0.00225', '--pitch', '0:30:1'],
+    suite: 'bench', timeout: 300)
 endif

@@ -71,6 +71,7 @@ void jp_trim_summary(const struct jp_sweep_trim *t, int n, double dmax, struct j
     p->n_trimmed = 0;
     p->eta_max_abs = p->eta_max_at = p->eta_zero_cross = NAN;
     p->max_trimmable = p->airspeed_at_max = NAN;
+    p->eta_max_index = p->max_trimmable_index = -1;
     int unbroken = 1, prev = -1;
     for (int k = 0; k < n; k++) {
         const struct jp_trim_result *r = &t[k].r;
@@ -83,10 +84,12 @@ void jp_trim_summary(const struct jp_sweep_trim *t, int n, double dmax, struct j
         if (!(fabs(eta) <= p->eta_max_abs)) {
             p->eta_max_abs = fabs(eta);
             p->eta_max_at = pd;
+            p->eta_max_index = k;
         }
         if (unbroken && !(pd <= p->max_trimmable)) {
             p->max_trimmable = pd;
             p->airspeed_at_max = t[k].e.airspeed;
+            p->max_trimmable_index = k;
         }
         /* the first sign change, ignoring the zero of hover (|eta| < 1e-8 rad) */
         if (fabs(eta) > 1e-8) {

@@ -64,6 +64,8 @@ struct jp_sweep_point {
     double margin;                /* rad: max_deflection - eta_max_abs if every point trims,
                                      else -max_deflection * the share that does not */
     double airspeed_at_max;       /* m/s, at max_trimmable */
+    int eta_max_index;            /* trim-set indices of eta_max_at and max_trimmable (-1) */
+    int max_trimmable_index;
     /* stability summary, per modes_at speed (NaN / "" if no trim there) */
     double max_real[JP_SWEEP_MAXMODES];  /* 1/s */
     double t_double[JP_SWEEP_MAXMODES];  /* s, of the fastest divergence (inf if none) */

@@ -36,7 +36,11 @@ static const char usage[] =
     "                      the rate damping the paper's CG formulation lacks\n"
     "  --track-step S      largest step between tracking points (m/s or deg,\n"
     "                      default 0.1; 0 = only the given points)\n"
-    "  --closed-loop rate|attitude  reserved: the controllers come with jp-sim\n"
+    "  --closed-loop rate|attitude  linearise the aircraft with its controller\n"
+    "                      ([controller] gains, trim feed-forward): the modes of\n"
+    "                      the closed loop; B is then over the commands (roll,\n"
+    "                      pitch, yaw rate, climb rate) and the control\n"
+    "                      derivatives are left out\n"
     "  --print modes|derivatives|both  what goes to stdout (default both)\n"
     "  -o DIR              also write, per point, A, B, C, D as CSV (NAME_A.csv, ...),\n"
     "                      a JSON file (NAME.json: airspeed_mps, pitch_down_deg,\n"
@@ -65,6 +69,7 @@ struct app {
     int local_velocity;
     double track_step;
     int print_modes, print_derivs;
+    int closed; /* 0 or the controller mode */
     const char *dir;
 };
 
@@ -126,8 +131,9 @@ static void parse(struct app *a, int argc, char **argv)
                 cli_die(&a->c, "--track-step %g: expected a step >= 0", a->track_step);
         } else if (!strcmp(s, "--closed-loop")) {
             const char *v = cli_value(&a->c, argc, argv, &i);
-            cli_die(&a->c, "--closed-loop %s: not available yet: the rate and attitude "
-                           "controllers arrive with jp-sim", v);
+            a->closed = jp_ctl_mode_parse(v);
+            if (a->closed != JP_CTL_RATE && a->closed != JP_CTL_ATTITUDE)
+                cli_die(&a->c, "--closed-loop %s: expected rate or attitude", v);
         } else if (!strcmp(s, "--print")) {
             const char *v = cli_value(&a->c, argc, argv, &i);
             a->print_modes = !strcmp(v, "modes") || !strcmp(v, "both");
@@ -262,9 +268,14 @@ static void write_point(const struct app *a, const struct jp_model *m,
         rnames[i] = rn[i];
         runits[i] = rowunit[i];
     }
+    static const char *const cmd_names[4] = {"cmd_roll", "cmd_pitch", "cmd_yaw_rate",
+                                             "cmd_climb_rate"};
+    static const char *const cmd_units_att[4] = {"rad", "rad", "rad/s", "m/s"};
+    static const char *const cmd_units_rate[4] = {"rad/s", "rad/s", "rad/s", "m/s"};
     for (int i = 0; i < JP_NU; i++) {
-        un[i] = jp_control_name(i);
-        uu[i] = jp_control_unit(i);
+        un[i] = a->closed ? cmd_names[i] : jp_control_name(i);
+        uu[i] = a->closed ? (a->closed == JP_CTL_ATTITUDE ? cmd_units_att[i] : cmd_units_rate[i])
+                          : jp_control_unit(i);
     }
     for (int k = 0; k < a->ny; k++)
         yu[k] = jp_output_unit(a->outputs[k]);
@@ -380,6 +391,47 @@ int main(int argc, char **argv)
     const double step = a.t.have_pitch ? a.track_step * DEG : a.track_step;
     const int nok = jp_envelope(m, &base, values, n, step, a.which, P);
 
+    if (a.closed) {
+        /* the closed loop about each trim, its modes tracked point to point */
+        struct jp_modes prev;
+        int have_prev = 0, next_id = 0;
+        double xs[JP_NX], us[JP_NU];
+        jp_linear_sizes(m, xs, us);
+        for (int k = 0; k < n; k++) {
+            if (!P[k].ok) {
+                have_prev = 0;
+                continue;
+            }
+            struct jp_linear L;
+            if (jp_linearise_closed_loop(m, a.closed, P[k].trim.x, P[k].trim.u, &L) != 0) {
+                P[k].ok = 0;
+                continue;
+            }
+            L.trimmed = P[k].lin.trimmed;
+            L.max_residual = P[k].lin.max_residual;
+            L.max_residual_state = P[k].lin.max_residual_state;
+            P[k].lin = L;
+            int xi[JP_SIM_MAXN], ui[JP_NU], nu;
+            int nr = jp_reduced_indices(a.which, xi, ui, &nu);
+            for (int j = JP_NX; j < L.nx; j++)
+                xi[nr++] = j; /* the vane actuators */
+            double A[JP_SIM_MAXN * JP_SIM_MAXN], size[JP_SIM_MAXN];
+            for (int i = 0; i < nr; i++) {
+                size[i] = xi[i] < JP_NX ? xs[xi[i]] : 0.1;
+                for (int j = 0; j < nr; j++)
+                    A[i * nr + j] = L.A[xi[i]][xi[j]];
+            }
+            jp_modes_compute(nr, A, xi, size, &P[k].modes);
+            if (have_prev) {
+                jp_modes_track(&prev, &P[k].modes, &next_id);
+            } else {
+                for (int i = 0; i < P[k].modes.n_modes; i++)
+                    P[k].modes.mode[i].id = next_id++;
+            }
+            prev = P[k].modes;
+            have_prev = 1;
+        }
+    }
     if (a.dir)
         cli_mkdir(c, a.dir);
     for (int k = 0; k < n; k++) {
@@ -429,6 +481,10 @@ int main(int argc, char **argv)
         const char **txa = calloc((size_t)nc, sizeof(char *));
         txa[0] = tx[0];
         txa[1] = tx[1];
+        if (a.closed && D[d].is_control) {
+            free(txa);
+            continue; /* B is over the commands in a closed loop */
+        }
         for (int k = 0; k < n; k++)
             if (P[k].ok)
                 row[col_of[k]] = jp_derivative_value(&P[k].lin, &D[d]);
@@ -461,9 +517,10 @@ int main(int argc, char **argv)
                     continue;
                 double l2l, l2t;
                 jp_coupling(&P[k].lin, &l2l, &l2t);
-                fprintf(fp, "== %s: airspeed %.4g m/s, pitch-down %.4g deg, throttle %.4f "
+                fprintf(fp, "== %s%s%s: airspeed %.4g m/s, pitch-down %.4g deg, throttle %.4f "
                             "(longitudinal-lateral coupling: lat->long %.3g, long->lat %.3g)\n",
-                        jp_model_params(m)->name, airspeed_of(m, &P[k].trim),
+                        jp_model_params(m)->name, a.closed ? ", closed loop, controller " : "",
+                        a.closed ? jp_ctl_mode_name(a.closed) : "", airspeed_of(m, &P[k].trim),
                         -P[k].trim.x[JP_THETA] / DEG, P[k].trim.u[JP_THR], l2l, l2t);
                 struct table *one = table_new(14, mode_cols, mode_text);
                 mode_rows(one, m, &P[k]);

@@ -22,10 +22,10 @@ void jp_dcm_sc(double sf, double cf, double st, double ct, double sp, double cp,
     C[2][2] = cf * ct;
 }
 
-void jp_airspeed(const struct jp_model *m, const double x[JP_NX], const double C[3][3],
+void jp_airspeed(const double wind[3], const double x[JP_NX], const double C[3][3],
                  double V0b[3])
 {
-    const double *w = m->p.wind;
+    const double *w = wind;
     for (int i = 0; i < 3; i++)
         V0b[i] = x[JP_U + i] - (C[i][0] * w[0] + C[i][1] * w[1] + C[i][2] * w[2]);
 }

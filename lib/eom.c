@@ -55,6 +55,12 @@ int jp_check_input(const double x[JP_NX], const double u[JP_NU], char *msg, size
 int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
          double xdot[JP_NX], struct jp_breakdown *bd)
 {
+    return jp_f_wind(m, x, u, m->p.wind, xdot, bd);
+}
+
+int jp_f_wind(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
+              const double wind[3], double xdot[JP_NX], struct jp_breakdown *bd)
+{
     int st = JP_OK;
     for (int i = 0; i < JP_NX; i++)
         if (!isfinite(x[i]))
@@ -86,7 +92,7 @@ int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
     const double omega[3] = {x[JP_P], x[JP_Q], x[JP_R]};
     const double V[3] = {x[JP_U], x[JP_V], x[JP_W]};
     double V0b[3];
-    jp_airspeed(m, x, (const double(*)[3])C, V0b);
+    jp_airspeed(wind, x, (const double(*)[3])C, V0b);
 
     struct jp_load total = {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
 

@@ -55,7 +55,7 @@ static inline void jp_load_add(struct jp_load *acc, const struct jp_load *L)
 void jp_dcm_sc(double sf, double cf, double st, double ct, double sp, double cp, double C[3][3]);
 
 /* airspeed.c: the airspeed of the CG in body axes (39), V0_b = V - C Vw_g. */
-void jp_airspeed(const struct jp_model *m, const double x[JP_NX], const double C[3][3],
+void jp_airspeed(const double wind[3], const double x[JP_NX], const double C[3][3],
                  double V0b[3]);
 
 /* engine.c: engine lag (14) and the power into each duct. */

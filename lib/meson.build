@@ -17,6 +17,8 @@ jetpack_sources = files(
   'derivatives.c',   # analysis: the stability and control derivative table
   'envelope.c',      # analysis: trims, linearisations, tracked modes along a curve
   'sweep.c',         # analysis: design sweeps on all cores
+  'control.c',       # the rate and attitude controllers
+  'sim.c',           # analysis: simulation (GSL odeiv2)
 )
 
 jetpack_deps = [gsl_dep, inih_dep, nlopt_dep, lapacke_dep, m_dep, dependency('threads')]

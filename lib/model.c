@@ -17,8 +17,16 @@ static const char *const state_units[JP_NX] = {"m/s", "m/s", "m/s", "rad/s", "ra
 static const char *const control_names[JP_NU] = {"xi", "eta", "zeta", "thr"};
 static const char *const control_units[JP_NU] = {"rad", "rad", "rad", "-"};
 
-const char *jp_state_name(int i) { return i >= 0 && i < JP_NX ? state_names[i] : "?"; }
-const char *jp_state_unit(int i) { return i >= 0 && i < JP_NX ? state_units[i] : "?"; }
+/* indices 13-15: the vane actuator states of a simulation (sim.h) */
+static const char *const act_names[3] = {"xi_act", "eta_act", "zeta_act"};
+const char *jp_state_name(int i)
+{
+    return i >= 0 && i < JP_NX ? state_names[i] : (i >= JP_NX && i < JP_NX + 3 ? act_names[i - JP_NX] : "?");
+}
+const char *jp_state_unit(int i)
+{
+    return i >= 0 && i < JP_NX ? state_units[i] : (i >= JP_NX && i < JP_NX + 3 ? "rad" : "?");
+}
 const char *jp_control_name(int i) { return i >= 0 && i < JP_NU ? control_names[i] : "?"; }
 const char *jp_control_unit(int i) { return i >= 0 && i < JP_NU ? control_units[i] : "?"; }
 

@@ -50,6 +50,16 @@ const struct jp_pdesc jp_ptable[] = {
     {"gear", "damping", JP_K_NUM, OFF(gear_damping), "N s/m", "gear damping"},
     {"gear", "friction", JP_K_NUM, OFF(gear_friction), "N s/m", "sliding damper"},
     {"gear", "point", JP_K_POINTS, OFF(gear_point), "m", "contact point x, y, z"},
+    {"controller", "rate_gain_roll", JP_K_NUM, OFF(ctl_rate[0]), "s", "roll-rate gain"},
+    {"controller", "rate_gain_pitch", JP_K_NUM, OFF(ctl_rate[1]), "s", "pitch-rate gain"},
+    {"controller", "rate_gain_yaw", JP_K_NUM, OFF(ctl_rate[2]), "s", "yaw-rate gain"},
+    {"controller", "climb_gain", JP_K_NUM, OFF(ctl_climb), "s/m", "climb-rate gain"},
+    {"controller", "attitude_gain_roll", JP_K_NUM, OFF(ctl_attitude[0]), "1/s", "roll attitude gain"},
+    {"controller", "attitude_gain_pitch", JP_K_NUM, OFF(ctl_attitude[1]), "1/s", "pitch attitude gain"},
+    {"controller", "inner_gain_roll", JP_K_NUM, OFF(ctl_inner[0]), "s", "inner roll-rate gain"},
+    {"controller", "inner_gain_pitch", JP_K_NUM, OFF(ctl_inner[1]), "s", "inner pitch-rate gain"},
+    {"controller", "rate_limit", JP_K_DEG, OFF(ctl_rate_limit), "deg/s", "rate-target limit"},
+    {"controller", "actuator_time_constant", JP_K_NUM, OFF(ctl_actuator_tau), "s", "vane lag"},
     {"environment", "density", JP_K_NUM, OFF(density), "kg/m^3", "air density"},
     {"environment", "gravity", JP_K_NUM, OFF(gravity), "m/s^2", "gravity"},
     {"environment", "wind", JP_K_VEC, OFF(wind), "m/s", "wind, earth axes"},
@@ -59,7 +69,7 @@ const int jp_ptable_n = (int)(sizeof jp_ptable / sizeof jp_ptable[0]);
 
 const char *const jp_psections[] = {"aircraft", "mass", "engine", "duct", "vanes", "vane.roll",
                                     "vane.pitch", "vane.yaw", "body", "gyro", "gear",
-                                    "environment"};
+                                    "controller", "environment"};
 const int jp_psections_n = (int)(sizeof jp_psections / sizeof jp_psections[0]);
 
 double *jp_pfield(struct jp_params *p, const struct jp_pdesc *d)
@@ -432,6 +442,17 @@ int jp_params_validate(const struct jp_params *p, const char **key, char *err, s
     for (int i = 0; i < p->n_gear; i++)
         for (int c = 0; c < 3; c++)
             FINITE(gear_point[i][c], "gear.point");
+    static const char *const ck[] = {"controller.rate_gain_roll", "controller.rate_gain_pitch",
+                                     "controller.rate_gain_yaw"};
+    for (int i = 0; i < 3; i++)
+        NONNEG(ctl_rate[i], ck[i], "s");
+    NONNEG(ctl_climb, "controller.climb_gain", "s/m");
+    NONNEG(ctl_attitude[0], "controller.attitude_gain_roll", "1/s");
+    NONNEG(ctl_attitude[1], "controller.attitude_gain_pitch", "1/s");
+    NONNEG(ctl_inner[0], "controller.inner_gain_roll", "s");
+    NONNEG(ctl_inner[1], "controller.inner_gain_pitch", "s");
+    POSITIVE(ctl_rate_limit, "controller.rate_limit", "deg/s");
+    NONNEG(ctl_actuator_tau, "controller.actuator_time_constant", "s");
     POSITIVE(density, "environment.density", "kg/m^3");
     NONNEG(gravity, "environment.gravity", "m/s^2");
     for (int i = 0; i < 3; i++)

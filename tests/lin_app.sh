@@ -41,8 +41,12 @@ awk -v v="$lp" 'BEGIN { exit !(v < -0.01) }' && ok || bad "Lp with --duct-local-
 lp0=$("$lin" --speed 10 --print derivatives --format csv | awk -F, '$1 == "Lp" { print $3 }')
 awk -v v="$lp0" 'BEGIN { exit !(v == 0) }' && ok || bad "Lp without: $lp0"
 # reserved and bad options
-st=0; "$lin" --closed-loop rate 2> "$tmp/err" > /dev/null || st=$?
-[ "$st" -eq 2 ] && grep -q "not available yet" "$tmp/err" && ok || bad "--closed-loop: $(cat "$tmp/err")"
+# the attitude controller stabilises the envelope: every closed-loop root in the left half plane
+"$lin" --closed-loop attitude --speed 0:28:4 --print modes --format csv > "$tmp/cl.csv" 2> "$tmp/err" && ok || bad "--closed-loop attitude: $(cat "$tmp/err")"
+[ "$(awk -F, 'NR > 1' "$tmp/cl.csv" | wc -l)" -ge 40 ] && ok || bad "closed-loop modes missing"
+awk -F, 'NR > 1 && $5 >= 0 { bad = 1 } END { exit bad }' "$tmp/cl.csv" && ok || bad "unstable closed-loop root: $(awk -F, 'NR > 1 && $5 >= 0' "$tmp/cl.csv")"
+st=0; "$lin" --closed-loop sideways 2> "$tmp/err" > /dev/null || st=$?
+[ "$st" -eq 2 ] && grep -q "expected rate or attitude" "$tmp/err" && ok || bad "--closed-loop sideways: $(cat "$tmp/err")"
 st=0; "$lin" --outputs bogus 2> "$tmp/err" > /dev/null || st=$?
 [ "$st" -eq 2 ] && grep -q "unknown output 'bogus'" "$tmp/err" && ok || bad "--outputs bogus"
 echo "$pass passed, $fail failed"

@@ -2,7 +2,7 @@ test_args = ['-DJP_TEST_AIRCRAFT_DIR="' + aircraft_src_dir + '"']
 
 threads_dep = dependency('threads')
 foreach t : [['duct', 'model'], ['model', 'model'], ['params', 'model'],
-             ['trim', 'analysis'], ['linear', 'analysis']]
+             ['trim', 'analysis'], ['linear', 'analysis'], ['sim', 'analysis']]
   exe = executable('test_' + t[0], 'test_' + t[0] + '.c',
     c_args: test_args, dependencies: [jetpack_dep, inih_dep, threads_dep])
   test(t[0], exe, suite: t[1])
@@ -18,3 +18,4 @@ test('eval-stdin', sh,
 test('trim-app', sh, args: [files('trim_app.sh'), jp_trim], suite: 'apps')
 test('lin-app', sh, args: [files('lin_app.sh'), jp_lin], suite: 'apps')
 test('sweep-app', sh, args: [files('sweep_app.sh'), jp_sweep, jp_trim], suite: 'apps', timeout: 120)
+test('sim-app', sh, args: [files('sim_app.sh'), jp_sim, meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'], suite: 'apps')

@@ -13,5 +13,7 @@
 #include "jetpack/envelope.h"
 #include "jetpack/derivatives.h"
 #include "jetpack/sweep.h"
+#include "jetpack/control.h"
+#include "jetpack/sim.h"
 
 #endif

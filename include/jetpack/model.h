@@ -89,6 +89,13 @@ struct jp_params {
     double gear_friction;         /* N s/m, isotropic sliding damper */
     int n_gear;
     double gear_point[JP_MAX_GEAR][3]; /* m, body axes */
+    /* [controller] (MODEL.md 11), used by the simulation */
+    double ctl_rate[3];           /* s: rad of vane per rad/s of p, q, r error */
+    double ctl_climb;             /* s/m: throttle per m/s of climb-rate error */
+    double ctl_attitude[2];       /* 1/s: rate target per rad of roll, pitch error */
+    double ctl_inner[2];          /* s: rad of vane per rad/s of p, q error (attitude mode) */
+    double ctl_rate_limit;        /* rad/s, norm limit of the rate target (57) */
+    double ctl_actuator_tau;      /* s, first-order vane lag (0: none) */
     /* [environment] */
     double density;               /* kg/m^3 */
     double gravity;               /* m/s^2 */
@@ -181,6 +188,12 @@ JP_API int jp_check_input(const double x[JP_NX], const double u[JP_NU],
  * non-zero status (see jp_check_input) and xdot is all zeros. */
 JP_API int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
                 double xdot[JP_NX], struct jp_breakdown *bd);
+
+/* The same with the wind (earth axes, m/s) given instead of the model's
+ * environment.wind: for a wind that changes in time, as a gust in a
+ * simulation.  jp_f(m, ...) is jp_f_wind(m, ..., model's wind, ...). */
+JP_API int jp_f_wind(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
+                     const double wind[3], double xdot[JP_NX], struct jp_breakdown *bd);
 
 /* Earth-to-body direction cosine matrix of (3), 3-2-1 Euler angles. */
 JP_API void jp_dcm(double phi, double theta, double psi, double C[3][3]);

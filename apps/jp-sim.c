@@ -1,0 +1,549 @@
+/* jp-sim: flies the jetpack with the paper's controllers from a trim or
+ * from rest on the ground, with pilot commands from a file or built-in
+ * shapes, wind and a gust, and writes the time history. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "trimcli.h"
+
+#define DEG (M_PI / 180.0)
+#define MAXSHAPES 16
+
+static const char usage[] =
+    "Usage: jp-sim [OPTIONS]\n"
+    "\n"
+    "Simulates the jetpack: the model integrated with an adaptive Runge-Kutta-\n"
+    "Fehlberg 4(5) method (GSL odeiv2, error control on every state), flown by a\n"
+    "controller, output every --output-step.  Starts from a trim (the jp-trim\n"
+    "options; default hover) or at rest on the gear (--on-ground).\n"
+    "\n"
+    "  --controller none|rate|attitude  (default attitude).  none holds the trim\n"
+    "                      controls; rate: vanes on p, q, r errors; attitude:\n"
+    "                      roll and pitch attitude (nested, rate target limited\n"
+    "                      by controller.rate_limit); yaw rate and climb rate are\n"
+    "                      rate-controlled in both\n"
+    "  --command FILE      pilot commands, CSV with a header: time_s and any of\n"
+    "                      roll_deg, pitch_deg (attitude controller),\n"
+    "                      roll_rate_degps, pitch_rate_degps (rate controller),\n"
+    "                      yaw_rate_degps, climb_rate_mps; interpolated linearly,\n"
+    "                      held beyond the last row; an axis not given holds the\n"
+    "                      trim (pitch_deg is theta: nose down is negative)\n"
+    "  --step AXIS:AMP:T0          add a step of AMP at T0 s\n"
+    "  --doublet AXIS:AMP:T0:WIDTH add +AMP for WIDTH s, then -AMP for WIDTH s\n"
+    "  --ramp AXIS:AMP:T0:T1       add a ramp from 0 at T0 to AMP at T1, held after\n"
+    "                      AXIS is roll, pitch (deg, or deg/s with the rate\n"
+    "                      controller), yaw_rate (deg/s) or climb_rate (m/s)\n"
+    "  --gust X,Y,Z:T0:DURATION  a 1-cosine gust of peak X,Y,Z m/s (earth axes)\n"
+    "                      added to the wind from T0 for DURATION s\n"
+    "  --on-ground         start at rest on the gear, engine off (the controller's\n"
+    "                      feed-forward is the hover trim)\n"
+    "  --no-schedule       attitude controller: feed forward the start trim only\n"
+    "                      (default: the trim controls scheduled on the pitch command)\n"
+    "  --duration S        (default 10)   --output-step S  (default 0.01)\n"
+    "  --stop-on-touchdown stop at ground contact after flight\n"
+    "  --tolerance E       integrator error tolerance, absolute (scaled by each\n"
+    "                      state's size) and relative (default 1e-7)\n"
+    "  -o FILE             the time history as CSV (the 13 states, angles in deg,\n"
+    "                      altitude, airspeed, climb rate, the controls, thrust per\n"
+    "                      duct, vane forces, gear forces, the commands)\n"
+    "  --plot SIGNALS      with -o: plot these columns against time (gnuplot,\n"
+    "                      FILE.png and FILE.svg), e.g. theta_deg,cmd_pitch_deg\n"
+    "\n"
+    "%s"
+    "\n"
+    "%s"
+    "\n"
+    "Prints a summary: how the run ended, the final state, steps, evaluations,\n"
+    "and how much faster than real time it ran.  Exit status 1 if the run\n"
+    "diverged or hit an invalid state.\n"
+    "\n"
+    "Examples:\n"
+    "  jp-sim --step pitch:-10:1 --duration 20 -o step.csv --plot theta_deg,cmd_pitch_deg\n"
+    "  jp-sim --command studies/fig13/command.csv --duration 60 -o fig13.csv\n"
+    "  jp-sim --on-ground --command studies/takeoff/command.csv --duration 60 -o takeoff.csv\n";
+
+enum axis { AX_ROLL, AX_PITCH, AX_YAW, AX_CLIMB, AX_N };
+static const char *const axis_names[AX_N] = {"roll", "pitch", "yaw_rate", "climb_rate"};
+
+struct series {
+    int n;
+    double *t;
+    double *v[AX_N];   /* NaN column: not given */
+    int has[AX_N];
+};
+
+struct shape {
+    int kind; /* 0 step, 1 doublet, 2 ramp */
+    int axis;
+    double amp, t0, t1;
+};
+
+struct cmdctx {
+    struct jp_command base;
+    struct series s;
+    struct shape sh[MAXSHAPES];
+    int nsh;
+};
+
+static double interp(const struct series *s, int ax, double t, double fallback)
+{
+    if (!s->has[ax] || s->n == 0)
+        return fallback;
+    if (t <= s->t[0])
+        return s->v[ax][0];
+    if (t >= s->t[s->n - 1])
+        return s->v[ax][s->n - 1];
+    int lo = 0, hi = s->n - 1;
+    while (hi - lo > 1) {
+        const int mid = (lo + hi) / 2;
+        if (s->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    const double f = (t - s->t[lo]) / (s->t[hi] - s->t[lo]);
+    return (1.0 - f) * s->v[ax][lo] + f * s->v[ax][hi];
+}
+
+static void command(void *vctx, double t, struct jp_command *cmd)
+{
+    const struct cmdctx *c = vctx;
+    double v[AX_N] = {c->base.roll, c->base.pitch, c->base.yaw_rate, c->base.climb_rate};
+    for (int a = 0; a < AX_N; a++)
+        v[a] = interp(&c->s, a, t, v[a]);
+    for (int k = 0; k < c->nsh; k++) {
+        const struct shape *s = &c->sh[k];
+        double add = 0.0;
+        if (s->kind == 0)
+            add = t >= s->t0 ? s->amp : 0.0;
+        else if (s->kind == 1)
+            add = t >= s->t0 && t < s->t0 + s->t1 ? s->amp
+                : (t >= s->t0 + s->t1 && t < s->t0 + 2 * s->t1 ? -s->amp : 0.0);
+        else
+            add = t <= s->t0 ? 0.0 : (t >= s->t1 ? s->amp : s->amp * (t - s->t0) / (s->t1 - s->t0));
+        v[s->axis] += add;
+    }
+    cmd->roll = v[AX_ROLL];
+    cmd->pitch = v[AX_PITCH];
+    cmd->yaw_rate = v[AX_YAW];
+    cmd->climb_rate = v[AX_CLIMB];
+}
+
+/* Reads a command file; dies with file and line on any problem. */
+static void read_commands(const struct cli *c, const char *path, int mode, struct series *s)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp)
+        cli_die(c, "--command %s: %s", path, strerror(errno));
+    char *line = NULL;
+    size_t cap = 0;
+    long lineno = 0;
+    int col_axis[16], ncol = 0;
+    double col_scale[16];
+    int cap_rows = 0;
+    memset(s, 0, sizeof *s);
+    while (getline(&line, &cap, fp) > 0) {
+        lineno++;
+        char *p = line;
+        while (*p == ' ' || *p == '\t')
+            p++;
+        if (*p == '#' || *p == '\n' || *p == '\r' || *p == '\0')
+            continue;
+        line[strcspn(line, "\r\n")] = '\0';
+        if (ncol == 0) {
+            /* the header */
+            char *save = NULL;
+            for (char *tok = strtok_r(p, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+                while (*tok == ' ')
+                    tok++;
+                char *e = tok + strlen(tok);
+                while (e > tok && e[-1] == ' ')
+                    *--e = '\0';
+                if (ncol >= 16)
+                    cli_die(c, "%s:%ld: too many columns", path, lineno);
+                int ax = -2;
+                double sc = 1.0;
+                if (!strcmp(tok, "time_s"))
+                    ax = -1;
+                else if (!strcmp(tok, "roll_deg") || !strcmp(tok, "pitch_deg")) {
+                    if (mode != JP_CTL_ATTITUDE)
+                        cli_die(c, "%s:%ld: column '%s' commands an attitude: it needs "
+                                   "--controller attitude", path, lineno, tok);
+                    ax = tok[0] == 'r' ? AX_ROLL : AX_PITCH;
+                    sc = DEG;
+                } else if (!strcmp(tok, "roll_rate_degps") || !strcmp(tok, "pitch_rate_degps")) {
+                    if (mode != JP_CTL_RATE)
+                        cli_die(c, "%s:%ld: column '%s' commands a rate: it needs "
+                                   "--controller rate", path, lineno, tok);
+                    ax = tok[0] == 'r' ? AX_ROLL : AX_PITCH;
+                    sc = DEG;
+                } else if (!strcmp(tok, "yaw_rate_degps")) {
+                    ax = AX_YAW;
+                    sc = DEG;
+                } else if (!strcmp(tok, "climb_rate_mps")) {
+                    ax = AX_CLIMB;
+                } else {
+                    cli_die(c, "%s:%ld: unknown column '%s': expected time_s and any of roll_deg, "
+                               "pitch_deg, roll_rate_degps, pitch_rate_degps, yaw_rate_degps, "
+                               "climb_rate_mps", path, lineno, tok);
+                }
+                for (int k = 0; k < ncol; k++)
+                    if (col_axis[k] == ax)
+                        cli_die(c, "%s:%ld: column '%s' given twice (or with its rate/attitude "
+                                   "twin)", path, lineno, tok);
+                col_axis[ncol] = ax;
+                col_scale[ncol] = sc;
+                ncol++;
+            }
+            if (ncol < 2 || col_axis[0] != -1)
+                cli_die(c, "%s:%ld: expected a header starting with time_s and at least one "
+                           "command column", path, lineno);
+            for (int k = 1; k < ncol; k++)
+                s->has[col_axis[k]] = 1;
+            continue;
+        }
+        if (s->n == cap_rows) {
+            cap_rows = cap_rows ? 2 * cap_rows : 256;
+            s->t = realloc(s->t, sizeof(double) * (size_t)cap_rows);
+            for (int a = 0; a < AX_N; a++)
+                s->v[a] = realloc(s->v[a], sizeof(double) * (size_t)cap_rows);
+        }
+        char *q = p;
+        for (int k = 0; k < ncol; k++) {
+            char *e;
+            errno = 0;
+            const double v = strtod(q, &e);
+            if (e == q || !isfinite(v))
+                cli_die(c, "%s:%ld: field %d (%s) is not a number", path, lineno, k + 1,
+                        k == 0 ? "time_s" : axis_names[col_axis[k]]);
+            while (*e == ' ')
+                e++;
+            if (k < ncol - 1 && *e != ',')
+                cli_die(c, "%s:%ld: expected %d comma-separated numbers, got %d", path, lineno,
+                        ncol, k + 1);
+            if (k == ncol - 1 && *e != '\0')
+                cli_die(c, "%s:%ld: expected %d comma-separated numbers, got more", path, lineno,
+                        ncol);
+            if (k == 0)
+                s->t[s->n] = v;
+            else
+                s->v[col_axis[k]][s->n] = v * col_scale[k];
+            q = e + 1;
+        }
+        if (s->n > 0 && !(s->t[s->n] > s->t[s->n - 1]))
+            cli_die(c, "%s:%ld: time %g s does not increase (previous row %g s)", path, lineno,
+                    s->t[s->n], s->t[s->n - 1]);
+        s->n++;
+    }
+    free(line);
+    fclose(fp);
+    if (ncol == 0 || s->n == 0)
+        cli_die(c, "--command %s: no commands (expected a header and rows)", path);
+}
+
+static void parse_shape(const struct cli *c, const char *opt, const char *v, int kind, int mode,
+                        struct shape *sh)
+{
+    char ax[32];
+    double a, t0, t1 = 0.0;
+    char tail;
+    const int need = kind == 0 ? 3 : 4;
+    int got;
+    if (kind == 0)
+        got = sscanf(v, "%31[a-z_]:%lf:%lf%c", ax, &a, &t0, &tail);
+    else
+        got = sscanf(v, "%31[a-z_]:%lf:%lf:%lf%c", ax, &a, &t0, &t1, &tail);
+    if (got != need)
+        cli_die(c, "%s %s: expected %s", opt, v,
+                kind == 0 ? "AXIS:AMP:T0" : (kind == 1 ? "AXIS:AMP:T0:WIDTH" : "AXIS:AMP:T0:T1"));
+    sh->kind = kind;
+    sh->axis = -1;
+    for (int k = 0; k < AX_N; k++)
+        if (!strcmp(ax, axis_names[k]))
+            sh->axis = k;
+    if (sh->axis < 0)
+        cli_die(c, "%s %s: unknown axis '%s' (expected roll, pitch, yaw_rate or climb_rate)", opt,
+                v, ax);
+    (void)mode;
+    sh->amp = sh->axis == AX_CLIMB ? a : a * DEG;
+    sh->t0 = t0;
+    sh->t1 = t1;
+    if (kind == 1 && !(t1 > 0))
+        cli_die(c, "%s %s: the width must be > 0", opt, v);
+    if (kind == 2 && !(t1 > t0))
+        cli_die(c, "%s %s: expected T1 > T0", opt, v);
+}
+
+struct gust {
+    int on;
+    double peak[3], t0, dur;
+    const double *base;
+};
+
+static void wind_at(void *ctx, double t, double w[3])
+{
+    const struct gust *g = ctx;
+    const double f = g->on && t >= g->t0 && t <= g->t0 + g->dur
+        ? 0.5 * (1.0 - cos(2.0 * M_PI * (t - g->t0) / g->dur))
+        : 0.0;
+    for (int k = 0; k < 3; k++)
+        w[k] = g->base[k] + f * g->peak[k];
+}
+
+static const char *const hist_cols[] = {
+    "t_s", "u_mps", "v_mps", "w_mps", "p_radps", "q_radps", "r_radps", "phi_deg", "theta_deg",
+    "psi_deg", "xg_m", "yg_m", "zg_m", "Pe_W", "altitude_m", "airspeed_mps", "climb_rate_mps",
+    "xi_deg", "eta_deg", "zeta_deg", "throttle", "thrust_rh_N", "thrust_lh_N", "vane_roll_Fy_N",
+    "vane_pitch_Fx_N", "vane_yaw_Fx_rh_N", "gear_up_N", "cmd_roll", "cmd_pitch", "cmd_yaw_rate_degps",
+    "cmd_climb_rate_mps"};
+#define NHIST ((int)(sizeof hist_cols / sizeof hist_cols[0]))
+
+struct outctx {
+    const struct jp_model *m;
+    struct jp_sim_config *cfg;
+    struct gust *g;
+    struct table *t;
+    int keep;
+};
+
+static int output(void *vctx, double t, const double *x, const double u[JP_NU],
+                  const struct jp_command *cmd)
+{
+    struct outctx *o = vctx;
+    if (!o->keep)
+        return 0;
+    double w[3];
+    wind_at(o->g, t, w);
+    struct jp_breakdown b;
+    double xd[JP_NX];
+    jp_f_wind(o->m, x, u, w, xd, &b);
+    double C[3][3];
+    jp_dcm(x[JP_PHI], x[JP_THETA], x[JP_PSI], C);
+    double air = 0.0, gear_up = 0.0;
+    for (int i = 0; i < 3; i++) {
+        const double a = x[JP_U + i] - (C[i][0] * w[0] + C[i][1] * w[1] + C[i][2] * w[2]);
+        air += a * a;
+    }
+    for (int i = 0; i < b.n_gear; i++) /* earth-vertical force, positive up */
+        gear_up -= C[0][2] * b.gear[i].F[0] + C[1][2] * b.gear[i].F[1] + C[2][2] * b.gear[i].F[2];
+    const int att = o->cfg->mode == JP_CTL_ATTITUDE;
+    const double v[NHIST] = {
+        t, x[JP_U], x[JP_V], x[JP_W], x[JP_P], x[JP_Q], x[JP_R], x[JP_PHI] / DEG,
+        x[JP_THETA] / DEG, x[JP_PSI] / DEG, x[JP_XG], x[JP_YG], x[JP_ZG], x[JP_PE],
+        jp_model_params(o->m)->ground - x[JP_ZG], sqrt(air), -xd[JP_ZG], u[JP_XI] / DEG,
+        u[JP_ETA] / DEG, u[JP_ZETA] / DEG, u[JP_THR], b.duct[0].flow.Td, b.duct[1].flow.Td,
+        b.vane[0][JP_VANE_ROLL].F[1] + b.vane[1][JP_VANE_ROLL].F[1],
+        b.vane[0][JP_VANE_PITCH].F[0] + b.vane[1][JP_VANE_PITCH].F[0],
+        b.vane[0][JP_VANE_YAW].F[0], gear_up,
+        cmd->roll / DEG, cmd->pitch / DEG, cmd->yaw_rate / DEG, cmd->climb_rate};
+    (void)att;
+    table_row(o->t, v, NULL);
+    return 0;
+}
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+int main(int argc, char **argv)
+{
+    struct cli c;
+    struct trimcli t;
+    cli_init(&c, argv[0]);
+    trimcli_init(&t);
+    int mode = JP_CTL_ATTITUDE, on_ground = 0, schedule = 1, stop_td = 0;
+    double duration = 10.0, dt = 0.01, tol = 1e-7;
+    const char *cmdfile = NULL, *plot = NULL;
+    struct cmdctx cc;
+    memset(&cc, 0, sizeof cc);
+    struct gust g;
+    memset(&g, 0, sizeof g);
+    struct shape shapes[MAXSHAPES];
+    const char *shape_args[MAXSHAPES];
+    int shape_kind[MAXSHAPES], nsh = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (cli_common(&c, argc, argv, &i) || trimcli_option(&t, &c, argc, argv, &i))
+            continue;
+        if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
+            printf(usage, trimcli_help, cli_common_help);
+            return 0;
+        } else if (!strcmp(a, "--controller")) {
+            const char *v = cli_value(&c, argc, argv, &i);
+            if ((mode = jp_ctl_mode_parse(v)) < 0)
+                cli_die(&c, "--controller %s: expected none, rate or attitude", v);
+        } else if (!strcmp(a, "--command")) {
+            cmdfile = cli_value(&c, argc, argv, &i);
+        } else if (!strcmp(a, "--step") || !strcmp(a, "--doublet") || !strcmp(a, "--ramp")) {
+            if (nsh >= MAXSHAPES)
+                cli_die(&c, "at most %d command shapes", MAXSHAPES);
+            shape_kind[nsh] = a[2] == 's' ? 0 : (a[2] == 'd' ? 1 : 2);
+            shape_args[nsh++] = cli_value(&c, argc, argv, &i);
+        } else if (!strcmp(a, "--gust")) {
+            const char *v = cli_value(&c, argc, argv, &i);
+            char tail;
+            if (sscanf(v, "%lf,%lf,%lf:%lf:%lf%c", &g.peak[0], &g.peak[1], &g.peak[2], &g.t0,
+                       &g.dur, &tail) != 5 || !(g.dur > 0))
+                cli_die(&c, "--gust %s: expected X,Y,Z:T0:DURATION (m/s, s, s > 0)", v);
+            g.on = 1;
+        } else if (!strcmp(a, "--on-ground")) {
+            on_ground = 1;
+        } else if (!strcmp(a, "--no-schedule")) {
+            schedule = 0;
+        } else if (!strcmp(a, "--stop-on-touchdown")) {
+            stop_td = 1;
+        } else if (!strcmp(a, "--duration")) {
+            cli_numbers(&c, a, cli_value(&c, argc, argv, &i), &duration, 1);
+            if (!(duration > 0))
+                cli_die(&c, "--duration %g: expected a time > 0 s", duration);
+        } else if (!strcmp(a, "--output-step")) {
+            cli_numbers(&c, a, cli_value(&c, argc, argv, &i), &dt, 1);
+            if (!(dt > 0))
+                cli_die(&c, "--output-step %g: expected a step > 0 s", dt);
+        } else if (!strcmp(a, "--tolerance")) {
+            cli_numbers(&c, a, cli_value(&c, argc, argv, &i), &tol, 1);
+            if (!(tol > 0 && tol < 1))
+                cli_die(&c, "--tolerance %g: expected a number in (0, 1)", tol);
+        } else if (!strcmp(a, "--plot")) {
+            plot = cli_value(&c, argc, argv, &i);
+        } else {
+            cli_die(&c, "unknown option '%s' (see --help)", a);
+        }
+    }
+    if (plot && !c.output)
+        cli_die(&c, "--plot needs -o FILE");
+    for (int k = 0; k < nsh; k++)
+        parse_shape(&c, shape_kind[k] == 0 ? "--step" : (shape_kind[k] == 1 ? "--doublet" : "--ramp"),
+                    shape_args[k], shape_kind[k], mode, &shapes[k]);
+    if (cmdfile)
+        read_commands(&c, cmdfile, mode, &cc.s);
+    if (t.have_pitch + t.have_speed == 0)
+        trimcli_finish(&t, &c, "0", "0");
+    if (t.n != 1)
+        cli_die(&c, "the start is one operating point: give one value to --pitch or --speed");
+    struct jp_model *m = cli_model(&c);
+    trimcli_apply(&t, &c, m);
+    const struct jp_params *p = jp_model_params(m);
+
+    /* the start: a trim, and on the ground the aircraft at rest on its legs */
+    struct jp_opspec spec;
+    trimcli_spec(&t, m, 0, &spec);
+    struct jp_trim_result tr;
+    if (jp_trim(m, &spec, NULL, &tr) != JP_TRIM_CONVERGED)
+        cli_die(&c, "no trim at the start point: %s", tr.reason);
+    double x0[JP_NX];
+    memcpy(x0, tr.x, sizeof x0);
+    struct jp_sim_config cfg;
+    jp_sim_config_init(&cfg);
+    cfg.mode = mode;
+    memcpy(cfg.u_trim, tr.u, sizeof cfg.u_trim);
+    jp_command_of_trim(mode, tr.x, &cc.base);
+    if (on_ground) {
+        memset(x0, 0, sizeof x0);
+        double hmax = -INFINITY;
+        for (int i = 0; i < p->n_gear; i++)
+            hmax = fmax(hmax, p->gear_point[i][2]);
+        int nlow = 0;
+        for (int i = 0; i < p->n_gear; i++)
+            nlow += p->gear_point[i][2] == hmax;
+        x0[JP_ZG] = p->ground - hmax + p->mass * p->gravity / (nlow * p->gear_stiffness);
+        x0[JP_PSI] = t.heading * DEG;
+        cc.base.roll = cc.base.pitch = cc.base.yaw_rate = cc.base.climb_rate = 0.0;
+    }
+    memcpy(cc.sh, shapes, sizeof shapes);
+    cc.nsh = nsh;
+    cfg.command = command;
+    cfg.command_ctx = &cc;
+    g.base = p->wind;
+    cfg.wind = wind_at;
+    cfg.wind_ctx = &g;
+    cfg.duration = duration;
+    cfg.output_step = dt;
+    cfg.stop_on_touchdown = stop_td;
+    cfg.eps_abs = cfg.eps_rel = tol;
+    double ff_theta[46], ff_u[46 * JP_NU];
+    if (mode == JP_CTL_ATTITUDE && schedule) {
+        jp_sim_schedule(m, -35.0 * DEG, 10.0 * DEG, 46, ff_theta, ff_u);
+        cfg.n_ff = 46;
+        cfg.ff_theta = ff_theta;
+        cfg.ff_u = ff_u;
+    }
+    const char *cols[NHIST];
+    for (int k = 0; k < NHIST; k++)
+        cols[k] = hist_cols[k];
+    char cr[32], cp[32];
+    snprintf(cr, sizeof cr, mode == JP_CTL_RATE ? "cmd_roll_rate_degps" : "cmd_roll_deg");
+    snprintf(cp, sizeof cp, mode == JP_CTL_RATE ? "cmd_pitch_rate_degps" : "cmd_pitch_deg");
+    cols[NHIST - 4] = cr;
+    cols[NHIST - 3] = cp;
+    struct outctx oc = {m, &cfg, &g, table_new(NHIST, cols, NULL), c.output != NULL};
+    cfg.output = output;
+    cfg.output_ctx = &oc;
+
+    struct jp_sim_result R;
+    const double t0 = now();
+    jp_sim_run(m, &cfg, x0, &R);
+    const double wall = now() - t0;
+
+    if (c.output) {
+        struct out o;
+        struct cli cc2 = c;
+        cc2.format = FMT_CSV;
+        FILE *fp = out_open(&o, &cc2);
+        table_print(oc.t, c.format == FMT_JSON ? FMT_JSON : FMT_CSV, fp);
+        if (out_commit(&o, &c))
+            return 2;
+        if (plot) {
+            char gp[4096];
+            int used = snprintf(gp, sizeof gp,
+                                "set datafile separator ','; set termoption noenhanced; set grid; "
+                                "set xlabel 'time [s]'; set key outside right;");
+            for (int f = 0; f < 2; f++) {
+                used += snprintf(gp + used, sizeof gp - used,
+                                 "set terminal %s size 1000,500 font 'Sans,10'; set termoption noenhanced; set output '%s.%s'; plot ",
+                                 f ? "svg" : "pngcairo", c.output, f ? "svg" : "png");
+                char sig[512];
+                snprintf(sig, sizeof sig, "%s", plot);
+                char *save = NULL;
+                int first = 1;
+                for (char *tok = strtok_r(sig, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+                    int found = 0;
+                    for (int k = 0; k < NHIST; k++)
+                        found |= !strcmp(cols[k], tok);
+                    if (!found)
+                        cli_die(&c, "--plot: no column '%s' in the history", tok);
+                    used += snprintf(gp + used, sizeof gp - used,
+                                     "%s'%s' using 't_s':'%s' with lines lw 2 title '%s'",
+                                     first ? "" : ", ", c.output, tok, tok);
+                    first = 0;
+                }
+                used += snprintf(gp + used, sizeof gp - used, ";");
+            }
+            FILE *pp = popen("gnuplot", "w");
+            if (!pp || fputs(gp, pp) < 0 || pclose(pp) != 0)
+                fprintf(stderr, "%s: gnuplot failed or is missing: history written, no plot\n",
+                        c.prog);
+        }
+    }
+    printf("%s: %s (%s)\n", jp_sim_status_string(R.status), R.reason,
+           jp_ctl_mode_name(mode));
+    printf("final: t %.3f s, altitude %.3f m, u %.4f m/s, w %.4f m/s, phi %.3f deg, theta %.3f deg, "
+           "psi %.3f deg\n",
+           R.t_end, p->ground - R.x[JP_ZG], R.x[JP_U], R.x[JP_W], R.x[JP_PHI] / DEG,
+           R.x[JP_THETA] / DEG, R.x[JP_PSI] / DEG);
+    printf("integrator: %ld steps, %ld evaluations, %.3f ms wall, %.0f times faster than real "
+           "time\n", R.steps, R.fevals, wall * 1e3, wall > 0 ? R.t_end / wall : INFINITY);
+    table_free(oc.t);
+    free(cc.s.t);
+    for (int a = 0; a < AX_N; a++)
+        free(cc.s.v[a]);
+    free(t.values);
+    jp_model_free(m);
+    return R.status == JP_SIM_DIVERGED || R.status == JP_SIM_INVALID || R.status == JP_SIM_ERROR;
+}

@@ -1,0 +1,49 @@
+/* The paper's controllers (MODEL.md 11): a rate controller on p, q, r and
+ * climb rate, and a nested attitude controller (outer loop on phi, theta
+ * with a norm-limited rate target (57), inner loop on p, q), yaw and climb
+ * rate-controlled in both.  A trim feed-forward is added; the vanes are
+ * limited to +-max_deflection and the throttle to [0, 1].  Gains come from
+ * the aircraft file's [controller] section.  Pure functions of their
+ * inputs. */
+#ifndef JETPACK_CONTROL_H
+#define JETPACK_CONTROL_H
+
+#include "jetpack/export.h"
+#include "jetpack/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum jp_ctl_mode { JP_CTL_NONE, JP_CTL_RATE, JP_CTL_ATTITUDE };
+
+/* "none", "rate", "attitude"; and back (-1 if unknown) */
+JP_API const char *jp_ctl_mode_name(int mode);
+JP_API int jp_ctl_mode_parse(const char *name);
+
+/* Pilot commands, SI.  roll and pitch are attitudes phi, theta (rad) for
+ * the attitude controller and rates p, q (rad/s) for the rate controller. */
+struct jp_command {
+    double roll, pitch;   /* rad or rad/s */
+    double yaw_rate;      /* rad/s */
+    double climb_rate;    /* m/s, positive up */
+};
+
+/* The controls for state x (13 states) under mode, commands cmd and the
+ * trim feed-forward u_trim; JP_CTL_NONE returns u_trim.  Writes u. */
+JP_API void jp_control(const struct jp_model *m, int mode, const double x[JP_NX],
+                       const struct jp_command *cmd, const double u_trim[JP_NU],
+                       double u[JP_NU]);
+
+/* The commands that hold a trim: its attitude (or zero rates) and its
+ * climb rate. */
+JP_API void jp_command_of_trim(int mode, const double x[JP_NX], struct jp_command *cmd);
+
+/* The climb rate of a state, -zg_dot (m/s). */
+JP_API double jp_climb_rate(const double x[JP_NX]);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

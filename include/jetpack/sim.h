@@ -1,0 +1,114 @@
+/* Simulation: the model flown by a controller, integrated with GSL's
+ * odeiv2 driver (an adaptive embedded Runge-Kutta-Fehlberg 4(5) method with
+ * error control), output at a fixed step, with events that stop a run.
+ *
+ * The simulated state is the model's 13 states, followed by the three vane
+ * positions xi_act, eta_act, zeta_act when the aircraft has an actuator lag
+ * (controller.actuator_time_constant > 0).
+ */
+#ifndef JETPACK_SIM_H
+#define JETPACK_SIM_H
+
+#include "jetpack/control.h"
+#include "jetpack/export.h"
+#include "jetpack/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define JP_SIM_MAXN (JP_NX + 3)
+
+/* Number of simulated states for the model (13 or 16). */
+JP_API int jp_sim_nstates(const struct jp_model *m);
+
+/* The closed-loop derivative: controls from the controller (mode, cmd,
+ * feed-forward u_trim) through the actuator lag, then the model with wind
+ * (earth axes; NULL for the model's).  xs has jp_sim_nstates(m) entries.
+ * u (may be NULL) gets the controls applied.  Returns the model's status. */
+JP_API int jp_sim_derivs(const struct jp_model *m, int mode, const double *xs,
+                         const struct jp_command *cmd, const double u_trim[JP_NU],
+                         const double *wind, double *dxs, double u[JP_NU],
+                         struct jp_breakdown *bd);
+
+enum jp_sim_status {
+    JP_SIM_DONE = 0,       /* ran to the end */
+    JP_SIM_TOUCHDOWN = 1,  /* ground contact after flight (if asked to stop there) */
+    JP_SIM_DIVERGED = 2,   /* a rate, attitude or speed beyond its limit */
+    JP_SIM_INVALID = 3,    /* the model rejected a state (e.g. theta at 90 deg) */
+    JP_SIM_ERROR = 4       /* the integrator failed */
+};
+
+JP_API const char *jp_sim_status_string(int status);
+
+struct jp_sim_config {
+    int mode;                         /* enum jp_ctl_mode */
+    double u_trim[JP_NU];             /* feed-forward (held controls for JP_CTL_NONE) */
+    /* commands at time t; NULL: cmd0 throughout */
+    void (*command)(void *ctx, double t, struct jp_command *cmd);
+    void *command_ctx;
+    struct jp_command cmd0;
+    /* wind (earth axes, m/s) at time t; NULL: the model's */
+    void (*wind)(void *ctx, double t, double w[3]);
+    void *wind_ctx;
+    /* scheduled feed-forward for the attitude controller: the trim controls
+     * against pitch attitude (n_ff points, ff_theta increasing, ff_u n_ff x
+     * JP_NU row-major), interpolated at the pitch command; n_ff = 0: u_trim */
+    int n_ff;
+    const double *ff_theta;
+    const double *ff_u;
+    double duration;                  /* s */
+    double output_step;               /* s */
+    double eps_abs, eps_rel;          /* error control (defaults 1e-7, 1e-7; the absolute
+                                         error is scaled per state by its size) */
+    int stop_on_touchdown;
+    double max_rate, max_angle, max_speed; /* rad/s, rad, m/s: divergence limits */
+    /* called at t = 0 and every output step; a non-zero return stops the run */
+    int (*output)(void *ctx, double t, const double *xs, const double u[JP_NU],
+                  const struct jp_command *cmd);
+    void *output_ctx;
+};
+
+/* Defaults: no controller, 10 s, output every 0.01 s, tolerances 1e-7,
+ * limits 10 rad/s, 85 deg, 100 m/s. */
+JP_API void jp_sim_config_init(struct jp_sim_config *c);
+
+struct jp_sim_result {
+    int status;
+    char reason[256];
+    double t_end;
+    int nx;
+    double x[JP_SIM_MAXN];
+    long steps;     /* accepted integrator steps */
+    long fevals;    /* evaluations of the closed-loop derivative */
+};
+
+/* Simulates from x0 (13 model states; the vane states, if any, start at
+ * the feed-forward).  Returns result->status. */
+JP_API int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c,
+                      const double x0[JP_NX], struct jp_sim_result *result);
+
+/* Builds a feed-forward schedule: level-flight trims at n pitch attitudes
+ * from theta_lo to theta_hi (rad), warm-started outward from the one
+ * nearest 0; an attitude without a trim takes its neighbour's controls.
+ * Writes theta[n], u[n * JP_NU]; returns the number that trimmed. */
+JP_API int jp_sim_schedule(const struct jp_model *m, double theta_lo, double theta_hi, int n,
+                           double *theta, double *u);
+
+/* The feed-forward of config c for pitch command pitch (u_trim or the
+ * schedule), written to u. */
+JP_API void jp_sim_feedforward(const struct jp_sim_config *c, double pitch, double u[JP_NU]);
+
+/* Linearises the closed loop about a trim (x0, u_trim) with the commands
+ * that hold it: A over the simulated states (13, or 16 with the actuator
+ * lag), B over the commands (roll, pitch, yaw rate, climb rate).  The
+ * vane and throttle limits are not active at a trim inside them. */
+struct jp_linear;
+JP_API int jp_linearise_closed_loop(const struct jp_model *m, int mode, const double x0[JP_NX],
+                                    const double u_trim[JP_NU], struct jp_linear *lin);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

@@ -1,0 +1,81 @@
+/* The rate and nested attitude controllers of MODEL.md 11; see control.h.
+ * With the vane sign convention (a positive deflection gives a negative
+ * moment) the vane laws are vane = trim - K (command - rate). */
+#include <math.h>
+#include <string.h>
+
+#include "jetpack/control.h"
+
+const char *jp_ctl_mode_name(int mode)
+{
+    switch (mode) {
+    case JP_CTL_NONE: return "none";
+    case JP_CTL_RATE: return "rate";
+    case JP_CTL_ATTITUDE: return "attitude";
+    default: return "?";
+    }
+}
+
+int jp_ctl_mode_parse(const char *name)
+{
+    for (int k = JP_CTL_NONE; k <= JP_CTL_ATTITUDE; k++)
+        if (!strcmp(name, jp_ctl_mode_name(k)))
+            return k;
+    return -1;
+}
+
+double jp_climb_rate(const double x[JP_NX])
+{
+    /* earth z velocity, C^T [u v w] third row */
+    const double sf = sin(x[JP_PHI]), cf = cos(x[JP_PHI]);
+    const double st = sin(x[JP_THETA]), ct = cos(x[JP_THETA]);
+    const double zdot = -st * x[JP_U] + sf * ct * x[JP_V] + cf * ct * x[JP_W];
+    return -zdot;
+}
+
+void jp_command_of_trim(int mode, const double x[JP_NX], struct jp_command *cmd)
+{
+    if (mode == JP_CTL_ATTITUDE) {
+        cmd->roll = x[JP_PHI];
+        cmd->pitch = x[JP_THETA];
+    } else {
+        cmd->roll = x[JP_P];
+        cmd->pitch = x[JP_Q];
+    }
+    cmd->yaw_rate = x[JP_R];
+    cmd->climb_rate = jp_climb_rate(x);
+}
+
+static double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
+
+void jp_control(const struct jp_model *m, int mode, const double x[JP_NX],
+                const struct jp_command *cmd, const double u_trim[JP_NU], double u[JP_NU])
+{
+    const struct jp_params *p = jp_model_params(m);
+    memcpy(u, u_trim, sizeof(double) * JP_NU);
+    if (mode == JP_CTL_NONE)
+        return;
+    double p_cmd, q_cmd;
+    const double *ki;
+    if (mode == JP_CTL_ATTITUDE) {
+        /* outer loop (55), (56) and the norm limit (57) */
+        p_cmd = p->ctl_attitude[0] * (cmd->roll - x[JP_PHI]);
+        q_cmd = p->ctl_attitude[1] * (cmd->pitch - x[JP_THETA]);
+        const double n = hypot(p_cmd, q_cmd);
+        if (n > p->ctl_rate_limit) {
+            p_cmd *= p->ctl_rate_limit / n;
+            q_cmd *= p->ctl_rate_limit / n;
+        }
+        ki = p->ctl_inner; /* inner loop (58), (59) */
+    } else {
+        p_cmd = cmd->roll;
+        q_cmd = cmd->pitch;
+        ki = p->ctl_rate;
+    }
+    const double d = p->max_deflection;
+    u[JP_XI] = clamp(u_trim[JP_XI] - ki[0] * (p_cmd - x[JP_P]), -d, d);
+    u[JP_ETA] = clamp(u_trim[JP_ETA] - ki[1] * (q_cmd - x[JP_Q]), -d, d);
+    u[JP_ZETA] = clamp(u_trim[JP_ZETA] - p->ctl_rate[2] * (cmd->yaw_rate - x[JP_R]), -d, d);
+    u[JP_THR] = clamp(u_trim[JP_THR] + p->ctl_climb * (cmd->climb_rate - jp_climb_rate(x)), 0.0,
+                      1.0);
+}

@@ -1,0 +1,338 @@
+/* Simulation with GSL's odeiv2 driver; see sim.h.
+ *
+ * Method: Runge-Kutta-Fehlberg 4(5) (gsl_odeiv2_step_rkf45), embedded
+ * error estimate, step control on every state with the absolute error
+ * scaled by the state's size (1 m/s, 0.1 rad/s, 0.1 rad, 1 m, 1 % of
+ * P_max, 0.1 rad for the vanes) and a relative part.  The landing gear is
+ * the stiffest part (K = 40 kN/m per leg on 220 kg: about 23 rad/s); the
+ * controller's step control shortens the steps while a leg is in contact,
+ * and the tests drop the aircraft onto the gear to check that it copes.
+ * The step never exceeds the output step.  The default tolerance is 1e-7:
+ * on the ground at rest the airspeed is near zero, where the duct CP model
+ * of MODEL.md 5 is only just continuous (its height goes from 0 to
+ * cp_height_max within a tiny change of the flow direction), and the step
+ * count there grows as 1/tolerance (60 s of takeoff and landing: 13,000
+ * steps at 1e-6, 67,000 at 1e-7, 600,000 at 1e-8); in flight it hardly
+ * matters (fig13: 7,100 to 7,700 steps for 1e-6 to 1e-8).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include "jetpack/linear.h"
+#include "jetpack/sim.h"
+#include "jetpack/trim.h"
+
+int jp_sim_nstates(const struct jp_model *m)
+{
+    return jp_model_params(m)->ctl_actuator_tau > 0.0 ? JP_NX + 3 : JP_NX;
+}
+
+int jp_sim_derivs(const struct jp_model *m, int mode, const double *xs,
+                  const struct jp_command *cmd, const double u_trim[JP_NU], const double *wind,
+                  double *dxs, double u_out[JP_NU], struct jp_breakdown *bd)
+{
+    const struct jp_params *p = jp_model_params(m);
+    double uc[JP_NU], u[JP_NU];
+    jp_control(m, mode, xs, cmd, u_trim, uc);
+    memcpy(u, uc, sizeof u);
+    const int lag = p->ctl_actuator_tau > 0.0;
+    if (lag)
+        for (int k = 0; k < 3; k++)
+            u[JP_XI + k] = xs[JP_NX + k];
+    const int st = jp_f_wind(m, xs, u, wind ? wind : p->wind, dxs, bd);
+    if (lag)
+        for (int k = 0; k < 3; k++)
+            dxs[JP_NX + k] = (uc[JP_XI + k] - xs[JP_NX + k]) / p->ctl_actuator_tau;
+    if (u_out)
+        memcpy(u_out, u, sizeof u);
+    return st;
+}
+
+const char *jp_sim_status_string(int status)
+{
+    switch (status) {
+    case JP_SIM_DONE: return "done";
+    case JP_SIM_TOUCHDOWN: return "touchdown";
+    case JP_SIM_DIVERGED: return "diverged";
+    case JP_SIM_INVALID: return "invalid state";
+    default: return "integrator error";
+    }
+}
+
+void jp_sim_config_init(struct jp_sim_config *c)
+{
+    memset(c, 0, sizeof *c);
+    c->mode = JP_CTL_NONE;
+    c->duration = 10.0;
+    c->output_step = 0.01;
+    c->eps_abs = 1e-7;
+    c->eps_rel = 1e-7;
+    c->max_rate = 10.0;
+    c->max_angle = 85.0 * M_PI / 180.0;
+    c->max_speed = 100.0;
+}
+
+struct ctx {
+    const struct jp_model *m;
+    const struct jp_sim_config *c;
+    long fevals;
+    int bad;
+    double bad_x[JP_SIM_MAXN];
+};
+
+static void command_at(const struct jp_sim_config *c, double t, struct jp_command *cmd)
+{
+    if (c->command)
+        c->command(c->command_ctx, t, cmd);
+    else
+        *cmd = c->cmd0;
+}
+
+void jp_sim_feedforward(const struct jp_sim_config *c, double pitch, double u[JP_NU])
+{
+    if (c->n_ff < 1 || c->mode != JP_CTL_ATTITUDE) {
+        memcpy(u, c->u_trim, sizeof(double) * JP_NU);
+        return;
+    }
+    const int n = c->n_ff;
+    int k = 0;
+    if (pitch <= c->ff_theta[0]) {
+        memcpy(u, c->ff_u, sizeof(double) * JP_NU);
+        return;
+    }
+    if (pitch >= c->ff_theta[n - 1]) {
+        memcpy(u, c->ff_u + (n - 1) * JP_NU, sizeof(double) * JP_NU);
+        return;
+    }
+    while (k + 1 < n - 1 && c->ff_theta[k + 1] < pitch)
+        k++;
+    const double f = (pitch - c->ff_theta[k]) / (c->ff_theta[k + 1] - c->ff_theta[k]);
+    for (int i = 0; i < JP_NU; i++)
+        u[i] = (1.0 - f) * c->ff_u[k * JP_NU + i] + f * c->ff_u[(k + 1) * JP_NU + i];
+}
+
+int jp_sim_schedule(const struct jp_model *m, double theta_lo, double theta_hi, int n,
+                    double *theta, double *u)
+{
+    struct jp_opspec s;
+    jp_opspec_init(&s, m, JP_TRIM_LEVEL_PITCH);
+    int k0 = 0, ok = 0;
+    for (int k = 0; k < n; k++) {
+        theta[k] = n > 1 ? theta_lo + (theta_hi - theta_lo) * k / (n - 1) : theta_lo;
+        if (fabs(theta[k]) < fabs(theta[k0]))
+            k0 = k;
+    }
+    /* outward from the attitude nearest hover, each from its neighbour */
+    for (int dir = -1; dir <= 1; dir += 2) {
+        struct jp_trim_result r, last;
+        int have = 0;
+        double good[JP_NU] = {0, 0, 0, 0};
+        for (int k = dir < 0 ? k0 : k0 + 1; k >= 0 && k < n; k += dir) {
+            s.theta = theta[k];
+            jp_trim(m, &s, have ? &last : NULL, &r);
+            if (r.status == JP_TRIM_CONVERGED) {
+                memcpy(good, r.u, sizeof good);
+                last = r;
+                have = 1;
+                ok++;
+            }
+            memcpy(u + k * JP_NU, good, sizeof good);
+        }
+    }
+    return ok;
+}
+
+static int rhs(double t, const double y[], double dydt[], void *params)
+{
+    struct ctx *X = params;
+    const struct jp_sim_config *c = X->c;
+    struct jp_command cmd;
+    command_at(c, t, &cmd);
+    double w[3], *wp = NULL;
+    if (c->wind) {
+        c->wind(c->wind_ctx, t, w);
+        wp = w;
+    }
+    X->fevals++;
+    double uff[JP_NU];
+    jp_sim_feedforward(c, cmd.pitch, uff);
+    if (jp_sim_derivs(X->m, c->mode, y, &cmd, uff, wp, dydt, NULL, NULL) != JP_OK) {
+        X->bad = 1;
+        memcpy(X->bad_x, y, sizeof(double) * (size_t)jp_sim_nstates(X->m));
+        return GSL_EBADFUNC;
+    }
+    return GSL_SUCCESS;
+}
+
+/* the depth of the deepest gear point below the ground (m, > 0: contact) */
+static double deepest(const struct jp_model *m, const double *x)
+{
+    const struct jp_params *p = jp_model_params(m);
+    double C[3][3];
+    jp_dcm(x[JP_PHI], x[JP_THETA], x[JP_PSI], C);
+    double d = -INFINITY;
+    for (int i = 0; i < p->n_gear; i++) {
+        const double *l = p->gear_point[i];
+        d = fmax(d, x[JP_ZG] + C[0][2] * l[0] + C[1][2] * l[1] + C[2][2] * l[2] - p->ground);
+    }
+    return d;
+}
+
+/* a divergence limit crossed, in words; 0 if none */
+static int diverged(const struct jp_sim_config *c, const double *x, char *why, size_t n)
+{
+    static const int rates[3] = {JP_P, JP_Q, JP_R}, angles[2] = {JP_PHI, JP_THETA};
+    for (int k = 0; k < 3; k++)
+        if (fabs(x[rates[k]]) > c->max_rate) {
+            snprintf(why, n, "diverged: |%s| = %.3g rad/s beyond %.3g rad/s",
+                     jp_state_name(rates[k]), fabs(x[rates[k]]), c->max_rate);
+            return 1;
+        }
+    for (int k = 0; k < 2; k++)
+        if (fabs(x[angles[k]]) > c->max_angle) {
+            snprintf(why, n, "diverged: |%s| = %.1f deg beyond %.1f deg", jp_state_name(angles[k]),
+                     fabs(x[angles[k]]) * 180.0 / M_PI, c->max_angle * 180.0 / M_PI);
+            return 1;
+        }
+    const double V = sqrt(x[JP_U] * x[JP_U] + x[JP_V] * x[JP_V] + x[JP_W] * x[JP_W]);
+    if (V > c->max_speed) {
+        snprintf(why, n, "diverged: speed %.3g m/s beyond %.3g m/s", V, c->max_speed);
+        return 1;
+    }
+    return 0;
+}
+
+int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const double x0[JP_NX],
+               struct jp_sim_result *R)
+{
+    memset(R, 0, sizeof *R);
+    const int n = jp_sim_nstates(m);
+    R->nx = n;
+    double y[JP_SIM_MAXN];
+    memcpy(y, x0, sizeof(double) * JP_NX);
+    for (int k = JP_NX; k < n; k++)
+        y[k] = c->u_trim[JP_XI + k - JP_NX];
+    /* absolute error scales: the states' sizes */
+    double xs[JP_NX], us[JP_NU], scale[JP_SIM_MAXN];
+    jp_linear_sizes(m, xs, us);
+    xs[JP_PE] = fmax(xs[JP_PE], 1.0);
+    for (int k = 0; k < n; k++)
+        scale[k] = k < JP_NX ? xs[k] : 0.1;
+    struct ctx X = {m, c, 0, 0, {0}};
+    gsl_odeiv2_system sys = {rhs, NULL, (size_t)n, &X};
+    const double dt = c->output_step > 0.0 ? c->output_step : 0.01;
+    gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_scaled_new(
+        &sys, gsl_odeiv2_step_rkf45, fmin(1e-3, dt), c->eps_abs, c->eps_rel, 1.0, 0.0, scale);
+    if (!d) {
+        R->status = JP_SIM_ERROR;
+        snprintf(R->reason, sizeof R->reason, "cannot allocate the integrator");
+        return R->status;
+    }
+    gsl_odeiv2_driver_set_hmax(d, dt);
+    double t = 0.0;
+    struct jp_command cmd;
+    double u[JP_NU], dy[JP_SIM_MAXN];
+    int airborne = deepest(m, y) < 0.0;
+    const long nout = (long)floor(c->duration / dt + 1e-9);
+    R->status = JP_SIM_DONE;
+    for (long k = 0;; k++) {
+        /* the sample at t */
+        command_at(c, t, &cmd);
+        double w[3], *wp = NULL;
+        if (c->wind) {
+            c->wind(c->wind_ctx, t, w);
+            wp = w;
+        }
+        double uff[JP_NU];
+        jp_sim_feedforward(c, cmd.pitch, uff);
+        if (jp_sim_derivs(m, c->mode, y, &cmd, uff, wp, dy, u, NULL) != JP_OK) {
+            char msg[200];
+            jp_check_input(y, u, msg, sizeof msg);
+            R->status = JP_SIM_INVALID;
+            snprintf(R->reason, sizeof R->reason, "at t = %.3f s: %s", t, msg);
+            break;
+        }
+        if (c->output && c->output(c->output_ctx, t, y, u, &cmd)) {
+            snprintf(R->reason, sizeof R->reason, "stopped by the output at t = %.3f s", t);
+            break;
+        }
+        char why[200];
+        if (diverged(c, y, why, sizeof why)) {
+            R->status = JP_SIM_DIVERGED;
+            snprintf(R->reason, sizeof R->reason, "at t = %.3f s: %s", t, why);
+            break;
+        }
+        const double depth = deepest(m, y);
+        if (depth < 0.0)
+            airborne = 1;
+        else if (airborne && c->stop_on_touchdown) {
+            R->status = JP_SIM_TOUCHDOWN;
+            snprintf(R->reason, sizeof R->reason, "touchdown at t = %.3f s", t);
+            break;
+        }
+        if (k >= nout)
+            break;
+        const double t1 = (k + 1) * dt;
+        const int st = gsl_odeiv2_driver_apply(d, &t, t1, y);
+        if (st != GSL_SUCCESS) {
+            if (X.bad) {
+                char msg[200];
+                double uu[JP_NU] = {0};
+                jp_check_input(X.bad_x, uu, msg, sizeof msg);
+                R->status = JP_SIM_INVALID;
+                snprintf(R->reason, sizeof R->reason, "near t = %.3f s: %s", t, msg);
+            } else {
+                R->status = JP_SIM_ERROR;
+                snprintf(R->reason, sizeof R->reason, "the integrator failed at t = %.3f s: %s", t,
+                         gsl_strerror(st));
+            }
+            break;
+        }
+    }
+    if (R->status == JP_SIM_DONE && !R->reason[0])
+        snprintf(R->reason, sizeof R->reason, "ran to t = %.3f s", t);
+    R->t_end = t;
+    memcpy(R->x, y, sizeof(double) * (size_t)n);
+    R->steps = (long)d->e->count;
+    R->fevals = X.fevals;
+    gsl_odeiv2_driver_free(d);
+    return R->status;
+}
+
+/* the closed loop as a function of (state, commands) for jp_linearise_fn */
+struct clctx {
+    const struct jp_model *m;
+    int mode;
+    const double *u_trim;
+};
+
+static int cl_fn(void *ctx, const double *x, const double *u, double *xd)
+{
+    const struct clctx *c = ctx;
+    const struct jp_command cmd = {u[0], u[1], u[2], u[3]};
+    return jp_sim_derivs(c->m, c->mode, x, &cmd, c->u_trim, NULL, xd, NULL, NULL);
+}
+
+int jp_linearise_closed_loop(const struct jp_model *m, int mode, const double x0[JP_NX],
+                             const double u_trim[JP_NU], struct jp_linear *lin)
+{
+    const int n = jp_sim_nstates(m);
+    double xs[JP_NX], us[JP_NU], x[JP_SIM_MAXN], hx[JP_SIM_MAXN], hu[4];
+    jp_linear_sizes(m, xs, us);
+    memcpy(x, x0, sizeof(double) * JP_NX);
+    for (int k = JP_NX; k < n; k++)
+        x[k] = u_trim[JP_XI + k - JP_NX];
+    for (int k = 0; k < n; k++)
+        hx[k] = k < JP_NX ? (k <= JP_W ? 1e-7 : 1e-4) * xs[k] : 1e-5;
+    struct jp_command c0;
+    jp_command_of_trim(mode, x0, &c0);
+    const double cmd[4] = {c0.roll, c0.pitch, c0.yaw_rate, c0.climb_rate};
+    for (int k = 0; k < 4; k++)
+        hu[k] = 1e-5;
+    struct clctx c = {m, mode, u_trim};
+    return jp_linearise_fn(cl_fn, &c, n, 4, x, cmd, hx, hu, JP_STENCIL_4, lin);
+}

@@ -1,0 +1,42 @@
+#!/bin/sh
+# jp-sim as a user meets it: the history file and its columns, the Figure
+# 13 command file, and clear errors for bad command files and shapes.
+# Usage: sim_app.sh JP_SIM FIG13_COMMANDS
+sim=$1
+fig13=$2
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { fail=$((fail + 1)); echo "FAIL: $*" >&2; }
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+"$sim" --command "$fig13" --duration 60 -o "$tmp/fig13.csv" > "$tmp/out" 2>&1 && ok || bad "fig13 run: $(cat "$tmp/out")"
+grep -q "^done: ran to t = 60.000 s (attitude)" "$tmp/out" && ok || bad "summary: $(cat "$tmp/out")"
+[ "$(wc -l < "$tmp/fig13.csv")" -eq 6002 ] && ok || bad "expected 6001 samples"
+head -n 1 "$tmp/fig13.csv" | grep -q '^t_s,u_mps,v_mps,w_mps,p_radps,q_radps,r_radps,phi_deg,theta_deg,psi_deg,xg_m,yg_m,zg_m,Pe_W,altitude_m,airspeed_mps,climb_rate_mps,xi_deg,eta_deg,zeta_deg,throttle,thrust_rh_N,thrust_lh_N,vane_roll_Fy_N,vane_pitch_Fx_N,vane_yaw_Fx_rh_N,gear_up_N,cmd_roll_deg,cmd_pitch_deg,cmd_yaw_rate_degps,cmd_climb_rate_mps$' \
+    && ok || bad "history header: $(head -n 1 "$tmp/fig13.csv")"
+# the pitch attitude follows the command: at 47.9 s (15 deg held for 3.7 s) within 1 deg
+awk -F, '$1 == 47.9 { d = $9 - $29; ok = (d < 1 && d > -1) } END { exit !ok }' "$tmp/fig13.csv" \
+    && ok || bad "pitch at 47.9 s: $(awk -F, '$1 == 47.9' "$tmp/fig13.csv" | cut -d, -f9,29)"
+
+err() { # expected text, then the command file content
+    want=$1
+    printf "%b" "$2" > "$tmp/cmd.csv"
+    st=0; "$sim" --command "$tmp/cmd.csv" --duration 1 > /dev/null 2> "$tmp/err" || st=$?
+    [ "$st" -eq 2 ] && grep -qF -- "$want" "$tmp/err" && ok || bad "expected '$want', got exit $st: $(cat "$tmp/err")"
+}
+err "cmd.csv:3: field 2 (pitch) is not a number" "time_s,pitch_deg\n0,0\n1,x\n"
+err "cmd.csv:4: time 1 s does not increase (previous row 2 s)" "time_s,pitch_deg\n0,0\n2,-5\n1,0\n"
+err "cmd.csv:1: unknown column 'bank_deg'" "time_s,bank_deg\n0,0\n"
+err "cmd.csv:3: expected 2 comma-separated numbers, got 1" "time_s,pitch_deg\n0,0\n1\n"
+err "cmd.csv:1: column 'pitch_rate_degps' commands a rate: it needs --controller rate" "time_s,pitch_rate_degps\n0,0\n"
+st=0; "$sim" --step yaw:5:1 > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "unknown axis 'yaw'" "$tmp/err" && ok || bad "--step yaw: $(cat "$tmp/err")"
+st=0; "$sim" --gust 1,2:0:1 > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "expected X,Y,Z:T0:DURATION" "$tmp/err" && ok || bad "--gust: $(cat "$tmp/err")"
+# a gust is felt: lateral motion appears
+"$sim" --gust 0,-5,0:1:2 --duration 4 -o "$tmp/gust.csv" > /dev/null 2>&1 && \
+    awk -F, 'NR > 1 && ($8 > 0.5 || $8 < -0.5) { f = 1 } END { exit !f }' "$tmp/gust.csv" && ok || bad "no roll response to a side gust"
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

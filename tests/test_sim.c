@@ -1,0 +1,329 @@
+/* Simulation: a trim held by the attitude controller, an open-loop
+ * perturbation against the linear model, a pitch step against the
+ * closed-loop eigenvalues, free fall, and a drop onto the gear. */
+#include <complex.h>
+#include <string.h>
+
+#include <gsl/gsl_linalg.h>
+
+#include "check.h"
+
+#define DEG (M_PI / 180.0)
+
+static void trim_at(const struct jp_model *m, double V, struct jp_trim_result *r)
+{
+    struct jp_opspec s;
+    jp_opspec_init(&s, m, JP_TRIM_LEVEL_SPEED);
+    s.speed = V;
+    CHECK(jp_trim(m, &s, NULL, r) == JP_TRIM_CONVERGED, "trim at %g m/s: %s", V, r->reason);
+}
+
+/* the largest deviation from the trim, in units of each state's size */
+struct hold {
+    const struct jp_model *m;
+    const double *x0;
+    double worst;
+};
+
+static int hold_out(void *ctx, double t, const double *x, const double u[JP_NU],
+                    const struct jp_command *cmd)
+{
+    (void)u;
+    (void)cmd;
+    struct hold *h = ctx;
+    double xs[JP_NX], us[JP_NU];
+    jp_linear_sizes(h->m, xs, us);
+    double xd[JP_NX];
+    jp_f(h->m, h->x0, us, xd, NULL); /* not used: positions move with the trim velocity */
+    double C[3][3];
+    jp_dcm(h->x0[JP_PHI], h->x0[JP_THETA], h->x0[JP_PSI], C);
+    for (int i = 0; i < JP_NX; i++) {
+        double ref = h->x0[i];
+        if (i >= JP_XG && i <= JP_ZG) /* the trim flies on: x0 + C^T V t */
+            ref += t * (C[0][i - JP_XG] * h->x0[JP_U] + C[1][i - JP_XG] * h->x0[JP_V]
+                        + C[2][i - JP_XG] * h->x0[JP_W]);
+        h->worst = fmax(h->worst, fabs(x[i] - ref) / xs[i]);
+    }
+    return 0;
+}
+
+static void trim_hold(void)
+{
+    struct jp_model *m = check_model("p11");
+    for (double V = 0.0; V <= 20.0; V += 10.0) {
+        struct jp_trim_result r;
+        trim_at(m, V, &r);
+        struct jp_sim_config c;
+        jp_sim_config_init(&c);
+        c.mode = JP_CTL_ATTITUDE;
+        memcpy(c.u_trim, r.u, sizeof c.u_trim);
+        jp_command_of_trim(c.mode, r.x, &c.cmd0);
+        c.duration = 10.0;
+        struct hold h = {m, r.x, 0.0};
+        c.output = hold_out;
+        c.output_ctx = &h;
+        struct jp_sim_result R;
+        CHECK(jp_sim_run(m, &c, r.x, &R) == JP_SIM_DONE, "V %g: %s", V, R.reason);
+        CHECK(h.worst <= 1e-6, "V %g m/s: the trim drifts by %.3g of a state's size", V, h.worst);
+        printf("trim hold at %g m/s for 10 s: largest deviation %.3g (state-size units), %ld steps\n",
+               V, h.worst, R.steps);
+    }
+    jp_model_free(m);
+}
+
+/* open loop: a small perturbation follows exp(A t) over 1 s */
+static void open_loop_linear(void)
+{
+    struct jp_model *m = check_model("p11");
+    struct jp_trim_result r;
+    trim_at(m, 10.0, &r);
+    struct jp_linear L;
+    jp_linearise(m, r.x, r.u, JP_STENCIL_4, NULL, 0, &L);
+    double dx0[JP_NX] = {0};
+    dx0[JP_U] = 0.05;
+    dx0[JP_W] = -0.03;
+    dx0[JP_Q] = 0.01;
+    dx0[JP_P] = -0.005;
+    dx0[JP_V] = 0.02;
+    double x0[JP_NX];
+    for (int i = 0; i < JP_NX; i++)
+        x0[i] = r.x[i] + dx0[i];
+    struct jp_sim_config c;
+    jp_sim_config_init(&c);
+    c.mode = JP_CTL_NONE;
+    memcpy(c.u_trim, r.u, sizeof c.u_trim);
+    c.duration = 1.0;
+    c.eps_abs = c.eps_rel = 1e-10;
+    struct jp_sim_result R;
+    CHECK(jp_sim_run(m, &c, x0, &R) == JP_SIM_DONE, "%s", R.reason);
+    /* the linear prediction: exp(A) dx0 over the 13 states, GSL's expm */
+    gsl_matrix *A = gsl_matrix_alloc(JP_NX, JP_NX), *E = gsl_matrix_alloc(JP_NX, JP_NX);
+    for (int i = 0; i < JP_NX; i++)
+        for (int j = 0; j < JP_NX; j++)
+            gsl_matrix_set(A, i, j, L.A[i][j]);
+    CHECK(gsl_linalg_exponential_ss(A, E, GSL_PREC_DOUBLE) == 0, "expm");
+    double xs[JP_NX], us[JP_NU];
+    jp_linear_sizes(m, xs, us);
+    /* the trim itself moves on: compare deviations from the trim at t = 1 */
+    double C[3][3];
+    jp_dcm(r.x[JP_PHI], r.x[JP_THETA], r.x[JP_PSI], C);
+    double num = 0.0, den = 0.0;
+    static const int dyn[] = {JP_U, JP_V, JP_W, JP_P, JP_Q, JP_R, JP_PHI, JP_THETA, JP_PE};
+    for (int k = 0; k < 9; k++) {
+        const int i = dyn[k];
+        double lin = 0.0;
+        for (int j = 0; j < JP_NX; j++)
+            lin += gsl_matrix_get(E, i, j) * dx0[j];
+        const double nl = R.x[i] - r.x[i];
+        num += (nl - lin) * (nl - lin) / (xs[i] * xs[i]);
+        den += lin * lin / (xs[i] * xs[i]);
+    }
+    const double rel = sqrt(num / den);
+    CHECK(rel <= 0.01, "open loop after 1 s: nonlinear and linear differ by %.3g", rel);
+    printf("open loop, 1 s: nonlinear vs exp(A t): %.3g relative\n", rel);
+    gsl_matrix_free(A);
+    gsl_matrix_free(E);
+    jp_model_free(m);
+}
+
+struct track {
+    double target, err_after, t_after;
+};
+
+static int track_out(void *ctx, double t, const double *x, const double u[JP_NU],
+                     const struct jp_command *cmd)
+{
+    (void)u;
+    (void)cmd;
+    struct track *k = ctx;
+    if (t >= k->t_after)
+        k->err_after = fmax(k->err_after, fabs(x[JP_THETA] - k->target));
+    return 0;
+}
+
+/* A 10 deg pitch step (nose down) from a level trim with the attitude controller settles
+ * within 0.5 deg by the time the closed-loop eigenvalues and eigenvectors
+ * predict: the envelope sum |r_i| exp(Re lambda_i t) of the modal
+ * expansion of theta about the final trim drops below 0.5 deg. */
+static void pitch_step(double theta_i_deg)
+{
+    struct jp_model *m = check_model("p11");
+    const double theta_f = (theta_i_deg - 10.0) * DEG;
+    struct jp_opspec s;
+    jp_opspec_init(&s, m, JP_TRIM_LEVEL_PITCH);
+    struct jp_trim_result hover, fin;
+    s.theta = theta_i_deg * DEG;
+    jp_trim(m, &s, NULL, &hover);
+    s.theta = theta_f;
+    CHECK(jp_trim(m, &s, NULL, &fin) == JP_TRIM_CONVERGED, "final trim");
+    /* closed loop about the final trim */
+    struct jp_linear L;
+    CHECK(jp_linearise_closed_loop(m, JP_CTL_ATTITUDE, fin.x, fin.u, &L) == 0, "closed loop");
+    static const int idx[] = {JP_U, JP_V, JP_W, JP_P, JP_Q, JP_R, JP_PHI, JP_THETA, JP_PE};
+    const int n = 9;
+    double A[81], wr[9], wi[9], VR[81], VL[81];
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            A[i * n + j] = L.A[idx[i]][idx[j]];
+    CHECK(jp_eig(n, A, wr, wi, VR, VL) == 0, "eig");
+    double dx0[9];
+    for (int i = 0; i < n; i++)
+        dx0[i] = hover.x[idx[i]] - fin.x[idx[i]];
+    /* residues of theta (position 7) */
+    double complex res[9];
+    double stable = 1;
+    for (int j = 0; j < n; j++) {
+        const int pair = wi[j] != 0.0, jr = wi[j] < 0.0 ? j - 1 : j;
+        const double sg = wi[j] < 0.0 ? -1.0 : 1.0;
+        double complex uHv = 0.0, uHx = 0.0;
+        for (int k = 0; k < n; k++) {
+            const double complex vk = VR[k * n + jr] + (pair ? I * sg * VR[k * n + jr + 1] : 0.0);
+            const double complex uk = VL[k * n + jr] + (pair ? I * sg * VL[k * n + jr + 1] : 0.0);
+            uHv += conj(uk) * vk;
+            uHx += conj(uk) * dx0[k];
+        }
+        const double complex vth = VR[7 * n + jr] + (pair ? I * sg * VR[7 * n + jr + 1] : 0.0);
+        res[j] = vth * uHx / uHv;
+        stable = stable && wr[j] < 0.0;
+    }
+    CHECK(stable, "closed loop at -10 deg stable");
+    double ts = 0.0;
+    for (double t = 60.0; t >= 0.0; t -= 0.01) {
+        double env = 0.0;
+        for (int j = 0; j < n; j++)
+            env += cabs(res[j]) * exp(wr[j] * t);
+        if (env > 0.5 * DEG) {
+            ts = t + 0.01;
+            break;
+        }
+    }
+    struct jp_sim_config c;
+    jp_sim_config_init(&c);
+    c.mode = JP_CTL_ATTITUDE;
+    memcpy(c.u_trim, hover.u, sizeof c.u_trim);
+    c.cmd0.pitch = theta_f;
+    double th[46], uu[46 * JP_NU];
+    jp_sim_schedule(m, -35.0 * DEG, 10.0 * DEG, 46, th, uu);
+    c.n_ff = 46;
+    c.ff_theta = th;
+    c.ff_u = uu;
+    c.duration = ts + 10.0;
+    struct track k = {theta_f, 0.0, ts};
+    c.output = track_out;
+    c.output_ctx = &k;
+    struct jp_sim_result R;
+    CHECK(jp_sim_run(m, &c, hover.x, &R) == JP_SIM_DONE, "%s", R.reason);
+    CHECK(k.err_after <= 0.5 * DEG, "after the predicted %.2f s the pitch error is still %.3f deg",
+          ts, k.err_after / DEG);
+    printf("10 deg pitch step from %g deg: predicted settling (0.5 deg) %.2f s; largest error "
+           "after it %.3f deg\n", theta_i_deg, ts, k.err_after / DEG);
+    jp_model_free(m);
+}
+
+/* no aerodynamics and no power: the ducts shrunk to nothing, no vanes, no drag */
+static struct jp_model *inert(void)
+{
+    struct jp_params p = check_params("p11");
+    p.rotor_diameter = 1e-9;
+    for (int k = 0; k < JP_NVANE; k++)
+        p.vane[k].area = 0.0;
+    p.body_cda[0] = p.body_cda[1] = p.body_cda[2] = 0.0;
+    p.gyro_inertia = 0.0;
+    char err[256];
+    struct jp_model *m = jp_model_new(&p, err, sizeof err);
+    CHECK(m != NULL, "%s", err);
+    return m;
+}
+
+static void free_fall(void)
+{
+    struct jp_model *m = inert();
+    double x0[JP_NX] = {0};
+    x0[JP_ZG] = -100.0;
+    struct jp_sim_config c;
+    jp_sim_config_init(&c);
+    c.duration = 3.0;
+    struct jp_sim_result R;
+    CHECK(jp_sim_run(m, &c, x0, &R) == JP_SIM_DONE, "%s", R.reason);
+    const double g = jp_model_params(m)->gravity, t = R.t_end;
+    CHECK_REL(R.x[JP_W], g * t, 1e-9, "free fall w = g t");
+    CHECK_REL(R.x[JP_ZG] - x0[JP_ZG], 0.5 * g * t * t, 1e-9, "free fall zg = g t^2 / 2");
+    CHECK_ABS(R.x[JP_U], 0.0, 1e-12, "no horizontal motion");
+    jp_model_free(m);
+}
+
+struct rest {
+    const struct jp_model *m;
+    double t_from, x_from[JP_NX];
+    int have;
+};
+
+static int rest_out(void *ctx, double t, const double *x, const double u[JP_NU],
+                    const struct jp_command *cmd)
+{
+    (void)u;
+    (void)cmd;
+    struct rest *r = ctx;
+    if (!r->have && t >= r->t_from) {
+        memcpy(r->x_from, x, sizeof r->x_from);
+        r->have = 1;
+    }
+    return 0;
+}
+
+static void drop_on_gear(void)
+{
+    struct jp_model *m = inert();
+    const struct jp_params *p = jp_model_params(m);
+    double x0[JP_NX] = {0};
+    x0[JP_ZG] = p->ground - 1.05 - 0.3; /* the legs 0.3 m above the ground */
+    struct jp_sim_config c;
+    jp_sim_config_init(&c);
+    c.duration = 20.0;
+    struct rest r = {m, 15.0, {0}, 0};
+    c.output = rest_out;
+    c.output_ctx = &r;
+    struct jp_sim_result R;
+    CHECK(jp_sim_run(m, &c, x0, &R) == JP_SIM_DONE, "%s", R.reason);
+    /* at rest: no motion, the legs carry the weight, nothing drifts */
+    for (int i = JP_U; i <= JP_R; i++)
+        CHECK(fabs(R.x[i]) < 1e-6, "%s = %g at rest", jp_state_name(i), R.x[i]);
+    struct jp_breakdown b;
+    double xd[JP_NX], u[JP_NU] = {0};
+    jp_f(m, R.x, u, xd, &b);
+    double C[3][3], up = 0.0;
+    jp_dcm(R.x[JP_PHI], R.x[JP_THETA], R.x[JP_PSI], C);
+    for (int i = 0; i < b.n_gear; i++)
+        up -= C[0][2] * b.gear[i].F[0] + C[1][2] * b.gear[i].F[1] + C[2][2] * b.gear[i].F[2];
+    CHECK_REL(up, p->mass * p->gravity, 1e-6, "the gear carries the weight");
+    /* each loaded leg at its static deflection: N = K depth */
+    for (int i = 0; i < 3; i++) {
+        const double *l = p->gear_point[i];
+        const double depth = R.x[JP_ZG] + C[0][2] * l[0] + C[1][2] * l[1] + C[2][2] * l[2];
+        const double N = -(C[0][2] * b.gear[i].F[0] + C[1][2] * b.gear[i].F[1]
+                           + C[2][2] * b.gear[i].F[2]);
+        CHECK_REL(N, p->gear_stiffness * depth, 1e-6, "leg force K x depth");
+    }
+    for (int i = JP_XG; i <= JP_ZG; i++)
+        CHECK(fabs(R.x[i] - r.x_from[i]) < 1e-6, "%s drifts by %g m in 5 s", jp_state_name(i),
+              R.x[i] - r.x_from[i]);
+    printf("drop onto the gear: at rest after 20 s, pitch %.4f deg, %ld steps\n",
+           R.x[JP_THETA] / DEG, R.steps);
+    jp_model_free(m);
+}
+
+int main(void)
+{
+    gsl_set_error_handler_off();
+    trim_hold();
+    open_loop_linear();
+    /* from forward-flight trims; from hover the step crosses the strongly
+     * nonlinear region near zero airspeed (Mu falls from 0.46 to 0.07
+     * rad/(m s) by 10 m/s) and the linear prediction is optimistic */
+    pitch_step(-5.0);
+    pitch_step(-10.0);
+    pitch_step(-15.0);
+    free_fall();
+    drop_on_gear();
+    return check_done("test_sim");
+}

@@ -14,3 +14,9 @@ if get_option('apps')
            '--param', 'vane.pitch.area=0.03:0.12:0.00225', '--pitch', '0:30:1'],
     suite: 'bench', timeout: 300)
 endif
+if get_option('apps')
+  # jp-sim prints how much faster than real time the 60 s flight ran
+  benchmark('jp-sim-fig13', jp_sim,
+    args: ['--command', meson.project_source_root() / 'studies' / 'fig13' / 'command.csv',
+           '--duration', '60', '--output-step', '0.01'], suite: 'bench')
+endif

@@ -1,0 +1,21 @@
+#!/bin/sh
+# Takeoff and landing: from rest on the gear, engine off: spool up, lift
+# off, climb to 5 m, hover, transition to 10 m/s, stop, descend and land
+# (command.csv), flown with the attitude controller.  Plots altitude,
+# attitude, speed and gear force.  Tolerance 1e-6: at rest on the ground
+# the near-zero airspeed makes the step control work hard (see lib/sim.c).
+# Usage: sh studies/takeoff/run.sh [BUILD_DIR] [OUT_DIR]
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+build=${1:-build}
+out=${2:-$build/studies/takeoff}
+mkdir -p "$out"
+"$build/apps/jp-sim" --aircraft p11 --controller attitude --on-ground --command "$here/command.csv" \
+    --duration 60 --tolerance 1e-6 -o "$out/takeoff.csv"
+if command -v gnuplot > /dev/null; then
+    for fmt in png svg; do
+        if [ $fmt = png ]; then term="pngcairo size 1000,800 font 'Sans,10'"; else term="svg size 1000,800 font 'Sans,10'"; fi
+        gnuplot -e "set terminal $term; set output '$out/takeoff.$fmt'; csv='$out/takeoff.csv'" "$here/takeoff.gp"
+    done
+fi
+echo "Written: $out/takeoff.csv, $out/takeoff.{png,svg}"

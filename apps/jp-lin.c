@@ -157,15 +157,9 @@ static const int mode_text[] = {0, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
 
 static double airspeed_of(const struct jp_model *m, const struct jp_trim_result *r)
 {
-    double C[3][3];
-    jp_dcm(r->x[JP_PHI], r->x[JP_THETA], r->x[JP_PSI], C);
-    const double *w = jp_model_params(m)->wind;
-    double s = 0.0;
-    for (int i = 0; i < 3; i++) {
-        const double a = r->x[JP_U + i] - (C[i][0] * w[0] + C[i][1] * w[1] + C[i][2] * w[2]);
-        s += a * a;
-    }
-    return sqrt(s);
+    struct jp_trim_extras e;
+    jp_trim_extras(m, r, &e);
+    return e.airspeed;
 }
 
 static void mode_rows(struct table *t, const struct jp_model *m, const struct jp_envelope_point *P)

@@ -160,6 +160,39 @@ static void clamp(const struct problem *P, double *z)
         z[i] = fmin(fmax(z[i], P->lo[i]), P->hi[i]);
 }
 
+/* The Newton step of a square subsystem at z: the forward-difference
+ * Jacobian of the residuals ri[] in the variables vi[] (step scaled by
+ * the bound range, away from the upper bound), solved with GSL's LU
+ * against r (the m residuals at z).  Writes dz (z moves by -dz); returns 0,
+ * or -1 for a singular Jacobian. */
+static int newton_step(struct problem *P, const double *z, int m, const int *vi, const int *ri,
+                       const double *r, double *dz)
+{
+    double J[NMAX * NMAX], zt[NMAX], rt[NMAX], b[NMAX];
+    for (int jj = 0; jj < m; jj++) {
+        const int j = vi[jj];
+        double h = 1e-7 * (P->hi[j] - P->lo[j]);
+        memcpy(zt, z, sizeof(double) * (size_t)P->n);
+        if (zt[j] + h > P->hi[j])
+            h = -h;
+        zt[j] += h;
+        residual(P, zt, rt, NULL);
+        for (int i = 0; i < m; i++)
+            J[i * m + jj] = (rt[ri[i]] - r[i]) / h;
+    }
+    memcpy(b, r, sizeof(double) * (size_t)m);
+    gsl_matrix_view A = gsl_matrix_view_array(J, (size_t)m, (size_t)m);
+    gsl_vector_view bv = gsl_vector_view_array(b, (size_t)m);
+    gsl_vector_view d = gsl_vector_view_array(dz, (size_t)m);
+    size_t pdata[NMAX];
+    gsl_permutation perm = {(size_t)m, pdata};
+    int sgn;
+    if (gsl_linalg_LU_decomp(&A.matrix, &perm, &sgn) != 0
+        || gsl_linalg_LU_solve(&A.matrix, &perm, &bv.vector, &d.vector) != 0)
+        return -1;
+    return 0;
+}
+
 /* Damped Newton on a square subsystem: the m free variables vi[] (indices
  * into z) against the m residuals ri[] (indices into the residual vector),
  * projected onto the bounds; the other variables stay as they are.
@@ -170,34 +203,14 @@ static void clamp(const struct problem *P, double *z)
 static int newton_sub(struct problem *P, double *z, int m, const int *vi, const int *ri,
                       double *rinf, int maxit)
 {
-    double rf[NMAX], rt[NMAX], zt[NMAX], dz[NMAX], J[NMAX * NMAX], r[NMAX], b[NMAX];
+    double rf[NMAX], rt[NMAX], zt[NMAX], dz[NMAX], r[NMAX];
     residual(P, z, rf, NULL);
     for (int i = 0; i < m; i++)
         r[i] = rf[ri[i]];
     double f = sumsq(r, m);
     int it, stuck = 0;
     for (it = 0; it < maxit && norm_inf(r, m) > POLISH; it++) {
-        /* forward-difference Jacobian, step scaled by the bound range */
-        for (int jj = 0; jj < m; jj++) {
-            const int j = vi[jj];
-            double h = 1e-7 * (P->hi[j] - P->lo[j]);
-            memcpy(zt, z, sizeof(double) * (size_t)P->n);
-            if (zt[j] + h > P->hi[j])
-                h = -h;
-            zt[j] += h;
-            residual(P, zt, rt, NULL);
-            for (int i = 0; i < m; i++)
-                J[i * m + jj] = (rt[ri[i]] - r[i]) / h;
-        }
-        memcpy(b, r, sizeof(double) * (size_t)m);
-        gsl_matrix_view A = gsl_matrix_view_array(J, (size_t)m, (size_t)m);
-        gsl_vector_view bv = gsl_vector_view_array(b, (size_t)m);
-        gsl_vector_view d = gsl_vector_view_array(dz, (size_t)m);
-        size_t pdata[NMAX];
-        gsl_permutation perm = {(size_t)m, pdata};
-        int sgn;
-        if (gsl_linalg_LU_decomp(&A.matrix, &perm, &sgn) != 0
-            || gsl_linalg_LU_solve(&A.matrix, &perm, &bv.vector, &d.vector) != 0)
+        if (newton_step(P, z, m, vi, ri, r, dz) != 0)
             break;
         int ok = 0, clamped = 0;
         for (double lam = 1.0; lam > 1e-3; lam *= 0.5) {
@@ -319,26 +332,12 @@ static int pinned(struct problem *P, double *z, int at, int side, int *iters)
         return 0;
     /* the full Newton step's component along the pinned variable */
     const int n = P->n;
-    double r[NMAX], rt[NMAX], zt[NMAX], J[NMAX * NMAX], dz[NMAX];
+    double r[NMAX], dz[NMAX];
+    int all[NMAX];
+    for (int i = 0; i < n; i++)
+        all[i] = i;
     residual(P, zp, r, NULL);
-    for (int j = 0; j < n; j++) {
-        double h = 1e-7 * (P->hi[j] - P->lo[j]);
-        memcpy(zt, zp, sizeof(double) * (size_t)n);
-        if (zt[j] + h > P->hi[j])
-            h = -h;
-        zt[j] += h;
-        residual(P, zt, rt, NULL);
-        for (int i = 0; i < n; i++)
-            J[i * n + j] = (rt[i] - r[i]) / h;
-    }
-    gsl_matrix_view A = gsl_matrix_view_array(J, (size_t)n, (size_t)n);
-    gsl_vector_view bv = gsl_vector_view_array(r, (size_t)n);
-    gsl_vector_view d = gsl_vector_view_array(dz, (size_t)n);
-    size_t pdata[NMAX];
-    gsl_permutation perm = {(size_t)n, pdata};
-    int sgn;
-    if (gsl_linalg_LU_decomp(&A.matrix, &perm, &sgn) != 0
-        || gsl_linalg_LU_solve(&A.matrix, &perm, &bv.vector, &d.vector) != 0)
+    if (newton_step(P, zp, n, all, all, r, dz) != 0)
         return 0;
     /* Newton moves z by -dz */
     if ((side > 0 && -dz[at] <= 0.0) || (side < 0 && -dz[at] >= 0.0))

@@ -4,12 +4,7 @@
 # Usage: eval_stdin.sh JP_EVAL AIRCRAFT_INI
 eval_bin=$1
 ac=$2
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*" >&2; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/testlib.sh"
 
 # 10^5 hover-like points with a varying forward speed
 awk 'BEGIN { for (i = 0; i < 100000; i++)
@@ -43,5 +38,4 @@ st=0; "$eval_bin" --aircraft "$ac" -o "$tmp/x.csv" < "$tmp/short.csv" 2>/dev/nul
 [ "$st" -ne 0 ] && [ -z "$(ls "$tmp" | grep x.csv)" ] && ok || bad "-o left a file after a failure"
 "$eval_bin" --aircraft "$ac" --hover --format json -o "$tmp/h.json" && grep -q '"w_dot_mps2": 0' "$tmp/h.json" \
     && ok || bad "-o h.json"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -4,12 +4,7 @@
 # and the errors for reserved or bad options.
 # Usage: lin_app.sh JP_LIN
 lin=$1
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*" >&2; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/testlib.sh"
 
 "$lin" --speed 0:10:10 --outputs airspeed,nz,theta -o "$tmp/out" > "$tmp/tables.txt" 2> "$tmp/err" && ok \
     || bad "jp-lin failed: $(cat "$tmp/err")"
@@ -49,5 +44,4 @@ st=0; "$lin" --closed-loop sideways 2> "$tmp/err" > /dev/null || st=$?
 [ "$st" -eq 2 ] && grep -q "expected rate or attitude" "$tmp/err" && ok || bad "--closed-loop sideways: $(cat "$tmp/err")"
 st=0; "$lin" --outputs bogus 2> "$tmp/err" > /dev/null || st=$?
 [ "$st" -eq 2 ] && grep -q "unknown output 'bogus'" "$tmp/err" && ok || bad "--outputs bogus"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -4,12 +4,7 @@
 # Usage: sim_app.sh JP_SIM FIG13_COMMANDS
 sim=$1
 fig13=$2
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*" >&2; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/testlib.sh"
 
 "$sim" --command "$fig13" --duration 60 -o "$tmp/fig13.csv" > "$tmp/out" 2>&1 && ok || bad "fig13 run: $(cat "$tmp/out")"
 grep -q "^done: ran to t = 60.000 s (attitude)" "$tmp/out" && ok || bad "summary: $(cat "$tmp/out")"
@@ -38,5 +33,4 @@ st=0; "$sim" --gust 1,2:0:1 > /dev/null 2> "$tmp/err" || st=$?
 # a gust is felt: lateral motion appears
 "$sim" --gust 0,-5,0:1:2 --duration 4 -o "$tmp/gust.csv" > /dev/null 2>&1 && \
     awk -F, 'NR > 1 && ($8 > 0.5 || $8 < -0.5) { f = 1 } END { exit !f }' "$tmp/gust.csv" && ok || bad "no roll response to a side gust"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -5,12 +5,7 @@
 # Usage: sweep_app.sh JP_SWEEP JP_TRIM
 sweep=$1
 trim=$2
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*" >&2; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/testlib.sh"
 
 # one value = jp-trim, for p11 and (by moving the ducts up) p11-original
 "$sweep" --param duct.position.z=0.25 -o "$tmp/one" > /dev/null 2>&1 || bad "single sweep failed"
@@ -68,5 +63,4 @@ check_err "not a number" --param duct.position.z=abc
 check_err "value 2 is not a number" --param duct.position.z=0.1,x
 check_err "expected K/N with 1 <= K <= N" --param duct.position.z=0 --shard 4/3
 check_err "give at least one --param" --pitch 0:10:5
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -3,12 +3,7 @@
 # points, infeasible points printed without trim numbers, atomic -o.
 # Usage: trim_app.sh JP_TRIM
 trim=$1
-pass=0
-fail=0
-ok() { pass=$((pass + 1)); }
-bad() { fail=$((fail + 1)); echo "FAIL: $*" >&2; }
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/testlib.sh"
 
 "$trim" --format csv > "$tmp/p11.csv" 2> "$tmp/err" && ok || bad "p11 fig12 run failed: $(cat "$tmp/err")"
 head -n 1 "$tmp/p11.csv" | grep -qx "pitch_down_deg,airspeed_mps,eta_deg,throttle,thrust_per_duct_N,engine_power_kW,mass_flow_kgps,cp_height_m,residual,status,reason" \
@@ -48,5 +43,4 @@ st=0; "$trim" --pitch 0:30:1 --speed 3 2> "$tmp/err" >/dev/null || st=$?
 [ "$st" -eq 2 ] && ok || bad "--pitch with --speed accepted"
 st=0; "$trim" --wind 1,2 2> "$tmp/err" >/dev/null || st=$?
 [ "$st" -eq 2 ] && grep -q "expected 3 comma-separated numbers" "$tmp/err" && ok || bad "--wind 1,2: $(cat "$tmp/err")"
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+finish

@@ -19,7 +19,7 @@ double jp_cp_height(double mdot, double rho, double V0, double Vn, double V1, do
     /* tan(alpha/2) for alpha = atan2(|Vn|, V1), by the half-angle identities
      * sin a / (1 + cos a) = (1 - cos a) / sin a, each used where it has no
      * cancellation; alpha = 180 deg (Vn = 0, V1 < 0) gives h = inf, h~ = hmax */
-    const double an = fabs(Vn), hyp = hypot(an, V1);
+    const double an = fabs(Vn), hyp = sqrt(an * an + V1 * V1); /* airspeeds: no overflow */
     if (an == 0.0 && V1 >= 0.0)
         return 0.0; /* axial inflow (or none along this axis): alpha = 0 */
     const double t = V1 >= 0.0 ? an / (hyp + V1) : (an > 0.0 ? (hyp - V1) / an : INFINITY);

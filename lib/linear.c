@@ -151,9 +151,10 @@ static int column(jp_linear_fn fn, void *ctx, int nx, int nu, const double *x0,
     return 0;
 }
 
+/* skip: columns known to be zero (NULL: none) */
 static int linearise_any(jp_linear_fn fn, void *ctx, int nx, int nu, int ny, const double *x0,
                          const double *u0, const double *hx, const double *hu,
-                         enum jp_stencil stencil, struct jp_linear *L)
+                         enum jp_stencil stencil, const int *skip, struct jp_linear *L)
 {
     if (nx < 1 || nx > JP_LIN_MAXN || nu < 0 || nu > JP_LIN_MAXN || ny < 0 || ny > JP_LIN_MAXY)
         return JP_EPARAM;
@@ -174,8 +175,13 @@ static int linearise_any(jp_linear_fn fn, void *ctx, int nx, int nu, int ny, con
     const int nout = nx + ny;
     double d[JP_LIN_MAXN + JP_LIN_MAXY], e[JP_LIN_MAXN + JP_LIN_MAXY];
     for (int j = 0; j < nx; j++) {
-        if ((st = column(fn, ctx, nx, nu, x0, u0, 0, j, hx[j], nout, stencil, d, e, &L->fevals)))
+        if (skip && skip[j]) {
+            for (int i = 0; i < nout; i++)
+                d[i] = e[i] = 0.0;
+        } else if ((st = column(fn, ctx, nx, nu, x0, u0, 0, j, hx[j], nout, stencil, d, e,
+                                &L->fevals))) {
             return st;
+        }
         for (int i = 0; i < nx; i++) {
             L->A[i][j] = d[i];
             L->errA[i][j] = e[i];
@@ -201,7 +207,7 @@ int jp_linearise_fn(jp_linear_fn fn, void *ctx, int nx, int nu, const double *x0
                     enum jp_stencil stencil, struct jp_linear *lin)
 {
     memset(lin, 0, sizeof *lin);
-    const int st = linearise_any(fn, ctx, nx, nu, 0, x0, u0, hx, hu, stencil, lin);
+    const int st = linearise_any(fn, ctx, nx, nu, 0, x0, u0, hx, hu, stencil, NULL, lin);
     /* the residual over all of f */
     lin->max_residual = 0.0;
     for (int i = 0; i < nx; i++)
@@ -228,7 +234,16 @@ int jp_linearise(const struct jp_model *m, const double x0[JP_NX], const double 
     for (int i = 0; i < JP_NU; i++)
         hu[i] = STEP * us[i];
     struct mctx c = {m, outputs, ny};
-    const int st = linearise_any(model_fn, &c, JP_NX, JP_NU, ny, x0, u0, hx, hu, stencil, lin);
+    /* f does not depend on xg and yg at all (a flat ground, a uniform wind:
+     * MODEL.md 1, 7), so their columns are zero without evaluation; the
+     * tests check that against the finite difference */
+    int skip[JP_NX] = {0};
+    skip[JP_XG] = skip[JP_YG] = 1;
+    for (int k = 0; k < ny; k++)
+        if (!strcmp(outputs[k], "xg") || !strcmp(outputs[k], "yg"))
+            skip[JP_XG] = skip[JP_YG] = 0; /* an output that does */
+    const int st = linearise_any(model_fn, &c, JP_NX, JP_NU, ny, x0, u0, hx, hu, stencil, skip,
+                                 lin);
     for (int k = 0; k < ny; k++)
         lin->yname[k] = outputs[k];
     /* trim check: the accelerations and the engine */

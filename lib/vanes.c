@@ -23,9 +23,11 @@ void jp_vane_coefficients(const struct jp_model *m, double delta, double *cl, do
         *cl = m->tab_cl[n - 1];
         *cd = m->tab_cd[n - 1];
     } else {
-        /* NULL accelerator: a binary search, and no shared mutable state. */
-        *cl = gsl_interp_eval(m->interp_cl, m->tab_x, m->tab_cl, delta, NULL);
-        *cd = gsl_interp_eval(m->interp_cd, m->tab_x, m->tab_cd, delta, NULL);
+        /* an accelerator on the stack: no shared mutable state, and the
+         * second lookup reuses the interval the first one found */
+        gsl_interp_accel acc = {0, 0, 0};
+        *cl = gsl_interp_eval(m->interp_cl, m->tab_x, m->tab_cl, delta, &acc);
+        *cd = gsl_interp_eval(m->interp_cd, m->tab_x, m->tab_cd, delta, &acc);
     }
 }
 

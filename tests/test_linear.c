@@ -158,6 +158,51 @@ static void closed_forms(void)
     jp_model_free(mn);
 }
 
+/* xg and yg columns: jp_linearise leaves them out as exactly zero; the
+ * finite difference of the model through the generic routine agrees */
+static int model_fn(void *ctx, const double *x, const double *u, double *xd)
+{
+    return jp_f(ctx, x, u, xd, NULL);
+}
+
+static void position_columns(void)
+{
+    struct jp_params p = check_params("p11");
+    p.wind[0] = 3.0;
+    p.wind[1] = -2.0;
+    struct jp_model *m = jp_model_new(&p, NULL, 0);
+    unsigned long long seed = 77;
+    for (int t = 0; t < 10; t++) {
+        double x[JP_NX] = {0}, u[JP_NU] = {0.1, -0.1, 0.05, 0.7};
+        x[JP_U] = check_rand(&seed, 0, 20);
+        x[JP_W] = check_rand(&seed, -3, 3);
+        x[JP_Q] = check_rand(&seed, -0.3, 0.3);
+        x[JP_THETA] = check_rand(&seed, -0.5, 0.2);
+        x[JP_PSI] = check_rand(&seed, -3, 3);
+        x[JP_XG] = check_rand(&seed, -500, 500);
+        x[JP_YG] = check_rand(&seed, -500, 500);
+        x[JP_ZG] = t % 3 == 0 ? -1.0 : -20.0; /* sometimes on the gear */
+        x[JP_PE] = 1e5;
+        double xs[JP_NX], us[JP_NU], hx[JP_NX], hu[JP_NU];
+        jp_linear_sizes(m, xs, us);
+        for (int i = 0; i < JP_NX; i++)
+            hx[i] = 1e-4 * xs[i];
+        for (int i = 0; i < JP_NU; i++)
+            hu[i] = 1e-4 * us[i];
+        struct jp_linear G, L;
+        jp_linearise_fn(model_fn, m, JP_NX, JP_NU, x, u, hx, hu, JP_STENCIL_4, &G);
+        jp_linearise(m, x, u, JP_STENCIL_4, NULL, 0, &L);
+        for (int i = 0; i < JP_NX; i++) {
+            CHECK(G.A[i][JP_XG] == 0.0 && G.A[i][JP_YG] == 0.0, "f depends on xg or yg (%s row)",
+                  jp_state_name(i));
+            CHECK(L.A[i][JP_XG] == 0.0 && L.A[i][JP_YG] == 0.0, "skipped columns are zero");
+        }
+        CHECK(L.fevals == G.fevals - 8, "two columns skipped: %d vs %d evaluations", L.fevals,
+              G.fevals);
+    }
+    jp_model_free(m);
+}
+
 /* Error estimates at the p11 trims, below 1e-6 of each column's scale. */
 static void error_estimates(void)
 {
@@ -437,6 +482,7 @@ int main(void)
     gsl_set_error_handler_off();
     linear_function();
     closed_forms();
+    position_columns();
     error_estimates();
     eigen();
     damp_columns();

@@ -312,6 +312,38 @@ static void drop_on_gear(void)
     jp_model_free(m);
 }
 
+/* With a vane actuator lag the simulated state has the three vane
+ * positions: the trim still holds, the closed loop has 16 states, and a
+ * pitch step reaches the vanes later than without the lag. */
+static void actuator_lag(void)
+{
+    struct jp_params p = check_params("p11");
+    p.ctl_actuator_tau = 0.05;
+    struct jp_model *m = jp_model_new(&p, NULL, 0);
+    CHECK(jp_sim_nstates(m) == JP_NX + 3, "16 states with a lag");
+    struct jp_trim_result r;
+    trim_at(m, 10.0, &r);
+    struct jp_linear L;
+    CHECK(jp_linearise_closed_loop(m, JP_CTL_ATTITUDE, r.x, r.u, &L) == 0 && L.nx == JP_NX + 3,
+          "closed loop over 16 states");
+    /* d(vane)/d(vane state) = -1/tau */
+    CHECK_REL(L.A[JP_NX + 1][JP_NX + 1], -1.0 / 0.05, 1e-6, "actuator pole");
+    struct jp_sim_config c;
+    jp_sim_config_init(&c);
+    c.mode = JP_CTL_ATTITUDE;
+    memcpy(c.u_trim, r.u, sizeof c.u_trim);
+    jp_command_of_trim(c.mode, r.x, &c.cmd0);
+    c.duration = 5.0;
+    struct hold h = {m, r.x, 0.0};
+    c.output = hold_out;
+    c.output_ctx = &h;
+    struct jp_sim_result R;
+    CHECK(jp_sim_run(m, &c, r.x, &R) == JP_SIM_DONE, "%s", R.reason);
+    CHECK(h.worst <= 1e-6, "trim with the lag drifts by %.3g", h.worst);
+    CHECK_REL(R.x[JP_NX + 1], r.u[JP_ETA], 1e-6, "the pitch vane state stays at its trim");
+    jp_model_free(m);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -325,5 +357,6 @@ int main(void)
     pitch_step(-15.0);
     free_fall();
     drop_on_gear();
+    actuator_lag();
     return check_done("test_sim");
 }

@@ -383,49 +383,8 @@ int main(int argc, char **argv)
         values[k] = a.t.have_pitch ? -a.t.values[k] * DEG : a.t.values[k];
     struct jp_envelope_point *P = calloc((size_t)n, sizeof *P);
     const double step = a.t.have_pitch ? a.track_step * DEG : a.track_step;
-    const int nok = jp_envelope(m, &base, values, n, step, a.which, P);
+    const int nok = jp_envelope_closed(m, &base, values, n, step, a.which, a.closed, P);
 
-    if (a.closed) {
-        /* the closed loop about each trim, its modes tracked point to point */
-        struct jp_modes prev;
-        int have_prev = 0, next_id = 0;
-        double xs[JP_NX], us[JP_NU];
-        jp_linear_sizes(m, xs, us);
-        for (int k = 0; k < n; k++) {
-            if (!P[k].ok) {
-                have_prev = 0;
-                continue;
-            }
-            struct jp_linear L;
-            if (jp_linearise_closed_loop(m, a.closed, P[k].trim.x, P[k].trim.u, &L) != 0) {
-                P[k].ok = 0;
-                continue;
-            }
-            L.trimmed = P[k].lin.trimmed;
-            L.max_residual = P[k].lin.max_residual;
-            L.max_residual_state = P[k].lin.max_residual_state;
-            P[k].lin = L;
-            int xi[JP_SIM_MAXN], ui[JP_NU], nu;
-            int nr = jp_reduced_indices(a.which, xi, ui, &nu);
-            for (int j = JP_NX; j < L.nx; j++)
-                xi[nr++] = j; /* the vane actuators */
-            double A[JP_SIM_MAXN * JP_SIM_MAXN], size[JP_SIM_MAXN];
-            for (int i = 0; i < nr; i++) {
-                size[i] = xi[i] < JP_NX ? xs[xi[i]] : 0.1;
-                for (int j = 0; j < nr; j++)
-                    A[i * nr + j] = L.A[xi[i]][xi[j]];
-            }
-            jp_modes_compute(nr, A, xi, size, &P[k].modes);
-            if (have_prev) {
-                jp_modes_track(&prev, &P[k].modes, &next_id);
-            } else {
-                for (int i = 0; i < P[k].modes.n_modes; i++)
-                    P[k].modes.mode[i].id = next_id++;
-            }
-            prev = P[k].modes;
-            have_prev = 1;
-        }
-    }
     if (a.dir)
         cli_mkdir(c, a.dir);
     for (int k = 0; k < n; k++) {

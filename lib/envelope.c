@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "jetpack/envelope.h"
+#include "jetpack/sim.h"
 
 static void set_value(struct jp_opspec *s, double v)
 {
@@ -15,7 +16,7 @@ static void set_value(struct jp_opspec *s, double v)
 
 /* One operating point: trim (warm from *last if have), linearise, modes. */
 static int point(const struct jp_model *m, struct jp_opspec *s, double v, enum jp_reduced which,
-                 struct jp_trim_result *last, int *have, struct jp_trim_result *tr,
+                 int mode, struct jp_trim_result *last, int *have, struct jp_trim_result *tr,
                  struct jp_linear *lin, struct jp_modes *ms)
 {
     set_value(s, v);
@@ -24,20 +25,42 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v, enum j
         return 0;
     *last = *tr;
     *have = 1;
-    if (jp_linearise(m, tr->x, tr->u, JP_STENCIL_4, NULL, 0, lin) != JP_OK)
-        return 0;
-    double A[JP_NX * JP_NX], xs[JP_NX], us[JP_NU], size[JP_NX];
-    int xi[JP_NX], ui[JP_NU], nu;
-    const int n = jp_reduce(lin, which, A, NULL, &nu);
-    jp_reduced_indices(which, xi, ui, &nu);
+    if (mode == JP_CTL_NONE) {
+        if (jp_linearise(m, tr->x, tr->u, JP_STENCIL_4, NULL, 0, lin) != JP_OK)
+            return 0;
+    } else {
+        /* the closed loop; its A may carry the vane actuator states too */
+        struct jp_linear open;
+        if (jp_linearise(m, tr->x, tr->u, JP_STENCIL_4, NULL, 0, &open) != JP_OK
+            || jp_linearise_closed_loop(m, mode, tr->x, tr->u, lin) != 0)
+            return 0;
+        lin->trimmed = open.trimmed;
+        lin->max_residual = open.max_residual;
+        lin->max_residual_state = open.max_residual_state;
+    }
+    double A[JP_SIM_MAXN * JP_SIM_MAXN], xs[JP_NX], us[JP_NU], size[JP_SIM_MAXN];
+    int xi[JP_SIM_MAXN], ui[JP_NU], nu;
+    int n = jp_reduced_indices(which, xi, ui, &nu);
+    for (int j = JP_NX; j < lin->nx; j++)
+        xi[n++] = j; /* actuator states of a closed loop */
     jp_linear_sizes(m, xs, us);
-    for (int k = 0; k < n; k++)
-        size[k] = xs[xi[k]];
+    for (int i = 0; i < n; i++) {
+        size[i] = xi[i] < JP_NX ? xs[xi[i]] : 0.1;
+        for (int j = 0; j < n; j++)
+            A[i * n + j] = lin->A[xi[i]][xi[j]];
+    }
     return jp_modes_compute(n, A, xi, size, ms) == 0;
 }
 
 int jp_envelope(const struct jp_model *m, const struct jp_opspec *base, const double *values,
                 int n, double max_step, enum jp_reduced which, struct jp_envelope_point *out)
+{
+    return jp_envelope_closed(m, base, values, n, max_step, which, JP_CTL_NONE, out);
+}
+
+int jp_envelope_closed(const struct jp_model *m, const struct jp_opspec *base,
+                       const double *values, int n, double max_step, enum jp_reduced which,
+                       int mode, struct jp_envelope_point *out)
 {
     struct jp_opspec s = *base;
     struct jp_trim_result last, tr;
@@ -51,7 +74,7 @@ int jp_envelope(const struct jp_model *m, const struct jp_opspec *base, const do
             const int nsub = (int)ceil(fabs(b - a) / max_step - 1e-9);
             for (int j = 1; j < nsub; j++) {
                 const double v = a + (b - a) * j / nsub;
-                if (!point(m, &s, v, which, &last, &have, &tr, &lin, &ms)) {
+                if (!point(m, &s, v, which, mode, &last, &have, &tr, &lin, &ms)) {
                     have_prev = 0;
                     break;
                 }
@@ -62,7 +85,7 @@ int jp_envelope(const struct jp_model *m, const struct jp_opspec *base, const do
         struct jp_envelope_point *P = &out[k];
         memset(P, 0, sizeof *P);
         P->value = values[k];
-        P->ok = point(m, &s, values[k], which, &last, &have, &P->trim, &P->lin, &P->modes);
+        P->ok = point(m, &s, values[k], which, mode, &last, &have, &P->trim, &P->lin, &P->modes);
         if (!P->ok) {
             have_prev = 0;
             continue;

@@ -17,7 +17,7 @@ extern "C" {
 struct jp_envelope_point {
     double value;                 /* the swept value: speed (m/s) or theta (rad) */
     struct jp_trim_result trim;
-    struct jp_linear lin;         /* the full 13-state linearisation */
+    struct jp_linear lin;         /* the full linearisation (13 states, or the closed loop's) */
     struct jp_modes modes;        /* of the reduced model */
     int ok;                       /* trimmed and linearised */
 };
@@ -32,6 +32,13 @@ struct jp_envelope_point {
 JP_API int jp_envelope(const struct jp_model *m, const struct jp_opspec *base,
                        const double *values, int n, double max_step, enum jp_reduced which,
                        struct jp_envelope_point *out);
+
+/* The same for the aircraft with its controller (mode, control.h): the
+ * closed-loop linearisation about each trim (sim.h), its modes over the
+ * reduced states and, with an actuator lag, the three vane states. */
+JP_API int jp_envelope_closed(const struct jp_model *m, const struct jp_opspec *base,
+                              const double *values, int n, double max_step,
+                              enum jp_reduced which, int mode, struct jp_envelope_point *out);
 
 #ifdef __cplusplus
 }

@@ -315,8 +315,12 @@ static void write_point(const struct app *a, const struct jp_model *m,
     for (int k = 0; k < P->modes.n_modes; k++) {
         const struct jp_mode *md = &P->modes.mode[k];
         fprintf(fp, "%s\n    {\"name\": \"%s\", \"class\": \"%s\", \"re\": %.17g, \"im\": %.17g, "
-                    "\"damping\": %.17g, \"wn_radps\": %.17g}",
+                    "\"damping\": %.17g, \"wn_radps\": %.17g, \"participation\": {",
                 k ? "," : "", md->name, md->rule, md->re, md->im, md->d.damping, md->d.wn);
+        for (int q = 0; q < P->modes.n; q++)
+            fprintf(fp, "%s\"%s\": %.6g", q ? ", " : "", jp_state_name(P->modes.state[q]),
+                    md->participation[q]);
+        fputs("}}", fp);
     }
     fputs("],\n", fp);
     json_matrix(fp, "A", JP_NX, JP_NX, L->A, 0);

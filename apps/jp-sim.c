@@ -48,7 +48,8 @@ static const char usage[] =
     "                      state's size) and relative (default 1e-7)\n"
     "  -o FILE             the time history as CSV (the 13 states, angles in deg,\n"
     "                      altitude, airspeed, climb rate, the controls, thrust per\n"
-    "                      duct, vane forces, gear forces, the commands)\n"
+    "                      duct, vane forces, the gear's vertical force in all and\n"
+    "                      per contact point (gear_N_up_N), the commands)\n"
     "  --plot SIGNALS      with -o: plot these columns against time (gnuplot,\n"
     "                      FILE.png and FILE.svg), e.g. theta_deg,cmd_pitch_deg\n"
     "\n"
@@ -330,7 +331,7 @@ static int output(void *vctx, double t, const double *x, const double u[JP_NU],
     for (int i = 0; i < b.n_gear; i++) /* earth-vertical force, positive up */
         gear_up -= C[0][2] * b.gear[i].F[0] + C[1][2] * b.gear[i].F[1] + C[2][2] * b.gear[i].F[2];
     const int att = o->cfg->mode == JP_CTL_ATTITUDE;
-    const double v[NHIST] = {
+    double v[NHIST + JP_MAX_GEAR] = {
         t, x[JP_U], x[JP_V], x[JP_W], x[JP_P], x[JP_Q], x[JP_R], x[JP_PHI] / DEG,
         x[JP_THETA] / DEG, x[JP_PSI] / DEG, x[JP_XG], x[JP_YG], x[JP_ZG], x[JP_PE],
         jp_model_params(o->m)->ground - x[JP_ZG], sqrt(air), -xd[JP_ZG], u[JP_XI] / DEG,
@@ -340,6 +341,9 @@ static int output(void *vctx, double t, const double *x, const double u[JP_NU],
         b.vane[0][JP_VANE_YAW].F[0], gear_up,
         cmd->roll / DEG, cmd->pitch / DEG, cmd->yaw_rate / DEG, cmd->climb_rate};
     (void)att;
+    for (int i = 0; i < b.n_gear; i++) /* each contact point, earth-vertical, positive up */
+        v[NHIST + i] = -(C[0][2] * b.gear[i].F[0] + C[1][2] * b.gear[i].F[1]
+                         + C[2][2] * b.gear[i].F[2]);
     table_row(o->t, v, NULL);
     return 0;
 }
@@ -474,15 +478,21 @@ int main(int argc, char **argv)
         cfg.ff_theta = ff_theta;
         cfg.ff_u = ff_u;
     }
-    const char *cols[NHIST];
+    const char *cols[NHIST + JP_MAX_GEAR];
+    char gearcol[JP_MAX_GEAR][24];
     for (int k = 0; k < NHIST; k++)
         cols[k] = hist_cols[k];
+    for (int i = 0; i < p->n_gear; i++) {
+        snprintf(gearcol[i], sizeof gearcol[i], "gear_%d_up_N", i + 1);
+        cols[NHIST + i] = gearcol[i];
+    }
+    const int ncols = NHIST + p->n_gear;
     char cr[32], cp[32];
     snprintf(cr, sizeof cr, mode == JP_CTL_RATE ? "cmd_roll_rate_degps" : "cmd_roll_deg");
     snprintf(cp, sizeof cp, mode == JP_CTL_RATE ? "cmd_pitch_rate_degps" : "cmd_pitch_deg");
     cols[NHIST - 4] = cr;
     cols[NHIST - 3] = cp;
-    struct outctx oc = {m, &cfg, &g, table_new(NHIST, cols, NULL), c.output != NULL};
+    struct outctx oc = {m, &cfg, &g, table_new(ncols, cols, NULL), c.output != NULL};
     cfg.output = output;
     cfg.output_ctx = &oc;
 
@@ -514,7 +524,7 @@ int main(int argc, char **argv)
                 int first = 1;
                 for (char *tok = strtok_r(sig, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
                     int found = 0;
-                    for (int k = 0; k < NHIST; k++)
+                    for (int k = 0; k < ncols; k++)
                         found |= !strcmp(cols[k], tok);
                     if (!found)
                         cli_die(&c, "--plot: no column '%s' in the history", tok);

@@ -128,6 +128,22 @@ static void general(void)
     check_steady(m, &r, 10.0 * DEG, 0.0, "turn");
     CHECK(r.x[JP_PHI] > 0.0, "right turn banks right: phi %g", r.x[JP_PHI]);
 
+    /* heading does not matter without wind; sideslip does, and trims */
+    struct jp_trim_result h0, h90, b10;
+    jp_opspec_init(&s, m, JP_TRIM_GENERAL);
+    s.speed = 12.0;
+    CHECK(jp_trim(m, &s, NULL, &h0) == JP_TRIM_CONVERGED, "12 m/s: %s", h0.reason);
+    s.heading = s.track = 90.0 * DEG;
+    CHECK(jp_trim(m, &s, NULL, &h90) == JP_TRIM_CONVERGED, "12 m/s east: %s", h90.reason);
+    for (int k = 0; k < JP_NU; k++)
+        CHECK_ABS(h90.u[k], h0.u[k], 1e-8, "heading changes the trim controls");
+    CHECK_ABS(h90.x[JP_THETA], h0.x[JP_THETA], 1e-8, "heading changes the trim attitude");
+    s.heading = 0.0;
+    s.track = 10.0 * DEG; /* the ground velocity 10 deg right of the nose */
+    CHECK(jp_trim(m, &s, NULL, &b10) == JP_TRIM_CONVERGED, "10 deg sideslip: %s", b10.reason);
+    check_steady(m, &b10, 0.0, 0.0, "sideslip");
+    CHECK(b10.x[JP_V] > 1.0, "sideslip: v = %g m/s", b10.x[JP_V]);
+
     /* hover in a 5 m/s wind from the right: leans into it */
     struct jp_model *w = check_model("p11");
     CHECK(jp_param_set(w, "environment.wind.y", -5.0, err, sizeof err) == JP_OK, "%s", err);

@@ -6,6 +6,6 @@ cli_dep = declare_dependency(link_with: cli_lib, include_directories: inc,
 
 jp_eval = executable('jp-eval', 'jp-eval.c', dependencies: cli_dep, install: true)
 jp_trim = executable('jp-trim', 'jp-trim.c', dependencies: cli_dep, install: true)
-jp_lin = executable('jp-lin', 'jp-lin.c', dependencies: cli_dep, install: true)
+jp_lin = executable('jp-lin', 'jp-lin.c', 'linfiles.c', dependencies: cli_dep, install: true)
 jp_sweep = executable('jp-sweep', 'jp-sweep.c', dependencies: cli_dep, install: true)
-jp_sim = executable('jp-sim', 'jp-sim.c', dependencies: cli_dep, install: true)
+jp_sim = executable('jp-sim', 'jp-sim.c', 'simcmd.c', dependencies: cli_dep, install: true)

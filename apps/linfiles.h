@@ -1,0 +1,26 @@
+/* jp-lin's per-point files; see linfiles.c. */
+#ifndef JETPACK_APPS_LINFILES_H
+#define JETPACK_APPS_LINFILES_H
+
+#include "cli.h"
+
+struct linfiles {
+    const struct cli *c;
+    const char *dir;              /* -o DIR */
+    const char *const *outputs;   /* C, D output names */
+    int ny;
+    int closed;                   /* 0 or the controller mode of a closed loop */
+    int stencil;
+    int by_pitch;                 /* points named by pitch-down attitude, else by speed */
+};
+
+/* The airspeed of a trim (m/s). */
+double linfiles_airspeed(const struct jp_model *m, const struct jp_trim_result *r);
+
+/* Writes DIR/NAME_A.csv, _B.csv (_C, _D with outputs), NAME.json and
+ * NAME.m for one point, NAME being V10.00 or pitch10.00; each file
+ * atomically; dies on a write error. */
+void linfiles_write_point(const struct linfiles *f, const struct jp_model *m,
+                          const struct jp_envelope_point *P);
+
+#endif

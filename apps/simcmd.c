@@ -1,0 +1,207 @@
+/* Pilot commands for jp-sim; see simcmd.h. */
+#include "simcmd.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define DEG (M_PI / 180.0)
+
+static const char *const axis_names[AX_N] = {"roll", "pitch", "yaw_rate", "climb_rate"};
+
+static double interp(const struct series *s, int ax, double t, double fallback)
+{
+    if (!s->has[ax] || s->n == 0)
+        return fallback;
+    if (t <= s->t[0])
+        return s->v[ax][0];
+    if (t >= s->t[s->n - 1])
+        return s->v[ax][s->n - 1];
+    int lo = 0, hi = s->n - 1;
+    while (hi - lo > 1) {
+        const int mid = (lo + hi) / 2;
+        if (s->t[mid] <= t)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    const double f = (t - s->t[lo]) / (s->t[hi] - s->t[lo]);
+    return (1.0 - f) * s->v[ax][lo] + f * s->v[ax][hi];
+}
+
+void simcmd_command(void *vctx, double t, struct jp_command *cmd)
+{
+    const struct cmdctx *c = vctx;
+    double v[AX_N] = {c->base.roll, c->base.pitch, c->base.yaw_rate, c->base.climb_rate};
+    for (int a = 0; a < AX_N; a++)
+        v[a] = interp(&c->s, a, t, v[a]);
+    for (int k = 0; k < c->nsh; k++) {
+        const struct shape *s = &c->sh[k];
+        double add = 0.0;
+        if (s->kind == 0)
+            add = t >= s->t0 ? s->amp : 0.0;
+        else if (s->kind == 1)
+            add = t >= s->t0 && t < s->t0 + s->t1 ? s->amp
+                : (t >= s->t0 + s->t1 && t < s->t0 + 2 * s->t1 ? -s->amp : 0.0);
+        else
+            add = t <= s->t0 ? 0.0 : (t >= s->t1 ? s->amp : s->amp * (t - s->t0) / (s->t1 - s->t0));
+        v[s->axis] += add;
+    }
+    cmd->roll = v[AX_ROLL];
+    cmd->pitch = v[AX_PITCH];
+    cmd->yaw_rate = v[AX_YAW];
+    cmd->climb_rate = v[AX_CLIMB];
+}
+
+/* Reads a command file; dies with file and line on any problem. */
+void simcmd_read(const struct cli *c, const char *path, int mode, struct series *s)
+{
+    FILE *fp = fopen(path, "r");
+    if (!fp)
+        cli_die(c, "--command %s: %s", path, strerror(errno));
+    char *line = NULL;
+    size_t cap = 0;
+    long lineno = 0;
+    int col_axis[16], ncol = 0;
+    double col_scale[16];
+    int cap_rows = 0;
+    memset(s, 0, sizeof *s);
+    while (getline(&line, &cap, fp) > 0) {
+        lineno++;
+        char *p = line;
+        while (*p == ' ' || *p == '\t')
+            p++;
+        if (*p == '#' || *p == '\n' || *p == '\r' || *p == '\0')
+            continue;
+        line[strcspn(line, "\r\n")] = '\0';
+        if (ncol == 0) {
+            /* the header */
+            char *save = NULL;
+            for (char *tok = strtok_r(p, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+                while (*tok == ' ')
+                    tok++;
+                char *e = tok + strlen(tok);
+                while (e > tok && e[-1] == ' ')
+                    *--e = '\0';
+                if (ncol >= 16)
+                    cli_die(c, "%s:%ld: too many columns", path, lineno);
+                int ax = -2;
+                double sc = 1.0;
+                if (!strcmp(tok, "time_s"))
+                    ax = -1;
+                else if (!strcmp(tok, "roll_deg") || !strcmp(tok, "pitch_deg")) {
+                    if (mode != JP_CTL_ATTITUDE)
+                        cli_die(c, "%s:%ld: column '%s' commands an attitude: it needs "
+                                   "--controller attitude", path, lineno, tok);
+                    ax = tok[0] == 'r' ? AX_ROLL : AX_PITCH;
+                    sc = DEG;
+                } else if (!strcmp(tok, "roll_rate_degps") || !strcmp(tok, "pitch_rate_degps")) {
+                    if (mode != JP_CTL_RATE)
+                        cli_die(c, "%s:%ld: column '%s' commands a rate: it needs "
+                                   "--controller rate", path, lineno, tok);
+                    ax = tok[0] == 'r' ? AX_ROLL : AX_PITCH;
+                    sc = DEG;
+                } else if (!strcmp(tok, "yaw_rate_degps")) {
+                    ax = AX_YAW;
+                    sc = DEG;
+                } else if (!strcmp(tok, "climb_rate_mps")) {
+                    ax = AX_CLIMB;
+                } else {
+                    cli_die(c, "%s:%ld: unknown column '%s': expected time_s and any of roll_deg, "
+                               "pitch_deg, roll_rate_degps, pitch_rate_degps, yaw_rate_degps, "
+                               "climb_rate_mps", path, lineno, tok);
+                }
+                for (int k = 0; k < ncol; k++)
+                    if (col_axis[k] == ax)
+                        cli_die(c, "%s:%ld: column '%s' given twice (or with its rate/attitude "
+                                   "twin)", path, lineno, tok);
+                col_axis[ncol] = ax;
+                col_scale[ncol] = sc;
+                ncol++;
+            }
+            if (ncol < 2 || col_axis[0] != -1)
+                cli_die(c, "%s:%ld: expected a header starting with time_s and at least one "
+                           "command column", path, lineno);
+            for (int k = 1; k < ncol; k++)
+                s->has[col_axis[k]] = 1;
+            continue;
+        }
+        if (s->n == cap_rows) {
+            cap_rows = cap_rows ? 2 * cap_rows : 256;
+            s->t = realloc(s->t, sizeof(double) * (size_t)cap_rows);
+            for (int a = 0; a < AX_N; a++)
+                s->v[a] = realloc(s->v[a], sizeof(double) * (size_t)cap_rows);
+        }
+        char *q = p;
+        for (int k = 0; k < ncol; k++) {
+            char *e;
+            errno = 0;
+            const double v = strtod(q, &e);
+            if (e == q || !isfinite(v))
+                cli_die(c, "%s:%ld: field %d (%s) is not a number", path, lineno, k + 1,
+                        k == 0 ? "time_s" : axis_names[col_axis[k]]);
+            while (*e == ' ')
+                e++;
+            if (k < ncol - 1 && *e != ',')
+                cli_die(c, "%s:%ld: expected %d comma-separated numbers, got %d", path, lineno,
+                        ncol, k + 1);
+            if (k == ncol - 1 && *e != '\0')
+                cli_die(c, "%s:%ld: expected %d comma-separated numbers, got more", path, lineno,
+                        ncol);
+            if (k == 0)
+                s->t[s->n] = v;
+            else
+                s->v[col_axis[k]][s->n] = v * col_scale[k];
+            q = e + 1;
+        }
+        if (s->n > 0 && !(s->t[s->n] > s->t[s->n - 1]))
+            cli_die(c, "%s:%ld: time %g s does not increase (previous row %g s)", path, lineno,
+                    s->t[s->n], s->t[s->n - 1]);
+        s->n++;
+    }
+    free(line);
+    fclose(fp);
+    if (ncol == 0 || s->n == 0)
+        cli_die(c, "--command %s: no commands (expected a header and rows)", path);
+}
+
+void simcmd_shape(const struct cli *c, const char *opt, const char *v, int kind,
+                  struct shape *sh)
+{
+    char ax[32];
+    double a, t0, t1 = 0.0;
+    char tail;
+    const int need = kind == 0 ? 3 : 4;
+    int got;
+    if (kind == 0)
+        got = sscanf(v, "%31[a-z_]:%lf:%lf%c", ax, &a, &t0, &tail);
+    else
+        got = sscanf(v, "%31[a-z_]:%lf:%lf:%lf%c", ax, &a, &t0, &t1, &tail);
+    if (got != need)
+        cli_die(c, "%s %s: expected %s", opt, v,
+                kind == 0 ? "AXIS:AMP:T0" : (kind == 1 ? "AXIS:AMP:T0:WIDTH" : "AXIS:AMP:T0:T1"));
+    sh->kind = kind;
+    sh->axis = -1;
+    for (int k = 0; k < AX_N; k++)
+        if (!strcmp(ax, axis_names[k]))
+            sh->axis = k;
+    if (sh->axis < 0)
+        cli_die(c, "%s %s: unknown axis '%s' (expected roll, pitch, yaw_rate or climb_rate)", opt,
+                v, ax);
+    sh->amp = sh->axis == AX_CLIMB ? a : a * DEG;
+    sh->t0 = t0;
+    sh->t1 = t1;
+    if (kind == 1 && !(t1 > 0))
+        cli_die(c, "%s %s: the width must be > 0", opt, v);
+    if (kind == 2 && !(t1 > t0))
+        cli_die(c, "%s %s: expected T1 > T0", opt, v);
+}
+
+
+void simcmd_free(struct series *s)
+{
+    free(s->t);
+    for (int a = 0; a < AX_N; a++)
+        free(s->v[a]);
+}

@@ -6,27 +6,12 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "jetpack/jetpack.h"
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
-}
+#include "benchlib.h"
 
 int main(int argc, char **argv)
 {
-    gsl_set_error_handler_off();
     const char *ac = argc > 1 ? argv[1] : "p11";
-    char path[1024], err[4096];
-    struct jp_params p;
-    if (jp_aircraft_find(ac, path, sizeof path, err, sizeof err)
-        || jp_aircraft_load(path, NULL, 0, &p, err, sizeof err)) {
-        fprintf(stderr, "%s\n", err);
-        return 1;
-    }
-    struct jp_model *m = jp_model_new(&p, err, sizeof err);
+    struct jp_model *m = bench_model(ac);
     enum { NS = 64 };
     double x[NS][JP_NX], u[NS][JP_NU], xd[JP_NX];
     for (int i = 0; i < NS; i++) {
@@ -43,12 +28,12 @@ int main(int argc, char **argv)
         double sink = 0.0;
         double best = 1e30;
         for (int rep = 0; rep < 5; rep++) {
-            const double t0 = now();
+            const double t0 = bench_now();
             for (long k = 0; k < n; k++) {
                 jp_f(m, x[k % NS], u[k % NS], xd, pass ? &b : NULL);
                 sink += xd[JP_W];
             }
-            const double dt = (now() - t0) / n * 1e9;
+            const double dt = (bench_now() - t0) / n * 1e9;
             if (dt < best)
                 best = dt;
         }

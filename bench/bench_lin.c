@@ -7,26 +7,11 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "jetpack/jetpack.h"
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
-}
+#include "benchlib.h"
 
 int main(void)
 {
-    gsl_set_error_handler_off();
-    char path[1024], err[4096];
-    struct jp_params p;
-    if (jp_aircraft_find("p11", path, sizeof path, err, sizeof err)
-        || jp_aircraft_load(path, NULL, 0, &p, err, sizeof err)) {
-        fprintf(stderr, "%s\n", err);
-        return 1;
-    }
-    struct jp_model *m = jp_model_new(&p, err, sizeof err);
+    struct jp_model *m = bench_model("p11");
     struct jp_opspec s;
     jp_opspec_init(&s, m, JP_TRIM_LEVEL_SPEED);
     s.speed = 14.0;
@@ -44,14 +29,14 @@ int main(void)
     int fe = 0;
     for (int rep = 0; rep < 20; rep++) {
         const int N = 200;
-        const double t0 = now();
+        const double t0 = bench_now();
         for (int k = 0; k < N; k++) {
             double A[JP_NX * JP_NX];
             jp_linearise(m, r.x, r.u, JP_STENCIL_4, NULL, 0, &L);
             jp_reduce(&L, JP_RED_RIGID9, A, NULL, &nu);
             jp_modes_compute(n, A, xi, size, &ms);
         }
-        const double dt = (now() - t0) / N * 1e6;
+        const double dt = (bench_now() - t0) / N * 1e6;
         if (dt < best)
             best = dt;
         fe = L.fevals;
@@ -66,9 +51,9 @@ int main(void)
         const double step = t ? 0.1 : 0.0;
         best = 1e30;
         for (int rep = 0; rep < 10; rep++) {
-            const double t0 = now();
+            const double t0 = bench_now();
             jp_envelope(m, &s, v, 15, step, JP_RED_RIGID9, P);
-            const double dt = (now() - t0) * 1e3;
+            const double dt = (bench_now() - t0) * 1e3;
             if (dt < best)
                 best = dt;
         }

@@ -7,27 +7,12 @@
 
 #include <gsl/gsl_errno.h>
 
-#include "jetpack/jetpack.h"
-
-static double now(void)
-{
-    struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
-    return t.tv_sec + 1e-9 * t.tv_nsec;
-}
+#include "benchlib.h"
 
 int main(int argc, char **argv)
 {
-    gsl_set_error_handler_off();
     const char *ac = argc > 1 ? argv[1] : "p11";
-    char path[1024], err[4096];
-    struct jp_params p;
-    if (jp_aircraft_find(ac, path, sizeof path, err, sizeof err)
-        || jp_aircraft_load(path, NULL, 0, &p, err, sizeof err)) {
-        fprintf(stderr, "%s\n", err);
-        return 1;
-    }
-    struct jp_model *m = jp_model_new(&p, err, sizeof err);
+    struct jp_model *m = bench_model(ac);
     struct jp_opspec s;
     jp_opspec_init(&s, m, JP_TRIM_LEVEL_PITCH);
     for (int cold = 0; cold < 2; cold++) {
@@ -36,7 +21,7 @@ int main(int argc, char **argv)
         int failed = 0;
         for (int rep = 0; rep < 30; rep++) {
             struct jp_trim_result r, last;
-            const double t0 = now();
+            const double t0 = bench_now();
             for (int d = 0; d <= 30; d++) {
                 s.theta = -d * M_PI / 180.0;
                 jp_trim(m, &s, d && !cold ? &last : NULL, &r);
@@ -45,7 +30,7 @@ int main(int argc, char **argv)
                 n++;
                 failed += r.status != JP_TRIM_CONVERGED;
             }
-            const double dt = (now() - t0) / 31 * 1e6;
+            const double dt = (bench_now() - t0) / 31 * 1e6;
             if (dt < best)
                 best = dt;
         }

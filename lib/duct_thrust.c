@@ -106,7 +106,7 @@ int jp_duct_momentum(double rho, double Ar, double eps, double Pd, double V1,
                 cand[i] = cand[j];
                 cand[j] = t;
             }
-    const double scale = cbrt(fabs(c)) + fabs(b) / (fabs(a) + 1.0) + 1e-300;
+    const double scale = fabs(R) + 1e-300; /* the roots' magnitude */
     for (int i = 0; i < nc; i++) {
         double T = cand[i];
         if (T < -1e-9 * scale)

@@ -168,7 +168,7 @@ static void general(void)
 /* 20 random cold starts within the bounds: the same trim to 1e-8, or the
  * same failure. */
 static void cold_starts(const char *ac, enum jp_trim_kind kind, double theta, double speed,
-                        double wind_y, const char *what)
+                        double wind_y, double climb, const char *what)
 {
     struct jp_model *m = check_model(ac);
     char err[256];
@@ -177,6 +177,7 @@ static void cold_starts(const char *ac, enum jp_trim_kind kind, double theta, do
     jp_opspec_init(&s, m, kind);
     s.theta = theta;
     s.speed = speed;
+    s.climb = climb;
     struct jp_trim_result ref, r;
     jp_trim(m, &s, NULL, &ref);
     unsigned long long seed = 2026;
@@ -196,6 +197,12 @@ static void cold_starts(const char *ac, enum jp_trim_kind kind, double theta, do
         } else {
             CHECK(r.saturated_var == ref.saturated_var && r.saturated_side == ref.saturated_side,
                   "%s: start %d: a different failure: %s", what, k, r.reason);
+            /* reported at the active bound with the other residuals balanced:
+             * the same point whatever the start */
+            double d = 0.0;
+            for (int v = 0; v < JP_TV_N; v++)
+                d = fmax(d, fabs(r.value[v] - ref.value[v]));
+            CHECK(d <= 1e-8, "%s: start %d: the failure is reported %.3g away", what, k, d);
             same++;
         }
     }
@@ -209,12 +216,14 @@ int main(void)
     figure12();
     original_saturates();
     general();
-    cold_starts("p11", JP_TRIM_LEVEL_PITCH, -10.0 * DEG, 0.0, 0.0, "level, 10 deg pitch-down");
-    cold_starts("p11", JP_TRIM_LEVEL_PITCH, 0.0, 0.0, 0.0, "level, hover");
-    cold_starts("p11", JP_TRIM_LEVEL_SPEED, 0.0, 20.0, 0.0, "level, 20 m/s");
-    cold_starts("p11", JP_TRIM_GENERAL, 0.0, 0.0, -5.0, "general, crosswind hover");
-    cold_starts("p11", JP_TRIM_GENERAL, 0.0, 15.0, 0.0, "general, 15 m/s");
-    cold_starts("p11-original", JP_TRIM_LEVEL_PITCH, -20.0 * DEG, 0.0, 0.0,
+    cold_starts("p11", JP_TRIM_LEVEL_PITCH, -10.0 * DEG, 0.0, 0.0, 0.0, "level, 10 deg pitch-down");
+    cold_starts("p11", JP_TRIM_LEVEL_PITCH, 0.0, 0.0, 0.0, 0.0, "level, hover");
+    cold_starts("p11", JP_TRIM_LEVEL_SPEED, 0.0, 20.0, 0.0, 0.0, "level, 20 m/s");
+    cold_starts("p11", JP_TRIM_GENERAL, 0.0, 0.0, -5.0, 0.0, "general, crosswind hover");
+    cold_starts("p11", JP_TRIM_GENERAL, 0.0, 15.0, 0.0, 0.0, "general, 15 m/s");
+    cold_starts("p11", JP_TRIM_GENERAL, 0.0, 0.0, 0.0, 2.0, "general, 2 m/s climb");
+    cold_starts("p11-original", JP_TRIM_LEVEL_PITCH, -20.0 * DEG, 0.0, 0.0, 0.0,
                 "p11-original, 20 deg (saturated)");
+    cold_starts("p11", JP_TRIM_GENERAL, 0.0, 0.0, 0.0, 20.0, "general, 20 m/s climb (infeasible)");
     return check_done("test_trim");
 }

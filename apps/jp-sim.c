@@ -92,46 +92,37 @@ static const char *const hist_cols[] = {
 
 struct outctx {
     const struct jp_model *m;
-    struct jp_sim_config *cfg;
     struct gust *g;
     struct table *t;
-    int keep;
 };
 
 static int output(void *vctx, double t, const double *x, const double u[JP_NU],
                   const struct jp_command *cmd)
 {
     struct outctx *o = vctx;
-    if (!o->keep)
-        return 0;
     double w[3];
     wind_at(o->g, t, w);
     struct jp_breakdown b;
     double xd[JP_NX];
     jp_f_wind(o->m, x, u, w, xd, &b);
-    double C[3][3];
+    /* each contact point's earth-vertical force (positive up), and their sum */
+    double C[3][3], gear[JP_MAX_GEAR], gear_up = 0.0;
     jp_dcm(x[JP_PHI], x[JP_THETA], x[JP_PSI], C);
-    double air = 0.0, gear_up = 0.0;
-    for (int i = 0; i < 3; i++) {
-        const double a = x[JP_U + i] - (C[i][0] * w[0] + C[i][1] * w[1] + C[i][2] * w[2]);
-        air += a * a;
+    for (int i = 0; i < b.n_gear; i++) {
+        gear[i] = -(C[0][2] * b.gear[i].F[0] + C[1][2] * b.gear[i].F[1] + C[2][2] * b.gear[i].F[2]);
+        gear_up += gear[i];
     }
-    for (int i = 0; i < b.n_gear; i++) /* earth-vertical force, positive up */
-        gear_up -= C[0][2] * b.gear[i].F[0] + C[1][2] * b.gear[i].F[1] + C[2][2] * b.gear[i].F[2];
-    const int att = o->cfg->mode == JP_CTL_ATTITUDE;
     double v[NHIST + JP_MAX_GEAR] = {
         t, x[JP_U], x[JP_V], x[JP_W], x[JP_P], x[JP_Q], x[JP_R], x[JP_PHI] / DEG,
         x[JP_THETA] / DEG, x[JP_PSI] / DEG, x[JP_XG], x[JP_YG], x[JP_ZG], x[JP_PE],
-        jp_model_params(o->m)->ground - x[JP_ZG], sqrt(air), -xd[JP_ZG], u[JP_XI] / DEG,
+        jp_model_params(o->m)->ground - x[JP_ZG], b.airspeed, -xd[JP_ZG], u[JP_XI] / DEG,
         u[JP_ETA] / DEG, u[JP_ZETA] / DEG, u[JP_THR], b.duct[0].flow.Td, b.duct[1].flow.Td,
         b.vane[0][JP_VANE_ROLL].F[1] + b.vane[1][JP_VANE_ROLL].F[1],
         b.vane[0][JP_VANE_PITCH].F[0] + b.vane[1][JP_VANE_PITCH].F[0],
         b.vane[0][JP_VANE_YAW].F[0], gear_up,
         cmd->roll / DEG, cmd->pitch / DEG, cmd->yaw_rate / DEG, cmd->climb_rate};
-    (void)att;
-    for (int i = 0; i < b.n_gear; i++) /* each contact point, earth-vertical, positive up */
-        v[NHIST + i] = -(C[0][2] * b.gear[i].F[0] + C[1][2] * b.gear[i].F[1]
-                         + C[2][2] * b.gear[i].F[2]);
+    for (int i = 0; i < b.n_gear; i++)
+        v[NHIST + i] = gear[i];
     table_row(o->t, v, NULL);
     return 0;
 }
@@ -280,9 +271,11 @@ int main(int argc, char **argv)
     snprintf(cp, sizeof cp, mode == JP_CTL_RATE ? "cmd_pitch_rate_degps" : "cmd_pitch_deg");
     cols[NHIST - 4] = cr;
     cols[NHIST - 3] = cp;
-    struct outctx oc = {m, &cfg, &g, table_new(ncols, cols, NULL), c.output != NULL};
-    cfg.output = output;
-    cfg.output_ctx = &oc;
+    struct outctx oc = {m, &g, table_new(ncols, cols, NULL)};
+    if (c.output) { /* without a history file the samples are not needed */
+        cfg.output = output;
+        cfg.output_ctx = &oc;
+    }
 
     struct jp_sim_result R;
     const double t0 = now();

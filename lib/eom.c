@@ -153,6 +153,9 @@ int jp_f_wind(const struct jp_model *m, const double x[JP_NX], const double u[JP
     jp_gyro(m, omega, &b->gyro);
     jp_load_add(&total, &b->gyro);
     b->total = total;
+    for (int i = 0; i < 3; i++)
+        b->V0b[i] = V0b[i];
+    b->airspeed = sqrt(V0b[0] * V0b[0] + V0b[1] * V0b[1] + V0b[2] * V0b[2]);
 
     /* translational: [u,v,w]_dot = F/m - omega x V + C [0, 0, g] */
     double wV[3];

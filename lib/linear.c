@@ -84,15 +84,7 @@ static int model_fn(void *ctx, const double *x, const double *u, double *out)
         if (s >= 0) {
             y = x[s];
         } else if (!strcmp(n, "airspeed")) {
-            double C[3][3];
-            jp_dcm(x[JP_PHI], x[JP_THETA], x[JP_PSI], C);
-            double a = 0.0;
-            for (int i = 0; i < 3; i++) {
-                const double v = x[JP_U + i]
-                    - (C[i][0] * p->wind[0] + C[i][1] * p->wind[1] + C[i][2] * p->wind[2]);
-                a += v * v;
-            }
-            y = sqrt(a);
+            y = b.airspeed;
         } else if (!strcmp(n, "altitude")) {
             y = p->ground - x[JP_ZG];
         } else if (!strcmp(n, "climb_rate")) {

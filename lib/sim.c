@@ -249,9 +249,13 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
         }
         double uff[JP_NU];
         jp_sim_feedforward(c, cmd.pitch, uff);
-        if (jp_sim_derivs(m, c->mode, y, &cmd, uff, wp, dy, u, NULL) != JP_OK) {
+        /* the controls applied are only needed for the output; without one
+         * the state is checked alone, which costs no evaluation of f */
+        const int bad = c->output ? jp_sim_derivs(m, c->mode, y, &cmd, uff, wp, dy, u, NULL) != JP_OK
+                                  : jp_check_input(y, uff, NULL, 0) != JP_OK;
+        if (bad) {
             char msg[200];
-            jp_check_input(y, u, msg, sizeof msg);
+            jp_check_input(y, c->output ? u : uff, msg, sizeof msg);
             R->status = JP_SIM_INVALID;
             snprintf(R->reason, sizeof R->reason, "at t = %.3f s: %s", t, msg);
             break;

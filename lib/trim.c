@@ -686,17 +686,7 @@ void jp_trim_extras(const struct jp_model *m, const struct jp_trim_result *r,
         e->airspeed = e->thrust = e->mdot = e->cp_height = NAN;
         return;
     }
-    /* both ducts see the CG's airspeed unless duct.local_velocity; the RH
-     * duct's V0b less omega x l is the CG's in either case at zero rates */
-    double C[3][3];
-    jp_dcm(r->x[JP_PHI], r->x[JP_THETA], r->x[JP_PSI], C);
-    const double *w = jp_model_params(m)->wind;
-    double s2 = 0.0;
-    for (int i = 0; i < 3; i++) {
-        const double a = r->x[JP_U + i] - (C[i][0] * w[0] + C[i][1] * w[1] + C[i][2] * w[2]);
-        s2 += a * a;
-    }
-    e->airspeed = sqrt(s2);
+    e->airspeed = b.airspeed;
     e->thrust = b.duct[0].flow.Td;
     e->mdot = b.duct[0].flow.mdot;
     e->cp_height = b.duct[0].cp_height[0];

@@ -164,6 +164,8 @@ struct jp_duct_info {
 
 /* Per-component forces and moments.  Duct index 0 is RH (+y), 1 is LH. */
 struct jp_breakdown {
+    double V0b[3];                    /* m/s, airspeed of the CG, body axes (39) */
+    double airspeed;                  /* m/s, |V0b| */
     struct jp_duct_info duct[2];
     struct jp_load thrust[2];         /* [0, 0, -Td] at the quarter chord */
     struct jp_load momentum_drag[2];  /* [-mdot V0x, -mdot V0y, 0] at the quarter chord */

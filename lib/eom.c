@@ -16,7 +16,10 @@ static inline void sincos_(double a, double *s, double *c)
 /* theta closer than this to +-90 deg makes the Euler rates singular */
 #define JP_THETA_SINGULAR 1e-6
 
-int jp_check_input(const double x[JP_NX], const double u[JP_NU], char *msg, size_t msglen)
+/* The validity rules of f's input, given cos(theta) (which f has
+ * computed anyway); the message is written only if msg is not NULL. */
+static int check(const double x[JP_NX], const double u[JP_NU], double ct, char *msg,
+                 size_t msglen)
 {
     for (int i = 0; i < JP_NX; i++) {
         if (!isfinite(x[i])) {
@@ -34,7 +37,7 @@ int jp_check_input(const double x[JP_NX], const double u[JP_NU], char *msg, size
             return JP_ENONFINITE;
         }
     }
-    if (fabs(cos(x[JP_THETA])) < sin(JP_THETA_SINGULAR)) {
+    if (fabs(ct) < sin(JP_THETA_SINGULAR)) {
         if (msg)
             snprintf(msg, msglen,
                      "theta = %.9g rad is within 1e-6 rad of +-90 deg, where the Euler "
@@ -52,6 +55,11 @@ int jp_check_input(const double x[JP_NX], const double u[JP_NU], char *msg, size
     return JP_OK;
 }
 
+int jp_check_input(const double x[JP_NX], const double u[JP_NU], char *msg, size_t msglen)
+{
+    return check(x, u, cos(x[JP_THETA]), msg, msglen);
+}
+
 int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
          double xdot[JP_NX], struct jp_breakdown *bd)
 {
@@ -61,24 +69,13 @@ int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
 int jp_f_wind(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
               const double wind[3], double xdot[JP_NX], struct jp_breakdown *bd)
 {
-    int st = JP_OK;
-    for (int i = 0; i < JP_NX; i++)
-        if (!isfinite(x[i]))
-            st = JP_ENONFINITE;
-    for (int i = 0; i < JP_NU; i++)
-        if (!isfinite(u[i]))
-            st = JP_ENONFINITE;
-    /* the trigonometry of the attitude, once */
-    double sf = 0.0, cf = 1.0, stt = 0.0, ct = 1.0, sp = 0.0, cp = 1.0;
-    if (st == JP_OK) {
-        sincos_(x[JP_PHI], &sf, &cf);
-        sincos_(x[JP_THETA], &stt, &ct);
-        sincos_(x[JP_PSI], &sp, &cp);
-        if (fabs(ct) < sin(JP_THETA_SINGULAR))
-            st = JP_ESINGULAR;
-        else if (x[JP_PE] < 0.0)
-            st = JP_ENEGPOWER;
-    }
+    /* the trigonometry of the attitude, once (a non-finite angle gives NaN
+     * here, which the check below rejects first) */
+    double sf, cf, stt, ct, sp, cp;
+    sincos_(x[JP_PHI], &sf, &cf);
+    sincos_(x[JP_THETA], &stt, &ct);
+    sincos_(x[JP_PSI], &sp, &cp);
+    const int st = check(x, u, ct, NULL, 0);
     if (st != JP_OK) {
         memset(xdot, 0, JP_NX * sizeof xdot[0]);
         return st;

@@ -69,8 +69,7 @@ int main(int argc, char **argv)
         jp_trim(m, &s, have_last && !t.cold ? &last : NULL, &r);
         /* the next point starts from this one, also from a saturated one
          * (its bound is then tried first) */
-        if (r.status == JP_TRIM_CONVERGED || r.status == JP_TRIM_SATURATED
-            || r.status == JP_TRIM_INFEASIBLE) {
+        if (jp_trim_can_start(&r)) {
             last = r;
             have_last = 1;
         }

@@ -155,11 +155,8 @@ void trimcli_row(const struct jp_model *m, int general, double input_value,
                  const struct trimcli *t, const struct jp_trim_result *r, double *v,
                  const char **texts)
 {
-    const int ok = r->status == JP_TRIM_CONVERGED;
-    const double nan = NAN;
-    struct jp_trim_extras e = {nan, nan, nan, nan};
-    if (ok)
-        jp_trim_extras(m, r, &e);
+    struct jp_trim_extras e;
+    jp_trim_extras(m, r, &e);
     trimcli_row_values(general, input_value, t->have_pitch, t->have_speed && !t->general, r, &e,
                        v, texts);
 }

@@ -6,20 +6,12 @@
 #include "jetpack/envelope.h"
 #include "jetpack/sim.h"
 
-static void set_value(struct jp_opspec *s, double v)
-{
-    if (s->kind == JP_TRIM_LEVEL_PITCH || (s->kind == JP_TRIM_GENERAL && s->fix_pitch))
-        s->theta = v;
-    else
-        s->speed = v;
-}
-
 /* One operating point: trim (warm from *last if have), linearise, modes. */
 static int point(const struct jp_model *m, struct jp_opspec *s, double v, enum jp_reduced which,
                  int mode, struct jp_trim_result *last, int *have, struct jp_trim_result *tr,
                  struct jp_linear *lin, struct jp_modes *ms)
 {
-    set_value(s, v);
+    jp_opspec_set_value(s, v);
     jp_trim(m, s, *have ? last : NULL, tr);
     if (tr->status != JP_TRIM_CONVERGED)
         return 0;

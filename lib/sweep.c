@@ -125,14 +125,6 @@ static int design_of(const struct jp_sweep_spec *s, int i)
     return k + i * N;
 }
 
-static void set_value(struct jp_opspec *s, double v)
-{
-    if (s->kind == JP_TRIM_LEVEL_PITCH || (s->kind == JP_TRIM_GENERAL && s->fix_pitch))
-        s->theta = v;
-    else
-        s->speed = v;
-}
-
 static void one_design(struct jp_model *m, const struct jp_sweep_spec *s, struct jp_sweep_point *p)
 {
     p->valid = 1;
@@ -140,15 +132,11 @@ static void one_design(struct jp_model *m, const struct jp_sweep_spec *s, struct
     struct jp_opspec spec = s->trim;
     struct jp_trim_result *last = NULL;
     for (int k = 0; k < s->n_trim; k++) {
-        set_value(&spec, s->trim_values[k]);
+        jp_opspec_set_value(&spec, s->trim_values[k]);
         struct jp_sweep_trim *t = &p->trims[k];
         jp_trim(m, &spec, last, &t->r);
-        if (t->r.status == JP_TRIM_CONVERGED)
-            jp_trim_extras(m, &t->r, &t->e);
-        else
-            t->e.airspeed = t->e.thrust = t->e.mdot = t->e.cp_height = NAN;
-        if (t->r.status == JP_TRIM_CONVERGED || t->r.status == JP_TRIM_SATURATED
-            || t->r.status == JP_TRIM_INFEASIBLE)
+        jp_trim_extras(m, &t->r, &t->e);
+        if (jp_trim_can_start(&t->r))
             last = &t->r;
     }
     jp_trim_summary(p->trims, s->n_trim, jp_model_params(m)->max_deflection, p);

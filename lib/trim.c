@@ -63,6 +63,14 @@ void jp_opspec_init(struct jp_opspec *spec, const struct jp_model *m, enum jp_tr
     spec->hi[JP_TV_THR] = 1.0;
 }
 
+void jp_opspec_set_value(struct jp_opspec *spec, double v)
+{
+    if (spec->kind == JP_TRIM_LEVEL_PITCH || (spec->kind == JP_TRIM_GENERAL && spec->fix_pitch))
+        spec->theta = v;
+    else
+        spec->speed = v;
+}
+
 /* The trim problem: which variables are free, their bounds, which
  * accelerations are the residuals. */
 struct problem {
@@ -649,6 +657,12 @@ static int run(const struct jp_model *m, const struct jp_opspec *spec, const dou
     return R->status;
 }
 
+int jp_trim_can_start(const struct jp_trim_result *r)
+{
+    return r->status == JP_TRIM_CONVERGED || r->status == JP_TRIM_SATURATED
+        || r->status == JP_TRIM_INFEASIBLE;
+}
+
 int jp_trim(const struct jp_model *m, const struct jp_opspec *spec,
             const struct jp_trim_result *start, struct jp_trim_result *result)
 {
@@ -682,8 +696,8 @@ void jp_trim_extras(const struct jp_model *m, const struct jp_trim_result *r,
 {
     struct jp_breakdown b;
     double xd[JP_NX];
-    if (jp_f(m, r->x, r->u, xd, &b) != JP_OK) {
-        e->airspeed = e->thrust = e->mdot = e->cp_height = NAN;
+    if (r->status != JP_TRIM_CONVERGED || jp_f(m, r->x, r->u, xd, &b) != JP_OK) {
+        e->airspeed = e->thrust = e->mdot = e->cp_height = NAN; /* no trim, no numbers */
         return;
     }
     e->airspeed = b.airspeed;

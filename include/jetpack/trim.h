@@ -64,6 +64,10 @@ struct jp_opspec {
 JP_API void jp_opspec_init(struct jp_opspec *spec, const struct jp_model *m,
                            enum jp_trim_kind kind);
 
+/* Sets the value a curve of trims runs along: theta (rad) for LEVEL_PITCH
+ * and for GENERAL with fix_pitch, else the speed (m/s). */
+JP_API void jp_opspec_set_value(struct jp_opspec *spec, double v);
+
 enum jp_trim_status {
     JP_TRIM_CONVERGED = 0,     /* every residual acceleration <= 1e-9 */
     JP_TRIM_SATURATED = 1,     /* a vane at its bound; residual left */
@@ -97,6 +101,10 @@ struct jp_trim_result {
 JP_API int jp_trim(const struct jp_model *m, const struct jp_opspec *spec,
                    const struct jp_trim_result *start, struct jp_trim_result *result);
 
+/* Whether a result is a good start for the next point of a curve: a trim,
+ * or a point reported at an active bound (that bound is then tried first). */
+JP_API int jp_trim_can_start(const struct jp_trim_result *r);
+
 /* Cold start from an explicit guess of the free variables, in the order
  * of enum jp_trim_var (entries for fixed variables are ignored); for tests
  * of start independence. */
@@ -105,7 +113,8 @@ JP_API int jp_trim_from(const struct jp_model *m, const struct jp_opspec *spec,
 
 /* What a trim table shows besides the trim itself, from the model at the
  * trimmed point: airspeed of the CG (m/s), thrust and mass flow of the RH
- * duct (N, kg/s), and its CP height along x (m). */
+ * duct (N, kg/s), and its CP height along x (m); all NaN unless r is a
+ * converged trim. */
 struct jp_trim_extras {
     double airspeed, thrust, mdot, cp_height;
 };

@@ -84,10 +84,6 @@ static void parse(struct app *a, int argc, char **argv)
     a->print_modes = a->print_derivs = 1;
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
-        if (!strcmp(s, "-o") || !strcmp(s, "--output")) {
-            a->dir = cli_value(&a->c, argc, argv, &i);
-            continue;
-        }
         if (cli_common(&a->c, argc, argv, &i) || trimcli_option(&a->t, &a->c, argc, argv, &i))
             continue;
         if (!strcmp(s, "-h") || !strcmp(s, "--help")) {
@@ -145,8 +141,8 @@ static void parse(struct app *a, int argc, char **argv)
             cli_die(&a->c, "unknown option '%s' (see --help)", s);
         }
     }
-    if (a->c.output && a->dir == NULL)
-        a->dir = a->c.output;
+    /* -o names a directory here; stdout stays the tables' */
+    a->dir = a->c.output;
     a->c.output = NULL;
     trimcli_finish(&a->t, &a->c, NULL, "0:28:2");
 }

@@ -102,10 +102,6 @@ static void parse(struct app *a, int argc, char **argv)
     trimcli_init(&a->t);
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
-        if (!strcmp(s, "-o") || !strcmp(s, "--output")) {
-            a->dir = cli_value(&a->c, argc, argv, &i);
-            continue;
-        }
         if (cli_common(&a->c, argc, argv, &i) || trimcli_option(&a->t, &a->c, argc, argv, &i))
             continue;
         if (!strcmp(s, "-h") || !strcmp(s, "--help")) {
@@ -143,10 +139,11 @@ static void parse(struct app *a, int argc, char **argv)
     }
     if (a->n_axes == 0)
         cli_die(&a->c, "give at least one --param NAME=SPEC (see --help)");
+    /* -o names a directory here; stdout stays the summary's */
+    a->dir = a->c.output;
+    a->c.output = NULL;
     if (a->plot && !a->dir)
         cli_die(&a->c, "--plot needs -o DIR");
-    if (a->c.output)
-        cli_die(&a->c, "-o takes a directory here");
     trimcli_finish(&a->t, &a->c, "0:30:1", "0:28:2");
 }
 

@@ -21,14 +21,11 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v, enum j
         if (jp_linearise(m, tr->x, tr->u, JP_STENCIL_4, NULL, 0, lin) != JP_OK)
             return 0;
     } else {
-        /* the closed loop; its A may carry the vane actuator states too */
-        struct jp_linear open;
-        if (jp_linearise(m, tr->x, tr->u, JP_STENCIL_4, NULL, 0, &open) != JP_OK
-            || jp_linearise_closed_loop(m, mode, tr->x, tr->u, lin) != 0)
+        /* the closed loop (its A may carry the vane actuator states too);
+         * the trim check is the open-loop one, from the trim's own f */
+        if (jp_linearise_closed_loop(m, mode, tr->x, tr->u, lin) != 0)
             return 0;
-        lin->trimmed = open.trimmed;
-        lin->max_residual = open.max_residual;
-        lin->max_residual_state = open.max_residual_state;
+        jp_linear_trim_check(tr->xdot, lin);
     }
     double A[JP_SIM_MAXN * JP_SIM_MAXN], xs[JP_NX], us[JP_NU], size[JP_SIM_MAXN];
     int xi[JP_SIM_MAXN], ui[JP_NU], nu;

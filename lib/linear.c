@@ -238,19 +238,24 @@ int jp_linearise(const struct jp_model *m, const double x0[JP_NX], const double 
                                  lin);
     for (int k = 0; k < ny; k++)
         lin->yname[k] = outputs[k];
-    /* trim check: the accelerations and the engine */
+    jp_linear_trim_check(lin->xdot0, lin);
+    return st;
+}
+
+void jp_linear_trim_check(const double xdot[JP_NX], struct jp_linear *lin)
+{
+    /* the accelerations and the engine */
     lin->max_residual = 0.0;
     lin->max_residual_state = JP_U;
     static const int chk[] = {JP_U, JP_V, JP_W, JP_P, JP_Q, JP_R, JP_PE};
     for (int k = 0; k < 7; k++) {
-        const double r = fabs(lin->xdot0[chk[k]]);
+        const double r = fabs(xdot[chk[k]]);
         if (r > lin->max_residual) {
             lin->max_residual = r;
             lin->max_residual_state = chk[k];
         }
     }
     lin->trimmed = lin->max_residual <= 1e-6;
-    return st;
 }
 
 int jp_reduced_indices(enum jp_reduced which, int xi[JP_NX], int ui[JP_NU], int *nu)

@@ -489,7 +489,7 @@ static double attempt(struct problem *P, double *z, int warm, int *iters)
     return rinf;
 }
 
-static void finish(struct problem *P, const double *z, double rinf, struct jp_trim_result *R)
+static void finish(struct problem *P, const double *z, struct jp_trim_result *R)
 {
     double x[JP_NX], u[JP_NU], r[NMAX];
     build(P, z, x, u);
@@ -500,8 +500,6 @@ static void finish(struct problem *P, const double *z, double rinf, struct jp_tr
     for (int i = 0; i < P->n; i++) {
         R->free_var[i] = P->var[i];
     }
-    for (int v = 0; v < JP_TV_N; v++)
-        R->value[v] = 0.0;
     R->value[JP_TV_SPEED] = P->s->kind == JP_TRIM_GENERAL || P->s->kind == JP_TRIM_LEVEL_SPEED
         ? P->s->speed : 0.0;
     R->value[JP_TV_THETA] = x[JP_THETA];
@@ -529,7 +527,6 @@ static void finish(struct problem *P, const double *z, double rinf, struct jp_tr
     R->residual = worst;
     R->saturated_var = -1;
     R->saturated_side = 0;
-    (void)rinf;
     if (worst <= TOL) {
         R->status = JP_TRIM_CONVERGED;
         snprintf(R->reason, sizeof R->reason, "converged: largest residual %.2g (%s_dot)", worst,
@@ -542,11 +539,8 @@ static void finish(struct problem *P, const double *z, double rinf, struct jp_tr
                  "the search left the model's valid range (e.g. theta at 90 deg)");
         return;
     }
-    int side1;
-    const int at = at_bound(P, z, &side1);
-    int side[NMAX] = {0};
-    if (at >= 0)
-        side[at] = side1;
+    int side;
+    const int at = at_bound(P, z, &side);
     if (at < 0) {
         R->status = JP_TRIM_NOT_CONVERGED;
         snprintf(R->reason, sizeof R->reason,
@@ -556,11 +550,11 @@ static void finish(struct problem *P, const double *z, double rinf, struct jp_tr
     }
     const int v = P->var[at];
     R->saturated_var = v;
-    R->saturated_side = side[at];
-    const char *bound = side[at] > 0 ? "upper" : "lower";
+    R->saturated_side = side;
+    const char *bound = side > 0 ? "upper" : "lower";
     const double isdeg = (v == JP_TV_SPEED || v == JP_TV_THR) ? 1.0 : 1.0 / DEG;
     const char *unit = v == JP_TV_SPEED ? " m/s" : (v == JP_TV_THR ? "" : " deg");
-    if (v == JP_TV_THR && side[at] > 0) {
+    if (v == JP_TV_THR && side > 0) {
         R->status = JP_TRIM_INFEASIBLE;
         snprintf(R->reason, sizeof R->reason,
                  "infeasible: needs more power than the engine has (throttle at 100 %%, "
@@ -574,7 +568,7 @@ static void finish(struct problem *P, const double *z, double rinf, struct jp_tr
         R->status = JP_TRIM_SATURATED;
         snprintf(R->reason, sizeof R->reason,
                  "saturated: %s at its %s bound %.4g%s, residual %.3g left in %s_dot",
-                 var_names[v], bound, (side[at] > 0 ? P->hi[at] : P->lo[at]) * isdeg, unit,
+                 var_names[v], bound, (side > 0 ? P->hi[at] : P->lo[at]) * isdeg, unit,
                  worst, jp_state_name(wi));
     } else {
         R->status = JP_TRIM_INFEASIBLE;
@@ -651,7 +645,7 @@ static int run(const struct jp_model *m, const struct jp_opspec *spec, const dou
         if (at >= 0)
             pinned(&P, best, at, side, &iters);
     }
-    finish(&P, best, rbest, R);
+    finish(&P, best, R);
     R->iterations = iters;
     R->fevals = P.fevals;
     return R->status;

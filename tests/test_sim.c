@@ -33,8 +33,6 @@ static int hold_out(void *ctx, double t, const double *x, const double u[JP_NU],
     struct hold *h = ctx;
     double xs[JP_NX], us[JP_NU];
     jp_linear_sizes(h->m, xs, us);
-    double xd[JP_NX];
-    jp_f(h->m, h->x0, us, xd, NULL); /* not used: positions move with the trim velocity */
     double C[3][3];
     jp_dcm(h->x0[JP_PHI], h->x0[JP_THETA], h->x0[JP_PSI], C);
     for (int i = 0; i < JP_NX; i++) {
@@ -47,26 +45,36 @@ static int hold_out(void *ctx, double t, const double *x, const double u[JP_NU],
     return 0;
 }
 
+/* Flies a trim with the attitude controller holding its commands for
+ * duration s; returns the largest deviation (state-size units) and the
+ * result in *R. */
+static double fly_trim(const struct jp_model *m, const struct jp_trim_result *r, double duration,
+                       struct jp_sim_result *R)
+{
+    struct jp_sim_config c;
+    jp_sim_config_init(&c);
+    c.mode = JP_CTL_ATTITUDE;
+    memcpy(c.u_trim, r->u, sizeof c.u_trim);
+    jp_command_of_trim(c.mode, r->x, &c.cmd0);
+    c.duration = duration;
+    struct hold h = {m, r->x, 0.0};
+    c.output = hold_out;
+    c.output_ctx = &h;
+    CHECK(jp_sim_run(m, &c, r->x, R) == JP_SIM_DONE, "%s", R->reason);
+    return h.worst;
+}
+
 static void trim_hold(void)
 {
     struct jp_model *m = check_model("p11");
     for (double V = 0.0; V <= 20.0; V += 10.0) {
         struct jp_trim_result r;
         trim_at(m, V, &r);
-        struct jp_sim_config c;
-        jp_sim_config_init(&c);
-        c.mode = JP_CTL_ATTITUDE;
-        memcpy(c.u_trim, r.u, sizeof c.u_trim);
-        jp_command_of_trim(c.mode, r.x, &c.cmd0);
-        c.duration = 10.0;
-        struct hold h = {m, r.x, 0.0};
-        c.output = hold_out;
-        c.output_ctx = &h;
         struct jp_sim_result R;
-        CHECK(jp_sim_run(m, &c, r.x, &R) == JP_SIM_DONE, "V %g: %s", V, R.reason);
-        CHECK(h.worst <= 1e-6, "V %g m/s: the trim drifts by %.3g of a state's size", V, h.worst);
+        const double worst = fly_trim(m, &r, 10.0, &R);
+        CHECK(worst <= 1e-6, "V %g m/s: the trim drifts by %.3g of a state's size", V, worst);
         printf("trim hold at %g m/s for 10 s: largest deviation %.3g (state-size units), %ld steps\n",
-               V, h.worst, R.steps);
+               V, worst, R.steps);
     }
     jp_model_free(m);
 }
@@ -328,18 +336,9 @@ static void actuator_lag(void)
           "closed loop over 16 states");
     /* d(vane)/d(vane state) = -1/tau */
     CHECK_REL(L.A[JP_NX + 1][JP_NX + 1], -1.0 / 0.05, 1e-6, "actuator pole");
-    struct jp_sim_config c;
-    jp_sim_config_init(&c);
-    c.mode = JP_CTL_ATTITUDE;
-    memcpy(c.u_trim, r.u, sizeof c.u_trim);
-    jp_command_of_trim(c.mode, r.x, &c.cmd0);
-    c.duration = 5.0;
-    struct hold h = {m, r.x, 0.0};
-    c.output = hold_out;
-    c.output_ctx = &h;
     struct jp_sim_result R;
-    CHECK(jp_sim_run(m, &c, r.x, &R) == JP_SIM_DONE, "%s", R.reason);
-    CHECK(h.worst <= 1e-6, "trim with the lag drifts by %.3g", h.worst);
+    const double worst = fly_trim(m, &r, 5.0, &R);
+    CHECK(worst <= 1e-6, "trim with the lag drifts by %.3g", worst);
     CHECK_REL(R.x[JP_NX + 1], r.u[JP_ETA], 1e-6, "the pitch vane state stays at its trim");
     jp_model_free(m);
 }

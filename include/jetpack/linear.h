@@ -69,6 +69,11 @@ JP_API int jp_linearise(const struct jp_model *m, const double x0[JP_NX],
                         const double u0[JP_NU], enum jp_stencil stencil,
                         const char *const *outputs, int ny, struct jp_linear *lin);
 
+/* The trim check of jp_linearise from the model's derivatives at the
+ * point: the largest |xdot| over u..r dots and Pe dot into max_residual
+ * and max_residual_state, trimmed if at most 1e-6. */
+JP_API void jp_linear_trim_check(const double xdot[JP_NX], struct jp_linear *lin);
+
 /* The same for any function: nx, nu <= JP_LIN_MAXN, steps hx, hu. */
 JP_API int jp_linearise_fn(jp_linear_fn fn, void *ctx, int nx, int nu, const double *x0,
                            const double *u0, const double *hx, const double *hu,

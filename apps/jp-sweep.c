@@ -115,7 +115,9 @@ static void parse(struct app *a, int argc, char **argv)
             if (a->n_axes == 2)
                 cli_die(&a->c, "at most two --param options");
             a->names[a->n_axes] = strndup(v, (size_t)(eq - v));
-            a->nvals[a->n_axes] = cli_list(&a->c, "--param", eq + 1, &a->vals[a->n_axes]);
+            char opt[160]; /* errors name the parameter: "--param duct.position.z" */
+            snprintf(opt, sizeof opt, "--param %s", a->names[a->n_axes]);
+            a->nvals[a->n_axes] = cli_list(&a->c, opt, eq + 1, &a->vals[a->n_axes]);
             a->n_axes++;
         } else if (!strcmp(s, "--modes-at")) {
             a->n_modes_at = cli_list(&a->c, s, cli_value(&a->c, argc, argv, &i), &a->modes_at);

@@ -10,7 +10,9 @@ jetpack_sources = files(
   'model/eom.c',           # equations of motion (51), (52): sums the above
   'model/model.c',         # the model object and derived quantities
   'model/params.c',        # parameter table, named access, validation
+  'model/layout_params.c', # an explicit layout's keys: names, ranges, validation
   'model/aircraft.c',      # INI aircraft files
+  'model/aircraft_layout.c', # INI aircraft files: an explicit layout's sections
   'analysis/trim.c',          # analysis: steady-flight trim (NLopt + Newton)
   'analysis/linear.c',        # analysis: finite-difference linearisation
   'analysis/modes.c',         # analysis: eigenvalues, modes, names (LAPACKE)

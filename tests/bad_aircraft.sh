@@ -66,5 +66,25 @@ if [ -n "$out" ] && [ "$out" = "$ref" ]; then pass=$((pass + 1)); else fail=$((f
 out=$("$eval_bin" --aircraft "$p11" --set mass.mass=200 --set vane.pitch.offset.z=0.5 --hover --format csv) || {
     fail=$((fail + 1)); echo "FAIL: a valid --set was rejected" >&2; }
 [ -n "$out" ] && pass=$((pass + 1))
+# an explicit layout (tests/aircraft/p11-explicit.ini): overrides by instance name
+ex=$dir/p11-explicit.ini
+st=0; "$eval_bin" --aircraft "$ex" --set duct.rh.axis=1,0,1 --hover >/dev/null 2>"$tmp" || st=$?
+check "--set a non-unit axis" "$st" "$tmp" "--set 1: [duct.rh] axis: expected a unit vector"
+st=0; "$eval_bin" --aircraft "$ex" --set "mixer.roll_rh=xi + foo" --hover >/dev/null 2>"$tmp" || st=$?
+check "--set a mixer row with an unknown control" "$st" "$tmp" "--set 1: [mixer] roll_rh: unknown control \"foo\""
+st=0; "$eval_bin" --aircraft "$ex" --set duct.rh.engine=foo --hover >/dev/null 2>"$tmp" || st=$?
+check "--set a missing engine" "$st" "$tmp" "--set 1: [duct.rh] engine: expected the name of an [engine.NAME] section (engine), got \"foo\""
+st=0; "$eval_bin" --aircraft "$ex" --set duct.position.z=0.1 --hover >/dev/null 2>"$tmp" || st=$?
+check "--set a twin-form key of an explicit layout" "$st" "$tmp" "--set 1: duct.position.z: unknown key; closest valid names: duct.rh.position.z, duct.lh.position.z"
+# lowering both ducts by name is the twin form's duct.position.z; the file's
+# explicit jetpack is the twin form
+a=$("$eval_bin" --aircraft "$ex" --set duct.rh.position.z=0.1 --set duct.lh.position=0,-0.55,0.1 --hover --format csv 2>"$tmp") || true
+b=$("$eval_bin" --aircraft "$p11" --set duct.position.z=0.1 --hover --format csv 2>/dev/null)
+if [ -n "$a" ] && [ "$a" = "$b" ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: duct.rh/lh.position by name differ from duct.position: $(cat "$tmp")" >&2; fi
+# a mixer row by --set: the roll vanes driven at half the command give
+# the roll moment of the twin form's roll vanes at half the deflection
+a=$(printf '0,0,0,0,0,0,0,0,0,0,0,-10,100000,0.2,0,0,0.7\n' | "$eval_bin" --aircraft "$ex" --set "mixer.roll_rh=0.5 * xi" --set "mixer.roll_lh=0.5xi" --format csv 2>"$tmp") || true
+b=$(printf '0,0,0,0,0,0,0,0,0,0,0,-10,100000,0.1,0,0,0.7\n' | "$eval_bin" --aircraft "$p11" --format csv 2>/dev/null)
+if [ -n "$a" ] && [ "$a" = "$b" ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: --set mixer rows: '$a' vs '$b' $(cat "$tmp")" >&2; fi
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

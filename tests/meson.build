@@ -1,6 +1,7 @@
 test_args = ['-DJP_TEST_AIRCRAFT_DIR="' + aircraft_src_dir + '"',
              '-DJP_TEST_DOC_DIR="' + meson.project_source_root() / 'doc' + '"',
-             '-DJP_TEST_REFERENCE_DIR="' + meson.current_source_dir() / 'reference' + '"']
+             '-DJP_TEST_REFERENCE_DIR="' + meson.current_source_dir() / 'reference' + '"',
+             '-DJP_TEST_DATA_DIR="' + meson.current_source_dir() / 'aircraft' + '"']
 
 threads_dep = dependency('threads')
 foreach t : [['duct', 'model'], ['model', 'model'], ['params', 'model'],
@@ -22,6 +23,9 @@ test('eval-stdin', sh,
 test('trim-app', sh, args: [files('trim_app.sh'), jp_trim], suite: 'apps')
 test('lin-app', sh, args: [files('lin_app.sh'), jp_lin], suite: 'apps')
 test('sweep-app', sh, args: [files('sweep_app.sh'), jp_sweep, jp_trim, jp_lin], suite: 'apps', timeout: 120)
+test('layout-app', sh, args: [files('layout_app.sh'), meson.project_build_root() / 'apps',
+  meson.current_source_dir() / 'aircraft', meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'],
+  depends: [jp_trim, jp_lin, jp_sweep, jp_sim], suite: 'apps')
 test('sim-app', sh, args: [files('sim_app.sh'), jp_sim, meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'], suite: 'apps')
 test('claims', sh, args: [files('claims.sh'), meson.project_build_root(), meson.project_source_root()],
   suite: 'apps', timeout: 300)

@@ -14,9 +14,35 @@
  *   duplicate names, zero ducts, an unused control: each refused with the
  *   key named.
  */
+#include <math.h>
 #include <string.h>
 
 #include "check.h"
+
+/* f of two models on 3000 random states: how many agree bit for bit
+ * (derivatives, total load, every vane's and duct's load). */
+static int same_f(const struct jp_model *a_m, const struct jp_model *b_m)
+{
+    unsigned long long seed = 12345;
+    int same = 0;
+    for (int k = 0; k < 3000; k++) {
+        double x[JP_NX], u[JP_NU];
+        const double lo[JP_NX] = {-30, -8, -8, -2, -2, -2, -0.8, -1.2, -3, -50, -50, -12, 0};
+        const double hi[JP_NX] = {30, 8, 8, 2, 2, 2, 0.8, 1.2, 3, 50, 50, -9, 2e5};
+        for (int i = 0; i < JP_NX; i++)
+            x[i] = check_rand(&seed, lo[i], hi[i]);
+        for (int i = 0; i < 3; i++)
+            u[i] = check_rand(&seed, -0.4, 0.4);
+        u[JP_THR] = check_rand(&seed, 0, 1);
+        double a[JP_NX], b[JP_NX];
+        struct jp_breakdown ba, bb;
+        const int sa = jp_f(a_m, x, u, a, &ba), sb = jp_f(b_m, x, u, b, &bb);
+        same += sa == sb && !memcmp(a, b, sizeof a) && !memcmp(&ba.total, &bb.total, sizeof ba.total)
+            && !memcmp(ba.vane, bb.vane, sizeof(ba.vane[0]) * 6)
+            && !memcmp(ba.duct, bb.duct, sizeof(ba.duct[0]) * 2);
+    }
+    return same;
+}
 
 static void twin_explicit(void)
 {
@@ -31,25 +57,70 @@ static void twin_explicit(void)
     if (!ex)
         return;
     CHECK(jp_model_nx(ex) == JP_NX && jp_model_nu(ex) == JP_NU, "13 states, 4 controls");
-    unsigned long long seed = 12345;
-    int same = 0;
-    for (int k = 0; k < 3000; k++) {
-        double x[JP_NX], u[JP_NU];
-        const double lo[JP_NX] = {-30, -8, -8, -2, -2, -2, -0.8, -1.2, -3, -50, -50, -12, 0};
-        const double hi[JP_NX] = {30, 8, 8, 2, 2, 2, 0.8, 1.2, 3, 50, 50, -9, 2e5};
-        for (int i = 0; i < JP_NX; i++)
-            x[i] = check_rand(&seed, lo[i], hi[i]);
-        for (int i = 0; i < 3; i++)
-            u[i] = check_rand(&seed, -0.4, 0.4);
-        u[JP_THR] = check_rand(&seed, 0, 1);
-        double a[JP_NX], b[JP_NX];
-        struct jp_breakdown ba, bb;
-        const int sa = jp_f(twin, x, u, a, &ba), sb = jp_f(ex, x, u, b, &bb);
-        same += sa == sb && !memcmp(a, b, sizeof a) && !memcmp(&ba.total, &bb.total, sizeof ba.total)
-            && !memcmp(ba.vane, bb.vane, sizeof(ba.vane[0]) * 6)
-            && !memcmp(ba.duct, bb.duct, sizeof(ba.duct[0]) * 2);
-    }
+    const int same = same_f(twin, ex);
     CHECK(same == 3000, "twin form and explicit layout: f bit for bit on %d of 3000 states", same);
+    jp_model_free(ex);
+    jp_model_free(twin);
+}
+
+/* tests/aircraft/p11-explicit.ini, p11.ini written with [duct.NAME],
+ * [engine.NAME], [vane.NAME], [controls] and [mixer]: the same f bit for
+ * bit, and its parameters by name. */
+static void file_explicit(void)
+{
+    struct jp_model *twin = check_model("p11");
+    char path[1024], err[4096];
+    snprintf(path, sizeof path, "%s/p11-explicit.ini", JP_TEST_DATA_DIR);
+    struct jp_params q;
+    const int st = jp_aircraft_load(path, NULL, 0, &q, err, sizeof err);
+    CHECK(st == JP_OK, "p11-explicit.ini loads: %s", err);
+    if (st != JP_OK)
+        return;
+    CHECK(q.explicit_layout == 1, "an explicit layout");
+    struct jp_model *ex = jp_model_new(&q, err, sizeof err);
+    CHECK(ex != NULL, "p11-explicit.ini builds: %s", err);
+    if (!ex)
+        return;
+    const struct jp_layout *La = jp_model_layout(twin), *Lb = jp_model_layout(ex);
+    CHECK(Lb->n_ducts == 2 && Lb->n_engines == 1 && Lb->n_vanes == 6 && Lb->n_controls == 4,
+          "2 ducts, 1 engine, 6 vanes, 4 controls");
+    CHECK(!memcmp(La->mix, Lb->mix, sizeof La->mix), "the mixer is the twin form's");
+    for (int c = 0; c < 4; c++)
+        CHECK(!strcmp(jp_model_control_name(ex, c), jp_model_control_name(twin, c))
+              && La->control[c].lo == Lb->control[c].lo && La->control[c].hi == Lb->control[c].hi
+              && La->control[c].axis == Lb->control[c].axis, "control %d as the twin form's", c);
+    int same = same_f(twin, ex);
+    CHECK(same == 3000, "p11.ini and p11-explicit.ini: f bit for bit on %d of 3000 states", same);
+
+    /* named parameters of the instances, in the file's units */
+    double v = 0;
+    CHECK(jp_param_get(ex, "duct.lh.position.y", &v) == JP_OK && v == -0.55, "duct.lh.position.y %g", v);
+    CHECK(jp_param_get(ex, "vane.pitch_lh.max_deflection", &v) == JP_OK && fabs(v - 30) < 1e-12,
+          "vane.pitch_lh.max_deflection %g deg", v);
+    CHECK(jp_param_get(ex, "vane.yaw_lh.lift.x", &v) == JP_OK && v == -1, "vane.yaw_lh.lift.x %g", v);
+    CHECK(jp_param_get(ex, "engine.engine.power_max", &v) == JP_OK && v == 149140, "power_max %g", v);
+    CHECK(jp_param_get(ex, "duct.position.z", &v) == JP_ENOTFOUND,
+          "the twin form's duct.position is not a parameter of an explicit layout");
+    CHECK(jp_param_get(ex, "duct.local_velocity", &v) == JP_OK && v == 0, "duct.local_velocity");
+    /* lowering both ducts by name is lowering the twin form's duct */
+    CHECK(jp_param_set(ex, "duct.rh.position.z", 0.1, err, sizeof err) == JP_OK, "%s", err);
+    CHECK(jp_param_set(ex, "duct.lh.position.z", 0.1, err, sizeof err) == JP_OK, "%s", err);
+    CHECK(jp_param_set(twin, "duct.position.z", 0.1, err, sizeof err) == JP_OK, "%s", err);
+    CHECK(jp_param_set(ex, "vane.roll_rh.cl.3", 0.7, err, sizeof err) == JP_OK, "%s", err);
+    CHECK(jp_param_set(ex, "vane.roll_lh.cl.3", 0.7, err, sizeof err) == JP_OK, "%s", err);
+    CHECK(jp_param_set(twin, "vanes.cl.3", 0.7, err, sizeof err) == JP_OK, "%s", err);
+    same = same_f(twin, ex);
+    CHECK(same < 3000, "the roll vanes' table alone differs from the whole table's change");
+    CHECK(jp_param_set(twin, "vanes.cl.3", 0.72, err, sizeof err) == JP_OK, "%s", err);
+    CHECK(jp_param_set(ex, "vane.roll_rh.cl.3", 0.72, err, sizeof err) == JP_OK, "%s", err);
+    CHECK(jp_param_set(ex, "vane.roll_lh.cl.3", 0.72, err, sizeof err) == JP_OK, "%s", err);
+    same = same_f(twin, ex);
+    CHECK(same == 3000, "ducts lowered by name: f bit for bit on %d of 3000 states", same);
+    CHECK(jp_param_set(ex, "duct.rh.axis.x", 0.5, err, sizeof err) == JP_EPARAM
+          && strstr(err, "duct.rh.axis") && strstr(err, "unit vector"),
+          "a non-unit axis by name is refused: %s", err);
+    CHECK(jp_param_set(ex, "duct.rear.position.z", 0.5, err, sizeof err) == JP_ENOTFOUND
+          && strstr(err, "closest valid names: duct."), "an unknown duct: %s", err);
     jp_model_free(ex);
     jp_model_free(twin);
 }
@@ -235,7 +306,7 @@ static void analyses_refuse(void)
     jp_hover_point(m, 10.0, x, u);
     static struct jp_linear L;
     CHECK(jp_linearise(m, x, u, JP_STENCIL_4, NULL, 0, &L) == JP_EPARAM
-              && strstr(L.fail_reason, "one engine"),
+              && strstr(L.fail_reason, "4 engines"),
           "quad: the linearisation refuses it: %s", L.fail_reason);
     CHECK(jp_linearise_closed_loop(m, JP_CTL_RATE, x, u, &L) == JP_EPARAM,
           "quad: the closed-loop linearisation refuses it");
@@ -245,6 +316,7 @@ static void analyses_refuse(void)
 int main(void)
 {
     twin_explicit();
+    file_explicit();
     quad_hover();
     bad_layouts();
     analyses_refuse();

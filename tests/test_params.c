@@ -157,6 +157,21 @@ static void vane_table(void)
     jp_model_free(m);
 }
 
+static void documented_names(struct jp_params p, char docs[][64], int n);
+
+/* p11 written as an explicit layout (tests/aircraft/p11-explicit.ini) */
+static struct jp_params explicit_p11(void)
+{
+    struct jp_params p;
+    char err[4096];
+    if (jp_aircraft_load(JP_TEST_DATA_DIR "/p11-explicit.ini", NULL, 0, &p, err, sizeof err)
+        != JP_OK) {
+        fprintf(stderr, "p11-explicit.ini: %s\n", err);
+        exit(1);
+    }
+    return p;
+}
+
 /* doc/aircraft-files.md lists every numeric key with the loader's range and
  * unit, and the loader has no numeric key the page does not list. */
 static void documented_ranges(void)
@@ -196,19 +211,36 @@ static void documented_ranges(void)
     }
     fclose(fp);
     CHECK(n > 40, "doc/aircraft-files.md has %d keys", n);
-    /* the reverse: every numeric parameter of p11 is documented */
-    struct jp_params p = check_params("p11");
-    const char *names[512];
-    char buf[16384];
-    const int nn = jp_params_names(&p, names, 512, buf, sizeof buf);
-    for (int i = 0; i < nn && i < 512; i++) {
+    /* the reverse: every numeric parameter of p11, and of p11 as an
+     * explicit layout (instance names read as NAME), is documented */
+    for (int form = 0; form < 2; form++)
+        documented_names(form ? explicit_p11() : check_params("p11"), docs, n);
+}
+
+/* every numeric parameter of p documented; just beyond its range refused */
+static void documented_names(struct jp_params p, char docs[][64], int n)
+{
+    const char *names[2048];
+    static char buf[2048 * 64];
+    const int nn = jp_params_names(&p, names, 2048, buf, sizeof buf);
+    CHECK(nn <= 2048, "%d names", nn);
+    for (int i = 0; i < nn && i < 2048; i++) {
         double lo, hi;
         if (jp_params_range(names[i], &lo, &hi) != JP_OK)
             continue; /* text or boolean */
+        char generic[128];
+        snprintf(generic, sizeof generic, "%s", names[i]);
+        const char *owners[] = {"duct.", "engine.", "vane."};
+        for (int o = 0; o < 3 && p.explicit_layout; o++) {
+            const size_t lo_ = strlen(owners[o]);
+            const char *dot = strchr(names[i] + lo_, '.');
+            if (!strncmp(names[i], owners[o], lo_) && dot)
+                snprintf(generic, sizeof generic, "%sNAME%s", owners[o], dot);
+        }
         int ok = 0;
         for (int k = 0; k < n && !ok; k++) {
             const size_t l = strlen(docs[k]);
-            ok = !strncmp(names[i], docs[k], l) && (names[i][l] == '\0' || names[i][l] == '.');
+            ok = !strncmp(generic, docs[k], l) && (generic[l] == '\0' || generic[l] == '.');
         }
         CHECK(ok, "parameter %s is not in doc/aircraft-files.md", names[i]);
         /* just beyond the range the model refuses it, naming the key */

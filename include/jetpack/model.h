@@ -170,8 +170,10 @@ JP_API const char *jp_model_control_name(const struct jp_model *m, int i);
 JP_API const char *jp_model_control_unit(const struct jp_model *m, int i);
 
 /* Whether the aircraft is the jetpack's shape as far as the analyses are
- * concerned: one engine and four controls commanding roll, pitch, yaw and
- * climb in that order (the twin form always is).  Trim, linearisation,
+ * concerned: two ducts on one engine, vanes JP_VANE_INDEX(d, k) on duct d
+ * driven by control k alone, four controls commanding roll, pitch, yaw and
+ * climb in that order, the climb control driving the throttle alone (the
+ * twin form always is; an explicit file written in that order is too).  Trim, linearisation,
  * sweeps, simulation and identification need it today; for another
  * layout 0, and msg says why. */
 JP_API int jp_model_jetpack_shaped(const struct jp_model *m, char *msg, size_t msglen);

@@ -72,10 +72,11 @@ void jp_control(const struct jp_model *m, int mode, const double x[JP_NX],
         q_cmd = cmd->pitch;
         ki = p->ctl_rate;
     }
-    const double d = p->max_deflection;
-    u[JP_XI] = clamp(u_trim[JP_XI] - ki[0] * (p_cmd - x[JP_P]), -d, d);
-    u[JP_ETA] = clamp(u_trim[JP_ETA] - ki[1] * (q_cmd - x[JP_Q]), -d, d);
-    u[JP_ZETA] = clamp(u_trim[JP_ZETA] - p->ctl_rate[2] * (cmd->yaw_rate - x[JP_R]), -d, d);
-    u[JP_THR] = clamp(u_trim[JP_THR] + p->ctl_climb * (cmd->climb_rate - jp_climb_rate(x)), 0.0,
-                      1.0);
+    const struct jp_control_def *C = jp_model_layout(m)->control;
+    u[JP_XI] = clamp(u_trim[JP_XI] - ki[0] * (p_cmd - x[JP_P]), C[JP_XI].lo, C[JP_XI].hi);
+    u[JP_ETA] = clamp(u_trim[JP_ETA] - ki[1] * (q_cmd - x[JP_Q]), C[JP_ETA].lo, C[JP_ETA].hi);
+    u[JP_ZETA] = clamp(u_trim[JP_ZETA] - p->ctl_rate[2] * (cmd->yaw_rate - x[JP_R]), C[JP_ZETA].lo,
+                       C[JP_ZETA].hi);
+    u[JP_THR] = clamp(u_trim[JP_THR] + p->ctl_climb * (cmd->climb_rate - jp_climb_rate(x)),
+                      C[JP_THR].lo, C[JP_THR].hi);
 }

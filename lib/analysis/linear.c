@@ -94,7 +94,7 @@ void jp_linear_sizes(const struct jp_model *m, double xs[JP_NX], double us[JP_NU
     static const double base[JP_NX] = {1, 1, 1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 1, 1, 1, 0};
     for (int i = 0; i < JP_NX; i++)
         xs[i] = base[i];
-    xs[JP_PE] = 0.01 * jp_model_params(m)->power_max;
+    xs[JP_PE] = 0.01 * jp_model_layout(m)->engine[0].power_max;
     us[JP_XI] = us[JP_ETA] = us[JP_ZETA] = 0.1;
     us[JP_THR] = 0.01;
 }

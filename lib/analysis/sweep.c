@@ -140,7 +140,7 @@ static void one_design(struct jp_model *m, const struct jp_sweep_spec *s, struct
         if (jp_trim_can_start(&t->r))
             last = &t->r;
     }
-    jp_trim_summary(p->trims, s->n_trim, jp_model_params(m)->max_deflection, p);
+    jp_trim_summary(p->trims, s->n_trim, jp_model_layout(m)->control[JP_ETA].hi, p);
     /* hover */
     struct jp_opspec h;
     jp_opspec_init(&h, m, JP_TRIM_LEVEL_PITCH);

@@ -47,7 +47,7 @@ const char *jp_trim_status_string(int status)
 void jp_opspec_init(struct jp_opspec *spec, const struct jp_model *m, enum jp_trim_kind kind)
 {
     memset(spec, 0, sizeof *spec);
-    const double dmax = jp_model_params(m)->max_deflection;
+    const struct jp_layout *L = jp_model_layout(m);
     spec->kind = kind;
     spec->altitude = 100.0;
     spec->lo[JP_TV_SPEED] = -80.0;
@@ -57,11 +57,11 @@ void jp_opspec_init(struct jp_opspec *spec, const struct jp_model *m, enum jp_tr
     spec->lo[JP_TV_PHI] = -60.0 * DEG;
     spec->hi[JP_TV_PHI] = 60.0 * DEG;
     for (int v = JP_TV_XI; v <= JP_TV_ZETA; v++) {
-        spec->lo[v] = -dmax;
-        spec->hi[v] = dmax;
+        spec->lo[v] = L->control[JP_XI + v - JP_TV_XI].lo;
+        spec->hi[v] = L->control[JP_XI + v - JP_TV_XI].hi;
     }
-    spec->lo[JP_TV_THR] = 0.0;
-    spec->hi[JP_TV_THR] = 1.0;
+    spec->lo[JP_TV_THR] = L->control[JP_THR].lo;
+    spec->hi[JP_TV_THR] = L->control[JP_THR].hi;
 }
 
 void jp_opspec_set_value(struct jp_opspec *spec, double v)
@@ -95,7 +95,7 @@ static void build(const struct problem *P, const double *z, double x[JP_NX], dou
     for (int i = 0; i < P->n; i++)
         val[P->var[i]] = z[i];
     memset(x, 0, JP_NX * sizeof x[0]);
-    const double pmax = jp_model_params(P->m)->power_max;
+    const double pmax = jp_model_layout(P->m)->engine[0].power_max;
     const double ground = jp_model_params(P->m)->ground;
     const double th = val[JP_TV_THETA];
     x[JP_THETA] = th;

@@ -15,6 +15,7 @@
 
 #include "jetpack/aircraft.h"
 #include "jetpack/params.h"
+#include "loader.h"
 #include "params_table.h"
 
 #ifndef JP_AIRCRAFT_SRC_DIR
@@ -31,33 +32,8 @@
 #endif
 
 #define DEG (M_PI / 180.0)
-#define MAX_SECTIONS 64
 
-struct loader {
-    const char *file;     /* name used in messages */
-    struct jp_params p;
-    /* where each table row was last set: source name and line (0: unset) */
-    const char *src[64];
-    int line[64];
-    int n_list[64];       /* list lengths as read, per row */
-    int points_reset;     /* a --set of gear.point replaces the file's points */
-    /* section headers seen: name and line */
-    char sec_name[MAX_SECTIONS][64];
-    int sec_line[MAX_SECTIONS];
-    int n_sec;
-    int cur_line;         /* line being parsed (reader) */
-    int at_line_start;
-    char *line_buf;       /* the whole line (getline) */
-    int rejected;         /* lines the reader could not pass on */
-    size_t line_cap;
-    FILE *fp;
-    const char *cur_src;  /* file name or "--set N" */
-    int nerr;
-    char *err;
-    size_t errlen, errused;
-};
-
-static void report(struct loader *L, const char *src, int line, const char *fmt, ...)
+void jp_loader_report(struct jp_loader *L, const char *src, int line, const char *fmt, ...)
 {
     char msg[512];
     va_list ap;
@@ -112,18 +88,24 @@ static void list_keys(const char *section, char *out, size_t n)
     }
 }
 
-/* The section header of a line: records it (name and line) and reports an
- * unknown section or text after its ']'. */
-static void section_header(struct loader *L, const char *t)
+/* The section header of a line: records it (name and line) and reports
+ * text after its ']' (whether the section is known depends on the form:
+ * checked once the whole file is read). */
+static void section_header(struct jp_loader *L, const char *t)
 {
     const char *e = strchr(t, ']');
-    if (!e || L->n_sec >= MAX_SECTIONS)
+    if (!e)
         return;
+    if (L->n_sec >= JP_LOADER_MAX_SECTIONS) {
+        jp_loader_report(L, L->file, L->cur_line, "more than %d sections (expected at most %d)",
+                         JP_LOADER_MAX_SECTIONS, JP_LOADER_MAX_SECTIONS);
+        return;
+    }
     const char *after = e + 1;
     while (*after == ' ' || *after == '\t' || *after == '\r' || *after == '\n')
         after++;
     if (*after && *after != ';' && *after != '#')
-        report(L, L->file, L->cur_line,
+        jp_loader_report(L, L->file, L->cur_line,
                "text after the section header's ']': \"%.40s\" (expected nothing or a comment)",
                after);
     size_t l = (size_t)(e - t - 1);
@@ -132,12 +114,6 @@ static void section_header(struct loader *L, const char *t)
     memcpy(L->sec_name[L->n_sec], t + 1, l);
     L->sec_name[L->n_sec][l] = '\0';
     L->sec_line[L->n_sec] = L->cur_line;
-    if (!known_section(L->sec_name[L->n_sec])) {
-        char secs[512];
-        list_sections(secs, sizeof secs);
-        report(L, L->file, L->cur_line, "unknown section [%s]: expected one of %s",
-               L->sec_name[L->n_sec], secs);
-    }
     L->n_sec++;
 }
 
@@ -148,7 +124,7 @@ static void section_header(struct loader *L, const char *t)
  * error at its line (never split into two lines). */
 static char *reader(char *str, int num, void *stream)
 {
-    struct loader *L = stream;
+    struct jp_loader *L = stream;
     const ssize_t len = getline(&L->line_buf, &L->line_cap, L->fp);
     if (len < 0)
         return NULL;
@@ -158,7 +134,7 @@ static char *reader(char *str, int num, void *stream)
     while (body > 0 && (s[body - 1] == '\n' || s[body - 1] == '\r'))
         body--;
     if (memchr(s, '\0', (size_t)len)) {
-        report(L, L->file, L->cur_line, "the line contains a NUL byte (expected text)");
+        jp_loader_report(L, L->file, L->cur_line, "the line contains a NUL byte (expected text)");
         L->rejected++;
         snprintf(str, (size_t)num, "\n");
         return str;
@@ -176,7 +152,7 @@ static char *reader(char *str, int num, void *stream)
         return str;
     }
     if (body + 2 > (size_t)num) {
-        report(L, L->file, L->cur_line, "line is %zu characters long; at most %d", body,
+        jp_loader_report(L, L->file, L->cur_line, "line is %zu characters long; at most %d", body,
                num - 2);
         L->rejected++;
         snprintf(str, (size_t)num, "\n");
@@ -193,7 +169,7 @@ static char *reader(char *str, int num, void *stream)
 /* A decimal number only ([+-]digits[.digits][e[+-]digits]: the file
  * documents decimal SI values; no hex, inf or nan); a subnormal is a
  * number, an overflow is not.  0 on success. */
-static int decimal_number(const char *tok, double *v)
+int jp_loader_decimal(const char *tok, double *v)
 {
     const char *q = tok;
     if (*q == '+' || *q == '-')
@@ -226,7 +202,7 @@ static int decimal_number(const char *tok, double *v)
 
 /* Parses comma-separated numbers; returns the count or -1 (bad token in
  * *bad) or -2 (more than cap). */
-static int parse_numbers(const char *value, double *out, int cap, char *bad, size_t badlen)
+int jp_loader_numbers(const char *value, double *out, int cap, char *bad, size_t badlen)
 {
     int n = 0;
     const char *s = value;
@@ -247,7 +223,7 @@ static int parse_numbers(const char *value, double *out, int cap, char *bad, siz
         memcpy(tok, start, l);
         tok[l] = '\0';
         double v;
-        if (l == 0 || too_long || decimal_number(tok, &v) != 0) {
+        if (l == 0 || too_long || jp_loader_decimal(tok, &v) != 0) {
             snprintf(bad, badlen, "%.120s%s", tok, too_long ? "..." : "");
             return -1;
         }
@@ -261,8 +237,25 @@ static int parse_numbers(const char *value, double *out, int cap, char *bad, siz
     return n;
 }
 
+/* a row's unit in a message: "true or false" for a boolean, "text" for text */
+static const char *kind_unit(const struct jp_pdesc *d)
+{
+    return d->kind == JP_K_BOOL ? "true or false" : d->unit[0] ? d->unit : "text";
+}
+
+int jp_loader_bool(const char *value)
+{
+    if (!strcmp(value, "true") || !strcmp(value, "yes") || !strcmp(value, "on")
+        || !strcmp(value, "1"))
+        return 1;
+    if (!strcmp(value, "false") || !strcmp(value, "no") || !strcmp(value, "off")
+        || !strcmp(value, "0"))
+        return 0;
+    return -1;
+}
+
 /* Stores one key's value; src and line name it in messages. */
-static void set_value(struct loader *L, const char *src, int line, int row, const char *value)
+static void set_value(struct jp_loader *L, const char *src, int line, int row, const char *value)
 {
     const struct jp_pdesc *d = &jp_ptable[row];
     struct jp_params *p = &L->p;
@@ -271,7 +264,7 @@ static void set_value(struct loader *L, const char *src, int line, int row, cons
     int n;
     const int from_file = src == L->file;
     if (from_file && L->line[row] && d->kind != JP_K_POINTS) {
-        report(L, src, line, "[%s] %s: duplicate key (first given on line %d)", d->section,
+        jp_loader_report(L, src, line, "[%s] %s: duplicate key (first given on line %d)", d->section,
                d->key, L->line[row]);
         return;
     }
@@ -283,7 +276,7 @@ static void set_value(struct loader *L, const char *src, int line, int row, cons
     switch (d->kind) {
     case JP_K_STR:
         if (strlen(value) >= sizeof p->name) {
-            report(L, src, line, "[%s] %s: expected at most %zu characters", d->section, d->key,
+            jp_loader_report(L, src, line, "[%s] %s: expected at most %zu characters", d->section, d->key,
                    sizeof p->name - 1);
             return;
         }
@@ -291,24 +284,18 @@ static void set_value(struct loader *L, const char *src, int line, int row, cons
         break;
     case JP_K_NUM:
     case JP_K_DEG:
-        n = parse_numbers(value, v, 1, bad, sizeof bad);
+        n = jp_loader_numbers(value, v, 1, bad, sizeof bad);
         if (n != 1) {
-            report(L, src, line, "[%s] %s: expected one number (%s), got \"%s\"", d->section,
+            jp_loader_report(L, src, line, "[%s] %s: expected one number (%s), got \"%s\"", d->section,
                    d->key, d->unit, value);
             return;
         }
         *jp_pfield(p, d) = d->kind == JP_K_DEG ? v[0] * DEG : v[0];
         break;
     case JP_K_BOOL: {
-        int b = -1;
-        if (!strcmp(value, "true") || !strcmp(value, "yes") || !strcmp(value, "on")
-            || !strcmp(value, "1"))
-            b = 1;
-        else if (!strcmp(value, "false") || !strcmp(value, "no") || !strcmp(value, "off")
-                 || !strcmp(value, "0"))
-            b = 0;
+        const int b = jp_loader_bool(value);
         if (b < 0) {
-            report(L, src, line, "[%s] %s: expected true or false, got \"%s\"", d->section,
+            jp_loader_report(L, src, line, "[%s] %s: expected true or false, got \"%s\"", d->section,
                    d->key, value);
             return;
         }
@@ -317,14 +304,14 @@ static void set_value(struct loader *L, const char *src, int line, int row, cons
     }
     case JP_K_VEC:
     case JP_K_POINTS:
-        n = parse_numbers(value, v, 3, bad, sizeof bad);
+        n = jp_loader_numbers(value, v, 3, bad, sizeof bad);
         if (n == -1) {
-            report(L, src, line, "[%s] %s: expected 3 comma-separated numbers (x, y, z in %s), "
+            jp_loader_report(L, src, line, "[%s] %s: expected 3 comma-separated numbers (x, y, z in %s), "
                    "got \"%s\" in \"%s\"", d->section, d->key, d->unit, bad, value);
             return;
         }
         if (n != 3) {
-            report(L, src, line, "[%s] %s: expected 3 comma-separated numbers (x, y, z in %s), "
+            jp_loader_report(L, src, line, "[%s] %s: expected 3 comma-separated numbers (x, y, z in %s), "
                    "got %s", d->section, d->key, d->unit, n == -2 ? "more than 3" : (n == 1 ? "1" : "2"));
             return;
         }
@@ -336,7 +323,7 @@ static void set_value(struct loader *L, const char *src, int line, int row, cons
                 L->points_reset = 1;
             }
             if (p->n_gear >= JP_MAX_GEAR) {
-                report(L, src, line, "[%s] %s: expected at most %d contact points", d->section,
+                jp_loader_report(L, src, line, "[%s] %s: expected at most %d contact points", d->section,
                        d->key, JP_MAX_GEAR);
                 return;
             }
@@ -345,14 +332,14 @@ static void set_value(struct loader *L, const char *src, int line, int row, cons
         break;
     case JP_K_LIST:
     case JP_K_LIST_DEG:
-        n = parse_numbers(value, v, JP_MAX_TABLE, bad, sizeof bad);
+        n = jp_loader_numbers(value, v, JP_MAX_TABLE, bad, sizeof bad);
         if (n == -1) {
-            report(L, src, line, "[%s] %s: expected comma-separated numbers (%s), got \"%s\"",
+            jp_loader_report(L, src, line, "[%s] %s: expected comma-separated numbers (%s), got \"%s\"",
                    d->section, d->key, d->unit, bad);
             return;
         }
         if (n == -2) {
-            report(L, src, line, "[%s] %s: expected at most %d values", d->section, d->key,
+            jp_loader_report(L, src, line, "[%s] %s: expected at most %d values", d->section, d->key,
                    JP_MAX_TABLE);
             return;
         }
@@ -365,32 +352,96 @@ static void set_value(struct loader *L, const char *src, int line, int row, cons
     }
 }
 
-static int handler(void *user, const char *section, const char *name, const char *value)
+/* A key of a twin-form or common section (the parameter table's rows). */
+void jp_loader_entry(struct jp_loader *L, const char *src, int line, const char *section,
+                     const char *name, const char *value)
 {
-    struct loader *L = user;
-    if (!known_section(section)) {
-        if (!section[0])
-            report(L, L->file, L->cur_line, "%s: key before any [section]", name);
-        return 1; /* unknown sections are reported once, at their header */
-    }
     const int row = jp_pdesc_find(section, name);
     if (row < 0) {
         char keys[512];
         list_keys(section, keys, sizeof keys);
-        report(L, L->file, L->cur_line, "[%s] %s: unknown key: expected one of %s", section,
-               name, keys);
+        jp_loader_report(L, src, line, "[%s] %s: unknown key: expected one of %s", section,
+                         name, keys);
+        return;
+    }
+    set_value(L, src, line, row, value);
+}
+
+/* inih's callback: every entry is kept, to be read once the form is known. */
+static int handler(void *user, const char *section, const char *name, const char *value)
+{
+    struct jp_loader *L = user;
+    if (!section[0]) {
+        jp_loader_report(L, L->file, L->cur_line, "%s: key before any [section]", name);
         return 1;
     }
-    set_value(L, L->file, L->cur_line, row, value);
+    if (L->n_ent == L->cap_ent) {
+        const int cap = L->cap_ent ? 2 * L->cap_ent : 64;
+        struct jp_entry *e = realloc(L->ent, sizeof *e * (size_t)cap);
+        if (!e)
+            return 0;
+        L->ent = e;
+        L->cap_ent = cap;
+    }
+    struct jp_entry *e = &L->ent[L->n_ent];
+    e->sec = L->n_sec > 0 && !strcmp(L->sec_name[L->n_sec - 1], section) ? L->n_sec - 1 : -1;
+    if (e->sec < 0)
+        return 1; /* a section past the limit: reported at its header */
+    snprintf(e->key, sizeof e->key, "%s", name);
+    e->value = strdup(value);
+    if (!e->value)
+        return 0;
+    e->line = L->cur_line;
+    L->n_ent++;
     return 1;
 }
 
+/* The twin form: every section known, every entry a row of the table. */
+static void twin_read(struct jp_loader *L)
+{
+    for (int s = 0; s < L->n_sec; s++) {
+        if (known_section(L->sec_name[s]))
+            continue;
+        char secs[512];
+        list_sections(secs, sizeof secs);
+        if (!strncmp(L->sec_name[s], "vane.", 5))
+            jp_loader_report(L, L->file, L->sec_line[s],
+                             "unknown section [%s]: the twin form's vanes are [vane.roll], "
+                             "[vane.pitch] and [vane.yaw] (any other [vane.NAME] belongs to an "
+                             "explicit layout, which has [duct.NAME] sections)",
+                             L->sec_name[s]);
+        else
+            jp_loader_report(L, L->file, L->sec_line[s],
+                             "unknown section [%s]: expected one of %s, or an explicit layout's "
+                             "[duct.NAME], [engine.NAME], [vane.NAME], [controls], [mixer]",
+                             L->sec_name[s], secs);
+    }
+    for (int i = 0; i < L->n_ent; i++) {
+        const struct jp_entry *e = &L->ent[i];
+        if (known_section(L->sec_name[e->sec]))
+            jp_loader_entry(L, L->file, e->line, L->sec_name[e->sec], e->key, e->value);
+    }
+}
+
+/* Whether the file's sections make it an explicit layout. */
+static void decide_form(struct jp_loader *L)
+{
+    for (int s = 0; s < L->n_sec && !L->explicit_form; s++) {
+        const char *n = L->sec_name[s];
+        if ((!strncmp(n, "duct.", 5) && n[5]) || (!strncmp(n, "engine.", 7) && n[7])
+            || !strcmp(n, "controls") || !strcmp(n, "mixer")) {
+            L->explicit_form = 1;
+            L->explicit_line = L->sec_line[s];
+        }
+    }
+}
+
 /* "section.key=value" from the command line. */
-static void apply_set(struct loader *L, const char *src, const char *arg)
+static void apply_set(struct jp_loader *L, const char *src, const char *arg)
 {
     const char *eq = strchr(arg, '=');
     if (!eq || eq == arg) {
-        report(L, src, 0, "\"%s\": expected section.key=value", arg);
+        jp_loader_report(L, src, 0, "\"%s\": expected section.key=value", arg);
         return;
     }
     char name[256];
@@ -400,9 +451,14 @@ static void apply_set(struct loader *L, const char *src, const char *arg)
     memcpy(name, arg, l);
     name[l] = '\0';
     const char *value = eq + 1;
+    if (L->explicit_form && jp_layout_set(L, src, name, value))
+        return;
     /* a whole key: the same parsing as a file line */
     for (int i = 0; i < jp_ptable_n; i++) {
         const struct jp_pdesc *d = &jp_ptable[i];
+        if (L->explicit_form && jp_twin_only(d->section) && strcmp(d->section, "vanes")
+            && strcmp(d->key, "local_velocity"))
+            continue;
         const size_t ls = strlen(d->section);
         if (strncmp(name, d->section, ls) == 0 && name[ls] == '.'
             && strcmp(name + ls + 1, d->key) == 0) {
@@ -412,21 +468,21 @@ static void apply_set(struct loader *L, const char *src, const char *arg)
     }
     /* a component or element by its parameter name */
     double v = 0.0;
-    const int bad_number = decimal_number(value, &v) != 0;
+    const int bad_number = jp_loader_decimal(value, &v) != 0;
     double probe;
     if (jp_params_get(&L->p, name, &probe) == JP_OK) {
         if (bad_number) {
-            report(L, src, 0, "%s: expected a number, got \"%s\"", name, value);
+            jp_loader_report(L, src, 0, "%s: expected a number, got \"%s\"", name, value);
             return;
         }
         char msg[256];
         if (jp_params_set(&L->p, name, v, msg, sizeof msg) != JP_OK)
-            report(L, src, 0, "%s", msg);
+            jp_loader_report(L, src, 0, "%s", msg);
         return;
     }
     char near[256];
     jp_params_suggest(&L->p, name, near, sizeof near);
-    report(L, src, 0, "%s: unknown key; closest valid names: %s", name, near);
+    jp_loader_report(L, src, 0, "%s: unknown key; closest valid names: %s", name, near);
 }
 
 int jp_aircraft_load(const char *path, const char *const *sets, int nsets,
@@ -454,22 +510,29 @@ int jp_aircraft_load(const char *path, const char *const *sets, int nsets,
 int jp_aircraft_load_stream(FILE *fp, const char *path, const char *const *sets, int nsets,
                             struct jp_params *out, char *err, size_t errlen)
 {
-    struct loader *L = calloc(1, sizeof *L);
+    struct jp_loader *L = calloc(1, sizeof *L);
     if (!L)
         return JP_ENOMEM;
     L->file = path;
     L->err = err;
     L->errlen = errlen;
-    L->at_line_start = 1;
     if (err && errlen)
         err[0] = '\0';
     L->fp = fp;
     const int rc = ini_parse_stream(reader, L, handler, L);
     if (ferror(L->fp))
-        report(L, path, 0, "read error: %s", strerror(errno));
+        jp_loader_report(L, path, 0, "read error: %s", strerror(errno));
     free(L->line_buf);
     if (rc > 0 && L->nerr == 0)
-        report(L, path, rc, "syntax error: expected \"key = value\", \"[section]\" or a comment");
+        jp_loader_report(L, path, rc, "syntax error: expected \"key = value\", \"[section]\" or a comment");
+    if (rc < 0) {
+        jp_loader_report(L, path, 0, "out of memory reading the file");
+    }
+    decide_form(L);
+    if (L->explicit_form)
+        jp_layout_read(L);
+    else
+        twin_read(L);
 
     /* the table's length as read, so that a list element can be set by name */
     L->p.n_table = L->n_list[jp_pdesc_find("vanes", "deflection")];
@@ -477,6 +540,9 @@ int jp_aircraft_load_stream(FILE *fp, const char *path, const char *const *sets,
      * after validation name them) */
     char (*srcbuf)[24] = nsets > 0 ? calloc((size_t)nsets, sizeof *srcbuf) : NULL;
     if (nsets > 0 && !srcbuf) {
+        for (int i = 0; i < L->n_ent; i++)
+            free(L->ent[i].value);
+        free(L->ent);
         free(L);
         return JP_ENOMEM;
     }
@@ -491,19 +557,21 @@ int jp_aircraft_load_stream(FILE *fp, const char *path, const char *const *sets,
         if (L->line[i] || L->src[i])
             continue;
         const struct jp_pdesc *d = &jp_ptable[i];
+        if (L->explicit_form && jp_twin_only(d->section) && strcmp(d->key, "local_velocity"))
+            continue; /* the layout's own keys were checked by jp_layout_read */
         int sl = 0;
         for (int s = 0; s < L->n_sec; s++)
             if (strcmp(L->sec_name[s], d->section) == 0)
                 sl = L->sec_line[s];
         if (sl)
-            report(L, path, sl, "[%s] %s: missing key (expected the %s, %s)", d->section, d->key,
-                   d->what, d->unit[0] ? d->unit : "text");
+            jp_loader_report(L, path, sl, "[%s] %s: missing key (expected the %s, %s)", d->section, d->key,
+                   d->what, kind_unit(d));
         else
-            report(L, path, 0, "[%s] %s: missing key, and no [%s] section (expected the %s, %s)",
-                   d->section, d->key, d->section, d->what, d->unit[0] ? d->unit : "text");
+            jp_loader_report(L, path, 0, "[%s] %s: missing key, and no [%s] section (expected the %s, %s)",
+                   d->section, d->key, d->section, d->what, kind_unit(d));
     }
 
-    if (L->nerr == 0) {
+    if (L->nerr == 0 && !L->explicit_form) {
         /* table lengths */
         const int rd = jp_pdesc_find("vanes", "deflection");
         const int rl = jp_pdesc_find("vanes", "cl");
@@ -513,7 +581,7 @@ int jp_aircraft_load_stream(FILE *fp, const char *path, const char *const *sets,
         for (int k = 0; k < 2; k++) {
             const int r = rows[k];
             if (L->n_list[r] != L->n_list[rd])
-                report(L, L->src[r], L->line[r],
+                jp_loader_report(L, L->src[r], L->line[r],
                        "[vanes] %s: expected %d values, one per deflection, got %d",
                        jp_ptable[r].key, L->n_list[rd], L->n_list[r]);
         }
@@ -530,17 +598,26 @@ int jp_aircraft_load_stream(FILE *fp, const char *path, const char *const *sets,
                 if (strcmp(full, key) == 0)
                     row = i;
             }
+            const char *ksrc;
+            int kline;
+            char label[128];
             if (row >= 0)
-                report(L, L->src[row] ? L->src[row] : path, L->line[row], "[%s] %s: %s",
+                jp_loader_report(L, L->src[row] ? L->src[row] : path, L->line[row], "[%s] %s: %s",
                        jp_ptable[row].section, jp_ptable[row].key, msg);
+            else if (L->explicit_form
+                     && jp_layout_key_line(L, key, &ksrc, &kline, label, sizeof label))
+                jp_loader_report(L, ksrc, kline, "%s: %s", label, msg);
             else
-                report(L, path, 0, "%s: %s", key, msg);
+                jp_loader_report(L, path, 0, "%s: %s", key, msg);
         }
     }
     const int ok = L->nerr == 0;
     if (ok)
         *out = L->p;
     free(srcbuf);
+    for (int i = 0; i < L->n_ent; i++)
+        free(L->ent[i].value);
+    free(L->ent);
     free(L);
     return ok ? JP_OK : JP_EPARAM;
 }

@@ -387,21 +387,36 @@ const char *jp_model_control_unit(const struct jp_model *m, int i)
 int jp_model_jetpack_shaped(const struct jp_model *m, char *msg, size_t msglen)
 {
     static const int axis[JP_NU] = {JP_AXIS_ROLL, JP_AXIS_PITCH, JP_AXIS_YAW, JP_AXIS_CLIMB};
+    static const char *const tail = "the analyses need it (other layouts: jp-eval only, so far)";
     const struct jp_layout *L = &m->L;
-    int ok = L->n_engines == 1 && L->n_controls == JP_NU;
-    for (int c = 0; ok && c < JP_NU; c++)
-        ok = L->control[c].axis == axis[c];
-    if (msg && msglen) {
-        if (ok)
-            msg[0] = '\0';
-        else
-            snprintf(msg, msglen, "the layout has %d engine%s and %d control%s; the trim, "
-                     "linearisation, sweep, simulation and identification need one engine and "
-                     "four controls commanding roll, pitch, yaw and climb, in that order "
-                     "(other layouts: jp-eval only, so far)", L->n_engines,
-                     L->n_engines == 1 ? "" : "s", L->n_controls, L->n_controls == 1 ? "" : "s");
+    char why[200] = "";
+    if (L->n_ducts != 2 || L->n_engines != 1 || L->n_vanes != 2 * JP_NVANE
+        || L->n_controls != JP_NU)
+        snprintf(why, sizeof why, "not the jetpack's layout (2 ducts, 1 engine, 6 vanes, 4 "
+                 "controls): it has %d ducts, %d engines, %d vanes, %d controls; %s", L->n_ducts,
+                 L->n_engines, L->n_vanes, L->n_controls, tail);
+    for (int c = 0; !why[0] && c < JP_NU; c++)
+        if (L->control[c].axis != axis[c])
+            snprintf(why, sizeof why, "not the jetpack's layout: control %d (%s) commands %s, "
+                     "not %s; %s", c + 1, L->control[c].name,
+                     jp_control_axis_name(L->control[c].axis), jp_control_axis_name(axis[c]), tail);
+    /* vane JP_VANE_INDEX(d, k) on duct d, driven by control k alone; the
+     * engine by the throttle alone */
+    for (int r = 0; !why[0] && r <= L->n_vanes; r++) {
+        const int want = r < L->n_vanes ? JP_XI + r % JP_NVANE : JP_THR;
+        int ok = r == L->n_vanes || L->vane[r].duct == r / JP_NVANE;
+        for (int c = 0; c < JP_NU; c++)
+            ok &= (L->mix[r][c] != 0.0) == (c == want);
+        if (!ok)
+            snprintf(why, sizeof why, "not the jetpack's layout: %s %s is not %s%s driven by %s "
+                     "alone; %s", r < L->n_vanes ? "vane" : "engine",
+                     r < L->n_vanes ? L->vane[r].name : L->engine[0].name,
+                     r < L->n_vanes ? "on duct " : "", r < L->n_vanes ? L->duct[r / JP_NVANE].name : "",
+                     L->control[want].name, tail);
     }
-    return ok;
+    if (msg && msglen)
+        snprintf(msg, msglen, "%s", why);
+    return !why[0];
 }
 
 struct jp_model *jp_model_new(const struct jp_params *p, char *err, size_t errlen)

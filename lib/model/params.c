@@ -178,8 +178,18 @@ static double *element(struct jp_params *p, const struct pref *r)
     }
 }
 
+/* Whether a table row is one of p's parameters: an explicit layout has no
+ * twin-form keys, except duct.local_velocity. */
+static int row_used(const struct jp_params *p, const struct jp_pdesc *d)
+{
+    return !p->explicit_layout || !jp_twin_only(d->section)
+        || (!strcmp(d->section, "duct") && !strcmp(d->key, "local_velocity"));
+}
+
 static int index_ok(const struct jp_params *p, const struct pref *r)
 {
+    if (!row_used(p, r->d))
+        return 0;
     if (r->d->kind == JP_K_LIST || r->d->kind == JP_K_LIST_DEG)
         return r->index < p->n_table;
     if (r->d->kind == JP_K_POINTS)
@@ -190,6 +200,8 @@ static int index_ok(const struct jp_params *p, const struct pref *r)
 int jp_params_get(const struct jp_params *p, const char *name, double *value)
 {
     struct pref r;
+    if (p->explicit_layout && jp_layout_param_get(&p->layout, name, value) == JP_OK)
+        return JP_OK;
     if (resolve(name, &r) != 0 || !index_ok(p, &r))
         return JP_ENOTFOUND;
     if (r.d->kind == JP_K_BOOL) {
@@ -204,7 +216,12 @@ int jp_params_get(const struct jp_params *p, const char *name, double *value)
 int jp_params_set(struct jp_params *p, const char *name, double value, char *err, size_t errlen)
 {
     struct pref r;
-    if (resolve(name, &r) != 0) {
+    if (p->explicit_layout) {
+        const int st = jp_layout_param_set(&p->layout, name, value, err, errlen);
+        if (st != JP_ENOTFOUND)
+            return st;
+    }
+    if (resolve(name, &r) != 0 || !row_used(p, r.d)) {
         if (err)
             snprintf(err, errlen, "unknown parameter '%s'", name);
         return JP_ENOTFOUND;
@@ -237,72 +254,85 @@ const char *jp_params_unit(const char *name)
 {
     struct pref r;
     if (resolve(name, &r) != 0)
-        return NULL;
+        return jp_layout_param_unit(name);
     return r.d->unit;
 }
 
 int jp_params_range(const char *name, double *lo, double *hi)
 {
     struct pref r;
-    if (resolve(name, &r) != 0 || (r.d->lo == 0.0 && r.d->hi == 0.0))
+    if (resolve(name, &r) != 0)
+        return jp_layout_param_range(name, lo, hi);
+    if (r.d->lo == 0.0 && r.d->hi == 0.0)
         return JP_ENOTFOUND;
     *lo = r.d->lo;
     *hi = r.d->hi;
     return JP_OK;
 }
 
+struct names_out {
+    const char **names;
+    int cap, n;
+    char *buf;
+    size_t buflen, used;
+};
+
+static void names_emit(void *ctx, const char *name)
+{
+    struct names_out *o = ctx;
+    const size_t len = strlen(name) + 1;
+    if (o->n < o->cap && o->used + len <= o->buflen) {
+        memcpy(o->buf + o->used, name, len);
+        o->names[o->n] = o->buf + o->used;
+        o->used += len;
+    }
+    o->n++;
+}
+
 int jp_params_names(const struct jp_params *p, const char **names, int cap, char *buf,
                     size_t buflen)
 {
     static const char xyz[] = "xyz";
-    int n = 0;
-    size_t used = 0;
+    struct names_out o = {names, cap, 0, buf, buflen, 0};
     char tmp[128];
-#define EMIT()                                                        \
-    do {                                                              \
-        const size_t len = strlen(tmp) + 1;                           \
-        if (n < cap && used + len <= buflen) {                        \
-            memcpy(buf + used, tmp, len);                             \
-            names[n] = buf + used;                                    \
-            used += len;                                              \
-        }                                                             \
-        n++;                                                          \
-    } while (0)
     for (int i = 0; i < jp_ptable_n; i++) {
         const struct jp_pdesc *d = &jp_ptable[i];
+        if (!row_used(p, d))
+            continue;
         switch (d->kind) {
         case JP_K_NUM:
         case JP_K_DEG:
         case JP_K_BOOL:
             snprintf(tmp, sizeof tmp, "%s.%s", d->section, d->key);
-            EMIT();
+            names_emit(&o, tmp);
             break;
         case JP_K_VEC:
             for (int c = 0; c < 3; c++) {
                 snprintf(tmp, sizeof tmp, "%s.%s.%c", d->section, d->key, xyz[c]);
-                EMIT();
+                names_emit(&o, tmp);
             }
             break;
         case JP_K_LIST:
         case JP_K_LIST_DEG:
             for (int k = 0; k < p->n_table; k++) {
                 snprintf(tmp, sizeof tmp, "%s.%s.%d", d->section, d->key, k);
-                EMIT();
+                names_emit(&o, tmp);
             }
             break;
         case JP_K_POINTS:
             for (int k = 0; k < p->n_gear; k++)
                 for (int c = 0; c < 3; c++) {
                     snprintf(tmp, sizeof tmp, "%s.%s.%d.%c", d->section, d->key, k, xyz[c]);
-                    EMIT();
+                    names_emit(&o, tmp);
                 }
             break;
         default:
             break;
         }
     }
-#undef EMIT
-    return n;
+    if (p->explicit_layout)
+        jp_layout_param_names(&p->layout, names_emit, &o);
+    return o.n;
 }
 
 static int edit_distance(const char *a, const char *b)
@@ -330,11 +360,16 @@ static int edit_distance(const char *a, const char *b)
 
 void jp_params_suggest(const struct jp_params *p, const char *name, char *out, size_t outlen)
 {
-    const char *names[512];
-    char buf[16384];
-    int n = jp_params_names(p, names, 512, buf, sizeof buf);
-    if (n > 512)
-        n = 512;
+    out[0] = '\0';
+    const int total = jp_params_names(p, NULL, 0, NULL, 0);
+    const char **names = malloc(sizeof *names * (size_t)total);
+    char *buf = malloc((size_t)total * 128);
+    if (!names || !buf) {
+        free(names);
+        free(buf);
+        return;
+    }
+    const int n = jp_params_names(p, names, total, buf, (size_t)total * 128);
     int best[3] = {-1, -1, -1}, bd[3] = {1 << 30, 1 << 30, 1 << 30};
     for (int i = 0; i < n; i++) {
         const int dist = edit_distance(name, names[i]);
@@ -351,13 +386,14 @@ void jp_params_suggest(const struct jp_params *p, const char *name, char *out, s
         }
     }
     size_t used = 0;
-    out[0] = '\0';
     for (int k = 0; k < 3 && best[k] >= 0; k++) {
         const int w = snprintf(out + used, outlen - used, "%s%s", k ? ", " : "", names[best[k]]);
         if (w < 0 || (size_t)w >= outlen - used)
             break;
         used += (size_t)w;
     }
+    free(names);
+    free(buf);
 }
 
 /* validation ---------------------------------------------------------- */
@@ -383,8 +419,8 @@ void jp_params_suggest(const struct jp_params *p, const char *name, char *out, s
 
 /* Whether x (in the file's units) lies in row d's plausible range; if not,
  * the message (which names the component or element, if any). */
-static int out_of_range(const struct jp_pdesc *d, double x, const char *which, char *err,
-                        size_t errlen)
+int jp_out_of_range(const struct jp_pdesc *d, double x, const char *which, char *err,
+                    size_t errlen)
 {
     if (x >= d->lo && x <= d->hi)
         return 0;
@@ -398,239 +434,10 @@ static int out_of_range(const struct jp_pdesc *d, double x, const char *which, c
 }
 
 /* The sections only the twin form uses. */
-static int twin_only(const char *section)
+int jp_twin_only(const char *section)
 {
     return !strcmp(section, "engine") || !strcmp(section, "duct") || !strcmp(section, "vanes")
         || !strncmp(section, "vane.", 5);
-}
-
-/* An explicit layout: counts, names, references, unit vectors, ranges.
- * The failing key ("duct.NAME.axis", ...) goes into a buffer of the
- * calling thread. */
-static _Thread_local char layout_key[JP_NAME_LEN + 48];
-#define LFAIL(...)                                                   \
-    do {                                                             \
-        snprintf(layout_key, sizeof layout_key, __VA_ARGS__);        \
-        if (key)                                                     \
-            *key = layout_key;                                       \
-        return JP_EPARAM;                                            \
-    } while (0)
-#define LMSG(...) (err ? snprintf(err, errlen, __VA_ARGS__) : 0)
-
-static int unit_vector(const double v[3])
-{
-    const double n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-    return isfinite(n2) && fabs(n2 - 1.0) <= 1e-9;
-}
-
-static int valid_name(const char *s)
-{
-    if (!s[0])
-        return 0;
-    for (const char *c = s; *c; c++)
-        if (!(isalnum((unsigned char)*c) || *c == '_' || *c == '-'))
-            return 0;
-    return 1;
-}
-
-/* v (n values, radians for an angle row) within the range of the table
- * row section.key, the same as the twin form's key; 1 (and the message)
- * if not. */
-static int layout_range(const char *section, const char *k, const double *v, int n, char *err,
-                        size_t errlen)
-{
-    const struct jp_pdesc *d = &jp_ptable[jp_pdesc_find(section, k)];
-    const double sc = d->kind == JP_K_DEG || d->kind == JP_K_LIST_DEG ? 1.0 / DEG : 1.0;
-    for (int i = 0; i < n; i++) {
-        char which[48] = "";
-        if (d->kind == JP_K_VEC)
-            snprintf(which, sizeof which, " (%c component)", "xyz"[i]);
-        else if (n > 1)
-            snprintf(which, sizeof which, " (value %d)", i + 1);
-        if (!isfinite(v[i]) || out_of_range(d, v[i] * sc, which, err, errlen)) {
-            if (!isfinite(v[i]) && err)
-                snprintf(err, errlen, "expected a finite number%s, got %g", which, v[i]);
-            return 1;
-        }
-    }
-    return 0;
-}
-
-static int validate_layout(const struct jp_layout *L, const char **key, char *err,
-                           size_t errlen)
-{
-    if (L->n_ducts < 1 || L->n_ducts > JP_MAX_DUCTS) {
-        LMSG("expected 1 to %d [duct.NAME] sections, got %d", JP_MAX_DUCTS, L->n_ducts);
-        LFAIL("duct");
-    }
-    if (L->n_engines < 1 || L->n_engines > JP_MAX_ENGINES) {
-        LMSG("expected 1 to %d [engine.NAME] sections, got %d", JP_MAX_ENGINES, L->n_engines);
-        LFAIL("engine");
-    }
-    if (L->n_vanes < 0 || L->n_vanes > JP_MAX_VANES) {
-        LMSG("expected at most %d [vane.NAME] sections, got %d", JP_MAX_VANES, L->n_vanes);
-        LFAIL("vane");
-    }
-    if (L->n_controls < 1 || L->n_controls > JP_MAX_CONTROLS) {
-        LMSG("expected 1 to %d controls in [controls], got %d", JP_MAX_CONTROLS, L->n_controls);
-        LFAIL("controls");
-    }
-    /* names: valid and unique within their kind */
-    for (int d = 0; d < L->n_ducts; d++) {
-        if (!valid_name(L->duct[d].name)) {
-            LMSG("expected a name of letters, digits, '_' or '-', got \"%s\"", L->duct[d].name);
-            LFAIL("duct.%s", L->duct[d].name);
-        }
-        for (int e = 0; e < d; e++)
-            if (!strcmp(L->duct[e].name, L->duct[d].name)) {
-                LMSG("duplicate duct name (two [duct.%s] sections)", L->duct[d].name);
-                LFAIL("duct.%s", L->duct[d].name);
-            }
-    }
-    for (int e = 0; e < L->n_engines; e++)
-        for (int f = 0; f < e; f++)
-            if (!strcmp(L->engine[e].name, L->engine[f].name)) {
-                LMSG("duplicate engine name (two [engine.%s] sections)", L->engine[e].name);
-                LFAIL("engine.%s", L->engine[e].name);
-            }
-    for (int v = 0; v < L->n_vanes; v++)
-        for (int w = 0; w < v; w++)
-            if (!strcmp(L->vane[v].name, L->vane[w].name)) {
-                LMSG("duplicate vane name (two [vane.%s] sections)", L->vane[v].name);
-                LFAIL("vane.%s", L->vane[v].name);
-            }
-    for (int c = 0; c < L->n_controls; c++)
-        for (int k = 0; k < c; k++)
-            if (!strcmp(L->control[c].name, L->control[k].name)) {
-                LMSG("duplicate control name %s", L->control[c].name);
-                LFAIL("controls.%s", L->control[c].name);
-            }
-    int drives[JP_MAX_ENGINES] = {0};
-    for (int d = 0; d < L->n_ducts; d++) {
-        const struct jp_duct_def *D = &L->duct[d];
-        if (D->engine < 0 || D->engine >= L->n_engines) {
-            LMSG("expected the name of an [engine.NAME] section: the duct has no engine");
-            LFAIL("duct.%s.engine", D->name);
-        }
-        drives[D->engine]++;
-        if (layout_range("duct", "position", D->position, 3, err, errlen))
-            LFAIL("duct.%s.position", D->name);
-        if (!unit_vector(D->axis)) {
-            LMSG("expected a unit vector (the direction the air leaves the duct), got [%g, %g, "
-                 "%g] of length %g", D->axis[0], D->axis[1], D->axis[2],
-                 sqrt(D->axis[0] * D->axis[0] + D->axis[1] * D->axis[1] + D->axis[2] * D->axis[2]));
-            LFAIL("duct.%s.axis", D->name);
-        }
-        if (D->spin != 1.0 && D->spin != -1.0) {
-            LMSG("expected 1 (right-handed about the axis) or -1, got %g", D->spin);
-            LFAIL("duct.%s.spin", D->name);
-        }
-        if (layout_range("duct", "rotor_diameter", &D->rotor_diameter, 1, err, errlen))
-            LFAIL("duct.%s.rotor_diameter", D->name);
-        if (layout_range("duct", "expansion_ratio", &D->expansion_ratio, 1, err, errlen))
-            LFAIL("duct.%s.expansion_ratio", D->name);
-        if (layout_range("engine", "duct_efficiency", &D->efficiency, 1, err, errlen))
-            LFAIL("duct.%s.efficiency", D->name);
-        if (layout_range("duct", "cp_height_max", &D->cp_height_max, 1, err, errlen))
-            LFAIL("duct.%s.cp_height_max", D->name);
-        if (layout_range("gyro", "inertia", &D->rotor_inertia, 1, err, errlen))
-            LFAIL("duct.%s.rotor_inertia", D->name);
-        if ((D->rotor_inertia > 0.0 || D->reaction_torque)
-            && !(D->rotor_speed > 0.0 && D->rotor_speed <= 1e5)) {
-            LMSG("expected a number in (0, 1e5] rad/s (the rotor's inertia or torque needs its "
-                 "speed), got %g", D->rotor_speed);
-            LFAIL("duct.%s.rotor_speed", D->name);
-        }
-    }
-    for (int e = 0; e < L->n_engines; e++) {
-        const struct jp_engine_def *E = &L->engine[e];
-        if (!drives[e]) {
-            LMSG("the engine drives no duct (no [duct.NAME] has engine = %s)", E->name);
-            LFAIL("engine.%s", E->name);
-        }
-        if (layout_range("engine", "power_max", &E->power_max, 1, err, errlen))
-            LFAIL("engine.%s.power_max", E->name);
-        if (layout_range("engine", "time_constant", &E->time_constant, 1, err, errlen))
-            LFAIL("engine.%s.time_constant", E->name);
-    }
-    for (int v = 0; v < L->n_vanes; v++) {
-        const struct jp_vane_def *V = &L->vane[v];
-        if (V->duct < 0 || V->duct >= L->n_ducts) {
-            LMSG("expected the name of a [duct.NAME] section: the vane is attached to no duct");
-            LFAIL("vane.%s.duct", V->name);
-        }
-        if (!unit_vector(V->lift)) {
-            LMSG("expected a unit vector (the direction of its lift), got [%g, %g, %g]",
-                 V->lift[0], V->lift[1], V->lift[2]);
-            LFAIL("vane.%s.lift", V->name);
-        }
-        if (layout_range("vane.roll", "area", &V->area, 1, err, errlen))
-            LFAIL("vane.%s.area", V->name);
-        if (layout_range("vane.roll", "factor", &V->factor, 1, err, errlen))
-            LFAIL("vane.%s.factor", V->name);
-        if (layout_range("vane.roll", "offset", V->offset, 3, err, errlen))
-            LFAIL("vane.%s.offset", V->name);
-        if (V->n_table < 2 || V->n_table > JP_MAX_TABLE) {
-            LMSG("expected 2 to %d table points, got %d", JP_MAX_TABLE, V->n_table);
-            LFAIL("vane.%s.deflection", V->name);
-        }
-        if (V->deflection[0] != 0.0 || V->cl[0] != 0.0) {
-            LMSG("expected the table to start at 0 deg with CL = 0");
-            LFAIL("vane.%s.deflection", V->name);
-        }
-        if (layout_range("vanes", "deflection", V->deflection, V->n_table, err, errlen))
-            LFAIL("vane.%s.deflection", V->name);
-        for (int i = 1; i < V->n_table; i++)
-            if (!(V->deflection[i] > V->deflection[i - 1])) {
-                LMSG("expected strictly increasing deflections");
-                LFAIL("vane.%s.deflection", V->name);
-            }
-        if (layout_range("vanes", "cl", V->cl, V->n_table, err, errlen))
-            LFAIL("vane.%s.cl", V->name);
-        if (layout_range("vanes", "cd", V->cd, V->n_table, err, errlen))
-            LFAIL("vane.%s.cd", V->name);
-        if (!(V->max_deflection > 0.0
-              && V->max_deflection <= V->deflection[V->n_table - 1] * (1.0 + 1e-12))) {
-            LMSG("expected a positive number at most the table's last deflection");
-            LFAIL("vane.%s.max_deflection", V->name);
-        }
-    }
-    for (int c = 0; c < L->n_controls; c++) {
-        const struct jp_control_def *C = &L->control[c];
-        if (!valid_name(C->name)) {
-            LMSG("expected a control name of letters, digits, '_' or '-', got \"%s\"", C->name);
-            LFAIL("controls.%s", C->name);
-        }
-        if (C->axis < JP_AXIS_ROLL || C->axis > JP_AXIS_NONE || !(C->lo < C->hi)
-            || !isfinite(C->lo) || !isfinite(C->hi)) {
-            LMSG("expected an axis and a range lo < hi");
-            LFAIL("controls.%s", C->name);
-        }
-        int used = 0;
-        for (int r = 0; r < L->n_vanes + L->n_engines; r++)
-            used |= L->mix[r][c] != 0.0;
-        if (!used) {
-            LMSG("the control drives nothing: no [mixer] row uses %s", C->name);
-            LFAIL("controls.%s", C->name);
-        }
-    }
-    for (int r = 0; r < L->n_vanes + L->n_engines; r++)
-        for (int c = 0; c < L->n_controls; c++)
-            if (!isfinite(L->mix[r][c]) || fabs(L->mix[r][c]) > 1e3) {
-                LMSG("expected finite coefficients of at most 1e3, got %g", L->mix[r][c]);
-                LFAIL("mixer.%s", r < L->n_vanes ? L->vane[r].name
-                                                 : L->engine[r - L->n_vanes].name);
-            }
-    for (int e = 0; e < L->n_engines; e++) {
-        int any = 0;
-        for (int c = 0; c < L->n_controls; c++)
-            any |= L->mix[L->n_vanes + e][c] != 0.0;
-        if (!any) {
-            LMSG("no [mixer] row drives the engine's throttle");
-            LFAIL("mixer.%s", L->engine[e].name);
-        }
-    }
-    return JP_OK;
 }
 
 /* Every number of the table within its plausible range; the key named. */
@@ -651,7 +458,7 @@ static int check_ranges(const struct jp_params *p, const char **key, char *err, 
         }
         if (n < 0 || n > 3 * JP_MAX_GEAR)
             continue; /* counts are checked below */
-        if (p->explicit_layout && twin_only(d->section))
+        if (p->explicit_layout && jp_twin_only(d->section))
             continue; /* an explicit layout does not use them */
         const double sc = d->kind == JP_K_DEG || d->kind == JP_K_LIST_DEG ? 1.0 / DEG : 1.0;
         const double *v = jp_pfield((struct jp_params *)p, d);
@@ -670,7 +477,7 @@ static int check_ranges(const struct jp_params *p, const char **key, char *err, 
                 snprintf(which, sizeof which, " (value %d)", i + 1);
             else if (d->kind == JP_K_POINTS)
                 snprintf(which, sizeof which, " (point %d, %c)", i / 3 + 1, "xyz"[i % 3]);
-            out_of_range(d, x, which, err, errlen);
+            jp_out_of_range(d, x, which, err, errlen);
             return JP_EPARAM;
         }
     }
@@ -709,7 +516,7 @@ int jp_params_validate(const struct jp_params *p, const char **key, char *err, s
                  I1, I2, I3);
     }
     if (p->explicit_layout) {
-        if (validate_layout(&p->layout, key, err, errlen) != JP_OK)
+        if (jp_layout_validate(&p->layout, key, err, errlen) != JP_OK)
             return JP_EPARAM;
         goto common;
     }

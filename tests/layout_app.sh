@@ -1,0 +1,47 @@
+#!/bin/sh
+# The jetpack written as an explicit layout (tests/aircraft/p11-explicit.ini:
+# [duct.NAME], [engine.NAME], [vane.NAME], [controls], [mixer]) is the
+# twin form's p11.ini: every app prints the same bytes for both (trims,
+# linearisations and derivatives, closed-loop handling qualities, a sweep,
+# a simulated flight), and a sweep over an instance's parameter
+# (duct.rh.position.z with duct.lh.position.z) is the twin form's sweep of
+# duct.position.z.  A layout of another shape is refused with the reason.
+# Usage: layout_app.sh BUILD_APPS_DIR TESTS_AIRCRAFT_DIR FIG13_COMMAND
+apps=$1
+ex=$2/p11-explicit.ini
+command=$3
+. "$(dirname "$0")/testlib.sh"
+
+same() { # label, app and arguments: p11 and the explicit file give the same bytes
+    label=$1; shift
+    app=$1; shift
+    st1=0; "$apps/$app" --aircraft p11 "$@" > "$tmp/a" 2> "$tmp/ea" || st1=$?
+    st2=0; "$apps/$app" --aircraft "$ex" "$@" > "$tmp/b" 2> "$tmp/eb" || st2=$?
+    if [ "$st1" -eq "$st2" ] && [ -s "$tmp/a" ] && cmp -s "$tmp/a" "$tmp/b"; then ok; else
+        bad "$label: p11.ini and p11-explicit.ini differ (exit $st1, $st2): $(diff "$tmp/a" "$tmp/b" | head -n 4) $(cat "$tmp/eb")"
+    fi
+}
+same "fig12 trim" jp-trim --format csv
+same "speed trims" jp-trim --speed 0:28:1 --format csv
+same "linearisation, modes" jp-lin --speed 0:28:2 --format csv
+same "derivatives at 10 m/s" jp-lin --speed 10 --print derivatives --format csv
+same "attitude loop, hq" jp-lin --speed 0:10:10 --closed-loop attitude --hq --format csv
+same "sweep" jp-sweep --param mass.mass=200,240 --modes-at 0,10 --format csv
+# a flight: the history's bytes (the summary on stdout has the wall time)
+"$apps/jp-sim" --aircraft p11 --controller attitude --command "$command" --duration 20 -o "$tmp/h1.csv" > /dev/null 2>&1
+"$apps/jp-sim" --aircraft "$ex" --controller attitude --command "$command" --duration 20 -o "$tmp/h2.csv" > /dev/null 2>&1
+[ -s "$tmp/h1.csv" ] && cmp -s "$tmp/h1.csv" "$tmp/h2.csv" && ok || bad "fig13 flight histories differ"
+# both ducts by name = the twin form's duct
+"$apps/jp-sweep" --aircraft p11 --param duct.position.z=0.1,0.3 --format csv > "$tmp/s1" 2>&1
+"$apps/jp-sweep" --aircraft "$ex" --set duct.lh.position.z=0.1 --param duct.rh.position.z=0.1 --format csv > "$tmp/s2a" 2>&1
+"$apps/jp-sweep" --aircraft "$ex" --set duct.lh.position.z=0.3 --param duct.rh.position.z=0.3 --format csv > "$tmp/s2b" 2>&1
+# the rows (design 1 and 2) of the twin sweep against the two one-point sweeps
+t1=$(sed -n 2p "$tmp/s1" | cut -d, -f3-); t2=$(sed -n 3p "$tmp/s1" | cut -d, -f3-)
+e1=$(sed -n 2p "$tmp/s2a" | cut -d, -f3-); e2=$(sed -n 2p "$tmp/s2b" | cut -d, -f3-)
+[ -n "$t1" ] && [ "$t1" = "$e1" ] && [ "$t2" = "$e2" ] && ok || bad "duct.rh/lh.position.z sweep: '$e1' '$e2' vs '$t1' '$t2'"
+sed -n 1p "$tmp/s2a" | grep -q '^design,duct.rh.position.z_m,' && ok || bad "sweep header: $(sed -n 1p "$tmp/s2a")"
+# another shape: a vane driven by two controls is not the jetpack's
+st=0; "$apps/jp-trim" --aircraft "$ex" --set "mixer.roll_rh=xi + 0.1 * zeta" --format csv > "$tmp/out" 2> "$tmp/err" || st=$?
+[ "$st" -eq 1 ] && [ "$(grep -c "invalid,\"cannot trim: not the jetpack's layout: vane roll_rh is not on duct rh driven by xi alone" "$tmp/out")" -eq 31 ] \
+    && ok || bad "another shape trimmed: exit $st $(head -n 3 "$tmp/out")"
+finish

@@ -340,6 +340,9 @@ int main(int argc, char **argv)
     if (t.n != 1)
         cli_die(&c, "the start is one operating point: give one value to --pitch or --speed");
     struct jp_model *m = cli_model(&c);
+    char why[256];
+    if (!jp_model_jetpack_shaped(m, why, sizeof why))
+        cli_die(&c, "cannot simulate: %s", why);
     trimcli_apply(&t, &c, m);
     const struct jp_params *p = jp_model_params(m);
 

@@ -40,8 +40,11 @@ t1=$(sed -n 2p "$tmp/s1" | cut -d, -f3-); t2=$(sed -n 3p "$tmp/s1" | cut -d, -f3
 e1=$(sed -n 2p "$tmp/s2a" | cut -d, -f3-); e2=$(sed -n 2p "$tmp/s2b" | cut -d, -f3-)
 [ -n "$t1" ] && [ "$t1" = "$e1" ] && [ "$t2" = "$e2" ] && ok || bad "duct.rh/lh.position.z sweep: '$e1' '$e2' vs '$t1' '$t2'"
 sed -n 1p "$tmp/s2a" | grep -q '^design,duct.rh.position.z_m,' && ok || bad "sweep header: $(sed -n 1p "$tmp/s2a")"
-# another shape: a vane driven by two controls is not the jetpack's
+# another shape: a vane driven by two controls is not the jetpack's; the
+# trim takes any four controls, one per axis, but the simulation does not
 st=0; "$apps/jp-trim" --aircraft "$ex" --set "mixer.roll_rh=xi + 0.1 * zeta" --format csv > "$tmp/out" 2> "$tmp/err" || st=$?
-[ "$st" -eq 1 ] && [ "$(grep -c "invalid,\"cannot trim: not the jetpack's layout: vane roll_rh is not on duct rh driven by xi alone" "$tmp/out")" -eq 31 ] \
-    && ok || bad "another shape trimmed: exit $st $(head -n 3 "$tmp/out")"
+[ "$st" -eq 0 ] && [ "$(grep -c ',converged,' "$tmp/out")" -eq 31 ] && ok || bad "a mixed roll vane did not trim: exit $st $(head -n 3 "$tmp/out")"
+st=0; "$apps/jp-sim" --aircraft "$ex" --set "mixer.roll_rh=xi + 0.1 * zeta" --duration 1 > "$tmp/out" 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "cannot simulate: not the jetpack's layout: vane roll_rh is not on duct rh driven by xi alone" "$tmp/err" \
+    && ok || bad "another shape simulated: exit $st $(cat "$tmp/out" "$tmp/err")"
 finish

@@ -291,23 +291,48 @@ static void bad_layouts(void)
     bad("a negative drag coefficient", q, "vane.yaw_fl.cd: expected a number in [0, 5] (value 3)");
 }
 
-/* The analyses need the jetpack's shape today: a quad is refused in words,
- * never run on arrays of the wrong size. */
-static void analyses_refuse(void)
+/* The trim takes any four controls, one per axis: the quad's hover is
+ * level with equal throttles and no differential, its power per engine
+ * momentum theory's; in forward flight at 10 m/s the mirror symmetry about
+ * the x-z plane leaves roll, yaw and bank at zero.  The linearisation and
+ * the simulation still need the jetpack's shape and refuse it in words. */
+static void quad_trim(void)
 {
     struct jp_params p = quad_params();
     struct jp_model *m = jp_model_new(&p, NULL, 0);
     struct jp_opspec s;
     jp_opspec_init(&s, m, JP_TRIM_LEVEL_SPEED);
+    jp_opspec_set_value(&s, 0.0);
     struct jp_trim_result r;
-    CHECK(jp_trim(m, &s, NULL, &r) == JP_TRIM_EINVAL && strstr(r.reason, "4 engines"),
-          "quad: the trim refuses it: %s", r.reason);
+    CHECK(jp_trim(m, &s, NULL, &r) == JP_TRIM_CONVERGED, "quad hover trim: %s", r.reason);
+    double xh[JP_MAX_NX], uh[JP_MAX_NU];
+    jp_hover_point(m, s.altitude, xh, uh);
+    CHECK_ABS(r.x[JP_THETA], 0.0, 1e-9, "quad hover: theta");
+    CHECK_ABS(r.u[1], 0.0, 1e-9, "quad hover: droll");
+    CHECK_ABS(r.u[2], 0.0, 1e-9, "quad hover: dpitch");
+    CHECK_REL(r.u[0], uh[0], 1e-9, "quad hover: collective = the hover point's");
+    for (int e = 0; e < 4; e++)
+        CHECK_REL(r.x[JP_PE + e], xh[JP_PE + e], 1e-9, "quad hover: each engine's power");
+    jp_opspec_init(&s, m, JP_TRIM_GENERAL);
+    jp_opspec_set_value(&s, 10.0);
+    CHECK(jp_trim(m, &s, NULL, &r) == JP_TRIM_CONVERGED, "quad at 10 m/s: %s", r.reason);
+    CHECK(r.x[JP_THETA] < -0.01, "quad at 10 m/s: nose down (theta %g rad)", r.x[JP_THETA]);
+    CHECK_ABS(r.x[JP_PHI], 0.0, 1e-9, "quad at 10 m/s: phi");
+    CHECK_ABS(r.u[1], 0.0, 1e-9, "quad at 10 m/s: droll");
+    CHECK_ABS(r.u[3], 0.0, 1e-9, "quad at 10 m/s: zeta");
+    /* a collective beyond what one engine can give: refused per engine */
+    struct jp_params q = p;
+    for (int e = 0; e < 4; e++)
+        q.layout.engine[e].power_max = 4000;
+    struct jp_model *weak = jp_model_new(&q, NULL, 0);
+    jp_opspec_init(&s, weak, JP_TRIM_LEVEL_SPEED);
+    jp_opspec_set_value(&s, 0.0);
+    CHECK(jp_trim(weak, &s, NULL, &r) == JP_TRIM_INFEASIBLE, "quad with 4 kW engines: %s", r.reason);
+    jp_model_free(weak);
+
     double x[JP_MAX_NX], u[JP_MAX_NU];
     jp_hover_point(m, 10.0, x, u);
     static struct jp_linear L;
-    CHECK(jp_linearise(m, x, u, JP_STENCIL_4, NULL, 0, &L) == JP_EPARAM
-              && strstr(L.fail_reason, "4 engines"),
-          "quad: the linearisation refuses it: %s", L.fail_reason);
     CHECK(jp_linearise_closed_loop(m, JP_CTL_RATE, x, u, &L) == JP_EPARAM,
           "quad: the closed-loop linearisation refuses it");
     jp_model_free(m);
@@ -319,6 +344,6 @@ int main(void)
     file_explicit();
     quad_hover();
     bad_layouts();
-    analyses_refuse();
+    quad_trim();
     return check_done("test_layout");
 }

@@ -178,6 +178,17 @@ JP_API const char *jp_model_control_unit(const struct jp_model *m, int i);
  * layout 0, and msg says why. */
 JP_API int jp_model_jetpack_shaped(const struct jp_model *m, char *msg, size_t msglen);
 
+/* Whether the layout has four controls, one commanding each of roll,
+ * pitch, yaw and climb (in any order, through any mixer): then ctl[0..3]
+ * are their indices and the trim and linearisation accept it.  Else 0 and
+ * msg says why. */
+JP_API int jp_model_axis_controls(const struct jp_model *m, int ctl[4], char *msg,
+                                  size_t msglen);
+
+/* Each engine's throttle for the controls u, through the mixer (the
+ * throttles f uses). */
+JP_API void jp_model_throttles(const struct jp_model *m, const double *u, double *thr);
+
 /* Force and moment of one component, body axes, moment about the CG. */
 struct jp_load {
     double F[3]; /* N */

@@ -86,8 +86,9 @@ struct jp_trim_result {
     char reason[256];           /* in words, for every status */
     char warning[256];          /* a converged trim outside the model's validity (momentum
                                  * theory in the vortex-ring range, jp_vortex_ring), or "" */
-    double x[JP_NX], u[JP_NU];  /* the trimmed (or best found) state and controls */
-    double xdot[JP_NX];         /* every residual, f(x, u); NaN if f failed there */
+    double x[JP_MAX_NX], u[JP_MAX_NU]; /* the trimmed (or best found) state and controls
+                                        * (jp_model_nx, jp_model_nu of them) */
+    double xdot[JP_MAX_NX];     /* every residual, f(x, u); NaN if f failed there */
     double residual;            /* max |xdot| over u..r dots and Pe dot (NaN: f failed) */
     int n_free;                 /* number of free variables */
     int free_var[JP_TV_N];      /* which they are (enum jp_trim_var) */
@@ -116,9 +117,9 @@ JP_API int jp_trim_from(const struct jp_model *m, const struct jp_opspec *spec,
                         const double guess[JP_TV_N], struct jp_trim_result *result);
 
 /* What a trim table shows besides the trim itself, from the model at the
- * trimmed point: airspeed of the CG (m/s), thrust and mass flow of the RH
- * duct (N, kg/s), and its CP height along x (m); all NaN unless r is a
- * converged trim. */
+ * trimmed point: airspeed of the CG (m/s), thrust and mass flow per duct
+ * (the mean over the ducts; N, kg/s), and the first duct's CP height along
+ * x (m); all NaN unless r is a converged trim. */
 struct jp_trim_extras {
     double airspeed, thrust, mdot, cp_height;
 };

@@ -158,7 +158,7 @@ int jp_fit_simulate(const struct jp_params *base, const struct jp_fit_param *p, 
             return -1;
         }
         memset(&tr, 0, sizeof tr);
-        memcpy(tr.x, f->x0, sizeof tr.x);
+        memcpy(tr.x, f->x0, sizeof(double) * JP_NX);
         for (int a = 0; a < JP_NU; a++)
             tr.u[a] = f->ctl[a][0];
     } else {

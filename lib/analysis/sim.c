@@ -227,8 +227,10 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
                struct jp_sim_result *R)
 {
     memset(R, 0, sizeof *R);
-    if (!jp_model_jetpack_shaped(m, NULL, 0))
-        return JP_EPARAM;
+    if (!jp_model_jetpack_shaped(m, R->reason, sizeof R->reason)) {
+        R->status = JP_SIM_INVALID;
+        return R->status;
+    }
     const int n = jp_sim_nstates(m);
     R->nx = n;
     double y[JP_SIM_MAXN];

@@ -48,6 +48,10 @@ void jp_opspec_init(struct jp_opspec *spec, const struct jp_model *m, enum jp_tr
 {
     memset(spec, 0, sizeof *spec);
     const struct jp_layout *L = jp_model_layout(m);
+    int ctl[4] = {0, 1, 2, 3};
+    if (!jp_model_axis_controls(m, ctl, NULL, 0))
+        for (int k = 0; k < 4; k++)
+            ctl[k] = k < L->n_controls ? k : 0; /* jp_trim refuses it, with the reason */
     spec->kind = kind;
     spec->altitude = 100.0;
     spec->lo[JP_TV_SPEED] = -80.0;
@@ -57,11 +61,11 @@ void jp_opspec_init(struct jp_opspec *spec, const struct jp_model *m, enum jp_tr
     spec->lo[JP_TV_PHI] = -60.0 * DEG;
     spec->hi[JP_TV_PHI] = 60.0 * DEG;
     for (int v = JP_TV_XI; v <= JP_TV_ZETA; v++) {
-        spec->lo[v] = L->control[JP_XI + v - JP_TV_XI].lo;
-        spec->hi[v] = L->control[JP_XI + v - JP_TV_XI].hi;
+        spec->lo[v] = L->control[ctl[v - JP_TV_XI]].lo;
+        spec->hi[v] = L->control[ctl[v - JP_TV_XI]].hi;
     }
-    spec->lo[JP_TV_THR] = L->control[JP_THR].lo;
-    spec->hi[JP_TV_THR] = L->control[JP_THR].hi;
+    spec->lo[JP_TV_THR] = L->control[ctl[3]].lo;
+    spec->hi[JP_TV_THR] = L->control[ctl[3]].hi;
 }
 
 void jp_opspec_set_value(struct jp_opspec *spec, double v)
@@ -83,10 +87,23 @@ struct problem {
     int res[NMAX];          /* state indices of the residual derivatives */
     int fevals;
     int bad;                /* jp_f failed (invalid input) during the search */
+    int nx, nu;             /* the model's state and control counts */
+    int ctl[4];             /* the controls commanding roll, pitch, yaw, climb: the trim's
+                             * xi, eta, zeta, thr */
 };
 
+/* A trim variable's name in messages: a control by the aircraft's name
+ * (the climb control "thr" as "throttle"). */
+static const char *var_label(const struct problem *P, int v)
+{
+    if (v < JP_TV_XI || v > JP_TV_THR)
+        return var_names[v];
+    const char *n = jp_model_control_name(P->m, P->ctl[v - JP_TV_XI]);
+    return v == JP_TV_THR && !strcmp(n, "thr") ? var_names[v] : n;
+}
+
 /* The full state and controls from the free variables (unscaled). */
-static void build(const struct problem *P, const double *z, double x[JP_NX], double u[JP_NU])
+static void build(const struct problem *P, const double *z, double *x, double *u)
 {
     const struct jp_opspec *s = P->s;
     double val[JP_TV_N] = {0};
@@ -94,8 +111,8 @@ static void build(const struct problem *P, const double *z, double x[JP_NX], dou
     val[JP_TV_THETA] = s->theta;
     for (int i = 0; i < P->n; i++)
         val[P->var[i]] = z[i];
-    memset(x, 0, JP_NX * sizeof x[0]);
-    const double pmax = jp_model_layout(P->m)->engine[0].power_max;
+    memset(x, 0, (size_t)P->nx * sizeof x[0]);
+    memset(u, 0, (size_t)P->nu * sizeof u[0]);
     const double ground = jp_model_params(P->m)->ground;
     const double th = val[JP_TV_THETA];
     x[JP_THETA] = th;
@@ -119,19 +136,23 @@ static void build(const struct problem *P, const double *z, double x[JP_NX], dou
         x[JP_U] = V * cos(th);
         x[JP_W] = V * sin(th);
     }
-    u[JP_XI] = val[JP_TV_XI];
-    u[JP_ETA] = val[JP_TV_ETA];
-    u[JP_ZETA] = val[JP_TV_ZETA];
-    u[JP_THR] = val[JP_TV_THR];
-    x[JP_PE] = u[JP_THR] * pmax;
-    if (x[JP_PE] < 0.0)
-        x[JP_PE] = 0.0; /* only while the search explores; thr >= 0 is a bound */
+    for (int k = 0; k < 4; k++)
+        u[P->ctl[k]] = val[JP_TV_XI + k];
+    /* each engine at the power its throttle holds (Pe_dot = 0) */
+    const struct jp_layout *L = jp_model_layout(P->m);
+    double thr[JP_MAX_ENGINES];
+    jp_model_throttles(P->m, u, thr);
+    for (int e = 0; e < L->n_engines; e++) {
+        x[JP_PE + e] = thr[e] * L->engine[e].power_max;
+        if (x[JP_PE + e] < 0.0)
+            x[JP_PE + e] = 0.0; /* only while the search explores; thr >= 0 is a bound */
+    }
 }
 
 /* Residuals at unscaled z; returns 0, or -1 if f rejected the point. */
-static int residual(struct problem *P, const double *z, double *r, double xdot[JP_NX])
+static int residual(struct problem *P, const double *z, double *r, double *xdot)
 {
-    double x[JP_NX], u[JP_NU], xd[JP_NX];
+    double x[JP_MAX_NX], u[JP_MAX_NU], xd[JP_MAX_NX];
     build(P, z, x, u);
     P->fevals++;
     if (jp_f(P->m, x, u, xd, NULL) != JP_OK) {
@@ -143,7 +164,7 @@ static int residual(struct problem *P, const double *z, double *r, double xdot[J
     for (int i = 0; i < P->n; i++)
         r[i] = xd[P->res[i]];
     if (xdot)
-        memcpy(xdot, xd, sizeof xd);
+        memcpy(xdot, xd, sizeof(double) * (size_t)P->nx);
     return 0;
 }
 
@@ -410,6 +431,10 @@ static int setup(struct problem *P, const struct jp_model *m, const struct jp_op
     memset(P, 0, sizeof *P);
     P->m = m;
     P->s = s;
+    P->nx = jp_model_nx(m);
+    P->nu = jp_model_nu(m);
+    if (!jp_model_axis_controls(m, P->ctl, NULL, 0))
+        return -1;
     static const int lvl_pitch[3] = {JP_TV_SPEED, JP_TV_ETA, JP_TV_THR};
     static const int lvl_speed[3] = {JP_TV_THETA, JP_TV_ETA, JP_TV_THR};
     static const int lvl_res[3] = {JP_U, JP_W, JP_Q};
@@ -492,7 +517,7 @@ static double attempt(struct problem *P, double *z, int warm, int *iters)
 
 static void finish(struct problem *P, const double *z, struct jp_trim_result *R)
 {
-    double x[JP_NX], u[JP_NU], r[NMAX];
+    double x[JP_MAX_NX], u[JP_MAX_NU], r[NMAX];
     build(P, z, x, u);
     memcpy(R->x, x, sizeof x);
     memcpy(R->u, u, sizeof u);
@@ -505,10 +530,8 @@ static void finish(struct problem *P, const double *z, struct jp_trim_result *R)
         ? P->s->speed : 0.0;
     R->value[JP_TV_THETA] = x[JP_THETA];
     R->value[JP_TV_PHI] = x[JP_PHI];
-    R->value[JP_TV_XI] = u[JP_XI];
-    R->value[JP_TV_ETA] = u[JP_ETA];
-    R->value[JP_TV_ZETA] = u[JP_ZETA];
-    R->value[JP_TV_THR] = u[JP_THR];
+    for (int k = 0; k < 4; k++)
+        R->value[JP_TV_XI + k] = u[P->ctl[k]];
     for (int i = 0; i < P->n; i++)
         R->value[P->var[i]] = z[i];
 
@@ -519,7 +542,7 @@ static void finish(struct problem *P, const double *z, struct jp_trim_result *R)
         /* f has no value here: no residual, so never a trim */
         char msg[200];
         jp_f_explain(P->m, x, u, NULL, msg, sizeof msg);
-        for (int i = 0; i < JP_NX; i++)
+        for (int i = 0; i < P->nx; i++)
             R->xdot[i] = NAN;
         R->residual = NAN;
         R->status = JP_TRIM_EINVAL;
@@ -536,17 +559,31 @@ static void finish(struct problem *P, const double *z, struct jp_trim_result *R)
             worst = fabs(R->xdot[i]);
             wi = i;
         }
-    if (fabs(R->xdot[JP_PE]) > worst) {
-        worst = fabs(R->xdot[JP_PE]);
-        wi = JP_PE;
-    }
+    for (int i = JP_PE; i < P->nx; i++)
+        if (fabs(R->xdot[i]) > worst) {
+            worst = fabs(R->xdot[i]);
+            wi = i;
+        }
     R->residual = worst;
+    /* an engine beyond full or zero throttle (several engines through a
+     * mixer: the climb control within its bounds does not keep each one
+     * within its own) */
+    const struct jp_layout *L = jp_model_layout(P->m);
+    double thr[JP_MAX_ENGINES];
+    jp_model_throttles(P->m, u, thr);
+    for (int e = 0; e < L->n_engines && worst <= TOL; e++)
+        if (thr[e] > 1.0 + 1e-12 || thr[e] < -1e-12) {
+            R->status = JP_TRIM_INFEASIBLE;
+            snprintf(R->reason, sizeof R->reason, "infeasible: engine %s would need throttle "
+                     "%.4g (outside [0, 1]) for this trim", L->engine[e].name, thr[e]);
+            return;
+        }
     if (worst <= TOL) {
         R->status = JP_TRIM_CONVERGED;
         snprintf(R->reason, sizeof R->reason, "converged: largest residual %.2g (%s_dot)", worst,
-                 jp_state_name(wi));
+                 jp_model_state_name(P->m, wi));
         struct jp_breakdown b;
-        double xd[JP_NX];
+        double xd[JP_MAX_NX];
         if (jp_f(P->m, x, u, xd, &b) == JP_OK)
             jp_vortex_ring(P->m, &b, R->warning, sizeof R->warning);
         return;
@@ -555,7 +592,7 @@ static void finish(struct problem *P, const double *z, struct jp_trim_result *R)
         R->status = JP_TRIM_NOT_CONVERGED;
         snprintf(R->reason, sizeof R->reason,
                  "not converged: the search met points where f cannot be evaluated; largest "
-                 "residual %.3g (%s_dot)", worst, jp_state_name(wi));
+                 "residual %.3g (%s_dot)", worst, jp_model_state_name(P->m, wi));
         return;
     }
     int side;
@@ -564,7 +601,7 @@ static void finish(struct problem *P, const double *z, struct jp_trim_result *R)
         R->status = JP_TRIM_NOT_CONVERGED;
         snprintf(R->reason, sizeof R->reason,
                  "not converged: the search stopped away from every bound with residual "
-                 "%.3g (%s_dot)", worst, jp_state_name(wi));
+                 "%.3g (%s_dot)", worst, jp_model_state_name(P->m, wi));
         return;
     }
     const int v = P->var[at];
@@ -577,24 +614,24 @@ static void finish(struct problem *P, const double *z, struct jp_trim_result *R)
         R->status = JP_TRIM_INFEASIBLE;
         snprintf(R->reason, sizeof R->reason,
                  "infeasible: needs more power than the engine has (throttle at 100 %%, "
-                 "residual %.3g m/s^2 in %s_dot)", worst, jp_state_name(wi));
+                 "residual %.3g m/s^2 in %s_dot)", worst, jp_model_state_name(P->m, wi));
     } else if (v == JP_TV_THR) {
         R->status = JP_TRIM_INFEASIBLE;
         snprintf(R->reason, sizeof R->reason,
                  "infeasible: needs less than zero thrust (throttle at 0, residual %.3g in "
-                 "%s_dot)", worst, jp_state_name(wi));
+                 "%s_dot)", worst, jp_model_state_name(P->m, wi));
     } else if (v >= JP_TV_XI && v <= JP_TV_ZETA) {
         R->status = JP_TRIM_SATURATED;
         snprintf(R->reason, sizeof R->reason,
                  "saturated: %s at its %s bound %.4g%s, residual %.3g left in %s_dot",
-                 var_names[v], bound, (side > 0 ? P->hi[at] : P->lo[at]) * isdeg, unit,
-                 worst, jp_state_name(wi));
+                 var_label(P, v), bound, (side > 0 ? P->hi[at] : P->lo[at]) * isdeg, unit,
+                 worst, jp_model_state_name(P->m, wi));
     } else {
         R->status = JP_TRIM_INFEASIBLE;
         snprintf(R->reason, sizeof R->reason,
                  "infeasible: no trim with %s within [%.4g, %.4g]%s (at the %s bound, "
-                 "residual %.3g in %s_dot)", var_names[v], P->lo[at] * isdeg, P->hi[at] * isdeg,
-                 unit, bound, worst, jp_state_name(wi));
+                 "residual %.3g in %s_dot)", var_label(P, v), P->lo[at] * isdeg, P->hi[at] * isdeg,
+                 unit, bound, worst, jp_model_state_name(P->m, wi));
     }
 }
 
@@ -603,7 +640,8 @@ static int run(const struct jp_model *m, const struct jp_opspec *spec, const dou
 {
     {
         char why[240];
-        if (!jp_model_jetpack_shaped(m, why, sizeof why)) {
+        int ctl[4];
+        if (!jp_model_axis_controls(m, ctl, why, sizeof why)) {
             memset(R, 0, sizeof *R);
             R->status = JP_TRIM_EINVAL;
             R->residual = NAN;
@@ -621,7 +659,7 @@ static int run(const struct jp_model *m, const struct jp_opspec *spec, const dou
             snprintf(R->reason, sizeof R->reason, "invalid trim kind %d", (int)spec->kind);
         else
             snprintf(R->reason, sizeof R->reason, "invalid bounds of %s: expected lo < hi",
-                     var_names[P.var[-2 - st]]);
+                     var_label(&P, P.var[-2 - st]));
         return R->status;
     }
     double z[NMAX] = {0}, best[NMAX];
@@ -718,13 +756,20 @@ void jp_trim_extras(const struct jp_model *m, const struct jp_trim_result *r,
                     struct jp_trim_extras *e)
 {
     struct jp_breakdown b;
-    double xd[JP_NX];
+    double xd[JP_MAX_NX];
     if (r->status != JP_TRIM_CONVERGED || jp_f(m, r->x, r->u, xd, &b) != JP_OK) {
         e->airspeed = e->thrust = e->mdot = e->cp_height = NAN; /* no trim, no numbers */
         return;
     }
     e->airspeed = b.airspeed;
-    e->thrust = b.duct[0].flow.Td;
-    e->mdot = b.duct[0].flow.mdot;
+    /* per duct: the mean over the ducts (the jetpack's two are equal in
+     * level flight); the CP height of the first duct */
+    double T = 0.0, md = 0.0;
+    for (int d = 0; d < b.n_ducts; d++) {
+        T += b.duct[d].flow.Td;
+        md += b.duct[d].flow.mdot;
+    }
+    e->thrust = T / b.n_ducts;
+    e->mdot = md / b.n_ducts;
     e->cp_height = b.duct[0].cp_height[0];
 }

@@ -384,6 +384,35 @@ const char *jp_model_control_unit(const struct jp_model *m, int i)
     return i >= 0 && i < m->nu ? (m->L.control[i].is_angle ? "rad" : "-") : "?";
 }
 
+int jp_model_axis_controls(const struct jp_model *m, int ctl[4], char *msg, size_t msglen)
+{
+    const struct jp_layout *L = &m->L;
+    int n[4] = {0};
+    for (int c = 0; c < L->n_controls; c++)
+        if (L->control[c].axis >= JP_AXIS_ROLL && L->control[c].axis <= JP_AXIS_CLIMB) {
+            n[L->control[c].axis]++;
+            ctl[L->control[c].axis] = c;
+        }
+    int ok = L->n_controls == 4;
+    for (int a = 0; a < 4; a++)
+        ok &= n[a] == 1;
+    if (msg && msglen) {
+        if (ok)
+            msg[0] = '\0';
+        else
+            snprintf(msg, msglen, "the layout has %d controls commanding roll %d, pitch %d, yaw "
+                     "%d, climb %d times; the trim and linearisation need four, one per axis",
+                     L->n_controls, n[0], n[1], n[2], n[3]);
+    }
+    return ok;
+}
+
+void jp_model_throttles(const struct jp_model *m, const double *u, double *thr)
+{
+    for (int e = 0; e < m->L.n_engines; e++)
+        thr[e] = jp_mix_eval(&m->engine_mix[e], u);
+}
+
 int jp_model_jetpack_shaped(const struct jp_model *m, char *msg, size_t msglen)
 {
     static const int axis[JP_NU] = {JP_AXIS_ROLL, JP_AXIS_PITCH, JP_AXIS_YAW, JP_AXIS_CLIMB};

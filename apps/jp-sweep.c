@@ -587,7 +587,7 @@ int main(int argc, char **argv)
             ttext[1 + k] = 0;
         }
         const int off = 1 + a.n_axes;
-        const int ntc = trimcli_columns(a.t.general, tnames + off, ttext + off);
+        const int ntc = trimcli_columns(m, a.t.general, tnames + off, ttext + off);
         tt = table_new(off + ntc, tnames, ttext);
         for (int i = 0; i < n; i++)
             for (int k = 0; k < s.n_trim; k++) {
@@ -596,7 +596,7 @@ int main(int argc, char **argv)
                 rv[0] = pts[i].design;
                 for (int q = 0; q < a.n_axes; q++)
                     rv[1 + q] = pts[i].value[q];
-                trimcli_row_values(a.t.general, a.t.values[k], a.t.have_pitch,
+                trimcli_row_values(m, a.t.general, a.t.values[k], a.t.have_pitch,
                                    a.t.have_speed && !a.t.general, &pts[i].trims[k].r,
                                    &pts[i].trims[k].e, rv + off, rt + off);
                 table_row(tt, rv, rt);

@@ -60,7 +60,7 @@ int main(int argc, char **argv)
 
     const char *names[16];
     int is_text[16];
-    const int ncol = trimcli_columns(t.general, names, is_text);
+    const int ncol = trimcli_columns(m, t.general, names, is_text);
     struct table *tab = table_new(ncol, names, is_text);
     struct jp_trim_result r, last;
     int have_last = 0, failed = 0;

@@ -133,17 +133,42 @@ void trimcli_spec(const struct trimcli *t, const struct jp_model *m, int k, stru
     s->altitude = t->altitude;
 }
 
-static const char *const cols_level[] = {
-    "pitch_down_deg", "airspeed_mps", "eta_deg", "throttle", "thrust_per_duct_N",
-    "engine_power_kW", "mass_flow_kgps", "cp_height_m", "residual", "status", "reason",
-    "warning"};
-static const char *const cols_general[] = {
-    "pitch_down_deg", "airspeed_mps", "eta_deg", "throttle", "thrust_per_duct_N",
-    "engine_power_kW", "mass_flow_kgps", "cp_height_m", "residual", "status",
-    "phi_deg", "xi_deg", "zeta_deg", "reason", "warning"};
-
-int trimcli_columns(int general, const char **names, int *is_text)
+/* A control's column: NAME_deg for an angle, NAME for a fraction; the
+ * climb control "thr" (the jetpack's) is the column "throttle". */
+static void control_column(const struct jp_model *m, int c, char *out, size_t n)
 {
+    const char *name = jp_model_control_name(m, c);
+    if (!strcmp(name, "thr") && jp_model_layout(m)->control[c].axis == JP_AXIS_CLIMB)
+        snprintf(out, n, "throttle");
+    else
+        snprintf(out, n, "%s%s", name, jp_model_layout(m)->control[c].is_angle ? "_deg" : "");
+}
+
+/* the controls commanding pitch, climb, roll, yaw (the trim's eta, thr,
+ * xi, zeta): their indices, or the jetpack's order if the layout has no
+ * four controls by axis (every trim then fails with the reason) */
+static void axis_controls(const struct jp_model *m, int ctl[4])
+{
+    if (!jp_model_axis_controls(m, ctl, NULL, 0))
+        for (int k = 0; k < 4; k++)
+            ctl[k] = k < jp_model_nu(m) ? k : 0;
+}
+
+int trimcli_columns(const struct jp_model *m, int general, const char **names, int *is_text)
+{
+    static char ctlname[4][JP_NAME_LEN + 8];
+    int ctl[4];
+    axis_controls(m, ctl);
+    for (int k = 0; k < 4; k++)
+        control_column(m, ctl[k], ctlname[k], sizeof ctlname[k]);
+    const char *const cols_level[] = {
+        "pitch_down_deg", "airspeed_mps", ctlname[JP_AXIS_PITCH], ctlname[JP_AXIS_CLIMB],
+        "thrust_per_duct_N", "engine_power_kW", "mass_flow_kgps", "cp_height_m", "residual",
+        "status", "reason", "warning"};
+    const char *const cols_general[] = {
+        "pitch_down_deg", "airspeed_mps", ctlname[JP_AXIS_PITCH], ctlname[JP_AXIS_CLIMB],
+        "thrust_per_duct_N", "engine_power_kW", "mass_flow_kgps", "cp_height_m", "residual",
+        "status", "phi_deg", ctlname[JP_AXIS_ROLL], ctlname[JP_AXIS_YAW], "reason", "warning"};
     const int n = general ? 15 : 12;
     for (int i = 0; i < n; i++) {
         names[i] = general ? cols_general[i] : cols_level[i];
@@ -159,14 +184,23 @@ void trimcli_row(const struct jp_model *m, int general, double input_value,
 {
     struct jp_trim_extras e;
     jp_trim_extras(m, r, &e);
-    trimcli_row_values(general, input_value, t->have_pitch, t->have_speed && !t->general, r, &e,
-                       v, texts);
+    trimcli_row_values(m, general, input_value, t->have_pitch, t->have_speed && !t->general, r,
+                       &e, v, texts);
 }
 
-void trimcli_row_values(int general, double input_value, int by_pitch, int by_airspeed,
-                        const struct jp_trim_result *r, const struct jp_trim_extras *e,
-                        double *v, const char **texts)
+void trimcli_row_values(const struct jp_model *m, int general, double input_value,
+                        int by_pitch, int by_airspeed, const struct jp_trim_result *r,
+                        const struct jp_trim_extras *e, double *v, const char **texts)
 {
+    int ctl[4];
+    axis_controls(m, ctl);
+    const struct jp_layout *L = jp_model_layout(m);
+    double cv[4]; /* the controls in the file's units (deg for an angle) */
+    for (int k = 0; k < 4; k++)
+        cv[k] = L->control[ctl[k]].is_angle ? r->u[ctl[k]] * 180.0 / M_PI : r->u[ctl[k]];
+    double power = 0.0; /* every engine's */
+    for (int i = 0; i < L->n_engines; i++)
+        power += r->x[JP_PE + i];
     const int ok = r->status == JP_TRIM_CONVERGED;
     const double nan = NAN;
     const double air = e->airspeed;
@@ -176,18 +210,18 @@ void trimcli_row_values(int general, double input_value, int by_pitch, int by_ai
     /* the operating point's value as given (a level trim at a speed flies
      * exactly that airspeed; |V0b| would differ from it by a rounding) */
     v[1] = by_airspeed ? input_value : (ok ? air : nan);
-    v[2] = ok ? r->u[JP_ETA] * 180.0 / M_PI : nan;
-    v[3] = ok ? r->u[JP_THR] : nan;
+    v[2] = ok ? cv[JP_AXIS_PITCH] : nan;
+    v[3] = ok ? cv[JP_AXIS_CLIMB] : nan;
     v[4] = ok ? e->thrust : nan;
-    v[5] = ok ? r->x[JP_PE] / 1000.0 : nan;
+    v[5] = ok ? power / 1000.0 : nan;
     v[6] = ok ? e->mdot : nan;
     v[7] = ok ? e->cp_height : nan;
     v[8] = r->residual;
     texts[9] = jp_trim_status_string(r->status);
     if (general) {
         v[10] = ok ? r->x[JP_PHI] * 180.0 / M_PI : nan;
-        v[11] = ok ? r->u[JP_XI] * 180.0 / M_PI : nan;
-        v[12] = ok ? r->u[JP_ZETA] * 180.0 / M_PI : nan;
+        v[11] = ok ? cv[JP_AXIS_ROLL] : nan;
+        v[12] = ok ? cv[JP_AXIS_YAW] : nan;
         texts[13] = ok ? "" : r->reason;
         texts[14] = ok ? r->warning : "";
     } else {

@@ -30,8 +30,10 @@ void trimcli_apply(const struct trimcli *t, const struct cli *c, struct jp_model
 void trimcli_spec(const struct trimcli *t, const struct jp_model *m, int k,
                   struct jp_opspec *s);
 
-/* Columns of a trim row; general adds phi_deg, xi_deg, zeta_deg. */
-int trimcli_columns(int general, const char **names, int *is_text);
+/* Columns of a trim row (the controls by the aircraft's names: eta_deg and
+ * throttle for the jetpack; general adds phi_deg and the roll and yaw
+ * controls, xi_deg and zeta_deg for the jetpack). */
+int trimcli_columns(const struct jp_model *m, int general, const char **names, int *is_text);
 /* Fills a row from a result (numbers blank unless converged). */
 void trimcli_row(const struct jp_model *m, int general, double input_value,
                  const struct trimcli *t, const struct jp_trim_result *r, double *values,
@@ -40,8 +42,8 @@ void trimcli_row(const struct jp_model *m, int general, double input_value,
 /* The same from a result and its extras (for results computed elsewhere,
  * as by a sweep); by_pitch / by_airspeed: the input value is a pitch-down
  * attitude (deg) or an airspeed (m/s) to show for a failed point. */
-void trimcli_row_values(int general, double input_value, int by_pitch, int by_airspeed,
-                        const struct jp_trim_result *r, const struct jp_trim_extras *e,
-                        double *values, const char **texts);
+void trimcli_row_values(const struct jp_model *m, int general, double input_value,
+                        int by_pitch, int by_airspeed, const struct jp_trim_result *r,
+                        const struct jp_trim_extras *e, double *values, const char **texts);
 
 #endif

@@ -232,7 +232,7 @@ static void mode_rows(struct table *t, const struct app *a, const struct jp_mode
         size_t used = 0;
         for (int q = 0; q < md->n_dominant && used < sizeof dom; q++)
             used += (size_t)snprintf(dom + used, sizeof dom - used, "%s%s(%.2f)", q ? " " : "",
-                                     jp_state_name(P->modes.state[md->dominant[q]]),
+                                     P->modes.label[md->dominant[q]],
                                      md->participation[md->dominant[q]]);
         const double v[NMODE_COLS] = {V, pd, 0, 0, md->id, md->re, md->im, md->d.damping,
                                       md->d.wn, md->d.wd, md->d.period, md->d.tau,
@@ -255,6 +255,22 @@ int main(int argc, char **argv)
     char err[512];
     if (a.local_velocity && jp_param_set(m, "duct.local_velocity", 1.0, err, sizeof err))
         cli_die(c, "%s", err);
+    /* another layout than the jetpack's: the modes and matrices follow it;
+     * the closed loops, the handling qualities and the derivative table
+     * (the jetpack's rows and columns) do not yet */
+    char why[256];
+    const int jetpack = jp_model_jetpack_shaped(m, why, sizeof why);
+    if (!jetpack && (a.closed || a.hq))
+        cli_die(c, "%s needs the jetpack's layout: %s", a.closed ? "--closed-loop" : "--hq", why);
+    if (!jetpack && a.print_given && a.print_derivs)
+        cli_die(c, "--print derivatives: the derivative table is the jetpack's (xi, eta, zeta, "
+                "one engine); %s", why);
+    if (!jetpack && a.print_derivs) {
+        a.print_derivs = 0;
+        fprintf(stderr, "%s: no derivative table for %s (it is the jetpack's: xi, eta, zeta, one "
+                "engine); the modes and, with -o, the matrices follow the layout\n", c->prog,
+                jp_model_params(m)->name);
+    }
 
     struct jp_opspec base;
     trimcli_spec(&a.t, m, 0, &base);
@@ -321,7 +337,7 @@ int main(int argc, char **argv)
      * loop at the same trim */
     struct jp_linear *open = a.closed ? calloc((size_t)n, sizeof *open) : NULL;
     for (int k = 0; k < n; k++)
-        if (P[k].ok && open
+        if (P[k].ok && open && jetpack
             && jp_linearise(m, P[k].trim.x, P[k].trim.u, a.stencil, NULL, 0, &open[k]) != JP_OK)
             cli_die(c, "speed %g: the open-loop linearisation failed: %s", a.t.values[k],
                     open[k].fail_reason);
@@ -338,7 +354,7 @@ int main(int argc, char **argv)
     struct table *td = table_new(nc, dcols, dtext);
     double *row = calloc((size_t)nc, sizeof(double));
     const char **txa = calloc((size_t)nc, sizeof(char *));
-    for (int d = 0; d < nd; d++) {
+    for (int d = 0; d < nd && jetpack; d++) {
         txa[0] = D[d].name;
         txa[1] = D[d].unit;
         int nonzero = 0;
@@ -366,6 +382,8 @@ int main(int argc, char **argv)
             table_print(tm, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
             if (out_commit(&o, &cc))
                 return 2;
+            if (!jetpack)
+                continue; /* no derivative table for this layout (said above) */
             snprintf(path, sizeof path, "%s/derivatives.%s", a.dir, ext[f]);
             table_print(td, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
             if (out_commit(&o, &cc))
@@ -449,7 +467,7 @@ int main(int argc, char **argv)
                 fprintf(fp, "== %s%s%s: airspeed %.4g m/s, pitch-down %.4g deg, throttle %.4f%s\n",
                         jp_model_params(m)->name, a.closed ? ", closed loop, controller " : "",
                         a.closed ? jp_ctl_mode_name(a.closed) : "", linfiles_airspeed(m, &P[k].trim),
-                        -P[k].trim.x[JP_THETA] / DEG, P[k].trim.u[JP_THR], coupling);
+                        -P[k].trim.x[JP_THETA] / DEG, P[k].trim.value[JP_TV_THR], coupling);
                 struct table *one = table_new(NMODE_COLS, mode_cols, mode_text);
                 mode_rows(one, &a, m, &P[k], a.t.values[k]);
                 table_print(one, FMT_TABLE, fp);

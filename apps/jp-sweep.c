@@ -527,6 +527,10 @@ int main(int argc, char **argv)
     struct cli *c = &a.c;
     struct jp_model *m = cli_model(c);
     a.model = m;
+    char why[256];
+    if (!jp_model_jetpack_shaped(m, why, sizeof why))
+        cli_die(c, "the sweep's summary (eta, its margin, the plots) is the jetpack's: %s; "
+                "jp-trim and jp-lin take this layout, with --set for a design point", why);
     trimcli_apply(&a.t, c, m);
 
     struct jp_sweep_spec s;

@@ -128,17 +128,19 @@ static void scaled(int rows, int cols, const double (*M)[JP_LIN_MAXN], const dou
 /* The index sets of the reduced models of a point's linearisation (0-based
  * into its states and inputs), with a closed loop's actuator states. */
 struct sets {
-    int nx[3], x[3][JP_LIN_MAXN], nu[3], u[3][JP_NU];
+    int nx[3], x[3][JP_LIN_MAXN], nu[3], u[3][JP_MAX_NU];
 };
 
-static void index_sets(const struct linfiles *a, int nx, struct sets *S)
+static void index_sets(const struct linfiles *a, const struct jp_model *m,
+                       const struct jp_linear *L, struct sets *S)
 {
     static const enum jp_reduced which[3] = {JP_RED_RIGID9, JP_RED_LONG, JP_RED_LAT};
+    const int nxm = jp_model_nx(m);
     for (int k = 0; k < 3; k++) {
-        int ui[JP_NU], nu;
-        S->nx[k] = jp_reduced_indices(which[k], S->x[k], ui, &nu);
-        for (int j = JP_NX; j < nx; j++) {
-            const int vane = JP_XI + j - JP_NX; /* xi, eta, zeta actuators */
+        int ui[JP_MAX_NU], nu;
+        S->nx[k] = jp_reduced_indices(L, which[k], S->x[k], ui, &nu);
+        for (int j = nxm; j < L->nx; j++) {
+            const int vane = JP_XI + j - nxm; /* xi, eta, zeta actuators of a closed loop */
             if (k == 0 || (k == 1 && vane == JP_ETA) || (k == 2 && vane != JP_ETA))
                 S->x[k][S->nx[k]++] = j;
         }
@@ -188,23 +190,28 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
                           const struct jp_envelope_point *P)
 {
     const struct jp_linear *L = &P->lin;
-    const int nx = L->nx; /* 13, or 16 with the vane actuators of a closed loop */
+    const int nx = L->nx; /* the model's (13 for the jetpack), or 16 with the vane actuators
+                           * of a closed loop */
     const int nu = L->nu;
-    const char *sn[JP_LIN_MAXN], *su[JP_LIN_MAXN], *un[JP_NU], *uu[JP_NU], *yu[JP_LIN_MAXY];
-    char rn[JP_LIN_MAXN][24], runit[JP_LIN_MAXN][24];
+    const int nxm = jp_model_nx(m);
+    const char *sn[JP_LIN_MAXN], *su[JP_LIN_MAXN], *un[JP_MAX_NU], *uu[JP_MAX_NU],
+        *yu[JP_LIN_MAXY];
+    char rn[JP_LIN_MAXN][JP_NAME_LEN + 12], runit[JP_LIN_MAXN][24];
     const char *rnames[JP_LIN_MAXN], *runits[JP_LIN_MAXN];
-    /* the scale of each state (SI per file unit): Pe in kW with --scale */
-    double xs[JP_LIN_MAXN], us[JP_NU], ys[JP_LIN_MAXY];
+    /* the scale of each state (SI per file unit): engine powers in kW with --scale */
+    double xs[JP_LIN_MAXN], us[JP_MAX_NU], ys[JP_LIN_MAXY];
     for (int i = 0; i < nx; i++) {
-        sn[i] = jp_state_name(i);
-        xs[i] = a->scale && i == JP_PE ? 1000.0 : 1.0;
-        su[i] = a->scale && i == JP_PE ? "kW" : jp_state_unit(i);
+        const int engine = i >= JP_PE && i < nxm;
+        sn[i] = i < nxm ? jp_model_state_name(m, i) : jp_state_name(i);
+        xs[i] = a->scale && engine ? 1000.0 : 1.0;
+        su[i] = a->scale && engine ? "kW" : (i < nxm ? jp_model_state_unit(m, i) : "rad");
         snprintf(rn[i], sizeof rn[i], "%s_dot", sn[i]);
         /* the rate of the state's unit */
-        static const char *const rowunit[JP_NX + 3] = {
+        static const char *const rowunit[JP_NRIGID] = {
             "m/s^2", "m/s^2", "m/s^2", "rad/s^2", "rad/s^2", "rad/s^2", "rad/s", "rad/s",
-            "rad/s", "m/s", "m/s", "m/s", "W/s", "rad/s", "rad/s", "rad/s"};
-        snprintf(runit[i], sizeof runit[i], "%s", a->scale && i == JP_PE ? "kW/s" : rowunit[i]);
+            "rad/s", "m/s", "m/s", "m/s"};
+        snprintf(runit[i], sizeof runit[i], "%s",
+                 i < JP_NRIGID ? rowunit[i] : engine ? (a->scale ? "kW/s" : "W/s") : "rad/s");
         rnames[i] = rn[i];
         runits[i] = runit[i];
     }
@@ -213,13 +220,13 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     static const char *const cmd_units_att[4] = {"rad", "rad", "rad/s", "m/s"};
     static const char *const cmd_units_rate[4] = {"rad/s", "rad/s", "rad/s", "m/s"};
     for (int i = 0; i < nu; i++) {
-        un[i] = a->closed ? cmd_names[i] : jp_control_name(i);
+        un[i] = a->closed ? cmd_names[i] : jp_model_control_name(m, i);
         uu[i] = a->closed ? (a->closed == JP_CTL_ATTITUDE ? cmd_units_att[i] : cmd_units_rate[i])
-                          : jp_control_unit(i);
+                          : jp_model_control_unit(m, i);
         us[i] = 1.0;
     }
     for (int k = 0; k < a->ny; k++) {
-        const int pe = !strcmp(a->outputs[k], "Pe");
+        const int pe = !strcmp(a->outputs[k], "Pe"); /* the jetpack's engine */
         yu[k] = a->scale && pe ? "kW" : jp_output_unit(a->outputs[k]);
         ys[k] = a->scale && pe ? 1000.0 : 1.0;
     }
@@ -238,7 +245,7 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     for (int i = 0; i < nx; i++)
         x0[i] = L->x0[i] / xs[i];
     struct sets S;
-    index_sets(a, nx, &S);
+    index_sets(a, m, L, &S);
     static const char *const set_names[3] = {"rigid", "long", "lat"};
 
     char label[64], path[1400];
@@ -278,7 +285,7 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     fputs("},\n", fp);
     const char *ms[JP_LIN_MAXN];
     for (int q = 0; q < P->modes.n; q++)
-        ms[q] = jp_state_name(P->modes.state[q]);
+        ms[q] = P->modes.label[q];
     json_names(fp, "modal_states", ms, P->modes.n);
     fputs("  \"trim\": {\"status\": \"", fp);
     fputs(jp_trim_status_string(P->trim.status), fp);

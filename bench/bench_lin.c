@@ -17,13 +17,14 @@ int main(void)
     s.speed = 14.0;
     struct jp_trim_result r;
     jp_trim(m, &s, NULL, &r);
-    double xs[JP_NX], us[JP_NU], size[JP_NX];
+    double xs[JP_MAX_NX], us[JP_MAX_NU], size[JP_MAX_NX];
     jp_linear_sizes(m, xs, us);
-    int xi[JP_NX], ui[JP_NU], nu;
-    const int n = jp_reduced_indices(JP_RED_RIGID9, xi, ui, &nu);
+    static struct jp_linear L;
+    jp_linearise(m, r.x, r.u, JP_STENCIL_4, NULL, 0, &L);
+    int xi[JP_MAX_NX], ui[JP_MAX_NU], nu;
+    const int n = jp_reduced_indices(&L, JP_RED_RIGID9, xi, ui, &nu);
     for (int k = 0; k < n; k++)
         size[k] = xs[xi[k]];
-    static struct jp_linear L;
     static struct jp_modes ms;
     double best = 1e30;
     int fe = 0;

@@ -187,7 +187,7 @@ static void position_columns(void)
         x[JP_YG] = check_rand(&seed, -500, 500);
         x[JP_ZG] = t % 3 == 0 ? -1.0 : -20.0; /* sometimes on the gear */
         x[JP_PE] = 1e5;
-        double xs[JP_NX], us[JP_NU], hx[JP_NX], hu[JP_NU];
+        double xs[JP_MAX_NX], us[JP_MAX_NU], hx[JP_NX], hu[JP_NU];
         jp_linear_sizes(m, xs, us);
         for (int i = 0; i < JP_NX; i++)
             hx[i] = 1e-4 * xs[i];
@@ -379,7 +379,7 @@ static void heave_and_coupling(void)
     double A[81];
     int nu, xi[JP_NX], ui[JP_NU];
     jp_reduce(&L, JP_RED_RIGID9, A, NULL, &nu);
-    const int n = jp_reduced_indices(JP_RED_RIGID9, xi, ui, &nu);
+    const int n = jp_reduced_indices(&L, JP_RED_RIGID9, xi, ui, &nu);
     double wr[9], wi[9];
     jp_eig(n, A, wr, wi, NULL, NULL);
     const double Zw = L.A[JP_W][JP_W];

@@ -31,7 +31,7 @@ static int hold_out(void *ctx, double t, const double *x, const double u[JP_NU],
     (void)u;
     (void)cmd;
     struct hold *h = ctx;
-    double xs[JP_NX], us[JP_NU];
+    double xs[JP_MAX_NX], us[JP_MAX_NU];
     jp_linear_sizes(h->m, xs, us);
     double C[3][3];
     jp_dcm(h->x0[JP_PHI], h->x0[JP_THETA], h->x0[JP_PSI], C);
@@ -110,7 +110,7 @@ static void open_loop_linear(void)
         for (int j = 0; j < JP_NX; j++)
             gsl_matrix_set(A, i, j, L.A[i][j]);
     CHECK(gsl_linalg_exponential_ss(A, E, GSL_PREC_DOUBLE) == 0, "expm");
-    double xs[JP_NX], us[JP_NU];
+    double xs[JP_MAX_NX], us[JP_MAX_NU];
     jp_linear_sizes(m, xs, us);
     /* the trim itself moves on: compare deviations from the trim at t = 1 */
     double C[3][3];

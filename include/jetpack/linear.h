@@ -17,7 +17,7 @@
 extern "C" {
 #endif
 
-#define JP_LIN_MAXN 16
+#define JP_LIN_MAXN JP_MAX_NX /* 12 + 8 engines; the jetpack closed loop 13 + 3 */
 #define JP_LIN_MAXY 16
 
 /* A function xdot = fn(ctx, x, u) with nx states and nu inputs (and, for
@@ -57,6 +57,12 @@ JP_API const char *jp_output_unit(const char *name);
 
 struct jp_linear {
     int nx, nu, ny;
+    /* of a model's linearisation (jp_linearise): its engines (states
+     * JP_PE .. JP_PE + n_engines - 1) and the controls commanding roll,
+     * pitch, yaw and climb (the reduced models' inputs); the jetpack's 1
+     * and 0, 1, 2, 3 for any other function */
+    int n_engines;
+    int ctl[4];
     int stencil;                             /* enum jp_stencil used for the values */
     double x0[JP_LIN_MAXN], u0[JP_LIN_MAXN]; /* operating point */
     double xdot0[JP_LIN_MAXN];               /* f there: the residual */
@@ -98,28 +104,34 @@ JP_API void jp_output_scales(const struct jp_model *m, const double *x, const do
 
 /* The finite-difference steps jp_linearise starts from (before rounding to
  * powers of two): 1e-4 of jp_linear_sizes, 1e-7 for the velocities. */
-JP_API void jp_linear_steps(const struct jp_model *m, double hx[JP_NX], double hu[JP_NU]);
+JP_API void jp_linear_steps(const struct jp_model *m, double hx[JP_MAX_NX],
+                            double hu[JP_MAX_NU]);
 
 /* The characteristic size of each state and control of the model, which
  * scales the finite-difference steps (h = 1e-4 size, 1e-7 for the
  * velocities, see linear.c) and the eigenvectors:
- * 1 m/s, 0.1 rad/s, 0.1 rad, 1 m, 1 % of P_max; 0.1 rad for the vanes, 0.01
- * for the throttle.  Many trim values are exactly 0, so |x| is no scale. */
-JP_API void jp_linear_sizes(const struct jp_model *m, double xs[JP_NX], double us[JP_NU]);
+ * 1 m/s, 0.1 rad/s, 0.1 rad, 1 m, 1 % of each engine's P_max; 0.1 rad for
+ * an angle control (the vanes), 0.01 for a fraction (the throttle).  Many
+ * trim values are exactly 0, so |x| is no scale.  jp_model_nx and
+ * jp_model_nu entries. */
+JP_API void jp_linear_sizes(const struct jp_model *m, double xs[JP_MAX_NX], double us[JP_MAX_NU]);
 
 /* Linearises the model about (x0, u0) with the given stencil and outputs
  * (ny names, may be 0).  Returns JP_OK, or the status of jp_f if the point
  * or a perturbed point is invalid, or JP_ENOTFOUND for an unknown output.
  * Fills lin->trimmed and the largest residual: the caller warns if the
- * point is not trimmed. */
-JP_API int jp_linearise(const struct jp_model *m, const double x0[JP_NX],
-                        const double u0[JP_NU], enum jp_stencil stencil,
+ * point is not trimmed.  A is jp_model_nx square, B has jp_model_nu
+ * columns; the layout needs four controls, one per axis
+ * (jp_model_axis_controls), for the reduced models. */
+JP_API int jp_linearise(const struct jp_model *m, const double *x0,
+                        const double *u0, enum jp_stencil stencil,
                         const char *const *outputs, int ny, struct jp_linear *lin);
 
 /* The trim check of jp_linearise from the model's derivatives at the
- * point: the largest |xdot| over u..r dots and Pe dot into max_residual
- * and max_residual_state, trimmed if at most 1e-6. */
-JP_API void jp_linear_trim_check(const double xdot[JP_NX], struct jp_linear *lin);
+ * point: the largest |xdot| over u..r dots and every engine's Pe dot
+ * (lin->n_engines) into max_residual and max_residual_state, trimmed if at
+ * most 1e-6. */
+JP_API void jp_linear_trim_check(const double *xdot, struct jp_linear *lin);
 
 /* The same for any function: nx, nu <= JP_LIN_MAXN, steps hx, hu (rounded
  * to powers of two, so that x +- h is exact).  The rounding term of the
@@ -138,11 +150,14 @@ JP_API int jp_linearise_fny(jp_linear_fn fn, jp_linear_scale_fn scale, void *ctx
 /* Reduced models: index lists into the full state and control vectors. */
 enum jp_reduced { JP_RED_RIGID9, JP_RED_LONG, JP_RED_LAT };
 
-/* Writes the state and control indices of a reduced model (9-state rigid
- * body u v w p q r phi theta Pe with all four controls; longitudinal u w q
- * theta Pe with eta thr; lateral v p r phi with xi zeta) and returns the
- * number of states; *nu gets the number of controls. */
-JP_API int jp_reduced_indices(enum jp_reduced which, int xi[JP_NX], int ui[JP_NU], int *nu);
+/* Writes the state and control indices of a reduced model of lin (the
+ * rigid body u v w p q r phi theta and every engine's Pe, with all four
+ * controls by axis roll, pitch, yaw, climb: the jetpack's 9 states and xi
+ * eta zeta thr; longitudinal u w q theta and the engines with the pitch
+ * and climb controls; lateral v p r phi with the roll and yaw controls)
+ * and returns the number of states; *nu gets the number of controls. */
+JP_API int jp_reduced_indices(const struct jp_linear *lin, enum jp_reduced which, int *xi,
+                              int *ui, int *nu);
 
 /* Extracts the reduced A (n x n, row-major into Ar) and B (n x nu into Br). */
 JP_API int jp_reduce(const struct jp_linear *lin, enum jp_reduced which, double *Ar,

@@ -169,13 +169,15 @@ JP_API const char *jp_model_state_unit(const struct jp_model *m, int i);
 JP_API const char *jp_model_control_name(const struct jp_model *m, int i);
 JP_API const char *jp_model_control_unit(const struct jp_model *m, int i);
 
-/* Whether the aircraft is the jetpack's shape as far as the analyses are
- * concerned: two ducts on one engine, vanes JP_VANE_INDEX(d, k) on duct d
- * driven by control k alone, four controls commanding roll, pitch, yaw and
- * climb in that order, the climb control driving the throttle alone (the
- * twin form always is; an explicit file written in that order is too).  Trim, linearisation,
- * sweeps, simulation and identification need it today; for another
- * layout 0, and msg says why. */
+/* Whether the aircraft has the jetpack's layout: two ducts on one engine,
+ * vanes JP_VANE_INDEX(d, k) on duct d driven by control k alone, four
+ * controls commanding roll, pitch, yaw and climb in that order, the climb
+ * control driving the throttle alone (the twin form always has; an
+ * explicit file written in that order too).  The simulation, the closed
+ * loops, the handling qualities, the derivative table and the
+ * identification need it today (the trim and the open-loop linearisation
+ * need only jp_model_axis_controls); for another layout 0, and msg says
+ * why. */
 JP_API int jp_model_jetpack_shaped(const struct jp_model *m, char *msg, size_t msglen);
 
 /* Whether the layout has four controls, one commanding each of roll,

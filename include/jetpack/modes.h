@@ -12,7 +12,7 @@
 extern "C" {
 #endif
 
-#define JP_MODES_MAXN 16
+#define JP_MODES_MAXN JP_MAX_NX
 
 /* Real and imaginary parts smaller than this (1/s) are reported as 0: a
  * neutral root (the yaw mode of the paper's model) comes out of a
@@ -53,6 +53,8 @@ struct jp_mode {
 struct jp_modes {
     int n;                        /* states */
     int state[JP_MODES_MAXN];     /* their indices in the model's state vector */
+    char label[JP_MODES_MAXN][JP_NAME_LEN + 8]; /* their names ("u", ..., "Pe_front") */
+    int n_engines;                /* states JP_PE .. JP_PE + n_engines - 1 are engine powers */
     int n_modes;                  /* one per real root or complex pair */
     struct jp_mode mode[JP_MODES_MAXN];
 };
@@ -64,6 +66,15 @@ struct jp_modes {
  * dominant states.  Returns 0 or LAPACK's info. */
 JP_API int jp_modes_compute(int n, const double *A, const int *state, const double *size,
                             struct jp_modes *out);
+
+/* The same for a model of any layout: the states' names (labels[k] of
+ * state[k]) and the number of engines (states JP_PE .. JP_PE + n_engines -
+ * 1 are engine powers; a state index beyond, an actuator of a closed
+ * loop).  jp_modes_compute is this with the jetpack's names and one
+ * engine. */
+JP_API int jp_modes_compute_ex(int n, const double *A, const int *state,
+                               const char *const *labels, int n_engines, const double *size,
+                               struct jp_modes *out);
 
 /* "oscillation" for a complex pair (im != 0), "subsidence" for a stable
  * real root, "divergence" for an unstable one, "neutral" for 0. */

@@ -47,18 +47,21 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v,
                  lin->fail_reason[0] ? lin->fail_reason : jp_status_string(st));
         return 0;
     }
-    double A[JP_SIM_MAXN * JP_SIM_MAXN], xs[JP_NX], us[JP_NU], size[JP_SIM_MAXN];
-    int xi[JP_SIM_MAXN], ui[JP_NU], nu;
-    int n = jp_reduced_indices(o->which, xi, ui, &nu);
-    for (int j = JP_NX; j < lin->nx; j++)
+    double A[JP_LIN_MAXN * JP_LIN_MAXN], xs[JP_MAX_NX], us[JP_MAX_NU], size[JP_LIN_MAXN];
+    int xi[JP_LIN_MAXN], ui[JP_MAX_NU], nu;
+    const int nxm = jp_model_nx(m);
+    int n = jp_reduced_indices(lin, o->which, xi, ui, &nu);
+    for (int j = nxm; j < lin->nx; j++)
         xi[n++] = j; /* actuator states of a closed loop */
     jp_linear_sizes(m, xs, us);
+    const char *labels[JP_LIN_MAXN];
     for (int i = 0; i < n; i++) {
-        size[i] = xi[i] < JP_NX ? xs[xi[i]] : 0.1;
+        size[i] = xi[i] < nxm ? xs[xi[i]] : 0.1;
+        labels[i] = xi[i] < nxm ? jp_model_state_name(m, xi[i]) : jp_state_name(xi[i]);
         for (int j = 0; j < n; j++)
             A[i * n + j] = lin->A[xi[i]][xi[j]];
     }
-    if (jp_modes_compute(n, A, xi, size, ms) != 0) {
+    if (jp_modes_compute_ex(n, A, xi, labels, jp_model_layout(m)->n_engines, size, ms) != 0) {
         snprintf(why, nwhy, "the eigenvalue solver (LAPACK dgeev) failed");
         return 0;
     }

@@ -62,7 +62,7 @@ const char *jp_fd_kind_name(int kind)
 
 static int state_index(const char *name)
 {
-    for (int i = 0; i < JP_NX; i++)
+    for (int i = 0; i < JP_NX; i++) /* the jetpack's names (outputs: u .. Pe) */
         if (!strcmp(name, jp_state_name(i)))
             return i;
     return -1;
@@ -89,14 +89,16 @@ const char *jp_output_unit(const char *name)
     return "?";
 }
 
-void jp_linear_sizes(const struct jp_model *m, double xs[JP_NX], double us[JP_NU])
+void jp_linear_sizes(const struct jp_model *m, double xs[JP_MAX_NX], double us[JP_MAX_NU])
 {
-    static const double base[JP_NX] = {1, 1, 1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 1, 1, 1, 0};
-    for (int i = 0; i < JP_NX; i++)
+    static const double base[JP_NRIGID] = {1, 1, 1, 0.1, 0.1, 0.1, 0.1, 0.1, 0.1, 1, 1, 1};
+    const struct jp_layout *L = jp_model_layout(m);
+    for (int i = 0; i < JP_NRIGID; i++)
         xs[i] = base[i];
-    xs[JP_PE] = 0.01 * jp_model_layout(m)->engine[0].power_max;
-    us[JP_XI] = us[JP_ETA] = us[JP_ZETA] = 0.1;
-    us[JP_THR] = 0.01;
+    for (int e = 0; e < L->n_engines; e++)
+        xs[JP_PE + e] = 0.01 * L->engine[e].power_max;
+    for (int c = 0; c < L->n_controls; c++)
+        us[c] = L->control[c].is_angle ? 0.1 : 0.01;
 }
 
 int jp_output_values(const struct jp_model *m, const double *x, const double *xdot,
@@ -166,6 +168,7 @@ struct mctx {
     const struct jp_model *m;
     const char *const *outputs;
     int ny;
+    int nx; /* the model's states: the outputs follow them */
 };
 
 static int model_fn(void *ctx, const double *x, const double *u, double *out)
@@ -175,19 +178,19 @@ static int model_fn(void *ctx, const double *x, const double *u, double *out)
     const int st = jp_f(c->m, x, u, out, c->ny ? &b : NULL);
     if (st != JP_OK)
         return st;
-    return jp_output_values(c->m, x, out, &b, c->outputs, c->ny, out + JP_NX);
+    return jp_output_values(c->m, x, out, &b, c->outputs, c->ny, out + c->nx);
 }
 
 static int model_scale(void *ctx, const double *x, const double *u, double *S)
 {
     const struct mctx *c = ctx;
     struct jp_breakdown b;
-    double xd[JP_NX];
+    double xd[JP_MAX_NX];
     const int st = jp_f(c->m, x, u, xd, &b);
     if (st != JP_OK)
         return st;
     jp_f_term_scale(c->m, x, u, &b, S);
-    jp_output_scales(c->m, x, S, &b, c->outputs, c->ny, S + JP_NX);
+    jp_output_scales(c->m, x, S, &b, c->outputs, c->ny, S + c->nx);
     return JP_OK;
 }
 
@@ -380,6 +383,9 @@ int jp_linearise_fny(jp_linear_fn fn, jp_linear_scale_fn scale, void *ctx, int n
                      const double *hu, enum jp_stencil stencil, struct jp_linear *lin)
 {
     memset(lin, 0, sizeof *lin);
+    lin->n_engines = 1;
+    for (int k = 0; k < 4; k++)
+        lin->ctl[k] = k;
     const int st = linearise_any(fn, scale, ctx, nx, nu, ny, x0, u0, hx, hu, stencil, NULL, lin);
     /* the residual over all of f */
     lin->max_residual = 0.0;
@@ -399,43 +405,45 @@ int jp_linearise_fn(jp_linear_fn fn, void *ctx, int nx, int nu, const double *x0
     return jp_linearise_fny(fn, NULL, ctx, nx, nu, 0, x0, u0, hx, hu, stencil, lin);
 }
 
-void jp_linear_steps(const struct jp_model *m, double hx[JP_NX], double hu[JP_NU])
+void jp_linear_steps(const struct jp_model *m, double hx[JP_MAX_NX], double hu[JP_MAX_NU])
 {
-    double xs[JP_NX], us[JP_NU];
+    double xs[JP_MAX_NX], us[JP_MAX_NU];
     jp_linear_sizes(m, xs, us);
-    for (int i = 0; i < JP_NX; i++)
+    for (int i = 0; i < jp_model_nx(m); i++)
         hx[i] = (i <= JP_W ? STEP_V : STEP) * xs[i];
-    for (int i = 0; i < JP_NU; i++)
+    for (int i = 0; i < jp_model_nu(m); i++)
         hu[i] = STEP * us[i];
 }
 
-int jp_linearise(const struct jp_model *m, const double x0[JP_NX], const double u0[JP_NU],
+int jp_linearise(const struct jp_model *m, const double *x0, const double *u0,
                  enum jp_stencil stencil, const char *const *outputs, int ny,
                  struct jp_linear *lin)
 {
     memset(lin, 0, sizeof *lin);
     if (ny < 0 || ny > JP_LIN_MAXY)
         return JP_EPARAM;
-    if (!jp_model_jetpack_shaped(m, lin->fail_reason, sizeof lin->fail_reason))
+    if (!jp_model_axis_controls(m, lin->ctl, lin->fail_reason, sizeof lin->fail_reason))
         return JP_EPARAM;
+    lin->n_engines = jp_model_layout(m)->n_engines;
+    const int nx = jp_model_nx(m), nu = jp_model_nu(m);
     for (int k = 0; k < ny; k++)
         if (!jp_output_valid(outputs[k])) {
             snprintf(lin->fail_reason, sizeof lin->fail_reason, "unknown output '%s'",
                      outputs[k]);
             return JP_ENOTFOUND;
         }
-    double hx[JP_NX], hu[JP_NU];
+    double hx[JP_MAX_NX], hu[JP_MAX_NU];
     jp_linear_steps(m, hx, hu);
-    struct mctx c = {m, outputs, ny};
+    struct mctx c = {m, outputs, ny, nx};
     /* f does not depend on xg and yg at all (a flat ground, a uniform wind:
      * doc/model.md 1, 7), so their columns are zero without evaluation; the
      * tests check that against the finite difference */
-    int skip[JP_NX] = {0};
+    int skip[JP_MAX_NX] = {0};
     skip[JP_XG] = skip[JP_YG] = 1;
     for (int k = 0; k < ny; k++)
         if (!strcmp(outputs[k], "xg") || !strcmp(outputs[k], "yg"))
             skip[JP_XG] = skip[JP_YG] = 0; /* an output that does */
-    const int st = linearise_any(model_fn, model_scale, &c, JP_NX, JP_NU, ny, x0, u0, hx, hu,
+    const int st = linearise_any(model_fn, model_scale, &c, nx, nu, ny, x0, u0, hx, hu,
                                  stencil, skip, lin);
     for (int k = 0; k < ny; k++)
         lin->yname[k] = outputs[k];
@@ -443,46 +451,64 @@ int jp_linearise(const struct jp_model *m, const double x0[JP_NX], const double 
     return st;
 }
 
-void jp_linear_trim_check(const double xdot[JP_NX], struct jp_linear *lin)
+void jp_linear_trim_check(const double *xdot, struct jp_linear *lin)
 {
-    /* the accelerations and the engine */
+    /* the accelerations and the engines */
     lin->max_residual = 0.0;
     lin->max_residual_state = JP_U;
-    static const int chk[] = {JP_U, JP_V, JP_W, JP_P, JP_Q, JP_R, JP_PE};
-    for (int k = 0; k < 7; k++) {
-        const double r = fabs(xdot[chk[k]]);
+    const int ne = lin->n_engines > 0 ? lin->n_engines : 1;
+    for (int k = JP_U; k < JP_PE + ne; k++) {
+        if (k > JP_R && k < JP_PE)
+            continue;
+        const double r = fabs(xdot[k]);
         if (r > lin->max_residual) {
             lin->max_residual = r;
-            lin->max_residual_state = chk[k];
+            lin->max_residual_state = k;
         }
     }
     lin->trimmed = lin->max_residual <= 1e-6;
 }
 
-int jp_reduced_indices(enum jp_reduced which, int xi[JP_NX], int ui[JP_NU], int *nu)
+int jp_reduced_indices(const struct jp_linear *lin, enum jp_reduced which, int *xi, int *ui,
+                       int *nu)
 {
-    static const int r9[] = {JP_U, JP_V, JP_W, JP_P, JP_Q, JP_R, JP_PHI, JP_THETA, JP_PE};
-    static const int lg[] = {JP_U, JP_W, JP_Q, JP_THETA, JP_PE};
+    static const int rigid[] = {JP_U, JP_V, JP_W, JP_P, JP_Q, JP_R, JP_PHI, JP_THETA};
+    static const int lg[] = {JP_U, JP_W, JP_Q, JP_THETA};
     static const int lt[] = {JP_V, JP_P, JP_R, JP_PHI};
-    static const int u4[] = {JP_XI, JP_ETA, JP_ZETA, JP_THR};
-    static const int ulg[] = {JP_ETA, JP_THR};
-    static const int ult[] = {JP_XI, JP_ZETA};
-    const int *s, *c;
-    int n;
+    const int ne = lin->n_engines > 0 ? lin->n_engines : 1;
+    const int *c = lin->ctl; /* roll, pitch, yaw, climb */
+    int n = 0;
     switch (which) {
-    case JP_RED_RIGID9: s = r9; n = 9; c = u4; *nu = 4; break;
-    case JP_RED_LONG: s = lg; n = 5; c = ulg; *nu = 2; break;
-    default: s = lt; n = 4; c = ult; *nu = 2; break;
+    case JP_RED_RIGID9:
+        for (int k = 0; k < 8; k++)
+            xi[n++] = rigid[k];
+        for (int e = 0; e < ne; e++)
+            xi[n++] = JP_PE + e;
+        ui[0] = c[0], ui[1] = c[1], ui[2] = c[2], ui[3] = c[3];
+        *nu = 4;
+        break;
+    case JP_RED_LONG:
+        for (int k = 0; k < 4; k++)
+            xi[n++] = lg[k];
+        for (int e = 0; e < ne; e++)
+            xi[n++] = JP_PE + e;
+        ui[0] = c[1], ui[1] = c[3];
+        *nu = 2;
+        break;
+    default:
+        for (int k = 0; k < 4; k++)
+            xi[n++] = lt[k];
+        ui[0] = c[0], ui[1] = c[2];
+        *nu = 2;
+        break;
     }
-    memcpy(xi, s, sizeof(int) * (size_t)n);
-    memcpy(ui, c, sizeof(int) * (size_t)*nu);
     return n;
 }
 
 int jp_reduce(const struct jp_linear *lin, enum jp_reduced which, double *Ar, double *Br, int *nu)
 {
-    int xi[JP_NX], ui[JP_NU];
-    const int n = jp_reduced_indices(which, xi, ui, nu);
+    int xi[JP_LIN_MAXN], ui[JP_MAX_NU];
+    const int n = jp_reduced_indices(lin, which, xi, ui, nu);
     for (int i = 0; i < n; i++) {
         for (int j = 0; j < n; j++)
             Ar[i * n + j] = lin->A[xi[i]][xi[j]];
@@ -495,11 +521,12 @@ int jp_reduce(const struct jp_linear *lin, enum jp_reduced which, double *Ar, do
 
 void jp_coupling(const struct jp_linear *lin, double *lat_to_long, double *long_to_lat)
 {
-    static const int lg[] = {JP_U, JP_W, JP_Q, JP_THETA, JP_PE};
-    static const int lt[] = {JP_V, JP_P, JP_R, JP_PHI};
+    int lg[JP_LIN_MAXN], lt[JP_LIN_MAXN], ui[JP_MAX_NU], nu;
+    const int nlg = jp_reduced_indices(lin, JP_RED_LONG, lg, ui, &nu);
+    const int nlt = jp_reduced_indices(lin, JP_RED_LAT, lt, ui, &nu);
     double a = 0.0, b = 0.0;
-    for (int i = 0; i < 5; i++)
-        for (int j = 0; j < 4; j++) {
+    for (int i = 0; i < nlg; i++)
+        for (int j = 0; j < nlt; j++) {
             a = fmax(a, fabs(lin->A[lg[i]][lt[j]]));
             b = fmax(b, fabs(lin->A[lt[j]][lg[i]]));
         }
@@ -538,9 +565,9 @@ static void match_roots(int n, const double *ar, const double *ai, int nb, const
 int jp_coupling_shift(const struct jp_linear *lin, double *shift, double *re_coupled,
                       double *im_coupled)
 {
-    int xi[JP_NX], ui[JP_NU], nu;
-    const int n = jp_reduced_indices(JP_RED_RIGID9, xi, ui, &nu);
-    double A[JP_NX * JP_NX], Ad[JP_NX * JP_NX];
+    int xi[JP_LIN_MAXN], ui[JP_MAX_NU], nu;
+    const int n = jp_reduced_indices(lin, JP_RED_RIGID9, xi, ui, &nu);
+    double A[JP_LIN_MAXN * JP_LIN_MAXN], Ad[JP_LIN_MAXN * JP_LIN_MAXN];
     jp_reduce(lin, JP_RED_RIGID9, A, NULL, &nu);
     for (int i = 0; i < n; i++)
         for (int j = 0; j < n; j++) {
@@ -548,13 +575,13 @@ int jp_coupling_shift(const struct jp_linear *lin, double *shift, double *re_cou
             const int lj = xi[j] == JP_V || xi[j] == JP_P || xi[j] == JP_R || xi[j] == JP_PHI;
             Ad[i * n + j] = li == lj ? A[i * n + j] : 0.0;
         }
-    double wr[JP_NX], wi[JP_NX], dr[JP_NX], di[JP_NX];
+    double wr[JP_LIN_MAXN], wi[JP_LIN_MAXN], dr[JP_LIN_MAXN], di[JP_LIN_MAXN];
     int info = jp_eig(n, A, wr, wi, NULL, NULL);
     if (!info)
         info = jp_eig(n, Ad, dr, di, NULL, NULL);
     if (info)
         return info;
-    int match[JP_NX];
+    int match[JP_LIN_MAXN];
     match_roots(n, wr, wi, n, dr, di, match);
     double worst = 0.0;
     int wk = 0;
@@ -577,13 +604,13 @@ int jp_reduced_crossing(const struct jp_linear *lin, enum jp_reduced which, doub
                         double *im_reduced, double *re_coupled, double *im_coupled)
 {
     int nu;
-    double A[JP_NX * JP_NX], Ar[JP_NX * JP_NX];
+    double A[JP_LIN_MAXN * JP_LIN_MAXN], Ar[JP_LIN_MAXN * JP_LIN_MAXN];
     const int n = jp_reduce(lin, JP_RED_RIGID9, A, NULL, &nu);
     const int nr = jp_reduce(lin, which, Ar, NULL, &nu);
-    double wr[JP_NX], wi[JP_NX], rr[JP_NX], ri[JP_NX];
+    double wr[JP_LIN_MAXN], wi[JP_LIN_MAXN], rr[JP_LIN_MAXN], ri[JP_LIN_MAXN];
     if (jp_eig(n, A, wr, wi, NULL, NULL) || jp_eig(nr, Ar, rr, ri, NULL, NULL))
         return -1;
-    int match[JP_NX];
+    int match[JP_LIN_MAXN];
     match_roots(nr, rr, ri, n, wr, wi, match);
     for (int i = 0; i < nr; i++) {
         const int j = match[i];

@@ -63,9 +63,14 @@ static void vec(int n, const double *V, const double *wi, int j, double complex 
     }
 }
 
-static int is_long(int s)
+static int is_engine(const struct jp_modes *ms, int s)
 {
-    return s == JP_U || s == JP_W || s == JP_Q || s == JP_THETA || s == JP_PE;
+    return s >= JP_PE && s < JP_PE + ms->n_engines;
+}
+
+static int is_long(const struct jp_modes *ms, int s)
+{
+    return s == JP_U || s == JP_W || s == JP_Q || s == JP_THETA || is_engine(ms, s);
 }
 
 static int is_lat(int s) { return s == JP_V || s == JP_P || s == JP_R || s == JP_PHI; }
@@ -88,7 +93,7 @@ static const char *base_name(const struct jp_modes *ms, const struct jp_mode *m)
     int pitchy = 0, rolly = 0;
     for (int k = 0; k < ms->n; k++) {
         const int s = ms->state[k];
-        if (is_long(s))
+        if (is_long(ms, s))
             plong += m->participation[k];
         if (is_lat(s))
             plat += m->participation[k];
@@ -118,8 +123,9 @@ static const char *base_name(const struct jp_modes *ms, const struct jp_mode *m)
             return "yaw";
         return NULL; /* e.g. a translational u-v oscillation: named by its states */
     }
+    if (is_engine(ms, top))
+        return "engine lag";
     switch (top) {
-    case JP_PE: return "engine lag";
     case JP_W: return "heave";
     case JP_U: return "speed";
     case JP_V: return "sideslip";
@@ -138,7 +144,7 @@ static void dominant_list(const struct jp_modes *ms, const struct jp_mode *m, ch
     out[0] = '\0';
     for (int k = 0; k < m->n_dominant && used < n; k++)
         used += (size_t)snprintf(out + used, n - used, "%s%s", k ? " " : "",
-                                 jp_state_name(ms->state[m->dominant[k]]));
+                                 ms->label[m->dominant[k]]);
 }
 
 void jp_mode_name(const struct jp_modes *ms, const struct jp_mode *m, char *out, size_t n)
@@ -193,7 +199,19 @@ static void unique_names(struct jp_modes *ms)
 int jp_modes_compute(int n, const double *A, const int *state, const double *size,
                      struct jp_modes *out)
 {
+    return jp_modes_compute_ex(n, A, state, NULL, 1, size, out);
+}
+
+int jp_modes_compute_ex(int n, const double *A, const int *state, const char *const *labels,
+                        int n_engines, const double *size, struct jp_modes *out)
+{
     memset(out, 0, sizeof *out);
+    if (n < 1 || n > JP_MODES_MAXN)
+        return -1;
+    out->n_engines = n_engines;
+    for (int k = 0; k < n; k++)
+        snprintf(out->label[k], sizeof out->label[k], "%s",
+                 labels ? labels[k] : jp_state_name(state[k]));
     double wr[JP_MODES_MAXN], wi[JP_MODES_MAXN], VR[JP_MODES_MAXN * JP_MODES_MAXN],
         VL[JP_MODES_MAXN * JP_MODES_MAXN];
     const int info = jp_eig(n, A, wr, wi, VR, VL);

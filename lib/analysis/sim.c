@@ -238,7 +238,7 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
     for (int k = JP_NX; k < n; k++)
         y[k] = c->u_trim[JP_XI + k - JP_NX];
     /* absolute error scales: the states' sizes */
-    double xs[JP_NX], us[JP_NU], scale[JP_SIM_MAXN];
+    double xs[JP_MAX_NX], us[JP_MAX_NU], scale[JP_SIM_MAXN];
     jp_linear_sizes(m, xs, us);
     xs[JP_PE] = fmax(xs[JP_PE], 1.0);
     for (int k = 0; k < n; k++)
@@ -389,7 +389,8 @@ int jp_linearise_closed_loop_ex(const struct jp_model *m, int mode, const double
         return JP_EPARAM;
     }
     const int n = jp_sim_nstates(m);
-    double hu_m[JP_NU], x[JP_SIM_MAXN], hx[JP_SIM_MAXN], hu[4];
+    _Static_assert(JP_SIM_MAXN <= JP_MAX_NX, "the closed loop's states fit the steps");
+    double hu_m[JP_MAX_NU], x[JP_SIM_MAXN], hx[JP_MAX_NX], hu[4];
     jp_linear_steps(m, hx, hu_m);
     memcpy(x, x0, sizeof(double) * JP_NX);
     for (int k = JP_NX; k < n; k++) {

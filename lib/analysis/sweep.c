@@ -81,7 +81,7 @@ void jp_trim_summary(const struct jp_sweep_trim *t, int n, double dmax, struct j
             continue;
         }
         p->n_trimmed++;
-        const double eta = r->u[JP_ETA], pd = -r->x[JP_THETA];
+        const double eta = r->value[JP_TV_ETA], pd = -r->x[JP_THETA]; /* the pitch control */
         if (!(fabs(eta) <= p->eta_max_abs)) {
             p->eta_max_abs = fabs(eta);
             p->eta_max_at = pd;
@@ -95,7 +95,7 @@ void jp_trim_summary(const struct jp_sweep_trim *t, int n, double dmax, struct j
         /* the first sign change, ignoring the zero of hover (|eta| < 1e-8 rad) */
         if (fabs(eta) > 1e-8) {
             if (prev >= 0 && isnan(p->eta_zero_cross)) {
-                const double e0 = t[prev].r.u[JP_ETA], p0 = -t[prev].r.x[JP_THETA];
+                const double e0 = t[prev].r.value[JP_TV_ETA], p0 = -t[prev].r.x[JP_THETA];
                 if ((e0 > 0.0) != (eta > 0.0))
                     p->eta_zero_cross = p0 + (pd - p0) * e0 / (e0 - eta);
             }
@@ -140,7 +140,9 @@ static void one_design(struct jp_model *m, const struct jp_sweep_spec *s, struct
         if (jp_trim_can_start(&t->r))
             last = &t->r;
     }
-    jp_trim_summary(p->trims, s->n_trim, jp_model_layout(m)->control[JP_ETA].hi, p);
+    int ctl[4] = {0, 1, 2, 3};
+    jp_model_axis_controls(m, ctl, NULL, 0);
+    jp_trim_summary(p->trims, s->n_trim, jp_model_layout(m)->control[ctl[JP_AXIS_PITCH]].hi, p);
     /* hover */
     struct jp_opspec h;
     jp_opspec_init(&h, m, JP_TRIM_LEVEL_PITCH);

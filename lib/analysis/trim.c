@@ -608,8 +608,12 @@ static void finish(struct problem *P, const double *z, struct jp_trim_result *R)
     R->saturated_var = v;
     R->saturated_side = side;
     const char *bound = side > 0 ? "upper" : "lower";
-    const double isdeg = (v == JP_TV_SPEED || v == JP_TV_THR) ? 1.0 : 1.0 / DEG;
-    const char *unit = v == JP_TV_SPEED ? " m/s" : (v == JP_TV_THR ? "" : " deg");
+    /* the bound in the file's units: m/s, deg for an angle, nothing for a fraction */
+    const int angle = v == JP_TV_THETA || v == JP_TV_PHI
+        || (v >= JP_TV_XI && v <= JP_TV_THR
+            && jp_model_layout(P->m)->control[P->ctl[v - JP_TV_XI]].is_angle);
+    const double isdeg = angle ? 1.0 / DEG : 1.0;
+    const char *unit = v == JP_TV_SPEED ? " m/s" : (angle ? " deg" : "");
     if (v == JP_TV_THR && side > 0) {
         R->status = JP_TRIM_INFEASIBLE;
         snprintf(R->reason, sizeof R->reason,

@@ -416,19 +416,18 @@ void jp_model_throttles(const struct jp_model *m, const double *u, double *thr)
 int jp_model_jetpack_shaped(const struct jp_model *m, char *msg, size_t msglen)
 {
     static const int axis[JP_NU] = {JP_AXIS_ROLL, JP_AXIS_PITCH, JP_AXIS_YAW, JP_AXIS_CLIMB};
-    static const char *const tail = "the analyses need it (other layouts: jp-eval only, so far)";
     const struct jp_layout *L = &m->L;
     char why[200] = "";
     if (L->n_ducts != 2 || L->n_engines != 1 || L->n_vanes != 2 * JP_NVANE
         || L->n_controls != JP_NU)
         snprintf(why, sizeof why, "not the jetpack's layout (2 ducts, 1 engine, 6 vanes, 4 "
-                 "controls): it has %d ducts, %d engines, %d vanes, %d controls; %s", L->n_ducts,
-                 L->n_engines, L->n_vanes, L->n_controls, tail);
+                 "controls): it has %d ducts, %d engines, %d vanes, %d controls", L->n_ducts,
+                 L->n_engines, L->n_vanes, L->n_controls);
     for (int c = 0; !why[0] && c < JP_NU; c++)
         if (L->control[c].axis != axis[c])
             snprintf(why, sizeof why, "not the jetpack's layout: control %d (%s) commands %s, "
-                     "not %s; %s", c + 1, L->control[c].name,
-                     jp_control_axis_name(L->control[c].axis), jp_control_axis_name(axis[c]), tail);
+                     "not %s", c + 1, L->control[c].name,
+                     jp_control_axis_name(L->control[c].axis), jp_control_axis_name(axis[c]));
     /* vane JP_VANE_INDEX(d, k) on duct d, driven by control k alone; the
      * engine by the throttle alone */
     for (int r = 0; !why[0] && r <= L->n_vanes; r++) {
@@ -438,10 +437,10 @@ int jp_model_jetpack_shaped(const struct jp_model *m, char *msg, size_t msglen)
             ok &= (L->mix[r][c] != 0.0) == (c == want);
         if (!ok)
             snprintf(why, sizeof why, "not the jetpack's layout: %s %s is not %s%s driven by %s "
-                     "alone; %s", r < L->n_vanes ? "vane" : "engine",
+                     "alone", r < L->n_vanes ? "vane" : "engine",
                      r < L->n_vanes ? L->vane[r].name : L->engine[0].name,
                      r < L->n_vanes ? "on duct " : "", r < L->n_vanes ? L->duct[r / JP_NVANE].name : "",
-                     L->control[want].name, tail);
+                     L->control[want].name);
     }
     if (msg && msglen)
         snprintf(msg, msglen, "%s", why);

@@ -13,6 +13,13 @@
  * - Bad layouts: no engine, a vane on a missing duct, a non-unit axis,
  *   duplicate names, zero ducts, an unused control: each refused with the
  *   key named.
+ * - p11 written as a file with [duct.NAME] sections and a mixer
+ *   (tests/aircraft/p11-explicit.ini): f bit for bit, instance names.
+ * - The trim of the quad (hover, 10 m/s, an engine too weak), and the
+ *   rotation invariance: an asymmetric quad rotated by 90 deg about z has
+ *   the same hover trim (controls, powers; the attitude rotated) and the
+ *   same hover eigenvalues to 1e-7 of the largest (the finite-difference
+ *   noise is about 1e-9; an unrotated duct moves a root by 2e-2).
  */
 #include <math.h>
 #include <string.h>
@@ -338,6 +345,131 @@ static void quad_trim(void)
     jp_model_free(m);
 }
 
+/* (x, y, z) -> (-y, x, z): a rotation by 90 deg about the body z axis,
+ * exact in floating point */
+static void rot90(double v[3])
+{
+    const double x = v[0];
+    v[0] = -v[1];
+    v[1] = x;
+}
+
+/* The hover trim (general, 6-DOF, at rest) and the eigenvalues of the
+ * linearisation there. */
+static int hover_roots(const struct jp_model *m, struct jp_trim_result *r, double *wr, double *wi)
+{
+    struct jp_opspec s;
+    jp_opspec_init(&s, m, JP_TRIM_GENERAL);
+    jp_opspec_set_value(&s, 0.0);
+    if (jp_trim(m, &s, NULL, r) != JP_TRIM_CONVERGED)
+        return -1;
+    static struct jp_linear L;
+    if (jp_linearise(m, r->x, r->u, JP_STENCIL_4, NULL, 0, &L) != JP_OK)
+        return -1;
+    /* the states that matter: all but psi, xg, yg (neutral by invariance) */
+    static const int keep[] = {JP_U, JP_V, JP_W, JP_P, JP_Q, JP_R, JP_PHI, JP_THETA, JP_ZG};
+    int idx[JP_MAX_NX], n = 0;
+    for (int k = 0; k < 9; k++)
+        idx[n++] = keep[k];
+    for (int e = JP_PE; e < jp_model_nx(m); e++)
+        idx[n++] = e;
+    double A[JP_MAX_NX * JP_MAX_NX];
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            A[i * n + j] = L.A[idx[i]][idx[j]];
+    if (jp_eig(n, A, wr, wi, NULL, NULL))
+        return -1;
+    /* sorted by real, then imaginary part */
+    for (int a = 0; a < n; a++)
+        for (int b = a + 1; b < n; b++)
+            if (wr[b] < wr[a] || (wr[b] == wr[a] && wi[b] < wi[a])) {
+                double t = wr[a];
+                wr[a] = wr[b];
+                wr[b] = t;
+                t = wi[a];
+                wi[a] = wi[b];
+                wi[b] = t;
+            }
+    return n;
+}
+
+/* studies/aircraft/quad.ini made asymmetric (one duct larger and lower, one
+ * further aft, one motor stronger, so
+ * that the hover trim needs every differential), then the whole aircraft
+ * rotated by 90 deg about the body z axis: positions, axes, inertia, body
+ * drag, gear; the roll and pitch differentials exchange their axes (the
+ * one that rolled the aircraft now pitches it).  The hover trim is the
+ * same physical state (every control and engine power the same, the
+ * attitude rotated), and the hover eigenvalues are the same. */
+static void rotation_invariance(void)
+{
+    struct jp_params p = check_params("quad");
+    struct jp_layout *L = &p.layout;
+    L->duct[0].rotor_diameter = 1.3;
+    L->duct[0].position[2] = -0.2;
+    L->duct[2].position[0] = -1.0;
+    L->engine[0].power_max = 45000; /* its torque unbalanced at one throttle */
+    p.ixx = 250;                    /* and the inertia and drag not square */
+    p.iyy = 350;
+    p.body_cda[0] = 0.6;
+    p.local_velocity = 1;           /* each duct in its own airspeed, omega x l */
+    struct jp_params q = p;
+    struct jp_layout *R = &q.layout;
+    for (int d = 0; d < R->n_ducts; d++) {
+        rot90(R->duct[d].position);
+        rot90(R->duct[d].axis);
+    }
+    for (int v = 0; v < R->n_vanes; v++) {
+        rot90(R->vane[v].offset);
+        rot90(R->vane[v].lift);
+    }
+    q.ixx = p.iyy;
+    q.iyy = p.ixx;
+    q.body_cda[0] = p.body_cda[1];
+    q.body_cda[1] = p.body_cda[0];
+    rot90(q.body_position);
+    for (int g = 0; g < q.n_gear; g++)
+        rot90(q.gear_point[g]);
+    for (int c = 0; c < R->n_controls; c++) {
+        if (R->control[c].axis == JP_AXIS_ROLL)
+            R->control[c].axis = JP_AXIS_PITCH;
+        else if (R->control[c].axis == JP_AXIS_PITCH)
+            R->control[c].axis = JP_AXIS_ROLL;
+    }
+    char err[512];
+    struct jp_model *a = jp_model_new(&p, err, sizeof err), *b = jp_model_new(&q, err, sizeof err);
+    CHECK(a && b, "rotated quad: %s", err);
+    if (!a || !b)
+        return;
+    struct jp_trim_result ra, rb;
+    double wra[JP_MAX_NX], wia[JP_MAX_NX], wrb[JP_MAX_NX], wib[JP_MAX_NX];
+    const int na = hover_roots(a, &ra, wra, wia), nb = hover_roots(b, &rb, wrb, wib);
+    CHECK(na > 0 && na == nb, "hover trims and roots: %d, %d (%s; %s)", na, nb, ra.reason, rb.reason);
+    if (na > 0 && na == nb) {
+        for (int c = 0; c < 4; c++)
+            CHECK_ABS(rb.u[c], ra.u[c], 1e-9, jp_model_control_name(a, c));
+        CHECK(fabs(ra.u[1]) > 1e-3 && fabs(ra.u[2]) > 1e-3 && fabs(ra.u[3]) > 1e-4,
+              "the asymmetric quad needs every differential (droll %g, dpitch %g, dyaw %g)",
+              ra.u[1], ra.u[2], ra.u[3]);
+        for (int e = JP_PE; e < jp_model_nx(a); e++)
+            CHECK_REL(rb.x[e], ra.x[e], 1e-9, jp_model_state_name(a, e));
+        /* the attitude rotated with the frame: a roll becomes a pitch */
+        CHECK_ABS(rb.x[JP_THETA], ra.x[JP_PHI], 1e-9, "rotated: theta is the original phi");
+        CHECK_ABS(rb.x[JP_PHI], -ra.x[JP_THETA], 1e-9, "rotated: phi is minus the original theta");
+        double big = 0.0;
+        for (int k = 0; k < na; k++)
+            big = fmax(big, hypot(wra[k], wia[k]));
+        int same = 1;
+        for (int k = 0; k < na; k++)
+            same &= hypot(wra[k] - wrb[k], wia[k] - wib[k]) <= 1e-7 * big;
+        CHECK(same, "rotated quad: the same hover eigenvalues (largest %g 1/s)", big);
+        for (int k = 0; k < na && !same; k++)
+            fprintf(stderr, "  %.12g%+.12gi  %.12g%+.12gi\n", wra[k], wia[k], wrb[k], wib[k]);
+    }
+    jp_model_free(a);
+    jp_model_free(b);
+}
+
 int main(void)
 {
     twin_explicit();
@@ -345,5 +477,6 @@ int main(void)
     quad_hover();
     bad_layouts();
     quad_trim();
+    rotation_invariance();
     return check_done("test_layout");
 }

@@ -24,7 +24,8 @@ static const char usage[] =
     "  --control U    the controls (the jetpack's: xi,eta,zeta [rad],thr [0..1];\n"
     "                 default all 0)\n"
     "  --list         print the aircraft's states and controls (name, unit, and for\n"
-    "                 a control the axis it commands and its range) and exit\n"
+    "                 a control the axis it commands and its range), its ducts,\n"
+    "                 engines and vanes (\"# N ducts\" and a line each), and exit\n"
     "  --hover [ALT]  the closed-form hover point at ALT m above ground (default 10):\n"
     "                 at rest, level, throttle for hover; its derivatives are ~0\n"
     "  --breakdown    also print the force and moment of every component\n"
@@ -166,7 +167,8 @@ static void add_ducts(struct table *t, double point, const struct jp_model *m,
     }
 }
 
-/* --list: the aircraft's states and controls */
+/* --list: the aircraft's states and controls, then its ducts, engines
+ * and vanes */
 static void list_vars(const struct jp_model *m, FILE *fp)
 {
     const struct jp_layout *L = jp_model_layout(m);
@@ -180,6 +182,23 @@ static void list_vars(const struct jp_model *m, FILE *fp)
         fprintf(fp, "control %-10s %-3s axis %-5s range %g..%g %s\n", C->name,
                 jp_model_control_unit(m, i), jp_control_axis_name(C->axis), C->lo * k, C->hi * k,
                 C->is_angle ? "deg" : "-");
+    }
+    fprintf(fp, "# %d ducts\n", L->n_ducts);
+    for (int d = 0; d < L->n_ducts; d++) {
+        const struct jp_duct_def *D = &L->duct[d];
+        fprintf(fp, "duct %-10s engine %s position %g,%g,%g m axis %g,%g,%g spin %g diameter %g m\n",
+                D->name, L->engine[D->engine].name, D->position[0], D->position[1],
+                D->position[2], D->axis[0], D->axis[1], D->axis[2], D->spin, D->rotor_diameter);
+    }
+    fprintf(fp, "# %d engines\n", L->n_engines);
+    for (int e = 0; e < L->n_engines; e++)
+        fprintf(fp, "engine %-10s power_max %g W time_constant %g s\n", L->engine[e].name,
+                L->engine[e].power_max, L->engine[e].time_constant);
+    fprintf(fp, "# %d vanes\n", L->n_vanes);
+    for (int v = 0; v < L->n_vanes; v++) {
+        const struct jp_vane_def *V = &L->vane[v];
+        fprintf(fp, "vane %-10s duct %s area %g m^2 lift %g,%g,%g\n", V->name,
+                L->duct[V->duct].name, V->area, V->lift[0], V->lift[1], V->lift[2]);
     }
 }
 

@@ -7,7 +7,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 build=${1:-build}
 out="$build/studies"
 mkdir -p "$out" "$here/gallery"
-for s in fig12 fig13 modes takeoff duct-height vane-area duct-height-vane-area identification hq; do
+for s in fig12 fig13 modes takeoff duct-height vane-area duct-height-vane-area identification hq layouts; do
     sh "$here/$s/run.sh" "$build" "$out/$s" > /dev/null
 done
 cp "$out/fig12/fig12-p11.png" "$out/fig12/fig12-p11-original.png" "$out/fig13/fig13.png" \
@@ -21,4 +21,5 @@ cp "$out/duct-height-vane-area/trim-curves.png" "$here/gallery/duct-height-vane-
 cp "$out/identification/identification.png" "$here/gallery/identification.png"
 cp "$out/identification/joint-flight.png" "$here/gallery/identification-joint-flight.png"
 cp "$out/hq/hq.png" "$here/gallery/hq.png"
+cp "$out/layouts/layouts.png" "$here/gallery/layouts.png"
 echo "Written: $here/gallery/*.png"

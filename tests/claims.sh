@@ -409,4 +409,54 @@ ed=$(awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) { if ($k == "start_eta_deg") s
 claim $I "the start's eta runs up to 2 deg" 2 0.1 "$ed"
 [ -s "$tmp/ident/joint-trims.png" ] && [ -s "$tmp/ident/joint-flight.png" ]
 truth $I "joint-trims.png\` and \`joint-flight.png\`, drawn by \`jp-fit --plot\`" $?
+# --- studies/layouts ----------------------------------------------------------
+Y=studies/layouts/README.md
+sh "$src/studies/layouts/run.sh" "$build" "$tmp/layouts" > /dev/null 2>&1 || bad "layouts study failed"
+cmp_v() { # layout, column of compare.csv: the value
+    awk -F, -v a="$1" -v c="$2" 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == c) i = k; next } $1 == a { print $i }' "$tmp/layouts/compare.csv"
+}
+for row in "p11|0.726|492|+0.608|coupled pitch-roll oscillation|12.76|eta 5.65 deg|+0.394|0.0005|coupled pitch-roll oscillation" \
+           "single-duct|0.586|220|+0.700|coupled pitch-roll oscillation|30.71|eta 15.06 deg|+0.0071|0.00005|pitch-roll gyroscopic oscillation" \
+           "tandem|0.578|330|+0.889|roll oscillation|12.51|dpitch -0.529|+0.590|0.0005|pitch oscillation" \
+           "quad|0.556|198|+0.777|roll oscillation|20.54|dpitch -0.611|+0.923|0.0005|pitch oscillation"; do
+    IFS='|' read -r a thr pw r0 m0 pd ctl r10 t10 m10 <<EOT
+$row
+EOT
+    phrase="| $a | $thr | $pw W/kg | $r0 1/s, $m0 | $pd deg | $ctl | $r10 1/s, $m10 |"
+    claim $Y "$phrase" "$thr" 0.0005 "$(cmp_v $a hover_throttle)"
+    claim $Y "$phrase" "$pw" 0.5 "$(cmp_v $a hover_power_W_per_kg)"
+    claim $Y "$phrase" "$r0" 0.0005 "$(cmp_v $a hover_max_re_1ps)"
+    claim $Y "$phrase" "$pd" 0.005 "$(cmp_v $a pitch_down_10mps_deg)"
+    cv=${ctl##* }; [ "$cv" = deg ] && { cv=${ctl% deg}; cv=${cv##* }; }
+    claim $Y "$phrase" "$cv" 0.005 "$(cmp_v $a pitch_control_10mps)"
+    claim $Y "$phrase" "$r10" "$t10" "$(cmp_v $a max_re_10mps_1ps)"
+    [ "$(cmp_v $a hover_max_re_mode | sed 's/ (.*//')" = "$m0" ] && [ "$(cmp_v $a max_re_10mps_mode | sed 's/ (.*//')" = "$m10" ]
+    truth $Y "$phrase" $?
+done
+ytrim() { # layout, airspeed, column of its trim: the value
+    awk -F, -v v="$2" -v c="$3" 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == c) i = k; next } $2 == v { print $i }' "$tmp/layouts/$1-trim.csv"
+}
+claim $Y "exactly a quarter of its weight, 1103.2 N" 1103.2 0.05 "$(ytrim quad 0 thrust_per_duct_N)"
+claim $Y "exactly a quarter of its weight, 1103.2 N" 1103.2 0.05 "$(awk 'BEGIN { printf "%.4f", 450 * 9.80665 / 4 }')"
+claim $Y "(1088.0 N and 6886.3 N" 1088.0 0.05 "$(ytrim p11 0 thrust_per_duct_N)"
+claim $Y "(1088.0 N and 6886.3 N" 6886.3 0.05 "$(ytrim tandem 0 thrust_per_duct_N)"
+claim $Y "against 1078.7 N and 6864.7 N)" 1078.7 0.05 "$(awk 'BEGIN { printf "%.4f", 220 * 9.80665 / 2 }')"
+claim $Y "against 1078.7 N and 6864.7 N)" 6864.7 0.05 "$(awk 'BEGIN { printf "%.4f", 1400 * 9.80665 / 2 }')"
+claim $Y "yaw vanes at 14.08 deg in hover" 14.08 0.005 "$(ytrim single-duct 0 zeta_deg)"
+nut=$(awk -F, 'NR > 1 && $1 == 0 && $3 ~ /gyroscopic/ { print $7 }' "$tmp/layouts/single-duct-modes.csv")
+claim $Y "a nutation at 36.0 rad/s" 36.0 0.05 "$nut"
+claim $Y "a nutation at 36.0 rad/s" 36.0 0.05 "$(awk 'BEGIN { print 0.01 * 900 / 0.25 }')"
+claim $Y "(+0.777 +- 1.534i 1/s)" 1.534 0.0005 "$(awk -F, 'NR > 1 && $1 == 0 && $3 == "roll oscillation" { print $7 }' "$tmp/layouts/quad-modes.csv")"
+r_roll=$(awk -F, 'NR > 1 && $1 == 0 && $3 == "roll oscillation" { print $6 "," $7 }' "$tmp/layouts/quad-modes.csv")
+r_pitch=$(awk -F, 'NR > 1 && $1 == 0 && $3 == "pitch oscillation" { print $6 "," $7 }' "$tmp/layouts/quad-modes.csv")
+awk -v a="$r_roll" -v b="$r_pitch" 'BEGIN { split(a, x, ","); split(b, y, ","); d = (x[1] - y[1])^2 + (x[2] - y[2])^2; exit !(a != "" && d < 1e-18) }'
+truth $Y "are the same pair" $?
+claim $Y "the rear-left motor would need 1.016 of full throttle" 1.016 0.0005 \
+    "$("$trim" --aircraft quad --speed 21 --climb 0 --format csv 2> /dev/null | sed -n 's/.*engine m_rl would need throttle \([0-9.]*\) .*/\1/p')"
+awk -F, 'NR > 1 { t = log(2) / $8; if (t < 0.75 || t >= 1.25) bad = 1 } END { exit bad }' "$tmp/layouts/compare.csv"
+truth $Y "(doubling in 0.8 to 1.2 s)" $?
+claim $Y "needs 492 W/kg" 492 0.5 "$(cmp_v p11 hover_power_W_per_kg)"
+claim $Y "carry 450 kg on 198 W/kg" 198 0.5 "$(cmp_v quad hover_power_W_per_kg)"
+claim $Y "-0.529 and -0.611 (more thrust" -0.529 0.0005 "$(cmp_v tandem pitch_control_10mps)"
+claim $Y "-0.529 and -0.611 (more thrust" -0.611 0.0005 "$(cmp_v quad pitch_control_10mps)"
 finish

@@ -58,5 +58,9 @@ st=0; "$eval_bin" --aircraft "$ac" -o "$tmp/x.csv" < "$tmp/short.csv" 2>/dev/nul
     && grep -q '^state Pe  *W$' "$tmp/list" \
     && grep -q '^control xi  *rad axis roll  range -30\.\.30 deg$' "$tmp/list" \
     && grep -q '^control thr  *-   axis climb range 0\.\.1 -$' "$tmp/list" \
+    && grep -q '^# 2 ducts$' "$tmp/list" && grep -q '^# 1 engines$' "$tmp/list" && grep -q '^# 6 vanes$' "$tmp/list" \
+    && grep -q '^duct rh  *engine engine position 0,0.55,0.25 m axis 0,0,1 spin 1 diameter 0.52 m$' "$tmp/list" \
+    && grep -q '^duct lh  *engine engine position 0,-0.55,0.25 m' "$tmp/list" \
+    && grep -q '^vane yaw_lh  *duct lh area 0.06 m^2 lift -1,0,0$' "$tmp/list" \
     && ok || bad "--list: $(cat "$tmp/list" "$tmp/err")"
 finish

@@ -9,7 +9,7 @@ command -v gnuplot > /dev/null || { bad "gnuplot is not installed (the quick sta
 png() { # a PNG of some size
     [ -s "$1" ] && [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = "211PNG" ] && [ "$(wc -c < "$1")" -gt 10000 ]
 }
-for s in fig12 fig13 modes takeoff duct-height vane-area duct-height-vane-area identification hq; do
+for s in fig12 fig13 modes takeoff duct-height vane-area duct-height-vane-area identification hq layouts; do
     sh "$src/studies/$s/run.sh" "$build" "$tmp/$s" > "$tmp/$s.out" 2> "$tmp/$s.err" && ok || bad "study $s failed: $(tail -n 3 "$tmp/$s.err")"
     grep -i "warning" "$tmp/$s.err" && bad "gnuplot warned while drawing $s" || ok
 done
@@ -17,7 +17,8 @@ for f in fig12/fig12-p11.png fig12/fig12-p11-original.png fig13/fig13.png modes/
          modes/derivatives.png takeoff/takeoff.png duct-height/trim-curves.png duct-height/summary.png \
          vane-area/p11/trim-curves.png vane-area/p11/summary.png vane-area/p11-original/summary.png \
          duct-height-vane-area/trim-curves.png duct-height-vane-area/summary.png duct-height-vane-area/margin-map.png \
-         identification/identification.png identification/joint-trims.png identification/joint-flight.png hq/hq.png; do
+         identification/identification.png identification/joint-trims.png identification/joint-flight.png hq/hq.png \
+         layouts/layouts.png; do
     png "$tmp/$f" && ok || bad "no image $f"
 done
 # jp-sim --plot: one panel per unit group

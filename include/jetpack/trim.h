@@ -20,8 +20,11 @@ extern "C" {
 enum jp_trim_kind {
     /* Level flight at a given pitch attitude (Figure 12's problem):
      * unknowns airspeed V, eta, thr; u = V cos theta, w = V sin theta, every
-     * other state zero, Pe = thr P_max; solves u_dot = w_dot = q_dot = 0 and
-     * checks that the lateral accelerations vanish. */
+     * other state zero, each engine's Pe = its throttle times its P_max;
+     * solves u_dot = w_dot = q_dot = 0 and checks that the lateral
+     * accelerations vanish.  For another layout eta and thr are the
+     * controls commanding pitch and climb, xi and zeta those commanding
+     * roll and yaw (jp_model_axis_controls). */
     JP_TRIM_LEVEL_PITCH,
     /* Level flight at a given airspeed: unknowns theta, eta, thr. */
     JP_TRIM_LEVEL_SPEED,

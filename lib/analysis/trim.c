@@ -588,6 +588,19 @@ static void finish(struct problem *P, const double *z, struct jp_trim_result *R)
             jp_vortex_ring(P->m, &b, R->warning, sizeof R->warning);
         return;
     }
+    /* a level trim of an aircraft that is not laterally symmetric: its
+     * three unknowns balance u, w, q, and the lateral residual is left */
+    if (P->s->kind != JP_TRIM_GENERAL && (wi == JP_V || wi == JP_P || wi == JP_R)
+        && fabs(R->xdot[JP_U]) <= TOL && fabs(R->xdot[JP_W]) <= TOL
+        && fabs(R->xdot[JP_Q]) <= TOL) {
+        R->status = JP_TRIM_NOT_CONVERGED;
+        snprintf(R->reason, sizeof R->reason,
+                 "not converged: the level trim balances u, w, q (pitch, %s, %s) and leaves "
+                 "%.3g in %s_dot: the aircraft is not laterally symmetric; trim it in 6 DOF "
+                 "(the general trim: --climb 0)", var_label(P, JP_TV_ETA),
+                 var_label(P, JP_TV_THR), worst, jp_model_state_name(P->m, wi));
+        return;
+    }
     if (P->bad && worst >= 1e5) {
         R->status = JP_TRIM_NOT_CONVERGED;
         snprintf(R->reason, sizeof R->reason,

@@ -255,22 +255,12 @@ int main(int argc, char **argv)
     char err[512];
     if (a.local_velocity && jp_param_set(m, "duct.local_velocity", 1.0, err, sizeof err))
         cli_die(c, "%s", err);
-    /* another layout than the jetpack's: the modes and matrices follow it;
-     * the closed loops, the handling qualities and the derivative table
-     * (the jetpack's rows and columns) do not yet */
+    /* another layout than the jetpack's: the modes, matrices and
+     * derivatives follow it; the closed loops and the handling qualities
+     * do not yet */
     char why[256];
-    const int jetpack = jp_model_jetpack_shaped(m, why, sizeof why);
-    if (!jetpack && (a.closed || a.hq))
+    if (!jp_model_jetpack_shaped(m, why, sizeof why) && (a.closed || a.hq))
         cli_die(c, "%s needs the jetpack's layout: %s", a.closed ? "--closed-loop" : "--hq", why);
-    if (!jetpack && a.print_given && a.print_derivs)
-        cli_die(c, "--print derivatives: the derivative table is the jetpack's (xi, eta, zeta, "
-                "one engine); %s", why);
-    if (!jetpack && a.print_derivs) {
-        a.print_derivs = 0;
-        fprintf(stderr, "%s: no derivative table for %s (it is the jetpack's: xi, eta, zeta, one "
-                "engine); the modes and, with -o, the matrices follow the layout\n", c->prog,
-                jp_model_params(m)->name);
-    }
 
     struct jp_opspec base;
     trimcli_spec(&a.t, m, 0, &base);
@@ -323,8 +313,10 @@ int main(int argc, char **argv)
         if (P[k].ok)
             mode_rows(tm, &a, m, &P[k], a.t.values[k]);
     /* the derivative table: rows derivatives, columns points */
-    int nd;
-    const struct jp_derivative *D = jp_derivatives(&nd);
+    static struct jp_derivative_table dtab; /* the aircraft's derivatives */
+    jp_derivative_table(m, &dtab);
+    const int nd = dtab.n;
+    const struct jp_derivative *D = dtab.d;
     const char **dcols = calloc((size_t)(n + 2), sizeof(char *));
     int *dtext = calloc((size_t)(n + 2), sizeof(int));
     char (*lab)[32] = calloc((size_t)n, sizeof *lab);
@@ -337,7 +329,7 @@ int main(int argc, char **argv)
      * loop at the same trim */
     struct jp_linear *open = a.closed ? calloc((size_t)n, sizeof *open) : NULL;
     for (int k = 0; k < n; k++)
-        if (P[k].ok && open && jetpack
+        if (P[k].ok && open
             && jp_linearise(m, P[k].trim.x, P[k].trim.u, a.stencil, NULL, 0, &open[k]) != JP_OK)
             cli_die(c, "speed %g: the open-loop linearisation failed: %s", a.t.values[k],
                     open[k].fail_reason);
@@ -354,7 +346,7 @@ int main(int argc, char **argv)
     struct table *td = table_new(nc, dcols, dtext);
     double *row = calloc((size_t)nc, sizeof(double));
     const char **txa = calloc((size_t)nc, sizeof(char *));
-    for (int d = 0; d < nd && jetpack; d++) {
+    for (int d = 0; d < nd; d++) {
         txa[0] = D[d].name;
         txa[1] = D[d].unit;
         int nonzero = 0;
@@ -382,8 +374,6 @@ int main(int argc, char **argv)
             table_print(tm, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
             if (out_commit(&o, &cc))
                 return 2;
-            if (!jetpack)
-                continue; /* no derivative table for this layout (said above) */
             snprintf(path, sizeof path, "%s/derivatives.%s", a.dir, ext[f]);
             table_print(td, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
             if (out_commit(&o, &cc))

@@ -470,6 +470,63 @@ static void rotation_invariance(void)
     jp_model_free(b);
 }
 
+/* The derivative table follows the layout: the twin form's is the
+ * jetpack's table; the quad's has one power column per engine and no
+ * control column (its controls drive throttles only), and at hover its
+ * Xu and Yv are the momentum drag of its four ducts, -4 mdot / m. */
+static void derivative_tables(void)
+{
+    struct jp_model *twin = check_model("p11");
+    static struct jp_derivative_table t;
+    jp_derivative_table(twin, &t);
+    int n;
+    const struct jp_derivative *J = jp_derivatives(&n);
+    int same = t.n == n;
+    for (int k = 0; same && k < n; k++)
+        same = !strcmp(t.d[k].name, J[k].name) && !strcmp(t.d[k].unit, J[k].unit)
+            && t.d[k].row == J[k].row && t.d[k].col == J[k].col
+            && t.d[k].is_control == J[k].is_control && t.d[k].group == J[k].group
+            && t.d[k].classic == J[k].classic;
+    CHECK(same, "the twin form's table is the jetpack's (%d, %d entries)", t.n, n);
+    jp_model_free(twin);
+
+    struct jp_model *m = check_model("quad");
+    jp_derivative_table(m, &t);
+    int pe = 0, ctl = 0, xu = -1, yv = -1;
+    for (int k = 0; k < t.n; k++) {
+        pe += !strcmp(t.d[k].name, "X_Pe_m_fr") || !strcmp(t.d[k].name, "N_Pe_m_rr");
+        ctl += t.d[k].is_control;
+        if (!strcmp(t.d[k].name, "Xu"))
+            xu = k;
+        if (!strcmp(t.d[k].name, "Yv"))
+            yv = k;
+    }
+    CHECK(t.n == 6 * (10 + 4) && pe == 2 && ctl == 0 && xu >= 0 && yv >= 0,
+          "quad: 84 derivatives, X_Pe_m_fr and N_Pe_m_rr, no control column (%d, %d, %d)", t.n,
+          pe, ctl);
+    struct jp_opspec s;
+    jp_opspec_init(&s, m, JP_TRIM_GENERAL);
+    jp_opspec_set_value(&s, 0.0);
+    struct jp_trim_result r;
+    static struct jp_linear L;
+    if (jp_trim(m, &s, NULL, &r) == JP_TRIM_CONVERGED
+        && jp_linearise(m, r.x, r.u, JP_STENCIL_4, NULL, 0, &L) == JP_OK && xu >= 0 && yv >= 0) {
+        struct jp_breakdown b;
+        double xd[JP_MAX_NX];
+        jp_f(m, r.x, r.u, xd, &b);
+        double mdot = 0.0;
+        for (int d = 0; d < b.n_ducts; d++)
+            mdot += b.duct[d].flow.mdot;
+        const double mass = jp_model_params(m)->mass;
+        double e;
+        CHECK_REL(jp_derivative_value(m, &L, &t.d[xu], &e), -mdot / mass, 1e-7, "quad hover Xu");
+        CHECK_REL(jp_derivative_value(m, &L, &t.d[yv], &e), -mdot / mass, 1e-7, "quad hover Yv");
+    } else {
+        CHECK(0, "quad hover: %s %s", r.reason, L.fail_reason);
+    }
+    jp_model_free(m);
+}
+
 int main(void)
 {
     twin_explicit();
@@ -478,5 +535,6 @@ int main(void)
     bad_layouts();
     quad_trim();
     rotation_invariance();
+    derivative_tables();
     return check_done("test_layout");
 }

@@ -37,8 +37,23 @@ struct jp_derivative {
                         * aircraft: always shown; the others where not zero */
 };
 
-/* The table of derivatives; *n gets its length. */
+/* The jetpack's table of derivatives (controls xi, eta, zeta; one
+ * engine); *n gets its length. */
 JP_API const struct jp_derivative *jp_derivatives(int *n);
+
+/* The table of an aircraft of any layout: X, Y, Z, L, M, N against u v w p
+ * q r phi theta psi zg, each engine's power (X_Pe, or X_Pe_NAME for
+ * several engines) and each control that drives a vane, by its name
+ * (M_eta, N_zeta; per rad for an angle control, per unit for a fraction);
+ * a control that drives only throttles acts through the engine lags and
+ * has no column.  For the twin form the same as jp_derivatives. */
+#define JP_DERIV_MAX (6 * (10 + JP_MAX_ENGINES + JP_MAX_CONTROLS))
+struct jp_derivative_table {
+    int n;
+    struct jp_derivative d[JP_DERIV_MAX];
+    char name[JP_DERIV_MAX][JP_NAME_LEN + 8];
+};
+JP_API void jp_derivative_table(const struct jp_model *m, struct jp_derivative_table *t);
 
 /* The value of d in a linearisation of the model m (the A or B entry
  * less jp_derivative_inertial); *err (if not NULL) gets its error bound,

@@ -17,59 +17,135 @@ enum { NROW = 6, NCOL = 14 };
 
 static const int rows[NROW] = {JP_U, JP_V, JP_W, JP_P, JP_Q, JP_R};
 static const char *const row_letter[NROW] = {"X", "Y", "Z", "L", "M", "N"};
-/* columns: states then the three vanes (the throttle acts only through the
- * engine lag: its force and moment derivatives are zero by construction) */
-static const int cols[NCOL] = {JP_U, JP_V, JP_W, JP_P, JP_Q, JP_R, JP_PHI, JP_THETA, JP_PSI,
-                               JP_ZG, JP_PE, JP_XI, JP_ETA, JP_ZETA};
-static const int col_is_control[NCOL] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1};
-static const char *const col_suffix[NCOL] = {"u", "v", "w", "p", "q", "r", "phi", "theta", "psi",
-                                             "_zg", "_Pe", "_xi", "_eta", "_zeta"};
-static const char *const unit_force[NCOL] = {
+/* the rigid-body columns f depends on (not xg, yg) */
+enum { NRIG = 10 };
+static const int rig_cols[NRIG] = {JP_U, JP_V, JP_W, JP_P, JP_Q, JP_R, JP_PHI, JP_THETA, JP_PSI,
+                                   JP_ZG};
+static const char *const rig_suffix[NRIG] = {"u", "v", "w", "p", "q", "r", "phi", "theta", "psi",
+                                             "_zg"};
+static const char *const rig_force[NRIG] = {
     "1/s", "1/s", "1/s", "m/(s rad)", "m/(s rad)", "m/(s rad)", "m/(s^2 rad)", "m/(s^2 rad)",
-    "m/(s^2 rad)", "1/s^2", "m/(s^2 W)", "m/(s^2 rad)", "m/(s^2 rad)", "m/(s^2 rad)"};
-static const char *const unit_moment[NCOL] = {
+    "m/(s^2 rad)", "1/s^2"};
+static const char *const rig_moment[NRIG] = {
     "rad/(m s)", "rad/(m s)", "rad/(m s)", "1/s", "1/s", "1/s", "1/s^2", "1/s^2", "1/s^2",
-    "rad/(m s^2)", "rad/(s^2 W)", "1/s^2", "1/s^2", "1/s^2"};
+    "rad/(m s^2)"};
 
-/* the derivatives the textbooks list for a symmetric aircraft, always shown */
+/* the derivatives the textbooks list for a symmetric aircraft, always
+ * shown (the controls' by axis: P pitch, R roll, Y yaw; E an engine) */
 static const char *const classic[] = {
-    "Xu", "Xw", "Xq", "Xtheta", "X_Pe", "Zu", "Zw", "Zq", "Ztheta", "Z_Pe", "Mu", "Mw", "Mq",
-    "M_Pe", "Yv", "Yp", "Yr", "Yphi", "Lv", "Lp", "Lr", "Nv", "Np", "Nr", "Xv", "Xp", "Xr",
-    "Zv", "Zp", "Zr", "Mv", "Mp", "Mr", "Yu", "Yw", "Yq", "Lu", "Lw", "Lq", "Nu", "Nw", "Nq",
-    "X_eta", "Z_eta", "M_eta", "Y_xi", "L_xi", "N_xi", "Y_zeta", "L_zeta", "N_zeta"};
+    "Xu", "Xw", "Xq", "Xtheta", "Zu", "Zw", "Zq", "Ztheta", "Mu", "Mw", "Mq",
+    "Yv", "Yp", "Yr", "Yphi", "Lv", "Lp", "Lr", "Nv", "Np", "Nr", "Xv", "Xp", "Xr",
+    "Zv", "Zp", "Zr", "Mv", "Mp", "Mr", "Yu", "Yw", "Yq", "Lu", "Lw", "Lq", "Nu", "Nw", "Nq"};
+static const char classic_engine[] = "XZM";            /* X_Pe, Z_Pe, M_Pe */
+static const char *const classic_control[3] = {"YLN", "XZM", "YLN"}; /* roll, pitch, yaw */
 
-static int is_long(int s) { return s == JP_U || s == JP_W || s == JP_Q || s == JP_THETA || s == JP_PE; }
+/* One column of the table: a state or a control, its name's suffix, its
+ * units, whether it is longitudinal, and (controls) its axis or -1. */
+struct column {
+    int col, is_control, is_long, axis, engine;
+    char suffix[JP_NAME_LEN + 4];
+    const char *uf, *um;
+};
 
-static struct jp_derivative table[NROW * NCOL];
-static char names[NROW * NCOL][16];
-static int n_table;
-
-static void build(void)
+static void fill(const struct column *c, int nc, struct jp_derivative_table *t)
 {
     int n = 0;
     for (int r = 0; r < NROW; r++)
-        for (int c = 0; c < NCOL; c++) {
-            struct jp_derivative *d = &table[n];
-            snprintf(names[n], sizeof names[n], "%s%s", row_letter[r], col_suffix[c]);
-            d->name = names[n];
+        for (int k = 0; k < nc; k++) {
+            struct jp_derivative *d = &t->d[n];
+            snprintf(t->name[n], sizeof t->name[n], "%s%s", row_letter[r], c[k].suffix);
+            d->name = t->name[n];
             d->row = rows[r];
-            d->col = cols[c];
-            d->is_control = col_is_control[c];
-            d->unit = r < 3 ? unit_force[c] : unit_moment[c];
+            d->col = c[k].col;
+            d->is_control = c[k].is_control;
+            d->unit = r < 3 ? c[k].uf : c[k].um;
+            const int row_long = rows[r] == JP_U || rows[r] == JP_W || rows[r] == JP_Q;
             if (d->is_control)
                 d->group = JP_DG_CONTROL;
-            else if (is_long(d->row) && is_long(d->col))
+            else if (row_long && c[k].is_long)
                 d->group = JP_DG_LONG;
-            else if (!is_long(d->row) && !is_long(d->col) && d->col != JP_ZG)
+            else if (!row_long && !c[k].is_long && d->col != JP_ZG)
                 d->group = JP_DG_LAT;
             else
                 d->group = JP_DG_CROSS;
             d->classic = 0;
-            for (size_t k = 0; k < sizeof classic / sizeof classic[0]; k++)
-                d->classic |= !strcmp(d->name, classic[k]);
+            for (size_t q = 0; q < sizeof classic / sizeof classic[0]; q++)
+                d->classic |= !strcmp(d->name, classic[q]);
+            if (c[k].engine)
+                d->classic |= strchr(classic_engine, row_letter[r][0]) != NULL;
+            if (c[k].is_control && c[k].axis >= JP_AXIS_ROLL && c[k].axis <= JP_AXIS_YAW)
+                d->classic |= strchr(classic_control[c[k].axis], row_letter[r][0]) != NULL;
             n++;
         }
-    n_table = n;
+    t->n = n;
+}
+
+/* The columns of an aircraft: the rigid-body states, each engine's power
+ * (_Pe, or _Pe_NAME for several), each control that drives a vane (a
+ * control that drives only throttles acts through the engine lag: its
+ * force and moment derivatives are zero by construction). */
+static int columns_of(const struct jp_layout *L, struct column *c)
+{
+    int n = 0;
+    for (int k = 0; k < NRIG; k++) {
+        c[n] = (struct column){rig_cols[k], 0, 0, -1, 0, "", rig_force[k], rig_moment[k]};
+        snprintf(c[n].suffix, sizeof c[n].suffix, "%s", rig_suffix[k]);
+        c[n].is_long = rig_cols[k] == JP_U || rig_cols[k] == JP_W || rig_cols[k] == JP_Q
+            || rig_cols[k] == JP_THETA;
+        n++;
+    }
+    for (int e = 0; e < L->n_engines; e++) {
+        c[n] = (struct column){JP_PE + e, 0, 1, -1, 1, "", "m/(s^2 W)", "rad/(s^2 W)"};
+        if (L->n_engines == 1)
+            snprintf(c[n].suffix, sizeof c[n].suffix, "_Pe");
+        else
+            snprintf(c[n].suffix, sizeof c[n].suffix, "_Pe_%s", L->engine[e].name);
+        n++;
+    }
+    for (int k = 0; k < L->n_controls; k++) {
+        int vane = 0;
+        for (int v = 0; v < L->n_vanes; v++)
+            vane |= L->mix[v][k] != 0.0;
+        if (!vane)
+            continue;
+        const int ang = L->control[k].is_angle;
+        c[n] = (struct column){k, 1, 0, L->control[k].axis, 0, "", ang ? "m/(s^2 rad)" : "m/s^2",
+                               ang ? "1/s^2" : "rad/s^2"};
+        snprintf(c[n].suffix, sizeof c[n].suffix, "_%s", L->control[k].name);
+        n++;
+    }
+    return n;
+}
+
+void jp_derivative_table(const struct jp_model *m, struct jp_derivative_table *t)
+{
+    struct column c[NRIG + JP_MAX_ENGINES + JP_MAX_CONTROLS];
+    fill(c, columns_of(jp_model_layout(m), c), t);
+}
+
+/* the jetpack's table (xi, eta, zeta; one engine), for callers without a
+ * model: the same as jp_derivative_table of the twin form */
+static struct jp_derivative_table jet;
+
+static void build(void)
+{
+    struct column c[NCOL];
+    int n = 0;
+    for (int k = 0; k < NRIG; k++) {
+        c[n] = (struct column){rig_cols[k], 0, 0, -1, 0, "", rig_force[k], rig_moment[k]};
+        snprintf(c[n].suffix, sizeof c[n].suffix, "%s", rig_suffix[k]);
+        c[n].is_long = rig_cols[k] == JP_U || rig_cols[k] == JP_W || rig_cols[k] == JP_Q
+            || rig_cols[k] == JP_THETA;
+        n++;
+    }
+    c[n++] = (struct column){JP_PE, 0, 1, -1, 1, "_Pe", "m/(s^2 W)", "rad/(s^2 W)"};
+    static const char *const vn[3] = {"_xi", "_eta", "_zeta"};
+    for (int k = 0; k < 3; k++) {
+        c[n] = (struct column){JP_XI + k, 1, 0, JP_AXIS_ROLL + k, 0, "", "m/(s^2 rad)", "1/s^2"};
+        snprintf(c[n].suffix, sizeof c[n].suffix, "%s", vn[k]);
+        n++;
+    }
+    fill(c, n, &jet);
 }
 
 static pthread_once_t once = PTHREAD_ONCE_INIT;
@@ -77,8 +153,8 @@ static pthread_once_t once = PTHREAD_ONCE_INIT;
 const struct jp_derivative *jp_derivatives(int *n)
 {
     pthread_once(&once, build); /* built on first use, once for all threads */
-    *n = n_table;
-    return table;
+    *n = jet.n;
+    return jet.d;
 }
 
 double jp_derivative_inertial(const struct jp_model *m, const double x[JP_NX], int row, int col)

@@ -77,6 +77,8 @@ struct app {
     int hq; /* 0 or the controller of --hq */
     const char *dir;
     const struct jp_model *model; /* the base aircraft, for names in the plots */
+    char pitch[JP_NAME_LEN];      /* the control commanding pitch: "eta" for the jetpack */
+    int pitch_angle;              /* 1: an angle (columns in deg), 0: a fraction */
 };
 
 static char *unit_suffix(const char *name)
@@ -178,11 +180,19 @@ static int summary_columns(const struct app *a, char **names, int *is_text)
     COL("status", 1);
     COL("n_trimmed", 0);
     COL("hover_throttle", 0);
-    COL("eta_max_abs_deg", 0);
-    COL("eta_max_at_pitch_down_deg", 0);
-    COL("eta_zero_cross_pitch_down_deg", 0);
+    /* the pitch control's columns by its name (eta_... for the jetpack),
+     * in deg for an angle */
+    char cb[JP_NAME_LEN + 48];
+    const char *du = a->pitch_angle ? "_deg" : "";
+    snprintf(cb, sizeof cb, "%s_max_abs%s", a->pitch, du);
+    COL(cb, 0);
+    snprintf(cb, sizeof cb, "%s_max_at_pitch_down_deg", a->pitch);
+    COL(cb, 0);
+    snprintf(cb, sizeof cb, "%s_zero_cross_pitch_down_deg", a->pitch);
+    COL(cb, 0);
     COL("max_trimmable_pitch_down_deg", 0);
-    COL("control_margin_deg", 0);
+    snprintf(cb, sizeof cb, "control_margin%s", du);
+    COL(cb, 0);
     COL("airspeed_at_max_trimmable_mps", 0);
     char buf[96];
     for (int k = 0; k < a->n_modes_at; k++) {
@@ -217,14 +227,15 @@ static void summary_row(const struct app *a, const struct jp_sweep_point *p, dou
     tx[n++] = p->valid ? "ok" : "invalid";
     v[n++] = p->n_trimmed;
     v[n++] = p->hover_throttle;
-    v[n++] = p->eta_max_abs / DEG;
+    const double cs = a->pitch_angle ? DEG : 1.0; /* the pitch control in the file's units */
+    v[n++] = p->eta_max_abs / cs;
     /* the attitudes of trim-set points as given (exact), when by attitude */
     v[n++] = a->t.have_pitch && p->eta_max_index >= 0 ? a->t.values[p->eta_max_index]
                                                       : p->eta_max_at / DEG;
     v[n++] = p->eta_zero_cross / DEG;
     v[n++] = a->t.have_pitch && p->max_trimmable_index >= 0 ? a->t.values[p->max_trimmable_index]
                                                             : p->max_trimmable / DEG;
-    v[n++] = p->margin / DEG;
+    v[n++] = p->margin / cs;
     v[n++] = p->airspeed_at_max;
     for (int k = 0; k < a->n_modes_at; k++) {
         v[n++] = p->max_real[k];
@@ -299,7 +310,7 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
             const struct jp_trim_result *r = &pts[i].trims[k].r;
             if (r->status != JP_TRIM_CONVERGED)
                 continue;
-            fprintf(fp, "%.10g %.10g %.10g %.10g", -r->x[JP_THETA] / DEG, r->u[JP_ETA] / DEG,
+            fprintf(fp, "%.10g %.10g %.10g %.10g", -r->x[JP_THETA] / DEG, r->value[JP_TV_ETA] / DEG,
                     pts[i].trims[k].e.airspeed, pts[i].value[0]);
             if (a->n_axes == 2)
                 fprintf(fp, " %.10g", pts[i].value[1]);
@@ -528,9 +539,13 @@ int main(int argc, char **argv)
     struct jp_model *m = cli_model(c);
     a.model = m;
     char why[256];
-    if (!jp_model_jetpack_shaped(m, why, sizeof why))
-        cli_die(c, "the sweep's summary (eta, its margin, the plots) is the jetpack's: %s; "
-                "jp-trim and jp-lin take this layout, with --set for a design point", why);
+    int ctl[4];
+    if (!jp_model_axis_controls(m, ctl, why, sizeof why))
+        cli_die(c, "cannot sweep this aircraft: %s", why);
+    snprintf(a.pitch, sizeof a.pitch, "%s", jp_model_control_name(m, ctl[JP_AXIS_PITCH]));
+    a.pitch_angle = jp_model_layout(m)->control[ctl[JP_AXIS_PITCH]].is_angle;
+    if (!jp_model_jetpack_shaped(m, why, sizeof why) && (a.hq || a.plot))
+        cli_die(c, "%s needs the jetpack's layout so far: %s", a.hq ? "--hq" : "--plot", why);
     trimcli_apply(&a.t, c, m);
 
     struct jp_sweep_spec s;

@@ -47,4 +47,17 @@ st=0; "$apps/jp-trim" --aircraft "$ex" --set "mixer.roll_rh=xi + 0.1 * zeta" --f
 st=0; "$apps/jp-sim" --aircraft "$ex" --set "mixer.roll_rh=xi + 0.1 * zeta" --duration 1 > "$tmp/out" 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && grep -q "cannot simulate: not the jetpack's layout: vane roll_rh is not on duct rh driven by xi alone" "$tmp/err" \
     && ok || bad "another shape simulated: exit $st $(cat "$tmp/out" "$tmp/err")"
+# a sweep of another layout: the quad, one duct's height, 6-DOF trims; the
+# pitch control's columns by its name (a fraction: no _deg), and at the
+# file's own height the largest |dpitch| and the hover throttle are
+# jp-trim's
+st=0; "$apps/jp-sweep" --aircraft quad --param duct.fr.position.z=-0.1,0.1 --speed 0:20:5 --climb 0 --format csv > "$tmp/qs" 2> "$tmp/err" || st=$?
+[ "$st" -eq 0 ] && head -n 1 "$tmp/qs" | grep -q '^design,duct.fr.position.z_m,status,n_trimmed,hover_throttle,dpitch_max_abs,dpitch_max_at_pitch_down_deg,dpitch_zero_cross_pitch_down_deg,max_trimmable_pitch_down_deg,control_margin,airspeed_at_max_trimmable_mps,reason$' \
+    && ok || bad "quad sweep: exit $st $(head -n 1 "$tmp/qs") $(cat "$tmp/err")"
+"$apps/jp-trim" --aircraft quad --speed 0:20:5 --climb 0 --format csv > "$tmp/qt" 2>/dev/null
+want=$(awk -F, 'NR > 1 && $10 == "converged" { a = $3 < 0 ? -$3 : $3; if (a > m) m = a } NR == 2 { h = $4 } END { printf "%.12g %.12g", m, h }' "$tmp/qt")
+got=$(awk -F, 'NR == 2 { printf "%.12g %.12g", $6, $5 }' "$tmp/qs")
+[ -n "$want" ] && [ "$want" = "$got" ] && ok || bad "quad sweep at the file's height: '$got', jp-trim gives '$want'"
+st=0; "$apps/jp-sweep" --aircraft quad --param duct.fr.position.z=-0.1 --climb 0 --plot -o "$tmp/qd" > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q -- "--plot needs the jetpack's layout so far" "$tmp/err" && ok || bad "quad --plot: exit $st $(cat "$tmp/err")"
 finish

@@ -59,7 +59,8 @@ struct jp_sweep_point {
     char reason[256];
     /* trim summary (NaN where it does not exist) */
     int n_trimmed;
-    double hover_throttle;        /* from a level trim at theta = 0 */
+    double hover_throttle;        /* the climb control of a level trim at theta = 0 (a
+                                   * 6-DOF trim at rest if the sweep's trims are 6-DOF) */
     double eta_max_abs;           /* rad, largest |eta| over the trimmed points */
     double eta_max_at;            /* rad, pitch-down attitude where it occurs */
     double eta_zero_cross;        /* rad, first pitch-down attitude where eta changes sign */

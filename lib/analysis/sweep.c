@@ -143,16 +143,29 @@ static void one_design(struct jp_model *m, const struct jp_sweep_spec *s, struct
     int ctl[4] = {0, 1, 2, 3};
     jp_model_axis_controls(m, ctl, NULL, 0);
     jp_trim_summary(p->trims, s->n_trim, jp_model_layout(m)->control[ctl[JP_AXIS_PITCH]].hi, p);
-    /* hover */
+    /* hover, and below the stability at the chosen speeds: level trims,
+     * or 6-DOF ones (with the sweep's climb, wind and turn) when the
+     * sweep's trims are (an aircraft that is not laterally symmetric) */
+    const int general = s->trim.kind == JP_TRIM_GENERAL;
     struct jp_opspec h;
-    jp_opspec_init(&h, m, JP_TRIM_LEVEL_PITCH);
+    if (general) {
+        h = s->trim;
+        h.fix_pitch = 0;
+        h.speed = 0.0;
+    } else {
+        jp_opspec_init(&h, m, JP_TRIM_LEVEL_PITCH);
+    }
     struct jp_trim_result hr;
     jp_trim(m, &h, NULL, &hr);
-    p->hover_throttle = hr.status == JP_TRIM_CONVERGED ? hr.u[JP_THR] : NAN;
-    /* stability at the chosen speeds */
+    p->hover_throttle = hr.status == JP_TRIM_CONVERGED ? hr.value[JP_TV_THR] : NAN;
     if (s->n_modes_at > 0) {
         struct jp_opspec ls;
-        jp_opspec_init(&ls, m, JP_TRIM_LEVEL_SPEED);
+        if (general) {
+            ls = s->trim;
+            ls.fix_pitch = 0;
+        } else {
+            jp_opspec_init(&ls, m, JP_TRIM_LEVEL_SPEED);
+        }
         struct jp_envelope_point *E = malloc(sizeof *E * (size_t)s->n_modes_at);
         if (!E) {
             p->valid = 0;

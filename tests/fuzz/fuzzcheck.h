@@ -12,12 +12,12 @@
 
 static inline void fuzz_check_f(const struct jp_model *m, const double *x, const double *u)
 {
-    double xd[JP_NX];
+    double xd[JP_MAX_NX];
     if (jp_f(m, x, u, xd, NULL) != JP_OK)
         return;
-    for (int i = 0; i < JP_NX; i++)
+    for (int i = 0; i < jp_model_nx(m); i++)
         if (!isfinite(xd[i])) {
-            fprintf(stderr, "f returned OK with %s_dot = %g\n", jp_state_name(i), xd[i]);
+            fprintf(stderr, "f returned OK with %s_dot = %g\n", jp_model_state_name(m, i), xd[i]);
             abort();
         }
 }
@@ -27,12 +27,13 @@ static inline void fuzz_check_model(const struct jp_params *p)
     struct jp_model *m = jp_model_new(p, NULL, 0);
     if (!m)
         return;
-    double x[JP_NX], u[JP_NU];
+    /* an aircraft of any layout: its own state and control counts */
+    double x[JP_MAX_NX], u[JP_MAX_NU] = {0};
     jp_hover_point(m, 10.0, x, u);
     fuzz_check_f(m, x, u);
     x[JP_U] = 10.0;
     x[JP_THETA] = -0.2;
-    u[JP_ETA] = 0.1;
+    u[jp_model_nu(m) > 1 ? 1 : 0] += 0.1;
     fuzz_check_f(m, x, u);
     jp_model_free(m);
 }

@@ -14,6 +14,9 @@ command -v octave > /dev/null || { bad "octave is not installed (./quickstart in
 "$lin" --speed 10 --scale -o "$tmp/lin" --print modes > /dev/null 2>&1 && ok || bad "jp-lin -o"
 awk -F, 'NR > 1 { print $6 "," $7 "," $8 "," $9 }' "$tmp/lin/modes.csv" > "$tmp/modes.txt"
 "$lin" --speed 10 --closed-loop attitude --scale -o "$tmp/cl" --print modes > /dev/null 2>&1 && ok || bad "jp-lin --closed-loop -o"
+# an aircraft of another layout: the quad, 16 states, its own controls
+"$lin" --aircraft quad --speed 0 --climb 0 -o "$tmp/quad" --print modes > /dev/null 2>&1 && ok || bad "jp-lin --aircraft quad -o"
+awk -F, 'NR > 1 { print $6 "," $7 "," $8 "," $9 }' "$tmp/quad/modes.csv" > "$tmp/quad_modes.txt"
 "$trim" --aircraft p11-original --keep-going --format csv -o "$tmp/trim.csv" 2> /dev/null && ok || bad "jp-trim"
 "$sweep" --param vane.pitch.area=0.03,0.06,0.09 --pitch 0:30:10 -o "$tmp/sweep" > /dev/null 2>&1 && ok || bad "jp-sweep"
 "$sim" --duration 1 -o "$tmp/sim.csv" > /dev/null 2>&1 && ok || bad "jp-sim"

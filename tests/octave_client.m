@@ -45,6 +45,33 @@ cl = eig(A(rigid, rigid) - B(rigid, rigid_inputs) * K);
 run(fullfile(d, 'cl', 'V10.m'));
 [npass, nfail] = check(npass, nfail, numel(xtrim) == size(A, 1) && numel(states) == size(A, 1), 'closed loop xtrim');
 [npass, nfail] = check(npass, nfail, all(real(eig(sys_rigid)) < 0), 'the attitude loop is stable at 10 m/s');
+% the quad (tests/octave.sh): 16 states with an engine power each, its
+% own four controls, the rigid body of 8 states and 4 engines; damp
+% agrees with jp-lin's modes there too
+run(fullfile(d, 'quad', 'V0.m'));
+[npass, nfail] = check(npass, nfail, all(size(A) == [16 16]) && all(size(B) == [16 4]) && numel(states) == 16, 'quad: A 16 x 16, B 16 x 4');
+[npass, nfail] = check(npass, nfail, strcmp(states{13}, 'Pe_m_fr [W]') && strcmp(states{16}, 'Pe_m_rr [W]'), 'quad: engine states by name');
+[npass, nfail] = check(npass, nfail, isequal(inputs, {'thr [-]', 'droll [-]', 'dpitch [-]', 'dyaw [-]'}), 'quad: controls by name');
+[npass, nfail] = check(npass, nfail, numel(rigid) == 12 && isequal(rigid_inputs, [2 3 4 1]), 'quad: rigid body and its inputs by axis (roll, pitch, yaw, climb)');
+ref = dlmread(fullfile(d, 'quad_modes.txt'));
+[Wn, zeta, P] = damp(sys_rigid);
+for k = 1:rows(ref)
+  lam = ref(k, 1) + 1i * ref(k, 2);
+  [dist, j] = min(abs(P - lam));
+  if ref(k, 1) == 0 && ref(k, 2) == 0
+    [npass, nfail] = check(npass, nfail, abs(P(j)) < 1e-7, sprintf('quad: neutral root %g', abs(P(j))));
+  else
+    [npass, nfail] = check(npass, nfail, dist <= 1e-10 * max(1, abs(lam)), sprintf('quad: root %g%+gi: nearest %g%+gi', real(lam), imag(lam), real(P(j)), imag(P(j))));
+  end
+end
+% controllable (the Hautus test, one root at a time: the Kalman matrix of
+% this system spans 20 decades, from the 0.05 s motor lags to the slow
+% rigid roots, and its numerical rank means nothing)
+Ar = A(rigid, rigid); Br = B(rigid, rigid_inputs); ev = eig(Ar); pbh = 12;
+for k = 1:numel(ev)
+  pbh = min(pbh, rank([Ar - ev(k) * eye(12), Br]));
+end
+[npass, nfail] = check(npass, nfail, pbh == 12, sprintf('quad: Hautus rank %d of 12', pbh));
 % CSV: a header row, then numbers; blanks are NaN (text columns read as 0)
 T = dlmread(fullfile(d, 'trim.csv'), ',', 1, 0);
 [npass, nfail] = check(npass, nfail, rows(T) == 31 && T(1, 1) == 0 && T(31, 1) == 30, 'trim CSV rows');

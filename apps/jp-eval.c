@@ -27,7 +27,9 @@ static const char usage[] =
     "                 a control the axis it commands and its range), its ducts,\n"
     "                 engines and vanes (\"# N ducts\" and a line each), and exit\n"
     "  --hover [ALT]  the closed-form hover point at ALT m above ground (default 10):\n"
-    "                 at rest, level, throttle for hover; its derivatives are ~0\n"
+    "                 at rest, level, throttle for hover, vanes at zero; its\n"
+    "                 derivatives are ~0 for an aircraft symmetric about the CG\n"
+    "                 (a warning names the acceleration left otherwise)\n"
     "  --breakdown    also print the force and moment of every component\n"
     "                 (body axes, N and N m about the CG); they sum to 'total'.\n"
     "                 With --format csv or json one long table: point, part\n"
@@ -308,6 +310,20 @@ int main(int argc, char **argv)
         }
         row[0] = 1;
         table_row(tx, row, NULL);
+        /* the closed form balances the jetpack and layouts symmetric about
+         * the CG; another (a rotor torque, a duct off centre) is left with
+         * an acceleration, which is said, not hidden */
+        if (hover) {
+            int wi = JP_U;
+            for (int i = JP_U; i <= JP_R; i++)
+                if (fabs(row[1 + i]) > fabs(row[1 + wi]))
+                    wi = i;
+            if (fabs(row[1 + wi]) > 1e-6)
+                fprintf(stderr, "%s: warning: the closed-form hover point does not balance this "
+                        "aircraft (%s_dot = %.3g: its layout is not symmetric about the CG); "
+                        "jp-trim --speed 0 --climb 0 trims it\n", c.prog,
+                        jp_model_state_name(m, wi), row[1 + wi]);
+        }
         if (breakdown) {
             add_breakdown(tb, 1, m, &b);
             add_ducts(td, 1, m, &b);

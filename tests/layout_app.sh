@@ -60,4 +60,10 @@ got=$(awk -F, 'NR == 2 { printf "%.12g %.12g", $6, $5 }' "$tmp/qs")
 [ -n "$want" ] && [ "$want" = "$got" ] && ok || bad "quad sweep at the file's height: '$got', jp-trim gives '$want'"
 st=0; "$apps/jp-sweep" --aircraft quad --param duct.fr.position.z=-0.1 --climb 0 --plot -o "$tmp/qd" > /dev/null 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && grep -q -- "--plot needs the jetpack's layout so far" "$tmp/err" && ok || bad "quad --plot: exit $st $(cat "$tmp/err")"
+# jp-eval --hover: the closed form balances the quad (symmetric), not the
+# single duct (its rotor torque), and says so for that one
+"$apps/jp-eval" --aircraft quad --hover > /dev/null 2> "$tmp/err" && [ ! -s "$tmp/err" ] && ok || bad "quad --hover: $(cat "$tmp/err")"
+"$apps/jp-eval" --aircraft single-duct --hover > /dev/null 2> "$tmp/err" \
+    && grep -q "warning: the closed-form hover point does not balance this aircraft (r_dot = -15.6" "$tmp/err" \
+    && ok || bad "single-duct --hover: $(cat "$tmp/err")"
 finish

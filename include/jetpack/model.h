@@ -299,8 +299,12 @@ JP_API double jp_cp_height(double mdot, double rho, double V0, double Vn, double
 
 /* A hover state and controls at rest, level, at altitude alt (m above the
  * ground), with the throttle from the closed-form hover thrust (vane drag at
- * zero deflection included).  Returns JP_OK, or JP_EPARAM if the engine
- * cannot hover the aircraft (thr > 1 is still written). */
+ * zero deflection included; for an explicit layout the weight shared
+ * equally by the ducts, the vanes at zero).  It balances the jetpack and
+ * layouts symmetric about the CG; another (a rotor's torque, a duct off
+ * centre) keeps an acceleration there: a starting point, not a trim
+ * (jp_trim).  Returns JP_OK, or JP_EPARAM if the engine cannot hover the
+ * aircraft (thr > 1 is still written). */
 JP_API int jp_hover_point(const struct jp_model *m, double alt, double x[JP_NX],
                           double u[JP_NU]);
 

@@ -75,7 +75,11 @@ check "--set a mixer row with an unknown control" "$st" "$tmp" "--set 1: [mixer]
 st=0; "$eval_bin" --aircraft "$ex" --set duct.rh.engine=foo --hover >/dev/null 2>"$tmp" || st=$?
 check "--set a missing engine" "$st" "$tmp" "--set 1: [duct.rh] engine: expected the name of an [engine.NAME] section (engine), got \"foo\""
 st=0; "$eval_bin" --aircraft "$ex" --set duct.position.z=0.1 --hover >/dev/null 2>"$tmp" || st=$?
-check "--set a twin-form key of an explicit layout" "$st" "$tmp" "--set 1: duct.position.z: unknown key; closest valid names: duct.rh.position.z, duct.lh.position.z"
+check "--set a twin-form key of an explicit layout" "$st" "$tmp" "--set 1: duct.position.z: a key of the twin form; this aircraft is an explicit layout"
+st=0; "$eval_bin" --aircraft "$ex" --set vanes.cl=0,0.2,0.4,0.6,0.8,1,1.1 --hover >/dev/null 2>"$tmp" || st=$?
+check "--set the default vane table of an explicit layout" "$st" "$tmp" "--set 1: vanes.cl: a key of the twin form; this aircraft is an explicit layout: set its own keys (vane.NAME.cl"
+st=0; "$eval_bin" --aircraft "$ex" --set duct.rh.position.zz=1 --hover >/dev/null 2>"$tmp" || st=$?
+check "--set an unknown component of an instance" "$st" "$tmp" "--set 1: duct.rh.position.zz: unknown key; closest valid names: duct.rh.position.z"
 # lowering both ducts by name is the twin form's duct.position.z; the file's
 # explicit jetpack is the twin form
 a=$("$eval_bin" --aircraft "$ex" --set duct.rh.position.z=0.1 --set duct.lh.position=0,-0.55,0.1 --hover --format csv 2>"$tmp") || true

@@ -456,9 +456,8 @@ static void apply_set(struct jp_loader *L, const char *src, const char *arg)
     /* a whole key: the same parsing as a file line */
     for (int i = 0; i < jp_ptable_n; i++) {
         const struct jp_pdesc *d = &jp_ptable[i];
-        if (L->explicit_form && jp_twin_only(d->section) && strcmp(d->section, "vanes")
-            && strcmp(d->key, "local_velocity"))
-            continue;
+        if (L->explicit_form && jp_twin_only(d->section) && strcmp(d->key, "local_velocity"))
+            continue; /* [vanes] too: its table was copied to the vanes as the file was read */
         const size_t ls = strlen(d->section);
         if (strncmp(name, d->section, ls) == 0 && name[ls] == '.'
             && strcmp(name + ls + 1, d->key) == 0) {
@@ -479,6 +478,20 @@ static void apply_set(struct jp_loader *L, const char *src, const char *arg)
         if (jp_params_set(&L->p, name, v, msg, sizeof msg) != JP_OK)
             jp_loader_report(L, src, 0, "%s", msg);
         return;
+    }
+    /* a twin-form key given to an explicit layout */
+    for (int i = 0; L->explicit_form && i < jp_ptable_n; i++) {
+        const struct jp_pdesc *d = &jp_ptable[i];
+        const size_t ls = strlen(d->section), lk = strlen(d->key);
+        if (jp_twin_only(d->section) && strcmp(d->key, "local_velocity")
+            && !strncmp(name, d->section, ls) && name[ls] == '.'
+            && !strncmp(name + ls + 1, d->key, lk)
+            && (name[ls + 1 + lk] == '\0' || name[ls + 1 + lk] == '.')) {
+            jp_loader_report(L, src, 0, "%s: a key of the twin form; this aircraft is an explicit "
+                             "layout: set its own keys (vane.NAME.cl, duct.NAME.position.z, "
+                             "engine.NAME.power_max; jp-eval --list names them)", name);
+            return;
+        }
     }
     char near[256];
     jp_params_suggest(&L->p, name, near, sizeof near);

@@ -14,26 +14,29 @@ function [np, nf] = check(np, nf, cond, what)
     fprintf(2, 'FAIL: %s\n', what);
   end
 end
+% damp of a system against jp-lin's modal table (re, im, damping, wn)
+function [np, nf] = damp_agrees(np, nf, sys, ref, label)
+  [Wn, zeta, P] = damp(sys);
+  for k = 1:rows(ref)
+    lam = ref(k, 1) + 1i * ref(k, 2);
+    [dist, j] = min(abs(P - lam));
+    if ref(k, 1) == 0 && ref(k, 2) == 0
+      % jp-lin reports roots below its finite-difference noise (1e-7) as 0
+      [np, nf] = check(np, nf, abs(P(j)) < 1e-7, sprintf('%sneutral root %g', label, abs(P(j))));
+    else
+      tol = 1e-10 * max(1, abs(lam));
+      [np, nf] = check(np, nf, dist <= tol, sprintf('%sroot %g%+gi: nearest %g%+gi', label, real(lam), imag(lam), real(P(j)), imag(P(j))));
+      [np, nf] = check(np, nf, abs(Wn(j) - ref(k, 4)) <= tol, sprintf('%swn %g against %g', label, Wn(j), ref(k, 4)));
+      [np, nf] = check(np, nf, abs(zeta(j) - ref(k, 3)) <= 1e-10, sprintf('%sdamping %g against %g', label, zeta(j), ref(k, 3)));
+    end
+  end
+end
 d = getenv('JP_OCTAVE_DIR');
 run(fullfile(d, 'lin', 'V10.m'));
 [npass, nfail] = check(npass, nfail, exist('sys') == 1 && exist('sys_rigid') == 1, 'the .m defines sys and sys_rigid');
 [npass, nfail] = check(npass, nfail, numel(xtrim) == size(A, 1) && numel(utrim) == size(B, 2), 'xtrim, utrim sizes');
 % jp-lin's modes: re, im, damping, wn (one row per real root or pair)
-ref = dlmread(fullfile(d, 'modes.txt'));
-[Wn, zeta, P] = damp(sys_rigid);
-for k = 1:rows(ref)
-  lam = ref(k, 1) + 1i * ref(k, 2);
-  [dist, j] = min(abs(P - lam));
-  if ref(k, 1) == 0 && ref(k, 2) == 0
-    % jp-lin reports roots below its finite-difference noise (1e-7) as 0
-    [npass, nfail] = check(npass, nfail, abs(P(j)) < 1e-7, sprintf('neutral root %g', abs(P(j))));
-  else
-    tol = 1e-10 * max(1, abs(lam));
-    [npass, nfail] = check(npass, nfail, dist <= tol, sprintf('root %g%+gi: nearest %g%+gi', real(lam), imag(lam), real(P(j)), imag(P(j))));
-    [npass, nfail] = check(npass, nfail, abs(Wn(j) - ref(k, 4)) <= tol, sprintf('wn %g against %g', Wn(j), ref(k, 4)));
-    [npass, nfail] = check(npass, nfail, abs(zeta(j) - ref(k, 3)) <= 1e-10, sprintf('damping %g against %g', zeta(j), ref(k, 3)));
-  end
-end
+[npass, nfail] = damp_agrees(npass, nfail, sys_rigid, dlmread(fullfile(d, 'modes.txt')), '');
 n = numel(rigid);
 [npass, nfail] = check(npass, nfail, rank(ctrb(sys_rigid)) == n, sprintf('rank(ctrb) %d of %d', rank(ctrb(sys_rigid)), n));
 [K, S, e] = lqr(sys_rigid, eye(n), eye(numel(rigid_inputs)));
@@ -53,17 +56,7 @@ run(fullfile(d, 'quad', 'V0.m'));
 [npass, nfail] = check(npass, nfail, strcmp(states{13}, 'Pe_m_fr [W]') && strcmp(states{16}, 'Pe_m_rr [W]'), 'quad: engine states by name');
 [npass, nfail] = check(npass, nfail, isequal(inputs, {'thr [-]', 'droll [-]', 'dpitch [-]', 'dyaw [-]'}), 'quad: controls by name');
 [npass, nfail] = check(npass, nfail, numel(rigid) == 12 && isequal(rigid_inputs, [2 3 4 1]), 'quad: rigid body and its inputs by axis (roll, pitch, yaw, climb)');
-ref = dlmread(fullfile(d, 'quad_modes.txt'));
-[Wn, zeta, P] = damp(sys_rigid);
-for k = 1:rows(ref)
-  lam = ref(k, 1) + 1i * ref(k, 2);
-  [dist, j] = min(abs(P - lam));
-  if ref(k, 1) == 0 && ref(k, 2) == 0
-    [npass, nfail] = check(npass, nfail, abs(P(j)) < 1e-7, sprintf('quad: neutral root %g', abs(P(j))));
-  else
-    [npass, nfail] = check(npass, nfail, dist <= 1e-10 * max(1, abs(lam)), sprintf('quad: root %g%+gi: nearest %g%+gi', real(lam), imag(lam), real(P(j)), imag(P(j))));
-  end
-end
+[npass, nfail] = damp_agrees(npass, nfail, sys_rigid, dlmread(fullfile(d, 'quad_modes.txt')), 'quad: ');
 % controllable (the Hautus test, one root at a time: the Kalman matrix of
 % this system spans 20 decades, from the 0.05 s motor lags to the slow
 % rigid roots, and its numerical rank means nothing)

@@ -80,20 +80,25 @@ static void fill(const struct column *c, int nc, struct jp_derivative_table *t)
     t->n = n;
 }
 
+/* The rigid-body columns, into c; their number. */
+static int rigid_columns(struct column *c)
+{
+    for (int k = 0; k < NRIG; k++) {
+        c[k] = (struct column){rig_cols[k], 0, 0, -1, 0, "", rig_force[k], rig_moment[k]};
+        snprintf(c[k].suffix, sizeof c[k].suffix, "%s", rig_suffix[k]);
+        c[k].is_long = rig_cols[k] == JP_U || rig_cols[k] == JP_W || rig_cols[k] == JP_Q
+            || rig_cols[k] == JP_THETA;
+    }
+    return NRIG;
+}
+
 /* The columns of an aircraft: the rigid-body states, each engine's power
  * (_Pe, or _Pe_NAME for several), each control that drives a vane (a
  * control that drives only throttles acts through the engine lag: its
  * force and moment derivatives are zero by construction). */
 static int columns_of(const struct jp_layout *L, struct column *c)
 {
-    int n = 0;
-    for (int k = 0; k < NRIG; k++) {
-        c[n] = (struct column){rig_cols[k], 0, 0, -1, 0, "", rig_force[k], rig_moment[k]};
-        snprintf(c[n].suffix, sizeof c[n].suffix, "%s", rig_suffix[k]);
-        c[n].is_long = rig_cols[k] == JP_U || rig_cols[k] == JP_W || rig_cols[k] == JP_Q
-            || rig_cols[k] == JP_THETA;
-        n++;
-    }
+    int n = rigid_columns(c);
     for (int e = 0; e < L->n_engines; e++) {
         c[n] = (struct column){JP_PE + e, 0, 1, -1, 1, "", "m/(s^2 W)", "rad/(s^2 W)"};
         if (L->n_engines == 1)
@@ -130,14 +135,7 @@ static struct jp_derivative_table jet;
 static void build(void)
 {
     struct column c[NCOL];
-    int n = 0;
-    for (int k = 0; k < NRIG; k++) {
-        c[n] = (struct column){rig_cols[k], 0, 0, -1, 0, "", rig_force[k], rig_moment[k]};
-        snprintf(c[n].suffix, sizeof c[n].suffix, "%s", rig_suffix[k]);
-        c[n].is_long = rig_cols[k] == JP_U || rig_cols[k] == JP_W || rig_cols[k] == JP_Q
-            || rig_cols[k] == JP_THETA;
-        n++;
-    }
+    int n = rigid_columns(c);
     c[n++] = (struct column){JP_PE, 0, 1, -1, 1, "_Pe", "m/(s^2 W)", "rad/(s^2 W)"};
     static const char *const vn[3] = {"_xi", "_eta", "_zeta"};
     for (int k = 0; k < 3; k++) {

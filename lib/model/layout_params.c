@@ -189,17 +189,9 @@ int jp_layout_param_set(struct jp_layout *L, const char *name, double value, cha
     struct lref r;
     if (lresolve(L, name, &r) != 0)
         return JP_ENOTFOUND;
-    if (!isfinite(value)) {
-        if (err)
-            snprintf(err, errlen, "parameter '%s': expected a finite number, got %g", name, value);
+    if (jp_param_value_check(name, r.d->kind, value, err, errlen) != JP_OK)
         return JP_EPARAM;
-    }
     if (r.d->kind == JP_K_BOOL) {
-        if (value != 0.0 && value != 1.0) {
-            if (err)
-                snprintf(err, errlen, "parameter '%s': expected 0 or 1, got %g", name, value);
-            return JP_EPARAM;
-        }
         *(int *)((char *)jp_layout_item(L, r.d->owner, r.inst) + r.d->offset) = value != 0.0;
         return JP_OK;
     }

@@ -197,6 +197,21 @@ static int index_ok(const struct jp_params *p, const struct pref *r)
     return 1;
 }
 
+int jp_param_value_check(const char *name, int kind, double value, char *err, size_t errlen)
+{
+    if (!isfinite(value)) {
+        if (err)
+            snprintf(err, errlen, "parameter '%s': expected a finite number, got %g", name, value);
+        return JP_EPARAM;
+    }
+    if (kind == JP_K_BOOL && value != 0.0 && value != 1.0) {
+        if (err)
+            snprintf(err, errlen, "parameter '%s': expected 0 or 1, got %g", name, value);
+        return JP_EPARAM;
+    }
+    return JP_OK;
+}
+
 int jp_params_get(const struct jp_params *p, const char *name, double *value)
 {
     struct pref r;
@@ -232,17 +247,9 @@ int jp_params_set(struct jp_params *p, const char *name, double value, char *err
                      name, r.index, r.d->kind == JP_K_POINTS ? p->n_gear : p->n_table);
         return JP_EPARAM;
     }
-    if (!isfinite(value)) {
-        if (err)
-            snprintf(err, errlen, "parameter '%s': expected a finite number, got %g", name, value);
+    if (jp_param_value_check(name, r.d->kind, value, err, errlen) != JP_OK)
         return JP_EPARAM;
-    }
     if (r.d->kind == JP_K_BOOL) {
-        if (value != 0.0 && value != 1.0) {
-            if (err)
-                snprintf(err, errlen, "parameter '%s': expected 0 or 1, got %g", name, value);
-            return JP_EPARAM;
-        }
         *(int *)((char *)p + r.d->offset) = value != 0.0;
         return JP_OK;
     }

@@ -43,6 +43,9 @@ int jp_pdesc_find(const char *section, const char *key);
  * (which: " (x component)" or "" ...). */
 int jp_out_of_range(const struct jp_pdesc *d, double x, const char *which, char *err,
                     size_t errlen);
+/* A value for a parameter of this kind: finite, and 0 or 1 for a boolean;
+ * JP_OK or JP_EPARAM with the message. */
+int jp_param_value_check(const char *name, int kind, double value, char *err, size_t errlen);
 /* The sections only the twin form reads ([engine], [duct], [vanes],
  * [vane.roll|pitch|yaw]). */
 int jp_twin_only(const char *section);

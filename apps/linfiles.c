@@ -82,9 +82,11 @@ static void json_matrix(FILE *fp, const char *key, int rows, int cols,
     for (int i = 0; i < rows; i++) {
         fputs(i ? ",\n    [" : "\n    [", fp);
         for (int j = 0; j < cols; j++) {
-            if (isfinite(M[i][j]))
-                fprintf(fp, "%s%.17g", j ? ", " : "", M[i][j] + 0.0);
-            else
+            if (isfinite(M[i][j])) {
+                if (j)
+                    fputs(", ", fp);
+                cli_number17(fp, M[i][j]);
+            } else
                 fprintf(fp, "%snull", j ? ", " : "");
         }
         fputc(']', fp);
@@ -109,8 +111,10 @@ static void m_matrix(FILE *fp, const char *name, int rows, int cols, const doubl
 {
     fprintf(fp, "%s = [\n", name);
     for (int i = 0; i < rows; i++) {
-        for (int j = 0; j < cols; j++)
-            fprintf(fp, " %.17g", M[i][j] + 0.0);
+        for (int j = 0; j < cols; j++) {
+            putc(' ', fp);
+            cli_number17(fp, M[i][j]);
+        }
         fputs(i + 1 < rows ? ";\n" : "\n", fp);
     }
     fputs("];\n", fp);

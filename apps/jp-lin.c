@@ -255,12 +255,6 @@ int main(int argc, char **argv)
     char err[512];
     if (a.local_velocity && jp_param_set(m, "duct.local_velocity", 1.0, err, sizeof err))
         cli_die(c, "%s", err);
-    /* another layout than the jetpack's: the modes, matrices and
-     * derivatives follow it; the closed loops and the handling qualities
-     * do not yet */
-    char why[256];
-    if (!jp_model_jetpack_shaped(m, why, sizeof why) && (a.closed || a.hq))
-        cli_die(c, "%s needs the jetpack's layout: %s", a.closed ? "--closed-loop" : "--hq", why);
 
     struct jp_opspec base;
     trimcli_spec(&a.t, m, 0, &base);

@@ -544,8 +544,8 @@ int main(int argc, char **argv)
         cli_die(c, "cannot sweep this aircraft: %s", why);
     snprintf(a.pitch, sizeof a.pitch, "%s", jp_model_control_name(m, ctl[JP_AXIS_PITCH]));
     a.pitch_angle = jp_model_layout(m)->control[ctl[JP_AXIS_PITCH]].is_angle;
-    if (!jp_model_jetpack_shaped(m, why, sizeof why) && (a.hq || a.plot))
-        cli_die(c, "%s needs the jetpack's layout so far: %s", a.hq ? "--hq" : "--plot", why);
+    if (!jp_model_jetpack_shaped(m, why, sizeof why) && a.plot)
+        cli_die(c, "--plot needs the jetpack's layout so far: %s", why);
     trimcli_apply(&a.t, c, m);
 
     struct jp_sweep_spec s;

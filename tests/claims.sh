@@ -455,6 +455,12 @@ claim $Y "the rear-left motor would need 1.016 of full throttle" 1.016 0.0005 \
     "$("$trim" --aircraft quad --speed 21 --climb 0 --format csv 2> /dev/null | sed -n 's/.*engine m_rl would need throttle \([0-9.]*\) .*/\1/p')"
 awk -F, 'NR > 1 { t = log(2) / $8; if (t < 0.75 || t >= 1.25) bad = 1 } END { exit bad }' "$tmp/layouts/compare.csv"
 truth $Y "(doubling in 0.8 to 1.2 s)" $?
+st=0
+for a in single-duct tandem quad; do
+    "$lin" --aircraft $a --speed 0:10:10 --climb 0 --closed-loop attitude --hq --format csv 2> /dev/null \
+        | awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == "max_real_1ps") i = k; next } { n++; if (!($i <= 1e-9)) bad = 1 } END { exit bad || n != 2 }' || st=1
+done
+truth $Y "the attitude loop is stable at hover and 10 m/s on all three" $st
 claim $Y "needs 492 W/kg" 492 0.5 "$(cmp_v p11 hover_power_W_per_kg)"
 claim $Y "carry 450 kg on 198 W/kg" 198 0.5 "$(cmp_v quad hover_power_W_per_kg)"
 claim $Y "-0.529 and -0.611 (more thrust" -0.529 0.0005 "$(cmp_v tandem pitch_control_10mps)"

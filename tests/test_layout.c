@@ -337,11 +337,56 @@ static void quad_trim(void)
     CHECK(jp_trim(weak, &s, NULL, &r) == JP_TRIM_INFEASIBLE, "quad with 4 kW engines: %s", r.reason);
     jp_model_free(weak);
 
-    double x[JP_MAX_NX], u[JP_MAX_NU];
-    jp_hover_point(m, 10.0, x, u);
-    static struct jp_linear L;
-    CHECK(jp_linearise_closed_loop(m, JP_CTL_RATE, x, u, &L) == JP_EPARAM,
-          "quad: the closed-loop linearisation refuses it");
+    jp_model_free(m);
+}
+
+/* The rate controller acts on the quad through the controls commanding
+ * each axis, in their senses: at the hover trim the closed loop's A is the
+ * open loop's plus B times the control law's gains, droll = trim +
+ * s k_roll (p_cmd - p), dpitch by q, dyaw by r, thr = trim + s k_climb
+ * (climb_cmd - climb) with climb = -w there; every sense +1 for this quad
+ * (its file's conventions), the jetpack's -1, -1, -1, +1. */
+static void quad_closed_loop(void)
+{
+    struct jp_model *twin = check_model("p11");
+    CHECK(jp_model_control_sense(twin, 0) == -1 && jp_model_control_sense(twin, 1) == -1
+          && jp_model_control_sense(twin, 2) == -1 && jp_model_control_sense(twin, 3) == 1,
+          "the jetpack's senses: -1, -1, -1, +1");
+    jp_model_free(twin);
+    struct jp_model *m = check_model("quad");
+    for (int c = 0; c < 4; c++)
+        CHECK(jp_model_control_sense(m, c) == 1, "quad.ini: %s's sense +1",
+              jp_model_control_name(m, c));
+    struct jp_opspec s;
+    jp_opspec_init(&s, m, JP_TRIM_GENERAL);
+    jp_opspec_set_value(&s, 0.0);
+    struct jp_trim_result r;
+    CHECK(jp_trim(m, &s, NULL, &r) == JP_TRIM_CONVERGED, "quad hover: %s", r.reason);
+    static struct jp_linear O, C;
+    const int so = jp_linearise(m, r.x, r.u, JP_STENCIL_4, NULL, 0, &O);
+    const int sc = jp_linearise_closed_loop(m, JP_CTL_RATE, r.x, r.u, &C);
+    CHECK(so == JP_OK && sc == JP_OK && C.nx == 16 && C.nu == 4, "quad closed loop: %s %s",
+          O.fail_reason, C.fail_reason);
+    if (so == JP_OK && sc == JP_OK) {
+        const struct jp_params *q = jp_model_params(m);
+        /* G[c][j]: d control c / d state j of the rate law at level hover */
+        double G[4][JP_MAX_NX] = {{0}};
+        G[1][JP_P] = -q->ctl_rate[0];
+        G[2][JP_Q] = -q->ctl_rate[1];
+        G[3][JP_R] = -q->ctl_rate[2];
+        G[0][JP_W] = q->ctl_climb;
+        double worst = 0.0, big = 0.0;
+        for (int i = 0; i < 16; i++)
+            for (int j = 0; j < 16; j++) {
+                double a = O.A[i][j];
+                for (int c = 0; c < 4; c++)
+                    a += O.B[i][c] * G[c][j];
+                worst = fmax(worst, fabs(C.A[i][j] - a));
+                big = fmax(big, fabs(a));
+            }
+        CHECK(worst <= 1e-7 * big, "quad closed loop A = A + B G: largest difference %g of %g",
+              worst, big);
+    }
     jp_model_free(m);
 }
 
@@ -536,5 +581,6 @@ int main(void)
     quad_trim();
     rotation_invariance();
     derivative_tables();
+    quad_closed_loop();
     return check_done("test_layout");
 }

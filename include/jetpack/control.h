@@ -29,11 +29,13 @@ struct jp_command {
     double climb_rate;    /* m/s, positive up */
 };
 
-/* The controls for state x (13 states) under mode, commands cmd and the
- * trim feed-forward u_trim; JP_CTL_NONE returns u_trim.  Writes u. */
-JP_API void jp_control(const struct jp_model *m, int mode, const double x[JP_NX],
-                       const struct jp_command *cmd, const double u_trim[JP_NU],
-                       double u[JP_NU]);
+/* The controls for state x under mode, commands cmd and the trim
+ * feed-forward u_trim (jp_model_nu of them); JP_CTL_NONE returns u_trim.
+ * The roll, pitch, yaw and climb laws act through the controls commanding
+ * those axes (jp_model_axis_controls), each in its sense
+ * (jp_model_control_sense), within its range.  Writes u. */
+JP_API void jp_control(const struct jp_model *m, int mode, const double *x,
+                       const struct jp_command *cmd, const double *u_trim, double *u);
 
 /* The commands that hold a trim: its attitude (or zero rates) and its
  * climb rate. */

@@ -17,7 +17,7 @@
 extern "C" {
 #endif
 
-#define JP_LIN_MAXN JP_MAX_NX /* 12 + 8 engines; the jetpack closed loop 13 + 3 */
+#define JP_LIN_MAXN (JP_MAX_NX + 4) /* 12 + 8 engines, and a closed loop's 3 actuators */
 #define JP_LIN_MAXY 16
 
 /* A function xdot = fn(ctx, x, u) with nx states and nu inputs (and, for

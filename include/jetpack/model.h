@@ -173,11 +173,11 @@ JP_API const char *jp_model_control_unit(const struct jp_model *m, int i);
  * vanes JP_VANE_INDEX(d, k) on duct d driven by control k alone, four
  * controls commanding roll, pitch, yaw and climb in that order, the climb
  * control driving the throttle alone (the twin form always has; an
- * explicit file written in that order too).  The simulation, the closed
- * loops, the handling qualities, the derivative table and the
- * identification need it today (the trim and the open-loop linearisation
- * need only jp_model_axis_controls); for another layout 0, and msg says
- * why. */
+ * explicit file written in that order too).  The simulation (jp_sim_run,
+ * jp-sim) and the identification need it today (the trim, the
+ * linearisations open and closed loop, the derivative table and the
+ * sweeps need only jp_model_axis_controls); for another layout 0, and
+ * msg says why. */
 JP_API int jp_model_jetpack_shaped(const struct jp_model *m, char *msg, size_t msglen);
 
 /* Whether the layout has four controls, one commanding each of roll,
@@ -186,6 +186,13 @@ JP_API int jp_model_jetpack_shaped(const struct jp_model *m, char *msg, size_t m
  * msg says why. */
 JP_API int jp_model_axis_controls(const struct jp_model *m, int ctl[4], char *msg,
                                   size_t msglen);
+
+/* The sense of control c on the axis it commands: +1 if a positive step
+ * raises the roll, pitch or yaw acceleration or the climb (the steady
+ * effect at the hover point, the engines at their new throttles' power),
+ * else -1; the controllers act through it.  The jetpack's: -1 for xi, eta,
+ * zeta (a positive vane deflection gives a negative moment), +1 for thr. */
+JP_API double jp_model_control_sense(const struct jp_model *m, int c);
 
 /* Each engine's throttle for the controls u, through the mixer (the
  * throttles f uses). */

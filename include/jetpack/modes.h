@@ -6,13 +6,14 @@
 #define JETPACK_MODES_H
 
 #include "jetpack/export.h"
+#include "jetpack/linear.h"
 #include "jetpack/model.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-#define JP_MODES_MAXN JP_MAX_NX
+#define JP_MODES_MAXN JP_LIN_MAXN
 
 /* Real and imaginary parts smaller than this (1/s) are reported as 0: a
  * neutral root (the yaw mode of the paper's model) comes out of a

@@ -17,7 +17,7 @@
 extern "C" {
 #endif
 
-#define JP_SIM_MAXN (JP_NX + 3)
+#define JP_SIM_MAXN (JP_MAX_NX + 3) /* the model's states and 3 vane actuators */
 
 /* Number of simulated states for the model (13 or 16). */
 JP_API int jp_sim_nstates(const struct jp_model *m);

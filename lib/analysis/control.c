@@ -1,6 +1,8 @@
 /* The rate and nested attitude controllers of doc/model.md 11; see control.h.
- * With the vane sign convention (a positive deflection gives a negative
- * moment) the vane laws are vane = trim - K (command - rate). */
+ * Each acts through the control that commands its axis, in that
+ * control's sense (jp_model_control_sense): with the jetpack's vane sign
+ * convention (a positive deflection gives a negative moment) the vane
+ * laws are vane = trim - K (command - rate). */
 #include <math.h>
 #include <string.h>
 
@@ -48,11 +50,11 @@ void jp_command_of_trim(int mode, const double x[JP_NX], struct jp_command *cmd)
 
 static double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > hi ? hi : v); }
 
-void jp_control(const struct jp_model *m, int mode, const double x[JP_NX],
-                const struct jp_command *cmd, const double u_trim[JP_NU], double u[JP_NU])
+void jp_control(const struct jp_model *m, int mode, const double *x,
+                const struct jp_command *cmd, const double *u_trim, double *u)
 {
     const struct jp_params *p = jp_model_params(m);
-    memcpy(u, u_trim, sizeof(double) * JP_NU);
+    memcpy(u, u_trim, sizeof(double) * (size_t)jp_model_nu(m));
     if (mode == JP_CTL_NONE)
         return;
     double p_cmd, q_cmd;
@@ -72,11 +74,16 @@ void jp_control(const struct jp_model *m, int mode, const double x[JP_NX],
         q_cmd = cmd->pitch;
         ki = p->ctl_rate;
     }
+    /* each axis through the control that commands it, in its sense (the
+     * jetpack's vanes -1: vane = trim - K (command - rate)), within its range */
     const struct jp_control_def *C = jp_model_layout(m)->control;
-    u[JP_XI] = clamp(u_trim[JP_XI] - ki[0] * (p_cmd - x[JP_P]), C[JP_XI].lo, C[JP_XI].hi);
-    u[JP_ETA] = clamp(u_trim[JP_ETA] - ki[1] * (q_cmd - x[JP_Q]), C[JP_ETA].lo, C[JP_ETA].hi);
-    u[JP_ZETA] = clamp(u_trim[JP_ZETA] - p->ctl_rate[2] * (cmd->yaw_rate - x[JP_R]), C[JP_ZETA].lo,
-                       C[JP_ZETA].hi);
-    u[JP_THR] = clamp(u_trim[JP_THR] + p->ctl_climb * (cmd->climb_rate - jp_climb_rate(x)),
-                      C[JP_THR].lo, C[JP_THR].hi);
+    int ctl[4] = {JP_XI, JP_ETA, JP_ZETA, JP_THR};
+    jp_model_axis_controls(m, ctl, NULL, 0);
+    const double e[4] = {ki[0] * (p_cmd - x[JP_P]), ki[1] * (q_cmd - x[JP_Q]),
+                         p->ctl_rate[2] * (cmd->yaw_rate - x[JP_R]),
+                         p->ctl_climb * (cmd->climb_rate - jp_climb_rate(x))};
+    for (int k = 0; k < 4; k++) {
+        const int c = ctl[k];
+        u[c] = clamp(u_trim[c] + jp_model_control_sense(m, c) * e[k], C[c].lo, C[c].hi);
+    }
 }

@@ -207,11 +207,14 @@ static int step_response(const struct jp_linear *L, int in, const double *c, dou
  * command's input index, the output row c over the states and d */
 static int axis_io(const struct jp_linear *cl, int axis, double *c, double *d)
 {
-    static const int in[JP_HQ_NAXES] = {1, 0, 2, 3}, state[3] = {JP_THETA, JP_PHI, JP_PSI};
+    /* the input of each axis: the closed loop's command (ctl 0..3: roll,
+     * pitch, yaw, climb), or the open loop's control commanding it */
+    static const int axis_of[JP_HQ_NAXES] = {1, 0, 2, 3}, state[3] = {JP_THETA, JP_PHI, JP_PSI};
+    const int in = cl->ctl[axis_of[axis]];
     for (int j = 0; j < cl->nx; j++)
         c[j] = axis == JP_HQ_CLIMB ? -cl->A[JP_ZG][j] : (j == state[axis]);
-    *d = axis == JP_HQ_CLIMB ? -cl->B[JP_ZG][in[axis]] : 0.0;
-    return in[axis];
+    *d = axis == JP_HQ_CLIMB ? -cl->B[JP_ZG][in] : 0.0;
+    return in;
 }
 
 int jp_hq_response(const struct jp_linear *cl, int axis, const double *w, int nw,

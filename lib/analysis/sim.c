@@ -28,7 +28,14 @@
 
 int jp_sim_nstates(const struct jp_model *m)
 {
-    return jp_model_params(m)->ctl_actuator_tau > 0.0 ? JP_NX + 3 : JP_NX;
+    return jp_model_nx(m) + (jp_model_params(m)->ctl_actuator_tau > 0.0 ? 3 : 0);
+}
+
+/* the controls commanding roll, pitch, yaw (their actuators), and climb */
+static void axis_ctl(const struct jp_model *m, int ctl[4])
+{
+    ctl[0] = JP_XI, ctl[1] = JP_ETA, ctl[2] = JP_ZETA, ctl[3] = JP_THR;
+    jp_model_axis_controls(m, ctl, NULL, 0);
 }
 
 int jp_sim_derivs(const struct jp_model *m, int mode, const double *xs,
@@ -36,19 +43,23 @@ int jp_sim_derivs(const struct jp_model *m, int mode, const double *xs,
                   double *dxs, double u_out[JP_NU], struct jp_breakdown *bd)
 {
     const struct jp_params *p = jp_model_params(m);
-    double uc[JP_NU], u[JP_NU];
+    const int nx = jp_model_nx(m), nu = jp_model_nu(m);
+    double uc[JP_MAX_NU], u[JP_MAX_NU];
     jp_control(m, mode, xs, cmd, u_trim, uc);
-    memcpy(u, uc, sizeof u);
+    memcpy(u, uc, sizeof(double) * (size_t)nu);
     const int lag = p->ctl_actuator_tau > 0.0;
-    if (lag)
+    int ctl[4];
+    if (lag) {
+        axis_ctl(m, ctl);
         for (int k = 0; k < 3; k++)
-            u[JP_XI + k] = xs[JP_NX + k];
+            u[ctl[k]] = xs[nx + k];
+    }
     const int st = jp_f_wind(m, xs, u, wind ? wind : p->wind, dxs, bd);
     if (lag)
         for (int k = 0; k < 3; k++)
-            dxs[JP_NX + k] = (uc[JP_XI + k] - xs[JP_NX + k]) / p->ctl_actuator_tau;
+            dxs[nx + k] = (uc[ctl[k]] - xs[nx + k]) / p->ctl_actuator_tau;
     if (u_out)
-        memcpy(u_out, u, sizeof u);
+        memcpy(u_out, u, sizeof(double) * (size_t)nu);
     return st;
 }
 
@@ -347,7 +358,7 @@ static int cl_fn(void *ctx, const double *x, const double *u, double *xd)
     const struct clctx *c = ctx;
     const struct jp_command cmd = {u[0], u[1], u[2], u[3]};
     struct jp_breakdown b;
-    double ua[JP_NU];
+    double ua[JP_MAX_NU];
     const int st = jp_sim_derivs(c->m, c->mode, x, &cmd, c->u_trim, NULL, xd, ua, &b);
     if (st != JP_OK || !c->ny)
         return st;
@@ -360,15 +371,17 @@ static int cl_scale(void *ctx, const double *x, const double *u, double *S)
     const struct jp_command cmd = {u[0], u[1], u[2], u[3]};
     const struct jp_params *p = jp_model_params(c->m);
     struct jp_breakdown b;
-    double xd[JP_SIM_MAXN], ua[JP_NU], uc[JP_NU];
+    double xd[JP_SIM_MAXN], ua[JP_MAX_NU], uc[JP_MAX_NU];
     const int st = jp_sim_derivs(c->m, c->mode, x, &cmd, c->u_trim, NULL, xd, ua, &b);
     if (st != JP_OK)
         return st;
     jp_f_term_scale(c->m, x, ua, &b, S);
-    const int n = jp_sim_nstates(c->m);
+    const int n = jp_sim_nstates(c->m), nx = jp_model_nx(c->m);
     jp_control(c->m, c->mode, x, &cmd, c->u_trim, uc);
-    for (int k = JP_NX; k < n; k++)
-        S[k] = (fabs(uc[JP_XI + k - JP_NX]) + fabs(x[k])) / p->ctl_actuator_tau;
+    int ctl[4];
+    axis_ctl(c->m, ctl);
+    for (int k = nx; k < n; k++)
+        S[k] = (fabs(uc[ctl[k - nx]]) + fabs(x[k])) / p->ctl_actuator_tau;
     jp_output_scales(c->m, x, S, &b, c->outputs, c->ny, S + n);
     return 0;
 }
@@ -383,18 +396,19 @@ int jp_linearise_closed_loop_ex(const struct jp_model *m, int mode, const double
                                 const double u_trim[JP_NU], int stencil,
                                 const char *const *outputs, int ny, struct jp_linear *lin)
 {
-    if (!jp_model_jetpack_shaped(m, NULL, 0)) {
+    int ctl[4];
+    if (!jp_model_axis_controls(m, ctl, NULL, 0)) {
         memset(lin, 0, sizeof *lin);
-        jp_model_jetpack_shaped(m, lin->fail_reason, sizeof lin->fail_reason);
+        jp_model_axis_controls(m, ctl, lin->fail_reason, sizeof lin->fail_reason);
         return JP_EPARAM;
     }
-    const int n = jp_sim_nstates(m);
-    _Static_assert(JP_SIM_MAXN <= JP_MAX_NX, "the closed loop's states fit the steps");
-    double hu_m[JP_MAX_NU], x[JP_SIM_MAXN], hx[JP_MAX_NX], hu[4];
+    const int n = jp_sim_nstates(m), nx = jp_model_nx(m);
+    _Static_assert(JP_SIM_MAXN <= JP_LIN_MAXN, "the closed loop's states fit a linearisation");
+    double hu_m[JP_MAX_NU], x[JP_SIM_MAXN], hx[JP_LIN_MAXN], hu[4];
     jp_linear_steps(m, hx, hu_m);
-    memcpy(x, x0, sizeof(double) * JP_NX);
-    for (int k = JP_NX; k < n; k++) {
-        x[k] = u_trim[JP_XI + k - JP_NX];
+    memcpy(x, x0, sizeof(double) * (size_t)nx);
+    for (int k = nx; k < n; k++) {
+        x[k] = u_trim[ctl[k - nx]];
         hx[k] = 1e-5;
     }
     struct jp_command c0;
@@ -410,6 +424,7 @@ int jp_linearise_closed_loop_ex(const struct jp_model *m, int mode, const double
     struct clctx c = {m, mode, u_trim, outputs, ny};
     const int st = jp_linearise_fny(cl_fn, cl_scale, &c, n, 4, ny, x, cmd, hx, hu,
                                     (enum jp_stencil)stencil, lin);
+    lin->n_engines = jp_model_layout(m)->n_engines; /* its inputs are the commands (ctl 0..3) */
     for (int k = 0; k < ny; k++)
         lin->yname[k] = outputs[k];
     return st;

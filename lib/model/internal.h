@@ -82,6 +82,7 @@ struct jp_model {
     /* derived, recomputed by jp_model_derive() */
     struct jp_layout L;       /* the layout (the twin form's, or p.layout) */
     int nx, nu;
+    double ctl_sense[JP_MAX_CONTROLS]; /* +1 or -1: the sense of each control on its axis */
     char state_names[JP_MAX_NX][JP_NAME_LEN + 4];
     double Iinv[3][3];        /* inverse inertia tensor */
     double I[3][3];           /* inertia tensor */

@@ -209,6 +209,8 @@ static int same_row(const struct jp_mix_row *a, const struct jp_mix_row *b)
     return 1;
 }
 
+static void control_senses(struct jp_model *m);
+
 static double dot3(const double a[3], const double b[3])
 {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -357,7 +359,55 @@ int jp_model_derive(struct jp_model *m, char *err, size_t errlen)
         m->dvane[j] = m->vane[m->vane_of[j]];
     for (int e = 0; e < L->n_engines; e++)
         mix_row(L, L->n_vanes + e, &m->engine_mix[e]);
+    control_senses(m);
     return JP_OK;
+}
+
+/* The sense of each control on the axis it commands, at the hover point:
+ * the sign of the steady change of p_dot (roll), q_dot (pitch), r_dot
+ * (yaw) or -w_dot (climb) for a small positive step of the control, the
+ * engines at the power of their new throttles (the controllers push each
+ * control the way its axis needs).  The twin form's are the jetpack's
+ * sign convention: -1 for the vanes (a positive deflection gives a
+ * negative moment), +1 for the throttle. */
+static void control_senses(struct jp_model *m)
+{
+    const struct jp_layout *L = &m->L;
+    for (int c = 0; c < L->n_controls; c++)
+        m->ctl_sense[c] = 1.0;
+    if (!m->p.explicit_layout) {
+        m->ctl_sense[JP_XI] = m->ctl_sense[JP_ETA] = m->ctl_sense[JP_ZETA] = -1.0;
+        return;
+    }
+    double x[JP_MAX_NX], u[JP_MAX_NU], x1[JP_MAX_NX], u1[JP_MAX_NU], f0[JP_MAX_NX], f1[JP_MAX_NX];
+    jp_hover_point(m, 100.0, x, u);
+    double thr[JP_MAX_ENGINES];
+    jp_model_throttles(m, u, thr);
+    for (int e = 0; e < L->n_engines; e++)
+        x[JP_PE + e] = fmax(thr[e], 0.0) * L->engine[e].power_max;
+    if (jp_f(m, x, u, f0, NULL) != JP_OK)
+        return;
+    static const int row[4] = {JP_P, JP_Q, JP_R, JP_W};
+    for (int c = 0; c < L->n_controls; c++) {
+        const struct jp_control_def *C = &L->control[c];
+        if (C->axis < JP_AXIS_ROLL || C->axis > JP_AXIS_CLIMB)
+            continue;
+        memcpy(x1, x, sizeof x1);
+        memcpy(u1, u, sizeof u1);
+        u1[c] += 1e-3 * (C->hi - C->lo);
+        jp_model_throttles(m, u1, thr);
+        for (int e = 0; e < L->n_engines; e++)
+            x1[JP_PE + e] = fmax(thr[e], 0.0) * L->engine[e].power_max;
+        if (jp_f(m, x1, u1, f1, NULL) != JP_OK)
+            continue;
+        const double d = f1[row[C->axis]] - f0[row[C->axis]];
+        m->ctl_sense[c] = (C->axis == JP_AXIS_CLIMB ? -d : d) < 0.0 ? -1.0 : 1.0;
+    }
+}
+
+double jp_model_control_sense(const struct jp_model *m, int c)
+{
+    return c >= 0 && c < m->nu ? m->ctl_sense[c] : 0.0;
 }
 
 const struct jp_layout *jp_model_layout(const struct jp_model *m) { return &m->L; }

@@ -24,7 +24,10 @@ const char trimcli_help[] =
     "                      (the track is heading + sideslip)\n"
     "  --altitude H        height above the ground, m (default 100: no gear contact)\n"
     "  --cold              trim every point from the fixed cold guess (no warm start)\n"
-    "  --keep-going        exit 0 even if some points fail (they are still printed)\n";
+    "  --keep-going        exit 0 even if some points fail (they are still printed)\n"
+    "For an aircraft of another layout (doc/aircraft-files.md) xi, eta, zeta and\n"
+    "the throttle are its controls commanding roll, pitch, yaw and climb, and the\n"
+    "columns take their names; one not laterally symmetric needs --climb 0.\n";
 
 void trimcli_init(struct trimcli *t)
 {

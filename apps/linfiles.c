@@ -200,22 +200,26 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     const int nxm = jp_model_nx(m);
     const char *sn[JP_LIN_MAXN], *su[JP_LIN_MAXN], *un[JP_MAX_NU], *uu[JP_MAX_NU],
         *yu[JP_LIN_MAXY];
-    char rn[JP_LIN_MAXN][JP_NAME_LEN + 12], runit[JP_LIN_MAXN][24];
+    char rn[JP_LIN_MAXN][JP_NAME_LEN + 12], runit[JP_LIN_MAXN][24], sb[JP_LIN_MAXN][JP_NAME_LEN + 8];
     const char *rnames[JP_LIN_MAXN], *runits[JP_LIN_MAXN];
     /* the scale of each state (SI per file unit): engine powers in kW with --scale */
     double xs[JP_LIN_MAXN], us[JP_MAX_NU], ys[JP_LIN_MAXY];
     for (int i = 0; i < nx; i++) {
         const int engine = i >= JP_PE && i < nxm;
-        sn[i] = i < nxm ? jp_model_state_name(m, i) : jp_state_name(i);
+        const char *unit;
+        sn[i] = jp_sim_state_label(m, i, sb[i], sizeof sb[i], &unit);
         xs[i] = a->scale && engine ? 1000.0 : 1.0;
-        su[i] = a->scale && engine ? "kW" : (i < nxm ? jp_model_state_unit(m, i) : "rad");
+        su[i] = a->scale && engine ? "kW" : unit;
         snprintf(rn[i], sizeof rn[i], "%s_dot", sn[i]);
         /* the rate of the state's unit */
         static const char *const rowunit[JP_NRIGID] = {
             "m/s^2", "m/s^2", "m/s^2", "rad/s^2", "rad/s^2", "rad/s^2", "rad/s", "rad/s",
             "rad/s", "m/s", "m/s", "m/s"};
-        snprintf(runit[i], sizeof runit[i], "%s",
-                 i < JP_NRIGID ? rowunit[i] : engine ? (a->scale ? "kW/s" : "W/s") : "rad/s");
+        if (i < JP_NRIGID || engine)
+            snprintf(runit[i], sizeof runit[i], "%s",
+                     i < JP_NRIGID ? rowunit[i] : a->scale ? "kW/s" : "W/s");
+        else /* an actuator: its control's unit per second */
+            snprintf(runit[i], sizeof runit[i], "%s/s", strcmp(unit, "-") ? unit : "1");
         rnames[i] = rn[i];
         runits[i] = runit[i];
     }

@@ -66,4 +66,10 @@ st=0; "$apps/jp-sweep" --aircraft quad --param duct.fr.position.z=-0.1 --climb 0
 "$apps/jp-eval" --aircraft single-duct --hover > /dev/null 2> "$tmp/err" \
     && grep -q "warning: the closed-form hover point does not balance this aircraft (r_dot = -15.6" "$tmp/err" \
     && ok || bad "single-duct --hover: $(cat "$tmp/err")"
+# the quad's closed loop with vane actuators: they lag its roll, pitch and
+# yaw controls and are named after them, in their units
+st=0; "$apps/jp-lin" --aircraft quad --speed 0 --climb 0 --closed-loop attitude --set controller.actuator_time_constant=0.05 -o "$tmp/qcl" > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 0 ] && tail -n 3 "$tmp/qcl/V0_A.csv" | cut -d, -f1 | tr '\n' ' ' | grep -q '^droll_act_dot \[1/s\] dpitch_act_dot \[1/s\] dyaw_act_dot \[1/s\] $' \
+    && head -n 1 "$tmp/qcl/V0_A.csv" | grep -q ',droll_act \[-\],dpitch_act \[-\],dyaw_act \[-\]$' \
+    && ok || bad "quad closed loop actuators: exit $st $(head -n 1 "$tmp/qcl/V0_A.csv") $(cat "$tmp/err")"
 finish

@@ -88,6 +88,14 @@ struct jp_sim_result {
     long fevals;    /* evaluations of the closed-loop derivative */
 };
 
+/* The name and unit of state i of a simulation or closed loop: the
+ * model's states, then the vane actuators named after the controls they
+ * lag, "NAME_act" ("xi_act" ... for the jetpack), in the control's unit.
+ * Writes the name to buf (n bytes) and returns it; *unit (if not NULL)
+ * gets the unit. */
+JP_API const char *jp_sim_state_label(const struct jp_model *m, int i, char *buf, size_t n,
+                                      const char **unit);
+
 /* Simulates from x0 (13 model states; the vane states, if any, start at
  * the feed-forward).  Returns result->status. */
 JP_API int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c,

@@ -55,9 +55,10 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v,
         xi[n++] = j; /* actuator states of a closed loop */
     jp_linear_sizes(m, xs, us);
     const char *labels[JP_LIN_MAXN];
+    char lab[JP_LIN_MAXN][JP_NAME_LEN + 8];
     for (int i = 0; i < n; i++) {
         size[i] = xi[i] < nxm ? xs[xi[i]] : 0.1;
-        labels[i] = xi[i] < nxm ? jp_model_state_name(m, xi[i]) : jp_state_name(xi[i]);
+        labels[i] = jp_sim_state_label(m, xi[i], lab[i], sizeof lab[i], NULL);
         for (int j = 0; j < n; j++)
             A[i * n + j] = lin->A[xi[i]][xi[j]];
     }

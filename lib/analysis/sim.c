@@ -38,6 +38,25 @@ static void axis_ctl(const struct jp_model *m, int ctl[4])
     jp_model_axis_controls(m, ctl, NULL, 0);
 }
 
+const char *jp_sim_state_label(const struct jp_model *m, int i, char *buf, size_t n,
+                               const char **unit)
+{
+    const int nx = jp_model_nx(m);
+    if (i < nx) {
+        snprintf(buf, n, "%s", jp_model_state_name(m, i));
+        if (unit)
+            *unit = jp_model_state_unit(m, i);
+        return buf;
+    }
+    int ctl[4];
+    axis_ctl(m, ctl);
+    const int c = i - nx < 3 ? ctl[i - nx] : -1;
+    snprintf(buf, n, "%s_act", c >= 0 ? jp_model_control_name(m, c) : "?");
+    if (unit)
+        *unit = c >= 0 ? jp_model_control_unit(m, c) : "?";
+    return buf;
+}
+
 int jp_sim_derivs(const struct jp_model *m, int mode, const double *xs,
                   const struct jp_command *cmd, const double u_trim[JP_NU], const double *wind,
                   double *dxs, double u_out[JP_NU], struct jp_breakdown *bd)

@@ -767,6 +767,12 @@ int main(int argc, char **argv)
     if (method != M_OE)
         use_e[JP_EE_UDOT] = use_e[JP_EE_WDOT] = use_e[JP_EE_QDOT] = 1;
     struct jp_model *m = cli_model(&c);
+    {
+        char why[256];
+        if (!jp_model_jetpack_shaped(m, why, sizeof why))
+            cli_die(&c, "identification needs the jetpack's layout so far (its data columns are "
+                        "eta_deg, throttle, xi_deg, ...): %s", why);
+    }
     const struct jp_params *base = jp_model_params(m);
     for (int k = 0; k < np; k++) {
         double v;

@@ -94,7 +94,54 @@ struct outctx {
     const struct jp_model *m;
     struct gust *g;
     struct stream st; /* the history, written as it is integrated */
+    int jetpack;      /* the jetpack's columns (hist_cols), else the layout's */
 };
+
+/* The history columns of an aircraft of another layout: t, the states (an
+ * engine power per engine), altitude, airspeed, climb rate, each control
+ * by its name, each duct's thrust, the gear's vertical force, the
+ * commands, then each contact point. */
+#define MAXCOLS (64 + JP_MAX_GEAR)
+static int layout_columns(const struct jp_model *m, char (*buf)[JP_NAME_LEN + 16],
+                          const char **cols)
+{
+    static const char *const rigid[JP_NRIGID] = {
+        "u_mps", "v_mps", "w_mps", "p_radps", "q_radps", "r_radps", "phi_deg", "theta_deg",
+        "psi_deg", "xg_m", "yg_m", "zg_m"};
+    const struct jp_layout *L = jp_model_layout(m);
+    int n = 0;
+    cols[n++] = "t_s";
+    for (int i = 0; i < JP_NRIGID; i++)
+        cols[n++] = rigid[i];
+    for (int e = 0; e < L->n_engines; e++) {
+        snprintf(buf[n], sizeof buf[n], "%s_W", jp_model_state_name(m, JP_PE + e));
+        cols[n] = buf[n];
+        n++;
+    }
+    cols[n++] = "altitude_m";
+    cols[n++] = "airspeed_mps";
+    cols[n++] = "climb_rate_mps";
+    for (int c = 0; c < L->n_controls; c++) {
+        const char *nm = L->control[c].name;
+        if (!strcmp(nm, "thr") && L->control[c].axis == JP_AXIS_CLIMB)
+            snprintf(buf[n], sizeof buf[n], "throttle");
+        else
+            snprintf(buf[n], sizeof buf[n], "%s%s", nm, L->control[c].is_angle ? "_deg" : "");
+        cols[n] = buf[n];
+        n++;
+    }
+    for (int d = 0; d < L->n_ducts; d++) {
+        snprintf(buf[n], sizeof buf[n], "thrust_%s_N", L->duct[d].name);
+        cols[n] = buf[n];
+        n++;
+    }
+    cols[n++] = "gear_up_N";
+    cols[n++] = "cmd_roll";
+    cols[n++] = "cmd_pitch";
+    cols[n++] = "cmd_yaw_rate_degps";
+    cols[n++] = "cmd_climb_rate_mps";
+    return n;
+}
 
 static int output(void *vctx, double t, const double *x, const double u[JP_NU],
                   const struct jp_command *cmd)
@@ -103,7 +150,7 @@ static int output(void *vctx, double t, const double *x, const double u[JP_NU],
     double w[3];
     wind_at(o->g, t, w);
     struct jp_breakdown b;
-    double xd[JP_NX];
+    double xd[JP_MAX_NX];
     jp_f_wind(o->m, x, u, w, xd, &b);
     /* each contact point's earth-vertical force (positive up), and their sum */
     double C[3][3], gear[JP_MAX_GEAR], gear_up = 0.0;
@@ -111,6 +158,32 @@ static int output(void *vctx, double t, const double *x, const double u[JP_NU],
     for (int i = 0; i < b.n_gear; i++) {
         gear[i] = -(C[0][2] * b.gear[i].F[0] + C[1][2] * b.gear[i].F[1] + C[2][2] * b.gear[i].F[2]);
         gear_up += gear[i];
+    }
+    if (!o->jetpack) {
+        const struct jp_layout *L = jp_model_layout(o->m);
+        double v[MAXCOLS];
+        int n = 0;
+        v[n++] = t;
+        for (int i = 0; i < JP_NRIGID; i++)
+            v[n++] = i >= JP_PHI && i <= JP_PSI ? x[i] / DEG : x[i];
+        for (int e = 0; e < L->n_engines; e++)
+            v[n++] = x[JP_PE + e];
+        v[n++] = jp_model_params(o->m)->ground - x[JP_ZG];
+        v[n++] = b.airspeed;
+        v[n++] = -xd[JP_ZG];
+        for (int c = 0; c < L->n_controls; c++)
+            v[n++] = L->control[c].is_angle ? u[c] / DEG : u[c];
+        for (int d = 0; d < L->n_ducts; d++)
+            v[n++] = b.duct[d].flow.Td;
+        v[n++] = gear_up;
+        v[n++] = cmd->roll / DEG;
+        v[n++] = cmd->pitch / DEG;
+        v[n++] = cmd->yaw_rate / DEG;
+        v[n++] = cmd->climb_rate;
+        for (int i = 0; i < b.n_gear; i++)
+            v[n++] = gear[i];
+        stream_row(&o->st, v);
+        return ferror(o->st.fp) ? 1 : 0;
     }
     double v[NHIST + JP_MAX_GEAR] = {
         t, x[JP_U], x[JP_V], x[JP_W], x[JP_P], x[JP_Q], x[JP_R], x[JP_PHI] / DEG,
@@ -341,8 +414,10 @@ int main(int argc, char **argv)
         cli_die(&c, "the start is one operating point: give one value to --pitch or --speed");
     struct jp_model *m = cli_model(&c);
     char why[256];
-    if (!jp_model_jetpack_shaped(m, why, sizeof why))
+    int axes[4];
+    if (!jp_model_axis_controls(m, axes, why, sizeof why))
         cli_die(&c, "cannot simulate: %s", why);
+    const int jetpack = jp_model_jetpack_shaped(m, NULL, 0);
     trimcli_apply(&t, &c, m);
     const struct jp_params *p = jp_model_params(m);
 
@@ -352,7 +427,7 @@ int main(int argc, char **argv)
     struct jp_trim_result tr;
     if (jp_trim(m, &spec, NULL, &tr) != JP_TRIM_CONVERGED)
         cli_die(&c, "no trim at the start point: %s", tr.reason);
-    double x0[JP_NX];
+    double x0[JP_MAX_NX];
     memcpy(x0, tr.x, sizeof x0);
     struct jp_sim_config cfg;
     jp_sim_config_init(&cfg);
@@ -389,20 +464,24 @@ int main(int argc, char **argv)
         cfg.ff_theta = ff_theta;
         cfg.ff_u = ff_u;
     }
-    const char *cols[NHIST + JP_MAX_GEAR];
-    char gearcol[JP_MAX_GEAR][24];
-    for (int k = 0; k < NHIST; k++)
-        cols[k] = hist_cols[k];
+    const char *cols[MAXCOLS];
+    char gearcol[JP_MAX_GEAR][24], lcol[MAXCOLS][JP_NAME_LEN + 16];
+    int nbase = NHIST;
+    if (jetpack)
+        for (int k = 0; k < NHIST; k++)
+            cols[k] = hist_cols[k];
+    else
+        nbase = layout_columns(m, lcol, cols);
     for (int i = 0; i < p->n_gear; i++) {
         snprintf(gearcol[i], sizeof gearcol[i], "gear_%d_up_N", i + 1);
-        cols[NHIST + i] = gearcol[i];
+        cols[nbase + i] = gearcol[i];
     }
-    const int ncols = NHIST + p->n_gear;
+    const int ncols = nbase + p->n_gear;
     char cr[32], cp[32];
     snprintf(cr, sizeof cr, mode == JP_CTL_RATE ? "cmd_roll_rate_degps" : "cmd_roll_deg");
     snprintf(cp, sizeof cp, mode == JP_CTL_RATE ? "cmd_pitch_rate_degps" : "cmd_pitch_deg");
-    cols[NHIST - 4] = cr;
-    cols[NHIST - 3] = cp;
+    cols[nbase - 4] = cr;
+    cols[nbase - 3] = cp;
     /* the plot's columns exist: checked before the run */
     if (plot) {
         const char *q = plot;
@@ -424,6 +503,7 @@ int main(int argc, char **argv)
     memset(&oc, 0, sizeof oc);
     oc.m = m;
     oc.g = &g;
+    oc.jetpack = jetpack;
     struct out o;
     if (c.output) { /* without a history file the samples are not needed */
         struct cli cc2 = c;

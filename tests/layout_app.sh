@@ -44,9 +44,18 @@ sed -n 1p "$tmp/s2a" | grep -q '^design,duct.rh.position.z_m,' && ok || bad "swe
 # trim takes any four controls, one per axis, but the simulation does not
 st=0; "$apps/jp-trim" --aircraft "$ex" --set "mixer.roll_rh=xi + 0.1 * zeta" --format csv > "$tmp/out" 2> "$tmp/err" || st=$?
 [ "$st" -eq 0 ] && [ "$(grep -c ',converged,' "$tmp/out")" -eq 31 ] && ok || bad "a mixed roll vane did not trim: exit $st $(head -n 3 "$tmp/out")"
-st=0; "$apps/jp-sim" --aircraft "$ex" --set "mixer.roll_rh=xi + 0.1 * zeta" --duration 1 > "$tmp/out" 2> "$tmp/err" || st=$?
-[ "$st" -eq 2 ] && grep -q "cannot simulate: not the jetpack's layout: vane roll_rh is not on duct rh driven by xi alone" "$tmp/err" \
-    && ok || bad "another shape simulated: exit $st $(cat "$tmp/out" "$tmp/err")"
+# no control commanding yaw: neither the trim nor the controllers can
+# work, and jp-sim says so
+st=0; "$apps/jp-sim" --aircraft "$ex" --set controls.zeta=none,deg,-30,30 --duration 1 > "$tmp/out" 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "cannot simulate: the layout has 4 controls commanding roll 1, pitch 1, yaw 0, climb 1 times" "$tmp/err" \
+    && ok || bad "a layout without a yaw control simulated: exit $st $(cat "$tmp/out" "$tmp/err")"
+# the quad flies the attitude controller through its throttle
+# differentials: a 5 deg nose-down step at 1 s is held to 0.1 deg by 8 s,
+# and it flies forward; its history has the layout's columns
+st=0; "$apps/jp-sim" --aircraft quad --controller attitude --step pitch:-5:1 --duration 8 -o "$tmp/q.csv" > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 0 ] && head -n 1 "$tmp/q.csv" | grep -q '^t_s,u_mps,.*,zg_m,Pe_m_fr_W,Pe_m_fl_W,Pe_m_rl_W,Pe_m_rr_W,altitude_m,airspeed_mps,climb_rate_mps,throttle,droll,dpitch,dyaw,thrust_fr_N,thrust_fl_N,thrust_rl_N,thrust_rr_N,gear_up_N,cmd_roll_deg,cmd_pitch_deg,' \
+    && awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next } { th = $c["theta_deg"]; u = $c["u_mps"] } END { d = th + 5; exit !(d < 0.1 && d > -0.1 && u > 1) }' "$tmp/q.csv" \
+    && ok || bad "quad attitude step: exit $st $(head -n 1 "$tmp/q.csv") $(tail -n 1 "$tmp/q.csv") $(cat "$tmp/err")"
 # a sweep of another layout: the quad, one duct's height, 6-DOF trims; the
 # pitch control's columns by its name (a fraction: no _deg), and at the
 # file's own height the largest |dpitch| and the hover throttle are
@@ -72,4 +81,8 @@ st=0; "$apps/jp-lin" --aircraft quad --speed 0 --climb 0 --closed-loop attitude 
 [ "$st" -eq 0 ] && tail -n 3 "$tmp/qcl/V0_A.csv" | cut -d, -f1 | tr '\n' ' ' | grep -q '^droll_act_dot \[1/s\] dpitch_act_dot \[1/s\] dyaw_act_dot \[1/s\] $' \
     && head -n 1 "$tmp/qcl/V0_A.csv" | grep -q ',droll_act \[-\],dpitch_act \[-\],dyaw_act \[-\]$' \
     && ok || bad "quad closed loop actuators: exit $st $(head -n 1 "$tmp/qcl/V0_A.csv") $(cat "$tmp/err")"
+# identification needs the jetpack's layout (its data columns are eta_deg ...)
+printf 'pitch_down_deg,eta_deg\n0,0\n' > "$tmp/td.csv"
+st=0; "$apps/jp-fit" --aircraft quad --free mass.mass --trim-data "$tmp/td.csv" > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "identification needs the jetpack's layout so far" "$tmp/err" && ok || bad "jp-fit on the quad: exit $st $(cat "$tmp/err")"
 finish

@@ -25,7 +25,7 @@ test('lin-app', sh, args: [files('lin_app.sh'), jp_lin], suite: 'apps')
 test('sweep-app', sh, args: [files('sweep_app.sh'), jp_sweep, jp_trim, jp_lin], suite: 'apps', timeout: 120)
 test('layout-app', sh, args: [files('layout_app.sh'), meson.project_build_root() / 'apps',
   meson.current_source_dir() / 'aircraft', meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'],
-  depends: [jp_trim, jp_lin, jp_sweep, jp_sim], suite: 'apps')
+  depends: [jp_trim, jp_lin, jp_sweep, jp_sim, jp_eval, jp_fit], suite: 'apps')
 test('sim-app', sh, args: [files('sim_app.sh'), jp_sim, meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'], suite: 'apps')
 test('claims', sh, args: [files('claims.sh'), meson.project_build_root(), meson.project_source_root()],
   suite: 'apps', timeout: 300)

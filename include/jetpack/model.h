@@ -173,11 +173,10 @@ JP_API const char *jp_model_control_unit(const struct jp_model *m, int i);
  * vanes JP_VANE_INDEX(d, k) on duct d driven by control k alone, four
  * controls commanding roll, pitch, yaw and climb in that order, the climb
  * control driving the throttle alone (the twin form always has; an
- * explicit file written in that order too).  The simulation (jp_sim_run,
- * jp-sim) and the identification need it today (the trim, the
- * linearisations open and closed loop, the derivative table and the
- * sweeps need only jp_model_axis_controls); for another layout 0, and
- * msg says why. */
+ * explicit file written in that order too).  The identification and
+ * jp-sweep's plots need it today (the trim, the linearisations open and
+ * closed loop, the derivative table, the sweeps and the simulation need
+ * only jp_model_axis_controls); for another layout 0, and msg says why. */
 JP_API int jp_model_jetpack_shaped(const struct jp_model *m, char *msg, size_t msglen);
 
 /* Whether the layout has four controls, one commanding each of roll,

@@ -99,7 +99,7 @@ JP_API const char *jp_sim_state_label(const struct jp_model *m, int i, char *buf
 /* Simulates from x0 (13 model states; the vane states, if any, start at
  * the feed-forward).  Returns result->status. */
 JP_API int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c,
-                      const double x0[JP_NX], struct jp_sim_result *result);
+                      const double *x0, struct jp_sim_result *result);
 
 /* Builds a feed-forward schedule: level-flight trims at n pitch attitudes
  * from theta_lo to theta_hi (rad), warm-started outward from the one

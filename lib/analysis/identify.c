@@ -68,8 +68,16 @@ static struct jp_model *candidate(const struct jp_params *base, const struct jp_
         }
     }
     struct jp_model *m = jp_model_new(&q, err, sizeof err);
-    if (!m)
+    if (!m) {
         snprintf(why, nwhy, "the candidate parameters are not valid: %s", err);
+        return NULL;
+    }
+    /* the data's columns are the jetpack's (eta_deg, throttle, xi_deg, ...) */
+    if (!jp_model_jetpack_shaped(m, err, sizeof err)) {
+        snprintf(why, nwhy, "identification needs the jetpack's layout so far: %s", err);
+        jp_model_free(m);
+        return NULL;
+    }
     return m;
 }
 

@@ -253,26 +253,28 @@ static int diverged(const struct jp_sim_config *c, const double *x, char *why, s
     return 0;
 }
 
-int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const double x0[JP_NX],
+int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const double *x0,
                struct jp_sim_result *R)
 {
     memset(R, 0, sizeof *R);
-    if (!jp_model_jetpack_shaped(m, R->reason, sizeof R->reason)) {
+    int ctl[4];
+    if (!jp_model_axis_controls(m, ctl, R->reason, sizeof R->reason)) {
         R->status = JP_SIM_INVALID;
         return R->status;
     }
-    const int n = jp_sim_nstates(m);
+    const int n = jp_sim_nstates(m), nx = jp_model_nx(m);
     R->nx = n;
     double y[JP_SIM_MAXN];
-    memcpy(y, x0, sizeof(double) * JP_NX);
-    for (int k = JP_NX; k < n; k++)
-        y[k] = c->u_trim[JP_XI + k - JP_NX];
+    memcpy(y, x0, sizeof(double) * (size_t)nx);
+    for (int k = nx; k < n; k++)
+        y[k] = c->u_trim[ctl[k - nx]];
     /* absolute error scales: the states' sizes */
     double xs[JP_MAX_NX], us[JP_MAX_NU], scale[JP_SIM_MAXN];
     jp_linear_sizes(m, xs, us);
-    xs[JP_PE] = fmax(xs[JP_PE], 1.0);
+    for (int k = JP_PE; k < nx; k++)
+        xs[k] = fmax(xs[k], 1.0);
     for (int k = 0; k < n; k++)
-        scale[k] = k < JP_NX ? xs[k] : 0.1;
+        scale[k] = k < nx ? xs[k] : 0.1;
     struct ctx X;
     memset(&X, 0, sizeof X);
     X.m = m;
@@ -306,10 +308,10 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
         /* the controls applied are only needed for the output; without one
          * the state is checked alone, which costs no evaluation of f */
         const int bad = c->output ? jp_sim_derivs(m, c->mode, y, &cmd, uff, wp, dy, u, NULL) != JP_OK
-                                  : jp_check_input(y, uff, NULL, 0) != JP_OK;
+                                  : jp_model_check_input(m, y, uff, NULL, 0) != JP_OK;
         if (bad) {
             char msg[200];
-            if (jp_check_input(y, c->output ? u : uff, msg, sizeof msg) == JP_OK)
+            if (jp_model_check_input(m, y, c->output ? u : uff, msg, sizeof msg) == JP_OK)
                 jp_f_explain(m, y, c->output ? u : uff, wp, msg, sizeof msg);
             R->status = JP_SIM_INVALID;
             snprintf(R->reason, sizeof R->reason, "at t = %.3f s: %s", t, msg);

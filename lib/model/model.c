@@ -451,7 +451,7 @@ int jp_model_axis_controls(const struct jp_model *m, int ctl[4], char *msg, size
             msg[0] = '\0';
         else
             snprintf(msg, msglen, "the layout has %d controls commanding roll %d, pitch %d, yaw "
-                     "%d, climb %d times; the trim and linearisation need four, one per axis",
+                     "%d, climb %d times; the trim, linearisation and controllers need four, one per axis",
                      L->n_controls, n[0], n[1], n[2], n[3]);
     }
     return ok;

@@ -459,10 +459,18 @@ int main(int argc, char **argv)
     cfg.eps_abs = cfg.eps_rel = tol;
     double ff_theta[46], ff_u[46 * JP_NU];
     if (mode == JP_CTL_ATTITUDE && schedule) {
-        jp_sim_schedule(m, -35.0 * DEG, 10.0 * DEG, 46, ff_theta, ff_u);
-        cfg.n_ff = 46;
-        cfg.ff_theta = ff_theta;
-        cfg.ff_u = ff_u;
+        /* level-flight trims: an aircraft that is not laterally symmetric has
+         * none, and a schedule of zeros would be no feed-forward at all */
+        const int ok = jp_sim_schedule(m, -35.0 * DEG, 10.0 * DEG, 46, ff_theta, ff_u);
+        if (ok == 0) {
+            fprintf(stderr, "%s: no level-flight trim for the feed-forward schedule (%s); "
+                            "feeding forward the start trim only, as --no-schedule\n",
+                    c.prog, "the aircraft is not laterally symmetric, or cannot fly level");
+        } else {
+            cfg.n_ff = 46;
+            cfg.ff_theta = ff_theta;
+            cfg.ff_u = ff_u;
+        }
     }
     const char *cols[MAXCOLS];
     char gearcol[JP_MAX_GEAR][24], lcol[MAXCOLS][JP_NAME_LEN + 16];

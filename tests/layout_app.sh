@@ -85,4 +85,10 @@ st=0; "$apps/jp-lin" --aircraft quad --speed 0 --climb 0 --closed-loop attitude 
 printf 'pitch_down_deg,eta_deg\n0,0\n' > "$tmp/td.csv"
 st=0; "$apps/jp-fit" --aircraft quad --free mass.mass --trim-data "$tmp/td.csv" > /dev/null 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && grep -q "identification needs the jetpack's layout so far" "$tmp/err" && ok || bad "jp-fit on the quad: exit $st $(cat "$tmp/err")"
+# the single duct has no level trims (its rotor torque): jp-sim says so and
+# feeds forward its 6-DOF start trim, which holds hover (a schedule of
+# zeros would drop it 19 m in 5 s)
+st=0; "$apps/jp-sim" --aircraft single-duct --controller attitude --climb 0 --duration 5 > "$tmp/out" 2> "$tmp/err" || st=$?
+[ "$st" -eq 0 ] && grep -q "no level-flight trim for the feed-forward schedule" "$tmp/err" \
+    && grep -q '^final: t 5.000 s, altitude 100.000 m' "$tmp/out" && ok || bad "single duct hover: exit $st $(cat "$tmp/out" "$tmp/err")"
 finish

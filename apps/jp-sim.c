@@ -99,9 +99,10 @@ struct outctx {
 
 /* The history columns of an aircraft of another layout: t, the states (an
  * engine power per engine), altitude, airspeed, climb rate, each control
- * by its name, each duct's thrust, the gear's vertical force, the
- * commands, then each contact point. */
-#define MAXCOLS (64 + JP_MAX_GEAR)
+ * by its name, each duct's thrust, each vane's force along its lift
+ * direction, the gear's vertical force, the commands, then each contact
+ * point. */
+#define MAXCOLS (JP_MAX_NX + 8 + JP_MAX_CONTROLS + JP_MAX_DUCTS + JP_MAX_VANES + 5 + JP_MAX_GEAR)
 static int layout_columns(const struct jp_model *m, char (*buf)[JP_NAME_LEN + 16],
                           const char **cols)
 {
@@ -132,6 +133,11 @@ static int layout_columns(const struct jp_model *m, char (*buf)[JP_NAME_LEN + 16
     }
     for (int d = 0; d < L->n_ducts; d++) {
         snprintf(buf[n], sizeof buf[n], "thrust_%s_N", L->duct[d].name);
+        cols[n] = buf[n];
+        n++;
+    }
+    for (int v = 0; v < L->n_vanes; v++) {
+        snprintf(buf[n], sizeof buf[n], "vane_%s_N", L->vane[v].name);
         cols[n] = buf[n];
         n++;
     }
@@ -175,6 +181,9 @@ static int output(void *vctx, double t, const double *x, const double u[JP_NU],
             v[n++] = L->control[c].is_angle ? u[c] / DEG : u[c];
         for (int d = 0; d < L->n_ducts; d++)
             v[n++] = b.duct[d].flow.Td;
+        for (int q = 0; q < L->n_vanes; q++) /* its force along its lift direction */
+            v[n++] = b.vane[q].F[0] * L->vane[q].lift[0] + b.vane[q].F[1] * L->vane[q].lift[1]
+                + b.vane[q].F[2] * L->vane[q].lift[2];
         v[n++] = gear_up;
         v[n++] = cmd->roll / DEG;
         v[n++] = cmd->pitch / DEG;

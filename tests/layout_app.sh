@@ -91,4 +91,10 @@ st=0; "$apps/jp-fit" --aircraft quad --free mass.mass --trim-data "$tmp/td.csv" 
 st=0; "$apps/jp-sim" --aircraft single-duct --controller attitude --climb 0 --duration 5 > "$tmp/out" 2> "$tmp/err" || st=$?
 [ "$st" -eq 0 ] && grep -q "no level-flight trim for the feed-forward schedule" "$tmp/err" \
     && grep -q '^final: t 5.000 s, altitude 100.000 m' "$tmp/out" && ok || bad "single duct hover: exit $st $(cat "$tmp/out" "$tmp/err")"
+# the tandem's history: a force column per vane, along its lift (a roll
+# command to the right: its roll vanes push to the left, -y below the CG)
+st=0; "$apps/jp-sim" --aircraft tandem --controller attitude --climb 0 --step roll:5:1 --duration 2 -o "$tmp/t.csv" > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 0 ] && head -n 1 "$tmp/t.csv" | grep -q ',thrust_front_N,thrust_rear_N,vane_roll_front_N,vane_yaw_front_N,vane_roll_rear_N,vane_yaw_rear_N,gear_up_N,' \
+    && awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next } $1 == 1.1 { f = $c["vane_roll_front_N"]; x = $c["xi_deg"] } END { exit !(f < -1 && x < 0) }' "$tmp/t.csv" \
+    && ok || bad "tandem history: exit $st $(head -n 1 "$tmp/t.csv") $(cat "$tmp/err")"
 finish

@@ -147,21 +147,12 @@ static void control_column(const struct jp_model *m, int c, char *out, size_t n)
         snprintf(out, n, "%s%s", name, jp_model_layout(m)->control[c].is_angle ? "_deg" : "");
 }
 
-/* the controls commanding pitch, climb, roll, yaw (the trim's eta, thr,
- * xi, zeta): their indices, or the jetpack's order if the layout has no
- * four controls by axis (every trim then fails with the reason) */
-static void axis_controls(const struct jp_model *m, int ctl[4])
-{
-    if (!jp_model_axis_controls(m, ctl, NULL, 0))
-        for (int k = 0; k < 4; k++)
-            ctl[k] = k < jp_model_nu(m) ? k : 0;
-}
 
 int trimcli_columns(const struct jp_model *m, int general, const char **names, int *is_text)
 {
     static char ctlname[4][JP_NAME_LEN + 8];
     int ctl[4];
-    axis_controls(m, ctl);
+    jp_model_axis_controls(m, ctl, NULL, 0); /* a refused layout: every trim fails */
     for (int k = 0; k < 4; k++)
         control_column(m, ctl[k], ctlname[k], sizeof ctlname[k]);
     const char *const cols_level[] = {
@@ -196,7 +187,7 @@ void trimcli_row_values(const struct jp_model *m, int general, double input_valu
                         const struct jp_trim_extras *e, double *v, const char **texts)
 {
     int ctl[4];
-    axis_controls(m, ctl);
+    jp_model_axis_controls(m, ctl, NULL, 0); /* a refused layout: every trim fails */
     const struct jp_layout *L = jp_model_layout(m);
     double cv[4]; /* the controls in the file's units (deg for an angle) */
     for (int k = 0; k < 4; k++)

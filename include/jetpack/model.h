@@ -181,8 +181,9 @@ JP_API int jp_model_jetpack_shaped(const struct jp_model *m, char *msg, size_t m
 
 /* Whether the layout has four controls, one commanding each of roll,
  * pitch, yaw and climb (in any order, through any mixer): then ctl[0..3]
- * are their indices and the trim and linearisation accept it.  Else 0 and
- * msg says why. */
+ * are their indices and the trim and linearisation accept it.  Else 0, msg
+ * says why, and ctl[] holds valid control indices in the jetpack's order
+ * (for bounds and columns that a refused analysis still fills). */
 JP_API int jp_model_axis_controls(const struct jp_model *m, int ctl[4], char *msg,
                                   size_t msglen);
 

@@ -77,7 +77,7 @@ void jp_control(const struct jp_model *m, int mode, const double *x,
     /* each axis through the control that commands it, in its sense (the
      * jetpack's vanes -1: vane = trim - K (command - rate)), within its range */
     const struct jp_control_def *C = jp_model_layout(m)->control;
-    int ctl[4] = {JP_XI, JP_ETA, JP_ZETA, JP_THR};
+    int ctl[4];
     jp_model_axis_controls(m, ctl, NULL, 0);
     const double e[4] = {ki[0] * (p_cmd - x[JP_P]), ki[1] * (q_cmd - x[JP_Q]),
                          p->ctl_rate[2] * (cmd->yaw_rate - x[JP_R]),

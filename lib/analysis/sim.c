@@ -31,13 +31,6 @@ int jp_sim_nstates(const struct jp_model *m)
     return jp_model_nx(m) + (jp_model_params(m)->ctl_actuator_tau > 0.0 ? 3 : 0);
 }
 
-/* the controls commanding roll, pitch, yaw (their actuators), and climb */
-static void axis_ctl(const struct jp_model *m, int ctl[4])
-{
-    ctl[0] = JP_XI, ctl[1] = JP_ETA, ctl[2] = JP_ZETA, ctl[3] = JP_THR;
-    jp_model_axis_controls(m, ctl, NULL, 0);
-}
-
 const char *jp_sim_state_label(const struct jp_model *m, int i, char *buf, size_t n,
                                const char **unit)
 {
@@ -49,7 +42,7 @@ const char *jp_sim_state_label(const struct jp_model *m, int i, char *buf, size_
         return buf;
     }
     int ctl[4];
-    axis_ctl(m, ctl);
+    jp_model_axis_controls(m, ctl, NULL, 0);
     const int c = i - nx < 3 ? ctl[i - nx] : -1;
     snprintf(buf, n, "%s_act", c >= 0 ? jp_model_control_name(m, c) : "?");
     if (unit)
@@ -69,7 +62,7 @@ int jp_sim_derivs(const struct jp_model *m, int mode, const double *xs,
     const int lag = p->ctl_actuator_tau > 0.0;
     int ctl[4];
     if (lag) {
-        axis_ctl(m, ctl);
+        jp_model_axis_controls(m, ctl, NULL, 0);
         for (int k = 0; k < 3; k++)
             u[ctl[k]] = xs[nx + k];
     }
@@ -400,7 +393,7 @@ static int cl_scale(void *ctx, const double *x, const double *u, double *S)
     const int n = jp_sim_nstates(c->m), nx = jp_model_nx(c->m);
     jp_control(c->m, c->mode, x, &cmd, c->u_trim, uc);
     int ctl[4];
-    axis_ctl(c->m, ctl);
+    jp_model_axis_controls(c->m, ctl, NULL, 0);
     for (int k = nx; k < n; k++)
         S[k] = (fabs(uc[ctl[k - nx]]) + fabs(x[k])) / p->ctl_actuator_tau;
     jp_output_scales(c->m, x, S, &b, c->outputs, c->ny, S + n);

@@ -140,7 +140,7 @@ static void one_design(struct jp_model *m, const struct jp_sweep_spec *s, struct
         if (jp_trim_can_start(&t->r))
             last = &t->r;
     }
-    int ctl[4] = {0, 1, 2, 3};
+    int ctl[4];
     jp_model_axis_controls(m, ctl, NULL, 0);
     jp_trim_summary(p->trims, s->n_trim, jp_model_layout(m)->control[ctl[JP_AXIS_PITCH]].hi, p);
     /* hover, and below the stability at the chosen speeds: level trims,

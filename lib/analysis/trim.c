@@ -48,10 +48,8 @@ void jp_opspec_init(struct jp_opspec *spec, const struct jp_model *m, enum jp_tr
 {
     memset(spec, 0, sizeof *spec);
     const struct jp_layout *L = jp_model_layout(m);
-    int ctl[4] = {0, 1, 2, 3};
-    if (!jp_model_axis_controls(m, ctl, NULL, 0))
-        for (int k = 0; k < 4; k++)
-            ctl[k] = k < L->n_controls ? k : 0; /* jp_trim refuses it, with the reason */
+    int ctl[4]; /* jp_trim refuses a layout without them, with the reason */
+    jp_model_axis_controls(m, ctl, NULL, 0);
     spec->kind = kind;
     spec->altitude = 100.0;
     spec->lo[JP_TV_SPEED] = -80.0;

@@ -83,6 +83,10 @@ struct jp_model {
     struct jp_layout L;       /* the layout (the twin form's, or p.layout) */
     int nx, nu;
     double ctl_sense[JP_MAX_CONTROLS]; /* +1 or -1: the sense of each control on its axis */
+    int axis_ctl[4];              /* the control commanding roll, pitch, yaw, climb (a safe
+                                   * index even when axis_ok is 0) */
+    int axis_count[4];            /* how many controls command each axis */
+    int axis_ok;                  /* four controls, one per axis */
     char state_names[JP_MAX_NX][JP_NAME_LEN + 4];
     double Iinv[3][3];        /* inverse inertia tensor */
     double I[3][3];           /* inertia tensor */

@@ -210,6 +210,7 @@ static int same_row(const struct jp_mix_row *a, const struct jp_mix_row *b)
 }
 
 static void control_senses(struct jp_model *m);
+static void axis_map(struct jp_model *m);
 
 static double dot3(const double a[3], const double b[3])
 {
@@ -359,6 +360,7 @@ int jp_model_derive(struct jp_model *m, char *err, size_t errlen)
         m->dvane[j] = m->vane[m->vane_of[j]];
     for (int e = 0; e < L->n_engines; e++)
         mix_row(L, L->n_vanes + e, &m->engine_mix[e]);
+    axis_map(m);
     control_senses(m);
     return JP_OK;
 }
@@ -434,27 +436,37 @@ const char *jp_model_control_unit(const struct jp_model *m, int i)
     return i >= 0 && i < m->nu ? (m->L.control[i].is_angle ? "rad" : "-") : "?";
 }
 
-int jp_model_axis_controls(const struct jp_model *m, int ctl[4], char *msg, size_t msglen)
+/* Which control commands each axis (derived once, with the model). */
+static void axis_map(struct jp_model *m)
 {
     const struct jp_layout *L = &m->L;
-    int n[4] = {0};
+    for (int a = 0; a < 4; a++) {
+        m->axis_count[a] = 0;
+        m->axis_ctl[a] = a < L->n_controls ? a : 0;
+    }
     for (int c = 0; c < L->n_controls; c++)
-        if (L->control[c].axis >= JP_AXIS_ROLL && L->control[c].axis <= JP_AXIS_CLIMB) {
-            n[L->control[c].axis]++;
-            ctl[L->control[c].axis] = c;
-        }
-    int ok = L->n_controls == 4;
+        if (L->control[c].axis >= JP_AXIS_ROLL && L->control[c].axis <= JP_AXIS_CLIMB)
+            m->axis_count[L->control[c].axis]++;
+    m->axis_ok = L->n_controls == 4;
     for (int a = 0; a < 4; a++)
-        ok &= n[a] == 1;
+        m->axis_ok &= m->axis_count[a] == 1;
+    for (int c = 0; m->axis_ok && c < L->n_controls; c++)
+        m->axis_ctl[L->control[c].axis] = c;
+}
+
+int jp_model_axis_controls(const struct jp_model *m, int ctl[4], char *msg, size_t msglen)
+{
+    memcpy(ctl, m->axis_ctl, sizeof m->axis_ctl);
     if (msg && msglen) {
-        if (ok)
+        if (m->axis_ok)
             msg[0] = '\0';
         else
             snprintf(msg, msglen, "the layout has %d controls commanding roll %d, pitch %d, yaw "
                      "%d, climb %d times; the trim, linearisation and controllers need four, one per axis",
-                     L->n_controls, n[0], n[1], n[2], n[3]);
+                     m->L.n_controls, m->axis_count[0], m->axis_count[1], m->axis_count[2],
+                     m->axis_count[3]);
     }
-    return ok;
+    return m->axis_ok;
 }
 
 void jp_model_throttles(const struct jp_model *m, const double *u, double *thr)

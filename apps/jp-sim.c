@@ -123,11 +123,7 @@ static int layout_columns(const struct jp_model *m, char (*buf)[JP_NAME_LEN + 16
     cols[n++] = "airspeed_mps";
     cols[n++] = "climb_rate_mps";
     for (int c = 0; c < L->n_controls; c++) {
-        const char *nm = L->control[c].name;
-        if (!strcmp(nm, "thr") && L->control[c].axis == JP_AXIS_CLIMB)
-            snprintf(buf[n], sizeof buf[n], "throttle");
-        else
-            snprintf(buf[n], sizeof buf[n], "%s%s", nm, L->control[c].is_angle ? "_deg" : "");
+        trimcli_control_column(m, c, buf[n], sizeof buf[n]);
         cols[n] = buf[n];
         n++;
     }

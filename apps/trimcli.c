@@ -138,7 +138,7 @@ void trimcli_spec(const struct trimcli *t, const struct jp_model *m, int k, stru
 
 /* A control's column: NAME_deg for an angle, NAME for a fraction; the
  * climb control "thr" (the jetpack's) is the column "throttle". */
-static void control_column(const struct jp_model *m, int c, char *out, size_t n)
+void trimcli_control_column(const struct jp_model *m, int c, char *out, size_t n)
 {
     const char *name = jp_model_control_name(m, c);
     if (!strcmp(name, "thr") && jp_model_layout(m)->control[c].axis == JP_AXIS_CLIMB)
@@ -154,7 +154,7 @@ int trimcli_columns(const struct jp_model *m, int general, const char **names, i
     int ctl[4];
     jp_model_axis_controls(m, ctl, NULL, 0); /* a refused layout: every trim fails */
     for (int k = 0; k < 4; k++)
-        control_column(m, ctl[k], ctlname[k], sizeof ctlname[k]);
+        trimcli_control_column(m, ctl[k], ctlname[k], sizeof ctlname[k]);
     const char *const cols_level[] = {
         "pitch_down_deg", "airspeed_mps", ctlname[JP_AXIS_PITCH], ctlname[JP_AXIS_CLIMB],
         "thrust_per_duct_N", "engine_power_kW", "mass_flow_kgps", "cp_height_m", "residual",

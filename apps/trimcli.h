@@ -30,6 +30,10 @@ void trimcli_apply(const struct trimcli *t, const struct cli *c, struct jp_model
 void trimcli_spec(const struct trimcli *t, const struct jp_model *m, int k,
                   struct jp_opspec *s);
 
+/* The column of control c: NAME_deg for an angle, NAME for a fraction,
+ * the climb control "thr" (the jetpack's) as "throttle". */
+void trimcli_control_column(const struct jp_model *m, int c, char *out, size_t n);
+
 /* Columns of a trim row (the controls by the aircraft's names: eta_deg and
  * throttle for the jetpack; general adds phi_deg and the roll and yaw
  * controls, xi_deg and zeta_deg for the jetpack). */

@@ -456,7 +456,7 @@ static void apply_set(struct jp_loader *L, const char *src, const char *arg)
     /* a whole key: the same parsing as a file line */
     for (int i = 0; i < jp_ptable_n; i++) {
         const struct jp_pdesc *d = &jp_ptable[i];
-        if (L->explicit_form && jp_twin_only(d->section) && strcmp(d->key, "local_velocity"))
+        if (L->explicit_form && jp_pdesc_twin_only(d))
             continue; /* [vanes] too: its table was copied to the vanes as the file was read */
         const size_t ls = strlen(d->section);
         if (strncmp(name, d->section, ls) == 0 && name[ls] == '.'
@@ -483,8 +483,7 @@ static void apply_set(struct jp_loader *L, const char *src, const char *arg)
     for (int i = 0; L->explicit_form && i < jp_ptable_n; i++) {
         const struct jp_pdesc *d = &jp_ptable[i];
         const size_t ls = strlen(d->section), lk = strlen(d->key);
-        if (jp_twin_only(d->section) && strcmp(d->key, "local_velocity")
-            && !strncmp(name, d->section, ls) && name[ls] == '.'
+        if (jp_pdesc_twin_only(d) && !strncmp(name, d->section, ls) && name[ls] == '.'
             && !strncmp(name + ls + 1, d->key, lk)
             && (name[ls + 1 + lk] == '\0' || name[ls + 1 + lk] == '.')) {
             jp_loader_report(L, src, 0, "%s: a key of the twin form; this aircraft is an explicit "
@@ -570,7 +569,7 @@ int jp_aircraft_load_stream(FILE *fp, const char *path, const char *const *sets,
         if (L->line[i] || L->src[i])
             continue;
         const struct jp_pdesc *d = &jp_ptable[i];
-        if (L->explicit_form && jp_twin_only(d->section) && strcmp(d->key, "local_velocity"))
+        if (L->explicit_form && jp_pdesc_twin_only(d))
             continue; /* the layout's own keys were checked by jp_layout_read */
         int sl = 0;
         for (int s = 0; s < L->n_sec; s++)

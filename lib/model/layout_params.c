@@ -341,41 +341,19 @@ int jp_layout_validate(const struct jp_layout *L, const char **key, char *err,
         LFAIL("controls");
     }
     /* names: valid and unique within their kind */
-    for (int d = 0; d < L->n_ducts; d++) {
-        if (!valid_name(L->duct[d].name)) {
-            LMSG("expected a name of letters, digits, '_' or '-', got \"%s\"", L->duct[d].name);
-            LFAIL("duct.%s", L->duct[d].name);
-        }
-        for (int e = 0; e < d; e++)
-            if (!strcmp(L->duct[e].name, L->duct[d].name)) {
-                LMSG("duplicate duct name (two [duct.%s] sections)", L->duct[d].name);
-                LFAIL("duct.%s", L->duct[d].name);
+    for (int o = 0; o < 3; o++)
+        for (int i = 0; i < jp_layout_count(L, o); i++) {
+            const char *nm = jp_layout_name(L, o, i);
+            if (!valid_name(nm)) {
+                LMSG("expected a name of letters, digits, '_' or '-', got \"%s\"", nm);
+                LFAIL("%s.%s", jp_lowner_name[o], nm);
             }
-    }
-    for (int e = 0; e < L->n_engines; e++) {
-        if (!valid_name(L->engine[e].name)) {
-            LMSG("expected a name of letters, digits, '_' or '-', got \"%s\"", L->engine[e].name);
-            LFAIL("engine.%s", L->engine[e].name);
-        }
-    }
-    for (int v = 0; v < L->n_vanes; v++) {
-        if (!valid_name(L->vane[v].name)) {
-            LMSG("expected a name of letters, digits, '_' or '-', got \"%s\"", L->vane[v].name);
-            LFAIL("vane.%s", L->vane[v].name);
-        }
-    }
-    for (int e = 0; e < L->n_engines; e++)
-        for (int f = 0; f < e; f++)
-            if (!strcmp(L->engine[e].name, L->engine[f].name)) {
-                LMSG("duplicate engine name (two [engine.%s] sections)", L->engine[e].name);
-                LFAIL("engine.%s", L->engine[e].name);
+            if (jp_layout_find(L, o, nm) != i) {
+                LMSG("duplicate %s name (two [%s.%s] sections)", jp_lowner_name[o],
+                     jp_lowner_name[o], nm);
+                LFAIL("%s.%s", jp_lowner_name[o], nm);
             }
-    for (int v = 0; v < L->n_vanes; v++)
-        for (int w = 0; w < v; w++)
-            if (!strcmp(L->vane[v].name, L->vane[w].name)) {
-                LMSG("duplicate vane name (two [vane.%s] sections)", L->vane[v].name);
-                LFAIL("vane.%s", L->vane[v].name);
-            }
+        }
     for (int c = 0; c < L->n_controls; c++)
         for (int k = 0; k < c; k++)
             if (!strcmp(L->control[c].name, L->control[k].name)) {

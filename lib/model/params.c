@@ -182,8 +182,7 @@ static double *element(struct jp_params *p, const struct pref *r)
  * twin-form keys, except duct.local_velocity. */
 static int row_used(const struct jp_params *p, const struct jp_pdesc *d)
 {
-    return !p->explicit_layout || !jp_twin_only(d->section)
-        || (!strcmp(d->section, "duct") && !strcmp(d->key, "local_velocity"));
+    return !p->explicit_layout || !jp_pdesc_twin_only(d);
 }
 
 static int index_ok(const struct jp_params *p, const struct pref *r)
@@ -447,6 +446,11 @@ int jp_twin_only(const char *section)
         || !strncmp(section, "vane.", 5);
 }
 
+int jp_pdesc_twin_only(const struct jp_pdesc *d)
+{
+    return jp_twin_only(d->section) && strcmp(d->key, "local_velocity");
+}
+
 /* Every number of the table within its plausible range; the key named. */
 static int check_ranges(const struct jp_params *p, const char **key, char *err, size_t errlen)
 {
@@ -465,7 +469,7 @@ static int check_ranges(const struct jp_params *p, const char **key, char *err, 
         }
         if (n < 0 || n > 3 * JP_MAX_GEAR)
             continue; /* counts are checked below */
-        if (p->explicit_layout && jp_twin_only(d->section))
+        if (p->explicit_layout && jp_pdesc_twin_only(d))
             continue; /* an explicit layout does not use them */
         const double sc = d->kind == JP_K_DEG || d->kind == JP_K_LIST_DEG ? 1.0 / DEG : 1.0;
         const double *v = jp_pfield((struct jp_params *)p, d);

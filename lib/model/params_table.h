@@ -49,6 +49,9 @@ int jp_param_value_check(const char *name, int kind, double value, char *err, si
 /* The sections only the twin form reads ([engine], [duct], [vanes],
  * [vane.roll|pitch|yaw]). */
 int jp_twin_only(const char *section);
+/* A row only the twin form has: of those sections, all but
+ * duct.local_velocity (which an explicit layout's [duct] holds too). */
+int jp_pdesc_twin_only(const struct jp_pdesc *d);
 
 /* The keys of an explicit layout's sections (layout_params.c). */
 enum jp_lowner { JP_LO_DUCT, JP_LO_ENGINE, JP_LO_VANE };

@@ -62,30 +62,33 @@ static int known_section(const char *s)
     return 0;
 }
 
+void jp_loader_list_add(char *out, size_t n, const char *fmt, ...)
+{
+    const size_t used = strlen(out);
+    if (used + 1 >= n)
+        return; /* full: the list is cut there */
+    if (used)
+        snprintf(out + used, n - used, ", ");
+    const size_t u2 = strlen(out);
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(out + u2, n - u2, fmt, ap);
+    va_end(ap);
+}
+
 static void list_sections(char *out, size_t n)
 {
-    size_t used = 0;
     out[0] = '\0';
-    for (int i = 0; i < jp_psections_n && used < n; i++) {
-        const int w = snprintf(out + used, n - used, "%s[%s]", i ? ", " : "", jp_psections[i]);
-        if (w < 0)
-            break;
-        used += (size_t)w;
-    }
+    for (int i = 0; i < jp_psections_n; i++)
+        jp_loader_list_add(out, n, "[%s]", jp_psections[i]);
 }
 
 static void list_keys(const char *section, char *out, size_t n)
 {
-    size_t used = 0;
     out[0] = '\0';
-    for (int i = 0; i < jp_ptable_n && used < n; i++) {
-        if (strcmp(jp_ptable[i].section, section) != 0)
-            continue;
-        const int w = snprintf(out + used, n - used, "%s%s", used ? ", " : "", jp_ptable[i].key);
-        if (w < 0)
-            break;
-        used += (size_t)w;
-    }
+    for (int i = 0; i < jp_ptable_n; i++)
+        if (!strcmp(jp_ptable[i].section, section))
+            jp_loader_list_add(out, n, "%s", jp_ptable[i].key);
 }
 
 /* The section header of a line: records it (name and line) and reports

@@ -51,31 +51,19 @@ static int *count_of(struct jp_layout *Y, int owner)
 /* "a, b, c" of the instances of an owner, for messages */
 static void list_names(const struct jp_layout *Y, int owner, char *out, size_t n)
 {
-    size_t used = 0;
     out[0] = '\0';
-    for (int i = 0; i < jp_layout_count(Y, owner) && used < n; i++) {
-        const int w = snprintf(out + used, n - used, "%s%s", i ? ", " : "",
-                               jp_layout_name(Y, owner, i));
-        if (w < 0)
-            break;
-        used += (size_t)w;
-    }
+    for (int i = 0; i < jp_layout_count(Y, owner); i++)
+        jp_loader_list_add(out, n, "%s", jp_layout_name(Y, owner, i));
     if (!out[0])
         snprintf(out, n, "none in the file");
 }
 
 static void list_lkeys(int owner, char *out, size_t n)
 {
-    size_t used = 0;
     out[0] = '\0';
-    for (int i = 0; i < jp_ltable_n && used < n; i++) {
-        if (jp_ltable[i].owner != owner)
-            continue;
-        const int w = snprintf(out + used, n - used, "%s%s", used ? ", " : "", jp_ltable[i].key);
-        if (w < 0)
-            break;
-        used += (size_t)w;
-    }
+    for (int i = 0; i < jp_ltable_n; i++)
+        if (jp_ltable[i].owner == owner)
+            jp_loader_list_add(out, n, "%s", jp_ltable[i].key);
 }
 
 static int valid_ref(const char *s)
@@ -390,15 +378,10 @@ static void mixer_entry(struct jp_loader *L, const char *src, int line, const ch
                 c = j;
         if (c < 0) {
             char cn[256] = "";
-            size_t used = 0;
-            for (int j = 0; j < Y->n_controls; j++) {
-                const int w = snprintf(cn + used, sizeof cn - used, "%s%s", j ? ", " : "",
-                                       Y->control[j].name);
-                if (w > 0 && (size_t)w < sizeof cn - used)
-                    used += (size_t)w;
-            }
+            for (int j = 0; j < Y->n_controls; j++)
+                jp_loader_list_add(cn, sizeof cn, "%s", Y->control[j].name);
             snprintf(why, sizeof why, "unknown control \"%s\": expected one of [controls]' %s",
-                     cname, used ? cn : "(none)");
+                     cname, cn[0] ? cn : "(none)");
             break;
         }
         if (seen[c]) {

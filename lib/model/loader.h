@@ -63,6 +63,10 @@ void jp_loader_report(struct jp_loader *L, const char *src, int line, const char
 /* decimal numbers, comma-separated: the count, -1 (bad token in bad) or -2 (more than cap) */
 int jp_loader_numbers(const char *value, double *out, int cap, char *bad, size_t badlen);
 int jp_loader_bool(const char *value); /* 1, 0, or -1 for neither */
+/* appends an item (printf-formatted) to the comma-separated list in out
+ * (n bytes, NUL-terminated), cut where it is full: for messages */
+void jp_loader_list_add(char *out, size_t n, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
 int jp_loader_decimal(const char *tok, double *v); /* one decimal number: 0, or -1 */
 /* a key of a twin-form or common section, by the parameter table */
 void jp_loader_entry(struct jp_loader *L, const char *src, int line, const char *section,

@@ -257,15 +257,77 @@ int jp_loader_bool(const char *value)
     return -1;
 }
 
+int jp_loader_values(struct jp_loader *L, const char *src, int line, const char *label,
+                     int kind, const char *unit, const char *value, double *v)
+{
+    char bad[128];
+    int n;
+    switch (kind) {
+    case JP_K_NUM:
+    case JP_K_DEG:
+        if (jp_loader_numbers(value, v, 1, bad, sizeof bad) != 1) {
+            jp_loader_report(L, src, line, "%s: expected one number (%s), got \"%s\"", label, unit,
+                             value);
+            return -1;
+        }
+        return 1;
+    case JP_K_BOOL: {
+        const int b = jp_loader_bool(value);
+        if (b < 0) {
+            jp_loader_report(L, src, line, "%s: expected true or false, got \"%s\"", label, value);
+            return -1;
+        }
+        v[0] = b;
+        return 1;
+    }
+    case JP_K_VEC:
+    case JP_K_POINTS:
+    case JP_K_TILT: {
+        const int want = kind == JP_K_TILT ? 2 : 3;
+        const char *comps = kind == JP_K_TILT ? "forward, right" : "x, y, z";
+        n = jp_loader_numbers(value, v, want, bad, sizeof bad);
+        if (n == -1) {
+            jp_loader_report(L, src, line, "%s: expected %d comma-separated numbers (%s in %s), "
+                             "got \"%s\" in \"%s\"", label, want, comps, unit, bad, value);
+            return -1;
+        }
+        if (n != want) {
+            char got[32];
+            snprintf(got, sizeof got, n == -2 ? "more than %d" : "%d", n == -2 ? want : n);
+            jp_loader_report(L, src, line, "%s: expected %d comma-separated numbers (%s in %s), "
+                             "got %s", label, want, comps, unit, got);
+            return -1;
+        }
+        return want;
+    }
+    case JP_K_LIST:
+    case JP_K_LIST_DEG:
+        n = jp_loader_numbers(value, v, JP_MAX_TABLE, bad, sizeof bad);
+        if (n == -1) {
+            jp_loader_report(L, src, line, "%s: expected comma-separated numbers (%s), got \"%s\"",
+                             label, unit, bad);
+            return -1;
+        }
+        if (n == -2) {
+            jp_loader_report(L, src, line, "%s: expected at most %d values", label, JP_MAX_TABLE);
+            return -1;
+        }
+        return n;
+    default:
+        return -1;
+    }
+}
+
 /* Stores one key's value; src and line name it in messages. */
 static void set_value(struct jp_loader *L, const char *src, int line, int row, const char *value)
 {
     const struct jp_pdesc *d = &jp_ptable[row];
     struct jp_params *p = &L->p;
     double v[JP_MAX_TABLE + 1];
-    char bad[128];
     int n;
     const int from_file = src == L->file;
+    char label[128];
+    snprintf(label, sizeof label, "[%s] %s", d->section, d->key);
     if (from_file && L->line[row] && d->kind != JP_K_POINTS) {
         jp_loader_report(L, src, line, "[%s] %s: duplicate key (first given on line %d)", d->section,
                d->key, L->line[row]);
@@ -287,37 +349,19 @@ static void set_value(struct jp_loader *L, const char *src, int line, int row, c
         break;
     case JP_K_NUM:
     case JP_K_DEG:
-        n = jp_loader_numbers(value, v, 1, bad, sizeof bad);
-        if (n != 1) {
-            jp_loader_report(L, src, line, "[%s] %s: expected one number (%s), got \"%s\"", d->section,
-                   d->key, d->unit, value);
+        if (jp_loader_values(L, src, line, label, d->kind, d->unit, value, v) < 0)
             return;
-        }
         *jp_pfield(p, d) = d->kind == JP_K_DEG ? v[0] * DEG : v[0];
         break;
-    case JP_K_BOOL: {
-        const int b = jp_loader_bool(value);
-        if (b < 0) {
-            jp_loader_report(L, src, line, "[%s] %s: expected true or false, got \"%s\"", d->section,
-                   d->key, value);
+    case JP_K_BOOL:
+        if (jp_loader_values(L, src, line, label, d->kind, d->unit, value, v) < 0)
             return;
-        }
-        *(int *)((char *)p + d->offset) = b;
+        *(int *)((char *)p + d->offset) = v[0] != 0.0;
         break;
-    }
     case JP_K_VEC:
     case JP_K_POINTS:
-        n = jp_loader_numbers(value, v, 3, bad, sizeof bad);
-        if (n == -1) {
-            jp_loader_report(L, src, line, "[%s] %s: expected 3 comma-separated numbers (x, y, z in %s), "
-                   "got \"%s\" in \"%s\"", d->section, d->key, d->unit, bad, value);
+        if (jp_loader_values(L, src, line, label, d->kind, d->unit, value, v) < 0)
             return;
-        }
-        if (n != 3) {
-            jp_loader_report(L, src, line, "[%s] %s: expected 3 comma-separated numbers (x, y, z in %s), "
-                   "got %s", d->section, d->key, d->unit, n == -2 ? "more than 3" : (n == 1 ? "1" : "2"));
-            return;
-        }
         if (d->kind == JP_K_VEC) {
             memcpy(jp_pfield(p, d), v, 3 * sizeof v[0]);
         } else {
@@ -326,8 +370,8 @@ static void set_value(struct jp_loader *L, const char *src, int line, int row, c
                 L->points_reset = 1;
             }
             if (p->n_gear >= JP_MAX_GEAR) {
-                jp_loader_report(L, src, line, "[%s] %s: expected at most %d contact points", d->section,
-                       d->key, JP_MAX_GEAR);
+                jp_loader_report(L, src, line, "%s: expected at most %d contact points", label,
+                                 JP_MAX_GEAR);
                 return;
             }
             memcpy(p->gear_point[p->n_gear++], v, 3 * sizeof v[0]);
@@ -335,17 +379,9 @@ static void set_value(struct jp_loader *L, const char *src, int line, int row, c
         break;
     case JP_K_LIST:
     case JP_K_LIST_DEG:
-        n = jp_loader_numbers(value, v, JP_MAX_TABLE, bad, sizeof bad);
-        if (n == -1) {
-            jp_loader_report(L, src, line, "[%s] %s: expected comma-separated numbers (%s), got \"%s\"",
-                   d->section, d->key, d->unit, bad);
+        n = jp_loader_values(L, src, line, label, d->kind, d->unit, value, v);
+        if (n < 0)
             return;
-        }
-        if (n == -2) {
-            jp_loader_report(L, src, line, "[%s] %s: expected at most %d values", d->section, d->key,
-                   JP_MAX_TABLE);
-            return;
-        }
         for (int i = 0; i < n; i++)
             jp_pfield(p, d)[i] = d->kind == JP_K_LIST_DEG ? v[i] * DEG : v[i];
         L->n_list[row] = n;

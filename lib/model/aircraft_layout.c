@@ -138,59 +138,33 @@ static void layout_key(struct jp_loader *L, const char *src, int line, int owner
     char *base = jp_layout_item(Y, owner, i);
     double *f = (double *)(base + d->offset);
     double v[JP_MAX_TABLE + 1];
-    char bad[128];
-    int n;
+    char label[JP_NAME_LEN + 48];
+    snprintf(label, sizeof label, "[%s.%s] %s", jp_lowner_name[owner], iname, key);
+    const int n = d->kind == JP_K_REF ? 0
+                                      : jp_loader_values(L, src, line, label, d->kind, d->unit, value, v);
+    if (n < 0)
+        return;
     switch (d->kind) {
     case JP_K_NUM:
     case JP_K_DEG:
-        if (jp_loader_numbers(value, v, 1, bad, sizeof bad) != 1) {
-            jp_loader_report(L, src, line, "[%s.%s] %s: expected one number (%s), got \"%s\"",
-                             jp_lowner_name[owner], iname, key, d->unit, value);
-            return;
-        }
         *f = d->kind == JP_K_DEG ? v[0] * DEG : v[0];
         break;
-    case JP_K_BOOL: {
-        const int b = jp_loader_bool(value);
-        if (b < 0) {
-            jp_loader_report(L, src, line, "[%s.%s] %s: expected true or false, got \"%s\"",
-                             jp_lowner_name[owner], iname, key, value);
-            return;
-        }
-        *(int *)(base + d->offset) = b;
+    case JP_K_BOOL:
+        *(int *)(base + d->offset) = v[0] != 0.0;
         break;
-    }
     case JP_K_VEC:
+        memcpy(f, v, 3 * sizeof v[0]);
+        break;
     case JP_K_TILT: {
-        const int want = d->kind == JP_K_VEC ? 3 : 2;
-        n = jp_loader_numbers(value, v, want, bad, sizeof bad);
-        if (n != want) {
-            jp_loader_report(L, src, line, "[%s.%s] %s: expected %d comma-separated numbers (%s "
-                             "in %s), got \"%s\"", jp_lowner_name[owner], iname, key, want,
-                             d->kind == JP_K_VEC ? "x, y, z" : "forward, right", d->unit, value);
-            return;
-        }
-        if (d->kind == JP_K_VEC) {
-            memcpy(f, v, 3 * sizeof v[0]);
-        } else {
-            /* the thrust (-axis) tilted forward by v[0], then to the right by v[1] */
-            const double fw = v[0] * DEG, rt = v[1] * DEG;
-            f[0] = -sin(fw) * cos(rt);
-            f[1] = -sin(rt);
-            f[2] = cos(fw) * cos(rt);
-        }
+        /* the thrust (-axis) tilted forward by v[0], then to the right by v[1] */
+        const double fw = v[0] * DEG, rt = v[1] * DEG;
+        f[0] = -sin(fw) * cos(rt);
+        f[1] = -sin(rt);
+        f[2] = cos(fw) * cos(rt);
         break;
     }
     case JP_K_LIST:
     case JP_K_LIST_DEG: {
-        n = jp_loader_numbers(value, v, JP_MAX_TABLE, bad, sizeof bad);
-        if (n < 0) {
-            jp_loader_report(L, src, line, n == -2
-                             ? "[%s.%s] %s: expected at most 32 comma-separated numbers (%s), got \"%.60s...\""
-                             : "[%s.%s] %s: expected comma-separated numbers (%s), got \"%s\"",
-                             jp_lowner_name[owner], iname, key, d->unit, n == -2 ? value : bad);
-            return;
-        }
         struct jp_vane_def *V = &Y->vane[i];
         if (finished && n != V->n_table) {
             jp_loader_report(L, src, line, "[vane.%s] %s: expected %d values, one per table "

@@ -63,6 +63,11 @@ void jp_loader_report(struct jp_loader *L, const char *src, int line, const char
 /* decimal numbers, comma-separated: the count, -1 (bad token in bad) or -2 (more than cap) */
 int jp_loader_numbers(const char *value, double *out, int cap, char *bad, size_t badlen);
 int jp_loader_bool(const char *value); /* 1, 0, or -1 for neither */
+/* The numbers of a value of a key of this kind (enum jp_pkind: one
+ * number, a boolean as 0 or 1, x, y, z, two tilt angles, a list) into v:
+ * their count, or -1 with the error reported as "LABEL: expected ...". */
+int jp_loader_values(struct jp_loader *L, const char *src, int line, const char *label,
+                     int kind, const char *unit, const char *value, double *v);
 /* appends an item (printf-formatted) to the comma-separated list in out
  * (n bytes, NUL-terminated), cut where it is full: for messages */
 void jp_loader_list_add(char *out, size_t n, const char *fmt, ...)

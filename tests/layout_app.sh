@@ -97,4 +97,11 @@ st=0; "$apps/jp-sim" --aircraft tandem --controller attitude --climb 0 --step ro
 [ "$st" -eq 0 ] && head -n 1 "$tmp/t.csv" | grep -q ',thrust_front_N,thrust_rear_N,vane_roll_front_N,vane_yaw_front_N,vane_roll_rear_N,vane_yaw_rear_N,gear_up_N,' \
     && awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next } $1 == 1.1 { f = $c["vane_roll_front_N"]; x = $c["xi_deg"] } END { exit !(f < -1 && x < 0) }' "$tmp/t.csv" \
     && ok || bad "tandem history: exit $st $(head -n 1 "$tmp/t.csv") $(cat "$tmp/err")"
+# a level trim of the single duct balances u, w, q and leaves its rotor
+# torque in r_dot: not converged, with the way to trim it
+st=0; "$apps/jp-trim" --aircraft single-duct --speed 0 --format csv > "$tmp/out" 2> /dev/null || st=$?
+[ "$st" -eq 1 ] && grep -q ',not converged,"not converged: the level trim balances u, w, q (pitch, eta, throttle) and leaves 15.6 in r_dot: the aircraft is not laterally symmetric; trim it in 6 DOF (the general trim: --climb 0)"' "$tmp/out" \
+    && ok || bad "single-duct level trim: exit $st $(cat "$tmp/out")"
+"$apps/jp-trim" --aircraft single-duct --speed 0 --climb 0 --format csv > "$tmp/out" 2> /dev/null && grep -q ',converged,' "$tmp/out" \
+    && ok || bad "single-duct 6-DOF trim: $(cat "$tmp/out")"
 finish

@@ -13,7 +13,7 @@ f(i) = dir.'/'.word(files, i).'-trim.csv'
 m(i) = dir.'/'.word(files, i).'-modes.csv'
 t(i) = word(files, i)
 c(i) = word(colors, i)
-set multiplot layout 2,2 title "Four ducted-fan layouts, one model: 6-DOF trims 0-20 m/s and the roots at hover and 10 m/s"
+set multiplot layout 2,2 title "Four ducted-fan layouts, one model: 6-DOF trims 0-20 m/s and the open-loop rigid-body roots at hover and 10 m/s"
 set xlabel "Airspeed [m/s]"
 set ylabel "Pitch-down attitude [deg]"
 plot for [i=1:4] f(i) using "airspeed_mps":(ok("pitch_down_deg")) with linespoints lw 2 pt 7 ps 0.5 lc rgb c(i) title t(i)

@@ -70,6 +70,16 @@ for f in summary.csv trims.csv; do
     cmp -s "$tmp/joined-$f" "$tmp/t1/$f" && ok || bad "3 shards of $f do not join to the whole"
 done
 [ "$(wc -l < "$tmp/t1/summary.csv")" -eq 16 ] && ok || bad "15 design points expected"
+# without -o the sweep keeps no trims (only the summaries): the same summary
+for t in 1 2; do
+    "$sweep" $args --threads $t --format csv > "$tmp/nodir$t.csv" 2> /dev/null || bad "threads $t without -o failed"
+    cmp -s "$tmp/nodir$t.csv" "$tmp/t1/summary.csv" && ok \
+        || bad "summary without -o (threads $t) differs from the one with -o"
+done
+"$sweep" --param mass.mass=-100,220 --pitch 0:10:5 --format csv > "$tmp/nodir-phys.csv" 2> /dev/null
+"$sweep" --param mass.mass=-100,220 --pitch 0:10:5 -o "$tmp/dir-phys" > /dev/null 2>&1
+cmp -s "$tmp/nodir-phys.csv" "$tmp/dir-phys/summary.csv" && ok \
+    || bad "a non-physical design's summary without -o differs from the one with -o"
 
 # a non-physical design point is reported and the sweep goes on
 st=0; "$sweep" --param mass.mass=-100,220 --pitch 0:10:5 --format csv > "$tmp/phys.csv" 2> "$tmp/err" || st=$?

@@ -158,8 +158,10 @@ static void hover_spec(const struct jp_model *m, const struct jp_sweep_spec *s, 
     }
 }
 
+/* trims: the design's n_trim trims (its own, or the worker's when the
+ * sweep keeps only the summaries) */
 static void one_design(struct jp_model *m, const struct jp_sweep_spec *s, const struct shared *S,
-                       struct jp_sweep_point *p)
+                       struct jp_sweep_point *p, struct jp_sweep_trim *trims)
 {
     p->valid = 1;
     /* the curve: its first point from the base aircraft's, then each from
@@ -169,7 +171,7 @@ static void one_design(struct jp_model *m, const struct jp_sweep_spec *s, const 
     const struct jp_trim_result *last = S->first_start;
     for (int k = 0; k < s->n_trim; k++) {
         jp_opspec_set_value(&spec, s->trim_values[k]);
-        struct jp_sweep_trim *t = &p->trims[k];
+        struct jp_sweep_trim *t = &trims[k];
         jp_trim(m, &spec, s->cold ? NULL : last, &t->r);
         jp_trim_extras(m, &t->r, &t->e);
         if (jp_trim_can_start(&t->r))
@@ -177,12 +179,12 @@ static void one_design(struct jp_model *m, const struct jp_sweep_spec *s, const 
     }
     int ctl[4];
     jp_model_axis_controls(m, ctl, NULL, 0);
-    jp_trim_summary(p->trims, s->n_trim, jp_model_layout(m)->control[ctl[JP_AXIS_PITCH]].hi, p);
+    jp_trim_summary(trims, s->n_trim, jp_model_layout(m)->control[ctl[JP_AXIS_PITCH]].hi, p);
     /* level trims that leave a lateral residual: the design is not
      * laterally symmetric, and its 6-DOF trims are the ones to sweep */
     int lateral = 0;
     for (int k = 0; k < s->n_trim; k++)
-        lateral += p->trims[k].r.lateral;
+        lateral += trims[k].r.lateral;
     if (lateral)
         snprintf(p->reason, sizeof p->reason,
                  "%d of %d level trims leave a lateral residual: the aircraft is not laterally "
@@ -203,7 +205,7 @@ static void one_design(struct jp_model *m, const struct jp_sweep_spec *s, const 
     struct jp_trim_result hr;
     const struct jp_trim_result *hp = &hr;
     if (s->n_trim > 0 && same_spec(&first, &h) && S->hover_start == S->first_start)
-        hp = &p->trims[0].r;
+        hp = &trims[0].r;
     else
         jp_trim(m, &h, S->hover_start, &hr);
     p->hover_throttle = hp->status == JP_TRIM_CONVERGED ? hp->value[JP_TV_THR] : NAN;
@@ -260,11 +262,21 @@ static void *worker(void *arg)
     if (!m)
         return NULL;
     const struct jp_params base = *jp_model_params(S->base);
+    /* the trims of a design whose trims the sweep does not keep */
+    struct jp_sweep_trim *scratch = NULL;
+    if (!s->keep_trims && s->n_trim > 0) {
+        scratch = malloc(sizeof *scratch * (size_t)s->n_trim);
+        if (!scratch) {
+            jp_model_free(m);
+            return NULL;
+        }
+    }
     for (;;) {
         const int i = atomic_fetch_add(&S->next, 1);
         if (i >= S->n)
             break;
         struct jp_sweep_point *p = &S->pts[i];
+        struct jp_sweep_trim *trims = s->keep_trims ? p->trims : scratch;
         const int d = design_of(s, i);
         p->design = d + 1;
         /* the axis values: the first axis is the outer loop */
@@ -293,13 +305,13 @@ static void *worker(void *arg)
                 p->max_real[k] = p->t_double[k] = NAN;
                 p->unstable[k][0] = '\0';
             }
-            for (int k = 0; k < s->n_trim; k++) {
-                p->trims[k].r.status = JP_TRIM_EINVAL;
-                snprintf(p->trims[k].r.reason, sizeof p->trims[k].r.reason, "%s", p->reason);
-                p->trims[k].e.airspeed = NAN;
+            for (int k = 0; k < s->n_trim && s->keep_trims; k++) {
+                trims[k].r.status = JP_TRIM_EINVAL;
+                snprintf(trims[k].r.reason, sizeof trims[k].r.reason, "%s", p->reason);
+                trims[k].e.airspeed = NAN;
             }
         } else {
-            one_design(m, s, S, p);
+            one_design(m, s, S, p, trims);
         }
         const int done = atomic_fetch_add(&S->done, 1) + 1;
         if (s->progress) {
@@ -311,6 +323,7 @@ static void *worker(void *arg)
             pthread_mutex_unlock(&S->lock);
         }
     }
+    free(scratch);
     jp_model_free(m);
     return NULL;
 }
@@ -328,7 +341,7 @@ int jp_sweep_run(const struct jp_model *m, const struct jp_sweep_spec *spec,
     struct jp_sweep_point *pts = calloc((size_t)(n > 0 ? n : 1), sizeof *pts);
     if (!pts)
         return JP_ENOMEM;
-    for (int i = 0; i < n; i++) {
+    for (int i = 0; i < n && spec->keep_trims; i++) {
         pts[i].trims = calloc((size_t)spec->n_trim, sizeof *pts[i].trims);
         if (!pts[i].trims) {
             jp_sweep_free(pts, i);

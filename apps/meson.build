@@ -1,4 +1,4 @@
-cli_lib = static_library('jpcli', 'cli.c', 'trimcli.c',
+cli_lib = static_library('jpcli', 'cli.c', 'trimcli.c', 'numfmt.c',
   include_directories: inc,
   dependencies: [jetpack_dep])
 cli_dep = declare_dependency(link_with: cli_lib, include_directories: inc,

@@ -13,6 +13,10 @@ foreach t : [['duct', 'model'], ['model', 'model'], ['params', 'model'],
   test(t[0], exe, suite: t[1], timeout: 300)
 endforeach
 
+# the apps' number formatter against printf and strtod
+test('numfmt', executable('test_numfmt', 'test_numfmt.c', meson.project_source_root() / 'apps' / 'numfmt.c',
+  include_directories: include_directories('..' / 'apps'), dependencies: m_dep), suite: 'apps', timeout: 120)
+
 sh = find_program('sh')
 test('bad-aircraft', sh,
   args: [files('bad_aircraft.sh'), jp_eval, meson.current_source_dir() / 'aircraft'],

@@ -1,0 +1,305 @@
+/* printf's %g digits by exact integer arithmetic (numfmt.h).
+ *
+ * A finite double is |v| = m 2^e (m < 2^53).  Its P significant digits
+ * are R = round(|v| 10^k), k = P - 1 - x10, x10 the decimal exponent:
+ * |v| 10^k = Num / Den with Num = m 2^max(e,0) 10^max(k,0) and
+ * Den = 2^max(-e,0) 10^max(-k,0), both kept below 2^126 (else printf
+ * does it), so R and the remainder are exact, and the rounding is half to
+ * even as glibc's.  R read back is |v| exactly when R is inside |v|'s
+ * rounding interval (half an ulp each side, a quarter below a power of
+ * two; the boundary itself when m is even, strtod rounding half to even):
+ * |R - |v| 10^k| Den against 2^max(e,0) 10^max(k,0) / 2.
+ */
+#include "numfmt.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+__extension__ typedef unsigned __int128 u128;
+
+static const uint64_t P10[20] = {
+    1ULL, 10ULL, 100ULL, 1000ULL, 10000ULL, 100000ULL, 1000000ULL, 10000000ULL,
+    100000000ULL, 1000000000ULL, 10000000000ULL, 100000000000ULL, 1000000000000ULL,
+    10000000000000ULL, 100000000000000ULL, 1000000000000000ULL, 10000000000000000ULL,
+    100000000000000000ULL, 1000000000000000000ULL, 10000000000000000000ULL};
+
+struct digits {
+    uint64_t R;    /* P digits: 10^(P-1) <= R < 10^P */
+    int x10;       /* decimal exponent of R's first digit */
+    int reads_back;
+};
+
+/* 5^k, 0 <= k <= 55 (below 2^128) */
+static u128 pow5(int k)
+{
+    u128 p = 1;
+    int j = k;
+    for (; j >= 8; j -= 8)
+        p *= 390625; /* 5^8 */
+    static const unsigned p5[8] = {1, 5, 25, 125, 625, 3125, 15625, 78125};
+    return p * p5[j];
+}
+
+/* R = round(|v| 10^k) for |v| = m 2^e, and the distance to |v| 10^k
+ * times Den, with rhs = 2^e 10^k Den (twice half an ulp at that scale);
+ * -1 outside the exact range.  |v| 10^k = m 2^(e+k) 5^k: the powers with
+ * a positive exponent go into Num, the others into Den. */
+static int scaled(uint64_t m, int e, int k, uint64_t *R, u128 *dist, u128 *rhs, int *below)
+{
+    const int a2 = e + k, b5 = k;
+    if (a2 > 72 || a2 < -126 || b5 > 55 || b5 < -54)
+        return -1;
+    const int n2 = a2 >= 0 ? a2 : -a2, n5 = b5 >= 0 ? b5 : -b5;
+    /* bits of 5^n5: at most n5 log2(5) + 1; of m: 53 */
+    const int bits5 = n5 * 2322 / 1000 + 1;
+    const u128 p5 = pow5(n5);
+    u128 q, r, den;
+    if (a2 >= 0 && b5 >= 0) { /* an integer */
+        if (53 + n2 + bits5 > 126)
+            return -1;
+        q = ((u128)m << n2) * p5;
+        r = 0;
+        den = 1;
+        *rhs = p5 << n2;
+    } else if (a2 >= 0) {
+        if (53 + n2 > 126 || bits5 > 126)
+            return -1;
+        const u128 num = (u128)m << n2;
+        den = p5;
+        q = num / den;
+        r = num % den;
+        *rhs = (u128)1 << n2;
+    } else if (b5 >= 0) { /* m 5^n5 / 2^n2: a shift */
+        if (n2 > 126)
+            return -1;
+        den = (u128)1 << n2;
+        *rhs = p5;
+        if (53 + bits5 <= 126) {
+            const u128 num = m * p5;
+            q = num >> n2;
+            r = num & (den - 1);
+        } else {
+            /* the product in three 64-bit limbs (the smallest numbers, to
+             * about 1e-38) */
+            if (n2 < 64)
+                return -1;
+            const u128 A = (u128)m * (uint64_t)p5, B = (u128)m * (uint64_t)(p5 >> 64);
+            const u128 mid = (A >> 64) + (uint64_t)B;
+            const uint64_t n0 = (uint64_t)A, n1 = (uint64_t)mid;
+            const uint64_t top = (uint64_t)((B >> 64) + (mid >> 64));
+            const int t = n2 - 64; /* 0..62 */
+            q = (((u128)top << 64) | n1) >> t;
+            r = ((u128)(n1 & ((1ULL << t) - 1)) << 64) | n0;
+        }
+    } else {
+        if (n2 + bits5 > 126)
+            return -1;
+        den = ((u128)1 << n2) * p5;
+        q = m / den;
+        r = m % den;
+        *rhs = 1;
+    }
+    if (q >= (u128)P10[19])
+        return -1;
+    const u128 twice = r << 1; /* r < den < 2^126 */
+    const int up = twice > den || (twice == den && (q & 1));
+    *R = (uint64_t)q + (uint64_t)up;
+    *dist = up ? den - r : r;
+    *below = !up;
+    return 0;
+}
+
+/* The P significant digits of |v|, and whether they read back as v;
+ * -1 where printf is to do it */
+static int decimal(double v, int P, struct digits *d)
+{
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    const int E = (int)((bits >> 52) & 0x7ff);
+    if (E == 0 || E == 0x7ff) /* zero, subnormal, inf, nan */
+        return -1;
+    const uint64_t m = (bits & ((1ULL << 52) - 1)) | (1ULL << 52);
+    const int e = E - 1075;
+    /* 2^(e+52) <= |v| < 2^(e+53): x10 is floor((e+52) log10 2) or one more */
+    int x10 = ((e + 52) * 78913) >> 18; /* floor(x log10 2) for |x| < 1650 (the loop
+                                          * below corrects it by one either way) */
+    uint64_t R;
+    u128 dist, rhs;
+    int below;
+    for (int tries = 0;; tries++) {
+        if (tries == 3)
+            return -1;
+        if (scaled(m, e, P - 1 - x10, &R, &dist, &rhs, &below) != 0)
+            return -1;
+        if (R >= P10[P]) { /* x10 was one short, or R rounded up to 10^P */
+            if (R == P10[P] && tries > 0)
+                break;
+            x10++;
+        } else if (R < P10[P - 1]) {
+            x10--;
+        } else {
+            break;
+        }
+    }
+    if (R == P10[P]) { /* rounded up to the next decade: the same number */
+        R = P10[P - 1];
+        x10++;
+    }
+    d->R = R;
+    d->x10 = x10;
+    /* read back: c dist < rhs (c = 2, 4 below a power of two), or equal
+     * with m even */
+    const int c = below && m == (1ULL << 52) ? 4 : 2;
+    const u128 lhs = dist * (u128)c;
+    d->reads_back = lhs < rhs || (lhs == rhs && (m & 1) == 0);
+    return 0;
+}
+
+/* %.{P}g of the digits of d (sign: v's) */
+static int format_g(char *buf, int negative, const struct digits *d, int P)
+{
+    static const char pairs[201] = "00010203040506070809101112131415161718192021222324"
+                                   "25262728293031323334353637383940414243444546474849"
+                                   "50515253545556575859606162636465666768697071727374"
+                                   "75767778798081828384858687888990919293949596979899";
+    char dig[20];
+    uint64_t R = d->R;
+    int i = P;
+    for (; i >= 2; i -= 2) {
+        memcpy(dig + i - 2, pairs + 2 * (R % 100), 2);
+        R /= 100;
+    }
+    if (i == 1)
+        dig[0] = (char)('0' + R);
+    int nd = P;
+    while (nd > 1 && dig[nd - 1] == '0')
+        nd--;
+    char *p = buf;
+    if (negative)
+        *p++ = '-';
+    const int x = d->x10;
+    if (x < -4 || x >= P) {
+        *p++ = dig[0];
+        if (nd > 1) {
+            *p++ = '.';
+            memcpy(p, dig + 1, (size_t)(nd - 1));
+            p += nd - 1;
+        }
+        *p++ = 'e';
+        *p++ = x < 0 ? '-' : '+';
+        int ax = x < 0 ? -x : x;
+        if (ax >= 100) {
+            *p++ = (char)('0' + ax / 100);
+            ax %= 100;
+        }
+        *p++ = (char)('0' + ax / 10);
+        *p++ = (char)('0' + ax % 10);
+    } else if (x >= 0) {
+        memcpy(p, dig, (size_t)(x + 1));
+        p += x + 1;
+        if (nd > x + 1) {
+            *p++ = '.';
+            memcpy(p, dig + x + 1, (size_t)(nd - x - 1));
+            p += nd - x - 1;
+        }
+    } else {
+        *p++ = '0';
+        *p++ = '.';
+        for (int i = 0; i < -x - 1; i++)
+            *p++ = '0';
+        memcpy(p, dig, (size_t)nd);
+        p += nd;
+    }
+    *p = '\0';
+    return (int)(p - buf);
+}
+
+int numfmt_g(char *buf, double v, int prec)
+{
+    if (v == 0.0) { /* printf's "0" and "-0" */
+        char *p = buf;
+        if (signbit(v))
+            *p++ = '-';
+        *p++ = '0';
+        *p = '\0';
+        return (int)(p - buf);
+    }
+    struct digits d;
+    if (prec >= 1 && prec <= 17 && decimal(v, prec, &d) == 0)
+        return format_g(buf, signbit(v) != 0, &d, prec);
+    return snprintf(buf, NUMFMT_MAX, "%.*g", prec, v);
+}
+
+/* an integer's digits, |n| < 1e15 */
+static int format_int(char *buf, long long n)
+{
+    char tmp[24];
+    int len = 0;
+    unsigned long long u = n < 0 ? 0ULL - (unsigned long long)n : (unsigned long long)n;
+    do {
+        tmp[len++] = (char)('0' + u % 10);
+        u /= 10;
+    } while (u);
+    char *p = buf;
+    if (n < 0)
+        *p++ = '-';
+    while (len)
+        *p++ = tmp[--len];
+    *p = '\0';
+    return (int)(p - buf);
+}
+
+int numfmt_exact(char *buf, double v)
+{
+    if (v == 0.0) {
+        buf[0] = '0';
+        buf[1] = '\0';
+        return 1;
+    }
+    if (fabs(v) < 1e15 && v == (double)(long long)v)
+        return format_int(buf, (long long)v);
+    /* Most computed numbers need 17 digits: 16 first, and 15 only if 16
+     * reads back, else 17 (which always does).  Where the interval is the
+     * same on both sides, 15 digits that read back mean 16 do (the nearest
+     * 16 are no farther than the 15 with a 0 appended); below a power of
+     * two it is half as wide, and 15 can read back when 16 do not
+     * (2^-645: 6.84940421565126e-195), so there 15 are tried too. */
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    const int pow2 = (bits & ((1ULL << 52) - 1)) == 0;
+    struct digits d16, d15, d17;
+    const int neg = signbit(v) != 0;
+    if (decimal(v, 16, &d16) == 0) {
+        const int r16 = d16.reads_back;
+        if (r16 || pow2) {
+            if (decimal(v, 15, &d15) != 0)
+                goto by_printf;
+            if (d15.reads_back)
+                return format_g(buf, neg, &d15, 15);
+        }
+        if (r16)
+            return format_g(buf, neg, &d16, 16);
+        if (decimal(v, 17, &d17) == 0)
+            return format_g(buf, neg, &d17, 17);
+    }
+by_printf:;
+    /* printf's conversions and strtod's read back, in the same order */
+    char b16[NUMFMT_MAX], b15[NUMFMT_MAX];
+    snprintf(b16, sizeof b16, "%.16g", v);
+    const int r16 = strtod(b16, NULL) == v;
+    if (r16 || pow2) {
+        snprintf(b15, sizeof b15, "%.15g", v);
+        if (strtod(b15, NULL) == v) {
+            memcpy(buf, b15, sizeof b15);
+            return (int)strlen(buf);
+        }
+    }
+    if (r16) {
+        memcpy(buf, b16, sizeof b16);
+        return (int)strlen(buf);
+    }
+    return snprintf(buf, NUMFMT_MAX, "%.17g", v);
+}

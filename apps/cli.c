@@ -1,5 +1,6 @@
 /* Shared app plumbing; see cli.h. */
 #include "cli.h"
+#include "numfmt.h"
 
 #include <errno.h>
 #include <math.h>
@@ -531,31 +532,11 @@ static void csv_text(FILE *out, const char *s)
 
 /* The shortest of 15, 16 and 17 significant digits that reads back as the
  * same double: files keep every bit, without 0.1 printed as
- * 0.10000000000000001. */
+ * 0.10000000000000001 (numfmt.h: printf's bytes, by integer arithmetic) */
 static void exact(FILE *out, double v)
 {
-    /* zeros and integers (most entries of a linearisation's files: 58 %
-     * and 9 % of jp-lin -o's numbers) are their digits, the same bytes as
-     * %.15g below 1e15, without a conversion and a read back */
-    if (v == 0.0) {
-        putc('0', out);
-        return;
-    }
-    if (fabs(v) < 1e15 && v == (double)(long long)v) {
-        fprintf(out, "%lld", (long long)v);
-        return;
-    }
-    /* most computed numbers need 17 digits: try 16 first (one conversion
-     * and one read back), 15 only if 16 reads back, else 17 (which always
-     * does); the same shortest form as trying 15, 16, 17 in turn */
-    char b16[40], b15[40];
-    snprintf(b16, sizeof b16, "%.16g", v + 0.0);
-    if (strtod(b16, NULL) != v) {
-        fprintf(out, "%.17g", v + 0.0);
-        return;
-    }
-    snprintf(b15, sizeof b15, "%.15g", v + 0.0);
-    fputs(strtod(b15, NULL) == v ? b15 : b16, out);
+    char b[NUMFMT_MAX];
+    fwrite(b, 1, (size_t)numfmt_exact(b, v), out);
 }
 
 void cli_gp_string(FILE *fp, const char *s)
@@ -572,12 +553,20 @@ void cli_gp_string(FILE *fp, const char *s)
 
 void cli_number17(FILE *out, double v)
 {
+    char b[NUMFMT_MAX];
     if (v == 0.0)
         putc('0', out);
-    else if (fabs(v) < 1e15 && v == (double)(long long)v)
-        fprintf(out, "%lld", (long long)v); /* %.17g's digits, without the float path */
     else
-        fprintf(out, "%.17g", v);
+        fwrite(b, 1, (size_t)numfmt_g(b, v, 17), out);
+}
+
+void cli_g(FILE *out, double v, int prec)
+{
+    char b[NUMFMT_MAX];
+    if (isfinite(v))
+        fwrite(b, 1, (size_t)numfmt_g(b, v, prec), out);
+    else
+        fprintf(out, "%.*g", prec, v);
 }
 
 void cli_csv_number(FILE *out, double v)
@@ -605,7 +594,26 @@ static int fmt_cell(char *cell, size_t n, double v)
         return snprintf(cell, n, v > 0 ? "inf" : "-inf");
     if (!isfinite(v))
         return snprintf(cell, n, "-");
+    if (n >= NUMFMT_MAX)
+        return numfmt_g(cell, v + 0.0, 6);
     return snprintf(cell, n, "%.6g", v + 0.0);
+}
+
+/* An aligned table's cell: two spaces before all but the first (col 0),
+ * s right-aligned in w columns, left-aligned in -w (printf's "%*s"
+ * without printf) */
+static void padded(FILE *out, int col, int w, const char *s)
+{
+    if (col)
+        fputs("  ", out);
+    const int len = (int)strlen(s), pad = (w < 0 ? -w : w) - len;
+    if (w > 0)
+        for (int i = 0; i < pad; i++)
+            putc(' ', out);
+    fputs(s, out);
+    if (w < 0)
+        for (int i = 0; i < pad; i++)
+            putc(' ', out);
 }
 
 void table_print(const struct table *t, enum cli_format f, FILE *out)
@@ -670,16 +678,16 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
                     w[i] = l;
             }
         for (int i = 0; i < nc; i++)
-            fprintf(out, "%s%*s", i ? "  " : "", t->is_text[i] ? -w[i] : w[i], t->names[i]);
+            padded(out, i, t->is_text[i] ? -w[i] : w[i], t->names[i]);
         fputc('\n', out);
         for (int r = 0; r < t->nrow; r++) {
             for (int i = 0; i < nc; i++) {
                 const long k = (long)r * nc + i;
                 if (t->is_text[i]) {
-                    fprintf(out, "%s%-*s", i ? "  " : "", w[i], t->text[k] ? t->text[k] : "");
+                    padded(out, i, -w[i], t->text[k] ? t->text[k] : "");
                 } else {
                     fmt_cell(cell, sizeof cell, t->num[k]);
-                    fprintf(out, "%s%*s", i ? "  " : "", w[i], cell);
+                    padded(out, i, w[i], cell);
                 }
             }
             fputc('\n', out);
@@ -766,14 +774,16 @@ FILE *out_open_path(struct out *o, const struct cli *c, const char *path)
 
 /* The file a path names after following every symbolic link (the link
  * itself stays a link: we write to what it points to), into out; 0 on
- * success.  A dangling link resolves to the missing file it names. */
-static int follow_links(const char *path, char *out, size_t n)
+ * success, with *exists and *st (of what out names: lstat of a file that
+ * is not a link is its stat).  A dangling link resolves to the missing
+ * file it names. */
+static int follow_links(const char *path, char *out, size_t n, int *exists, struct stat *st)
 {
     char cur[4096], link[4096];
     snprintf(cur, sizeof cur, "%s", path);
     for (int depth = 0; depth < 40; depth++) {
-        struct stat st;
-        if (lstat(cur, &st) != 0 || !S_ISLNK(st.st_mode)) {
+        *exists = lstat(cur, st) == 0;
+        if (!*exists || !S_ISLNK(st->st_mode)) {
             snprintf(out, n, "%s", cur);
             return 0;
         }
@@ -797,20 +807,37 @@ static int follow_links(const char *path, char *out, size_t n)
     return -1;
 }
 
+#define OUT_BUFSIZE 65536
+
+/* The process's umask, read once (umask(2) can only read it by setting
+ * it: two calls a file otherwise); the apps never change it. */
+static mode_t process_umask(void)
+{
+    static int known;
+    static mode_t um;
+    if (!known) {
+        um = umask(0);
+        umask(um);
+        known = 1;
+    }
+    return um;
+}
+
 FILE *out_open(struct out *o, const struct cli *c)
 {
     o->target = c->output;
     o->tmp[0] = '\0';
     o->direct = 0;
+    o->buf = NULL;
     if (!c->output || !strcmp(c->output, "-")) {
         o->fp = stdout;
         o->target = NULL;
         return o->fp;
     }
-    if (follow_links(c->output, o->real, sizeof o->real) != 0)
-        cli_die(c, "-o %s: cannot follow the link: %s", c->output, strerror(errno));
     struct stat st;
-    const int exists = stat(o->real, &st) == 0;
+    int exists;
+    if (follow_links(c->output, o->real, sizeof o->real, &exists, &st) != 0)
+        cli_die(c, "-o %s: cannot follow the link: %s", c->output, strerror(errno));
     if (exists && S_ISDIR(st.st_mode))
         cli_die(c, "-o %s: is a directory (expected a file)", c->output);
     if (exists && !S_ISREG(st.st_mode)) {
@@ -832,9 +859,7 @@ FILE *out_open(struct out *o, const struct cli *c)
     if (exists) {
         mode = st.st_mode & 07777;
     } else {
-        const mode_t um = umask(0);
-        umask(um);
-        mode = 0666 & ~um;
+        mode = 0666 & ~process_umask();
     }
     if (fchmod(fd, mode) != 0) {
         const int e = errno;
@@ -845,6 +870,11 @@ FILE *out_open(struct out *o, const struct cli *c)
     o->fp = fdopen(fd, "w");
     if (!o->fp)
         cli_die(c, "-o %s: %s", c->output, strerror(errno));
+    /* our own buffer: stdio would fstat the file to size one, and most
+     * files then go in one write */
+    o->buf = malloc(OUT_BUFSIZE);
+    if (o->buf)
+        setvbuf(o->fp, o->buf, _IOFBF, OUT_BUFSIZE);
     return o->fp;
 }
 
@@ -855,6 +885,8 @@ int out_commit(struct out *o, const struct cli *c)
     const int bad = ferror(o->fp) | (fclose(o->fp) != 0);
     const int e0 = errno;
     o->fp = NULL;
+    free(o->buf);
+    o->buf = NULL;
     if (o->direct) {
         if (bad) {
             fprintf(stderr, "%s: -o %s: write error: %s\n", c->prog, o->target, strerror(e0));
@@ -878,6 +910,8 @@ void out_abort(struct out *o)
     if (o->fp)
         fclose(o->fp);
     o->fp = NULL;
+    free(o->buf);
+    o->buf = NULL;
     if (!o->direct)
         unlink(o->tmp);
 }

@@ -112,6 +112,7 @@ struct out {
     char real[4096];     /* the target after following symbolic links */
     int direct;          /* a device, FIFO or socket: written in place */
     const char *target;
+    char *buf;           /* fp's buffer (owned; NULL: stdio's own) */
 };
 FILE *out_open(struct out *o, const struct cli *c);
 /* The same for a named file (the target path must outlive o). */
@@ -133,6 +134,9 @@ void cli_csv_number(FILE *out, double v);
  * the .m and JSON matrices' form), zeros and integers without the float
  * conversion: the same bytes, faster. */
 void cli_number17(FILE *out, double v);
+/* printf's "%.{prec}g" of v, 1 <= prec <= 17, the same bytes (numfmt.h),
+ * without printf's conversion for most finite numbers */
+void cli_g(FILE *out, double v, int prec);
 
 /* Writes s as a JSON string, quoted and escaped. */
 void cli_json_string(FILE *out, const char *s);

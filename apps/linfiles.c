@@ -42,6 +42,15 @@ static void point_label(const struct linfiles *a, const struct jp_envelope_point
     out[k] = '\0';
 }
 
+/* "name [unit]" */
+static void name_unit(FILE *fp, const char *name, const char *unit)
+{
+    fputs(name, fp);
+    fputs(" [", fp);
+    fputs(unit, fp);
+    fputc(']', fp);
+}
+
 static void write_matrix_csv(const struct linfiles *a, const char *path, int rows, int cols,
                              const char *const *rnames, const char *const *runits,
                              const char *const *cnames, const char *const *cunits,
@@ -50,11 +59,13 @@ static void write_matrix_csv(const struct linfiles *a, const char *path, int row
     struct out o;
     FILE *fp = out_open_path(&o, a->c, path);
     fputs("row", fp);
-    for (int j = 0; j < cols; j++)
-        fprintf(fp, ",%s [%s]", cnames[j], cunits[j]);
+    for (int j = 0; j < cols; j++) {
+        fputc(',', fp);
+        name_unit(fp, cnames[j], cunits[j]);
+    }
     fputc('\n', fp);
     for (int i = 0; i < rows; i++) {
-        fprintf(fp, "%s [%s]", rnames[i], runits[i]);
+        name_unit(fp, rnames[i], runits[i]);
         for (int j = 0; j < cols; j++) {
             fputc(',', fp);
             cli_csv_number(fp, M[i][j] + 0.0);
@@ -86,12 +97,32 @@ static void json_matrix(FILE *fp, const char *key, int rows, int cols,
                 if (j)
                     fputs(", ", fp);
                 cli_number17(fp, M[i][j]);
-            } else
-                fprintf(fp, "%snull", j ? ", " : "");
+            } else {
+                fputs(j ? ", null" : "null", fp);
+            }
         }
         fputc(']', fp);
     }
     fprintf(fp, "]%s\n", last ? "" : ",");
+}
+
+/* a JSON array of n numbers as %.17g (of v + 0.0 with plus_zero) */
+static void json_g17(FILE *fp, const double *v, int n, int plus_zero)
+{
+    fputc('[', fp);
+    for (int i = 0; i < n; i++) {
+        fputs(i ? ", " : "", fp);
+        cli_g(fp, plus_zero ? v[i] + 0.0 : v[i], 17);
+    }
+    fputc(']', fp);
+}
+
+/* "key": after the first of an object's members, a comma before it */
+static void json_key(FILE *fp, int not_first, const char *key)
+{
+    fputs(not_first ? ", \"" : "\"", fp);
+    fputs(key, fp);
+    fputs("\": ", fp);
 }
 
 static void json_kinds(FILE *fp, const char *key, int rows, int cols,
@@ -100,8 +131,11 @@ static void json_kinds(FILE *fp, const char *key, int rows, int cols,
     fprintf(fp, "  \"%s\": [", key);
     for (int i = 0; i < rows; i++) {
         fputs(i ? ",\n    [" : "\n    [", fp);
-        for (int j = 0; j < cols; j++)
-            fprintf(fp, "%s\"%s\"", j ? ", " : "", jp_fd_kind_name(K[i][j]));
+        for (int j = 0; j < cols; j++) {
+            fputs(j ? ", \"" : "\"", fp);
+            fputs(jp_fd_kind_name(K[i][j]), fp);
+            fputc('"', fp);
+        }
         fputc(']', fp);
     }
     fputs("],\n", fp);
@@ -164,11 +198,16 @@ static void index_sets(const struct linfiles *a, const struct jp_model *m,
 static void m_names(FILE *fp, const char *var, const char *const *names,
                     const char *const *units, int n)
 {
-    fprintf(fp, "%s = {", var);
+    fputs(var, fp);
+    fputs(" = {", fp);
     for (int i = 0; i < n; i++) {
-        fprintf(fp, "%s'%s", i ? ", " : "", names[i]);
-        if (units)
-            fprintf(fp, " [%s]", units[i]);
+        fputs(i ? ", '" : "'", fp);
+        fputs(names[i], fp);
+        if (units) {
+            fputs(" [", fp);
+            fputs(units[i], fp);
+            fputc(']', fp);
+        }
         fputc('\'', fp);
     }
     fputs("};\n", fp);
@@ -176,17 +215,22 @@ static void m_names(FILE *fp, const char *var, const char *const *names,
 
 static void m_vector(FILE *fp, const char *var, const int *v, int n, int one_based)
 {
-    fprintf(fp, "%s = [", var);
-    for (int i = 0; i < n; i++)
-        fprintf(fp, "%s%d", i ? " " : "", v[i] + one_based);
+    fputs(var, fp);
+    fputs(" = [", fp);
+    for (int i = 0; i < n; i++) {
+        fputs(i ? " " : "", fp);
+        cli_g(fp, v[i] + one_based, 17);
+    }
     fputs("];\n", fp);
 }
 
 static void json_ints(FILE *fp, const int *v, int n)
 {
     fputc('[', fp);
-    for (int i = 0; i < n; i++)
-        fprintf(fp, "%s%d", i ? ", " : "", v[i]);
+    for (int i = 0; i < n; i++) {
+        fputs(i ? ", " : "", fp);
+        cli_g(fp, v[i], 17);
+    }
     fputc(']', fp);
 }
 
@@ -271,8 +315,11 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     fputs("{\n  \"aircraft\": ", fp);
     cli_json_string(fp, jp_model_params(m)->name);
     fputs(",\n", fp);
-    fprintf(fp, "  \"airspeed_mps\": %.17g,\n  \"pitch_down_deg\": %.17g,\n",
-            linfiles_airspeed(m, &P->trim), -P->trim.x[JP_THETA] / DEG + 0.0);
+    fputs("  \"airspeed_mps\": ", fp);
+    cli_g(fp, linfiles_airspeed(m, &P->trim), 17);
+    fputs(",\n  \"pitch_down_deg\": ", fp);
+    cli_g(fp, -P->trim.x[JP_THETA] / DEG + 0.0, 17);
+    fputs(",\n", fp);
     json_names(fp, "states", sn, nx);
     json_names(fp, "state_units", su, nx);
     json_names(fp, "inputs", un, nu);
@@ -280,8 +327,10 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     json_names(fp, "outputs", a->outputs, a->ny);
     json_names(fp, "output_units", yu, a->ny);
     fputs("  \"scale_x\": [", fp);
-    for (int i = 0; i < nx; i++)
-        fprintf(fp, "%s%.17g", i ? ", " : "", xs[i]);
+    for (int i = 0; i < nx; i++) {
+        fputs(i ? ", " : "", fp);
+        cli_g(fp, xs[i], 17);
+    }
     fputs("],\n  \"index\": {", fp);
     for (int k = 0; k < 3; k++) {
         fprintf(fp, "%s\"%s\": {\"states\": ", k ? ", " : "", set_names[k]);
@@ -300,32 +349,36 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     fputs("\", \"warning\": ", fp);
     cli_json_string(fp, P->trim.warning);
     fputs(", \"residual\": ", fp);
-    fprintf(fp, "%.17g", isfinite(P->trim.residual) ? P->trim.residual : 0.0);
-    fputs(", \"x\": [", fp);
-    for (int i = 0; i < nx; i++)
-        fprintf(fp, "%s%.17g", i ? ", " : "", x0[i] + 0.0);
-    fputs("], \"u\": [", fp);
-    for (int i = 0; i < nu; i++)
-        fprintf(fp, "%s%.17g", i ? ", " : "", L->u0[i] + 0.0);
-    fputs("]},\n", fp);
-    fprintf(fp, "  \"stencil\": %d,\n  \"steps_x\": [", L->stencil);
-    for (int i = 0; i < nx; i++)
-        fprintf(fp, "%s%.17g", i ? ", " : "", L->hx[i]);
-    fputs("],\n  \"steps_u\": [", fp);
-    for (int i = 0; i < nu; i++)
-        fprintf(fp, "%s%.17g", i ? ", " : "", L->hu[i]);
-    fputs("],\n", fp);
+    cli_g(fp, isfinite(P->trim.residual) ? P->trim.residual : 0.0, 17);
+    fputs(", \"x\": ", fp);
+    json_g17(fp, x0, nx, 1);
+    fputs(", \"u\": ", fp);
+    json_g17(fp, L->u0, nu, 1);
+    fputs("},\n", fp);
+    fprintf(fp, "  \"stencil\": %d,\n  \"steps_x\": ", L->stencil);
+    json_g17(fp, L->hx, nx, 0);
+    fputs(",\n  \"steps_u\": ", fp);
+    json_g17(fp, L->hu, nu, 0);
+    fputs(",\n", fp);
     fputs("  \"modes\": [", fp);
     for (int k = 0; k < P->modes.n_modes; k++) {
         const struct jp_mode *md = &P->modes.mode[k];
-        fprintf(fp, "%s\n    {\"name\": ", k ? "," : "");
+        fputs(k ? ",\n    {\"name\": " : "\n    {\"name\": ", fp);
         cli_json_string(fp, md->name);
-        fprintf(fp, ", \"kind\": \"%s\", \"track\": %d, \"re\": %.17g, "
-                    "\"im\": %.17g, \"damping\": %.17g, \"wn_radps\": %.17g, "
-                    "\"participation\": {",
-                jp_mode_kind(md->re, md->im), md->id, md->re, md->im, md->d.damping, md->d.wn);
-        for (int q = 0; q < P->modes.n; q++)
-            fprintf(fp, "%s\"%s\": %.6g", q ? ", " : "", ms[q], md->participation[q]);
+        fprintf(fp, ", \"kind\": \"%s\", \"track\": %d, \"re\": ", jp_mode_kind(md->re, md->im),
+                md->id);
+        cli_g(fp, md->re, 17);
+        fputs(", \"im\": ", fp);
+        cli_g(fp, md->im, 17);
+        fputs(", \"damping\": ", fp);
+        cli_g(fp, md->d.damping, 17);
+        fputs(", \"wn_radps\": ", fp);
+        cli_g(fp, md->d.wn, 17);
+        fputs(", \"participation\": {", fp);
+        for (int q = 0; q < P->modes.n; q++) {
+            json_key(fp, q, ms[q]);
+            cli_g(fp, md->participation[q], 6);
+        }
         /* the mode shape: the right eigenvector in the states'
          * characteristic sizes, unit norm, phase from its largest part */
         int big = 0;
@@ -340,8 +393,12 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
                 ph -= 360.0;
             while (ph <= -180.0)
                 ph += 360.0;
-            fprintf(fp, "%s\"%s\": {\"magnitude\": %.6g, \"phase_deg\": %.6g}", q ? ", " : "", ms[q],
-                    hypot(md->vre[q], md->vim[q]), ph);
+            json_key(fp, q, ms[q]);
+            fputs("{\"magnitude\": ", fp);
+            cli_g(fp, hypot(md->vre[q], md->vim[q]), 6);
+            fputs(", \"phase_deg\": ", fp);
+            cli_g(fp, ph, 6);
+            fputc('}', fp);
         }
         fputs("}}", fp);
     }
@@ -388,8 +445,10 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
         fprintf(fp, "C = eye(%d);\nD = zeros(%d, %d);\n", nx, nx, nu);
     }
     fputs("scale_x = [", fp);
-    for (int i = 0; i < nx; i++)
-        fprintf(fp, "%s%.17g", i ? " " : "", xs[i]);
+    for (int i = 0; i < nx; i++) {
+        fputs(i ? " " : "", fp);
+        cli_g(fp, xs[i], 17);
+    }
     fputs("]';\n", fp);
     for (int k = 0; k < 3; k++) {
         char var[32];
@@ -398,11 +457,15 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
         m_vector(fp, var, S.u[k], S.nu[k], 1);
     }
     fputs("xtrim = [", fp);
-    for (int i = 0; i < nx; i++)
-        fprintf(fp, " %.17g", x0[i] + 0.0);
+    for (int i = 0; i < nx; i++) {
+        fputc(' ', fp);
+        cli_g(fp, x0[i] + 0.0, 17);
+    }
     fputs("]';\nutrim = [", fp);
-    for (int i = 0; i < nu; i++)
-        fprintf(fp, " %.17g", L->u0[i] + 0.0);
+    for (int i = 0; i < nu; i++) {
+        fputc(' ', fp);
+        cli_g(fp, L->u0[i] + 0.0, 17);
+    }
     fputs("]';\n", fp);
     fputs("if exist('ss')\n"
           "  sys = ss(A, B, C, D, 'StateName', states, 'InputName', inputs, 'OutputName', outputs);\n",

@@ -68,8 +68,24 @@ static void close_stdout(void)
     }
 }
 
+/* OpenBLAS, the LAPACK of Debian machines with Octave (this one and CI:
+ * see the README), starts a thread per core when it loads, and they spin
+ * in sched_yield for about 0.1 s before they sleep; the apps' matrices
+ * are at most 20 x 20, which it computes in the calling thread, so those
+ * threads only take a core from the sweep's workers and from other
+ * processes (jp-lin -o over 281 points: 0.30 s of CPU instead of 0.15).
+ * One thread, and the pool stopped (OpenBLAS's own fork handler's call;
+ * a later threaded call would start it again).  Weak: NULL with another
+ * LAPACK.  OPENBLAS_NUM_THREADS, when set, is the user's choice. */
+extern void openblas_set_num_threads(int) __attribute__((weak));
+extern int blas_thread_shutdown_(void) __attribute__((weak));
+
 void cli_init(struct cli *c, const char *prog)
 {
+    if (openblas_set_num_threads && blas_thread_shutdown_ && !getenv("OPENBLAS_NUM_THREADS")) {
+        openblas_set_num_threads(1);
+        blas_thread_shutdown_();
+    }
     memset(c, 0, sizeof *c);
     const char *slash = strrchr(prog, '/');
     c->prog = slash ? slash + 1 : prog;

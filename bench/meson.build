@@ -27,6 +27,11 @@ if get_option('apps')
            '--duration', '60', '--output-step', '0.01', '-o', '/dev/null'], suite: 'bench')
 endif
 if get_option('apps')
+  # issue 14's writer goals as whole processes, into a temporary directory
+  benchmark('outputs', find_program('sh'),
+    args: [files('outputs.sh'), '5', jp_lin, jp_sim,
+           meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'],
+    suite: 'bench', timeout: 300)
   benchmark('jp-fit', find_program('sh'),
     args: [files('fit.sh'), jp_trim, jp_sim, jp_fit,
            meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'],

@@ -585,14 +585,23 @@ void cli_g(FILE *out, double v, int prec)
         fprintf(out, "%.*g", prec, v);
 }
 
-void cli_csv_number(FILE *out, double v)
+/* A CSV number into b (NUMFMT_MAX bytes), its length: the shortest exact
+ * form, Inf or -Inf (a period of a real root), NaN (a blank: NaN for
+ * pandas and Octave alike) */
+static int csv_cell(char *b, double v)
 {
     if (isfinite(v))
-        exact(out, v);
-    else if (isinf(v))
-        fputs(v > 0 ? "Inf" : "-Inf", out);
-    else
-        fputs("NaN", out);
+        return numfmt_exact(b, v);
+    const char *s = isinf(v) ? (v > 0 ? "Inf" : "-Inf") : "NaN";
+    const size_t n = strlen(s);
+    memcpy(b, s, n + 1);
+    return (int)n;
+}
+
+void cli_csv_number(FILE *out, double v)
+{
+    char b[NUMFMT_MAX];
+    fwrite(b, 1, (size_t)csv_cell(b, v), out);
 }
 
 static void json_number(FILE *out, double v)
@@ -649,12 +658,8 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
                     fputc(',', out);
                 if (t->is_text[i])
                     csv_text(out, t->text[k] ? t->text[k] : "");
-                else if (isfinite(t->num[k]))
-                    exact(out, t->num[k]);
-                else if (isinf(t->num[k]))
-                    fputs(t->num[k] > 0 ? "Inf" : "-Inf", out); /* a period of a real root */
                 else
-                    fputs("NaN", out); /* a blank: NaN for pandas and Octave alike */
+                    cli_csv_number(out, t->num[k]);
             }
             fputc('\n', out);
         }
@@ -738,17 +743,21 @@ void stream_row(struct stream *st, const double *v)
 {
     FILE *fp = st->fp;
     if (st->format == FMT_CSV) {
+        /* the row in one buffer, one stdio call (a history has 35 columns
+         * and thousands of rows) */
+        char line[64 * (NUMFMT_MAX + 1)];
+        size_t n = 0;
         for (int i = 0; i < st->ncol; i++) {
+            if (n + NUMFMT_MAX + 2 > sizeof line) {
+                fwrite(line, 1, n, fp);
+                n = 0;
+            }
             if (i)
-                fputc(',', fp);
-            if (isfinite(v[i]))
-                exact(fp, v[i]);
-            else if (isinf(v[i]))
-                fputs(v[i] > 0 ? "Inf" : "-Inf", fp);
-            else
-                fputs("NaN", fp);
+                line[n++] = ',';
+            n += (size_t)csv_cell(line + n, v[i]);
         }
-        fputc('\n', fp);
+        line[n++] = '\n';
+        fwrite(line, 1, n, fp);
     } else {
         fputs(st->nrow ? ",\n  {" : "  {", fp);
         for (int i = 0; i < st->ncol; i++) {

@@ -746,7 +746,7 @@ int main(int argc, char **argv)
     s.modes_at = a.modes_at;
     s.threads = a.threads;
     s.cold = a.t.cold;
-    s.keep_trims = a.dir != NULL; /* trims.csv and the plots need them */
+    s.summary_only = a.dir == NULL; /* trims.csv and the plots need the trims */
     s.hq_mode = a.hq;
     s.shard_k = a.shard_k;
     s.shard_n = a.shard_n;

@@ -44,9 +44,9 @@ struct jp_sweep_spec {
                                                    handling-quality metrics of that closed
                                                    loop at each modes_at speed (hq.h) */
     int cold;                                   /* 1: every trim from the fixed cold guess */
-    int keep_trims;                             /* 1: each design point keeps its trims
-                                                   (trims); 0: only the summaries (trims
-                                                   NULL: no memory per trim) */
+    int summary_only;                           /* 1: the design points keep only their
+                                                   summaries (trims NULL: no memory per
+                                                   trim); 0: their trims too */
     int threads;                                /* 0: all online cores */
     int shard_k, shard_n;                       /* run designs d with d % n == k - 1 (1-based k) */
     /* called from one thread at a time, may be NULL */
@@ -85,7 +85,7 @@ struct jp_sweep_point {
     char unstable[JP_SWEEP_MAXMODES][160]; /* names of unstable modes, "; "-separated */
     struct jp_hq_point hq[JP_SWEEP_MAXMODES]; /* with hq_mode; hq_ok says where computed */
     int hq_ok[JP_SWEEP_MAXMODES];
-    struct jp_sweep_trim *trims;  /* n_trim, owned; NULL unless spec.keep_trims */
+    struct jp_sweep_trim *trims;  /* n_trim, owned; NULL with spec.summary_only */
 };
 
 /* Checks the spec against the model (parameter names exist, at most 2

@@ -264,7 +264,7 @@ static void *worker(void *arg)
     const struct jp_params base = *jp_model_params(S->base);
     /* the trims of a design whose trims the sweep does not keep */
     struct jp_sweep_trim *scratch = NULL;
-    if (!s->keep_trims && s->n_trim > 0) {
+    if (s->summary_only && s->n_trim > 0) {
         scratch = malloc(sizeof *scratch * (size_t)s->n_trim);
         if (!scratch) {
             jp_model_free(m);
@@ -276,7 +276,7 @@ static void *worker(void *arg)
         if (i >= S->n)
             break;
         struct jp_sweep_point *p = &S->pts[i];
-        struct jp_sweep_trim *trims = s->keep_trims ? p->trims : scratch;
+        struct jp_sweep_trim *trims = s->summary_only ? scratch : p->trims;
         const int d = design_of(s, i);
         p->design = d + 1;
         /* the axis values: the first axis is the outer loop */
@@ -305,7 +305,7 @@ static void *worker(void *arg)
                 p->max_real[k] = p->t_double[k] = NAN;
                 p->unstable[k][0] = '\0';
             }
-            for (int k = 0; k < s->n_trim && s->keep_trims; k++) {
+            for (int k = 0; k < s->n_trim && !s->summary_only; k++) {
                 trims[k].r.status = JP_TRIM_EINVAL;
                 snprintf(trims[k].r.reason, sizeof trims[k].r.reason, "%s", p->reason);
                 trims[k].e.airspeed = NAN;
@@ -341,7 +341,7 @@ int jp_sweep_run(const struct jp_model *m, const struct jp_sweep_spec *spec,
     struct jp_sweep_point *pts = calloc((size_t)(n > 0 ? n : 1), sizeof *pts);
     if (!pts)
         return JP_ENOMEM;
-    for (int i = 0; i < n && spec->keep_trims; i++) {
+    for (int i = 0; i < n && !spec->summary_only; i++) {
         pts[i].trims = calloc((size_t)spec->n_trim, sizeof *pts[i].trims);
         if (!pts[i].trims) {
             jp_sweep_free(pts, i);

@@ -18,6 +18,13 @@
 #include <stdlib.h>
 #include <string.h>
 
+struct digits {
+    uint64_t R;    /* P digits: 10^(P-1) <= R < 10^P */
+    int x10;       /* decimal exponent of R's first digit */
+    int reads_back;
+};
+
+#ifdef __SIZEOF_INT128__ /* GCC and clang on 64-bit machines */
 __extension__ typedef unsigned __int128 u128;
 
 static const uint64_t P10[20] = {
@@ -25,12 +32,6 @@ static const uint64_t P10[20] = {
     100000000ULL, 1000000000ULL, 10000000000ULL, 100000000000ULL, 1000000000000ULL,
     10000000000000ULL, 100000000000000ULL, 1000000000000000ULL, 10000000000000000ULL,
     100000000000000000ULL, 1000000000000000000ULL, 10000000000000000000ULL};
-
-struct digits {
-    uint64_t R;    /* P digits: 10^(P-1) <= R < 10^P */
-    int x10;       /* decimal exponent of R's first digit */
-    int reads_back;
-};
 
 /* 5^k, 0 <= k <= 55 (below 2^128) */
 static u128 pow5(int k)
@@ -157,6 +158,16 @@ static int decimal(double v, int P, struct digits *d)
     d->reads_back = lhs < rhs || (lhs == rhs && (m & 1) == 0);
     return 0;
 }
+
+#else /* no 128-bit integers: printf does every number */
+static int decimal(double v, int P, struct digits *d)
+{
+    (void)v;
+    (void)P;
+    (void)d;
+    return -1;
+}
+#endif
 
 /* %.{P}g of the digits of d (sign: v's) */
 static int format_g(char *buf, int negative, const struct digits *d, int P)

@@ -2,13 +2,15 @@
  *
  * A finite double is |v| = m 2^e (m < 2^53).  Its P significant digits
  * are R = round(|v| 10^k), k = P - 1 - x10, x10 the decimal exponent:
- * |v| 10^k = Num / Den with Num = m 2^max(e,0) 10^max(k,0) and
- * Den = 2^max(-e,0) 10^max(-k,0), both kept below 2^126 (else printf
+ * |v| 10^k = m 2^(e+k) 5^k = Num / Den, the powers with a positive
+ * exponent in Num, the others in Den, both below 2^126 (Num in three
+ * 64-bit limbs for the smallest numbers, to about 1e-38; beyond, printf
  * does it), so R and the remainder are exact, and the rounding is half to
- * even as glibc's.  R read back is |v| exactly when R is inside |v|'s
+ * even as glibc's.  R reads back as |v| exactly when it is inside |v|'s
  * rounding interval (half an ulp each side, a quarter below a power of
  * two; the boundary itself when m is even, strtod rounding half to even):
- * |R - |v| 10^k| Den against 2^max(e,0) 10^max(k,0) / 2.
+ * 2 |R - |v| 10^k| Den (4 below a power of two) against
+ * 2^e 10^k Den = 2^max(e+k,0) 5^max(k,0), in integers.
  */
 #include "numfmt.h"
 

@@ -3,8 +3,8 @@
  * A finite double is |v| = m 2^e (m < 2^53).  Its P significant digits
  * are R = round(|v| 10^k), k = P - 1 - x10, x10 the decimal exponent:
  * |v| 10^k = m 2^(e+k) 5^k = Num / Den, the powers with a positive
- * exponent in Num, the others in Den, both below 2^126 (Num in three
- * 64-bit limbs for the smallest numbers, to about 1e-38; beyond, printf
+ * exponent in Num, the others in Den, both below 2^126 (or Num, for the
+ * smallest numbers to about 1e-38, in three 64-bit limbs; beyond, printf
  * does it), so R and the remainder are exact, and the rounding is half to
  * even as glibc's.  R reads back as |v| exactly when it is inside |v|'s
  * rounding interval (half an ulp each side, a quarter below a power of

@@ -18,6 +18,10 @@ test('numfmt', executable('test_numfmt', 'test_numfmt.c', meson.project_source_r
   include_directories: include_directories('..' / 'apps'), dependencies: m_dep), suite: 'apps', timeout: 120)
 
 sh = find_program('sh')
+# OpenBLAS's thread pool stopped at the apps' start (env -u: the pool only
+# exists without OPENBLAS_NUM_THREADS)
+test('threads', find_program('env'), args: ['-u', 'OPENBLAS_NUM_THREADS',
+  executable('test_threads', 'test_threads.c', dependencies: cli_dep)], suite: 'apps')
 test('bad-aircraft', sh,
   args: [files('bad_aircraft.sh'), jp_eval, meson.current_source_dir() / 'aircraft'],
   suite: 'aircraft')

@@ -519,13 +519,20 @@ int table_rows(const struct table *t) { return t->nrow; }
 void cli_json_string(FILE *out, const char *s)
 {
     fputc('"', out);
-    for (; *s; s++) {
-        if (*s == '"' || *s == '\\')
-            fprintf(out, "\\%c", *s);
-        else if ((unsigned char)*s < 0x20)
-            fprintf(out, "\\u%04x", (unsigned)(unsigned char)*s);
+    for (;;) {
+        /* a run that needs no escape in one write (a JSON table's keys,
+         * once a row) */
+        const char *p = s;
+        while (*p && *p != '"' && *p != '\\' && (unsigned char)*p >= 0x20)
+            p++;
+        fwrite(s, 1, (size_t)(p - s), out);
+        if (!*p)
+            break;
+        if (*p == '"' || *p == '\\')
+            fprintf(out, "\\%c", *p);
         else
-            fputc(*s, out);
+            fprintf(out, "\\u%04x", (unsigned)(unsigned char)*p);
+        s = p + 1;
     }
     fputc('"', out);
 }

@@ -49,10 +49,11 @@ awk -v v="$lp0" 'BEGIN { exit !(v == 0) }' && ok || bad "Lp without: $lp0"
 "$lin" --speed 10 --print modes --format csv | awk -F, '$1 == 10 { print $3 }' > "$tmp/n1"
 "$lin" --speed 0:28:2 --print modes --format csv | awk -F, '$1 == 10 { print $3 }' > "$tmp/n2"
 [ -s "$tmp/n1" ] && cmp -s "$tmp/n1" "$tmp/n2" && ok || bad "names at 10 m/s differ: $(cat "$tmp/n1") / $(cat "$tmp/n2")"
-# an aircraft name with quotes and backslashes still makes valid JSON
-"$lin" --speed 10 --set 'aircraft.name=say "hi" \ now' -o "$tmp/q" --print modes > /dev/null 2>&1
-python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["aircraft"] == "say \"hi\" \\ now", d["aircraft"]' "$tmp/q/V10.json" \
-    && ok || bad "JSON with a quoted aircraft name"
+# an aircraft name with quotes, backslashes and a tab still makes valid JSON
+tab=$(printf '\t')
+"$lin" --speed 10 --set "aircraft.name=say \"hi\" \\ now${tab}x" -o "$tmp/q" --print modes > /dev/null 2>&1
+python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["aircraft"] == "say \"hi\" \\ now\tx", d["aircraft"]' "$tmp/q/V10.json" \
+    && grep -q 'now\\u0009x' "$tmp/q/V10.json" && ok || bad "JSON with a quoted aircraft name"
 for f in "$tmp"/q/*.json; do python3 -c 'import json, sys; json.load(open(sys.argv[1]))' "$f" || bad "invalid JSON $f"; done
 # a reduced model that is not valid says so
 "$lin" --speed 12 --model long --print modes > /dev/null 2> "$tmp/err" && grep -q "warning: speed 12: the longitudinal model has a root 1.7" "$tmp/err" \

@@ -671,15 +671,35 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
             fputc('\n', out);
         }
     } else if (f == FMT_JSON) {
+        /* each column's key, quoted and escaped, once: ", \"key\": " */
+        char *keys = NULL;
+        size_t keys_len = 0;
+        long *at = malloc(sizeof(long) * (size_t)(nc > 0 ? nc : 1));
+        FILE *ks = at ? open_memstream(&keys, &keys_len) : NULL;
+        for (int i = 0; i < nc && ks; i++) {
+            at[i] = ftell(ks);
+            fputs(i ? ", " : "", ks);
+            cli_json_string(ks, t->names[i]);
+            fputs(": ", ks);
+            fputc('\0', ks);
+        }
+        if (ks && fclose(ks) != 0) {
+            free(keys);
+            keys = NULL;
+        }
         fputs("[\n", out);
         for (int r = 0; r < t->nrow; r++) {
             fputs("  {", out);
             for (int i = 0; i < nc; i++) {
                 const long k = (long)r * nc + i;
-                if (i)
-                    fputs(", ", out);
-                cli_json_string(out, t->names[i]);
-                fputs(": ", out);
+                if (keys) {
+                    fputs(keys + at[i], out);
+                } else {
+                    if (i)
+                        fputs(", ", out);
+                    cli_json_string(out, t->names[i]);
+                    fputs(": ", out);
+                }
                 if (t->is_text[i])
                     cli_json_string(out, t->text[k] ? t->text[k] : "");
                 else
@@ -688,6 +708,8 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
             fputs(r + 1 < t->nrow ? "},\n" : "}\n", out);
         }
         fputs("]\n", out);
+        free(keys);
+        free(at);
     } else {
         /* aligned: numbers %.6g, each column as wide as its widest cell */
         int *w = calloc((size_t)nc, sizeof(int));

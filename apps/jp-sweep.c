@@ -335,6 +335,15 @@ static double summary_value(const struct app *a, const struct jp_sweep_point *p,
  * per curve is slow for big sweeps, so the curves to draw get their own
  * blocks (one gnuplot index each): every design point's trim curve (with
  * its parameter values), and the summary per design point. */
+/* A number of the plots' data files, printf's %.10g (a space before all
+ * but the first of a line) */
+static void dat(FILE *fp, int first, double v)
+{
+    if (!first)
+        fputc(' ', fp);
+    cli_g(fp, v, 10);
+}
+
 static void write_plot_data(const struct app *a, const struct jp_sweep_point *pts, int n,
                             int n_trim)
 {
@@ -352,10 +361,12 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
             const struct jp_trim_result *r = &pts[i].trims[k].r;
             if (r->status != JP_TRIM_CONVERGED)
                 continue;
-            fprintf(fp, "%.10g %.10g %.10g %.10g", -r->x[JP_THETA] / DEG, r->value[JP_TV_ETA] / a->pitch_scale,
-                    pts[i].trims[k].e.airspeed, pts[i].value[0]);
+            dat(fp, 1, -r->x[JP_THETA] / DEG);
+            dat(fp, 0, r->value[JP_TV_ETA] / a->pitch_scale);
+            dat(fp, 0, pts[i].trims[k].e.airspeed);
+            dat(fp, 0, pts[i].value[0]);
             if (a->n_axes == 2)
-                fprintf(fp, " %.10g", pts[i].value[1]);
+                dat(fp, 0, pts[i].value[1]);
             fputc('\n', fp);
             any = 1;
         }
@@ -382,11 +393,11 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
             const struct jp_sweep_point *p = &pts[i];
             if (a->n_axes == 2 && p->value[1] != pts[j].value[1])
                 continue;
-            fprintf(fp, "%.10g", p->value[0]);
+            dat(fp, 1, p->value[0]);
             for (int col = 2; col <= 7; col++)
-                fprintf(fp, " %.10g", summary_value(a, p, col));
+                dat(fp, 0, summary_value(a, p, col));
             if (a->n_axes == 2)
-                fprintf(fp, " %.10g", p->value[1]);
+                dat(fp, 0, p->value[1]);
             fputc('\n', fp);
         }
         fputs("\n\n", fp);
@@ -400,8 +411,10 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
         for (int i = 0; i < n; i++) {
             if (i > 0 && pts[i].value[0] != pts[i - 1].value[0])
                 fputc('\n', fp);
-            fprintf(fp, "%.10g %.10g %.10g\n", pts[i].value[0], pts[i].value[1],
-                    pts[i].margin / a->pitch_scale);
+            dat(fp, 1, pts[i].value[0]);
+            dat(fp, 0, pts[i].value[1]);
+            dat(fp, 0, pts[i].margin / a->pitch_scale);
+            fputc('\n', fp);
         }
         if (out_commit(&o, &a->c))
             exit(2);

@@ -631,21 +631,48 @@ static int fmt_cell(char *cell, size_t n, double v)
     return snprintf(cell, n, "%.6g", v + 0.0);
 }
 
-/* An aligned table's cell: two spaces before all but the first (col 0),
- * s right-aligned in w columns, left-aligned in -w (printf's "%*s"
- * without printf) */
-static void padded(FILE *out, int col, int w, const char *s)
+/* An aligned table's output, gathered 4 KB at a time (a table is
+ * thousands of cells: one stdio call each, and one a space of padding,
+ * cost more than their digits) */
+struct lbuf {
+    FILE *out;
+    size_t n;
+    char b[4096];
+};
+
+static void lb_put(struct lbuf *l, const char *s, size_t len)
+{
+    if (l->n + len > sizeof l->b) {
+        fwrite(l->b, 1, l->n, l->out);
+        l->n = 0;
+        if (len > sizeof l->b) {
+            fwrite(s, 1, len, l->out);
+            return;
+        }
+    }
+    memcpy(l->b + l->n, s, len);
+    l->n += len;
+}
+
+static void lb_spaces(struct lbuf *l, int k)
+{
+    static const char sp[32] = "                                ";
+    for (; k > 0; k -= 32)
+        lb_put(l, sp, (size_t)(k < 32 ? k : 32));
+}
+
+/* A cell: two spaces before all but the first (col 0), s right-aligned in
+ * w columns, left-aligned in -w (printf's "%*s") */
+static void padded(struct lbuf *l, int col, int w, const char *s)
 {
     if (col)
-        fputs("  ", out);
+        lb_put(l, "  ", 2);
     const int len = (int)strlen(s), pad = (w < 0 ? -w : w) - len;
     if (w > 0)
-        for (int i = 0; i < pad; i++)
-            putc(' ', out);
-    fputs(s, out);
+        lb_spaces(l, pad);
+    lb_put(l, s, (size_t)len);
     if (w < 0)
-        for (int i = 0; i < pad; i++)
-            putc(' ', out);
+        lb_spaces(l, pad);
 }
 
 void table_print(const struct table *t, enum cli_format f, FILE *out)
@@ -727,21 +754,25 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
                 if (l > w[i])
                     w[i] = l;
             }
+        struct lbuf l;
+        l.out = out;
+        l.n = 0;
         for (int i = 0; i < nc; i++)
-            padded(out, i, t->is_text[i] ? -w[i] : w[i], t->names[i]);
-        fputc('\n', out);
+            padded(&l, i, t->is_text[i] ? -w[i] : w[i], t->names[i]);
+        lb_put(&l, "\n", 1);
         for (int r = 0; r < t->nrow; r++) {
             for (int i = 0; i < nc; i++) {
                 const long k = (long)r * nc + i;
                 if (t->is_text[i]) {
-                    padded(out, i, -w[i], t->text[k] ? t->text[k] : "");
+                    padded(&l, i, -w[i], t->text[k] ? t->text[k] : "");
                 } else {
                     fmt_cell(cell, sizeof cell, t->num[k]);
-                    padded(out, i, w[i], cell);
+                    padded(&l, i, w[i], cell);
                 }
             }
-            fputc('\n', out);
+            lb_put(&l, "\n", 1);
         }
+        fwrite(l.b, 1, l.n, out);
         free(w);
     }
 }

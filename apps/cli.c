@@ -960,6 +960,10 @@ FILE *out_open(struct out *o, const struct cli *c)
     o->buf = malloc(OUT_BUFSIZE);
     if (o->buf)
         setvbuf(o->fp, o->buf, _IOFBF, OUT_BUFSIZE);
+    /* the file is this thread's alone: its lock taken once, and the
+     * thousands of stdio calls that write it only count it (each takes
+     * and releases it with atomic operations otherwise) */
+    flockfile(o->fp);
     return o->fp;
 }
 
@@ -967,6 +971,8 @@ int out_commit(struct out *o, const struct cli *c)
 {
     if (!o->target)
         return fflush(stdout) == 0 && !ferror(stdout) ? 0 : -1;
+    if (!o->direct)
+        funlockfile(o->fp);
     const int bad = ferror(o->fp) | (fclose(o->fp) != 0);
     const int e0 = errno;
     o->fp = NULL;
@@ -992,8 +998,11 @@ void out_abort(struct out *o)
 {
     if (!o->target)
         return;
-    if (o->fp)
+    if (o->fp) {
+        if (!o->direct)
+            funlockfile(o->fp);
         fclose(o->fp);
+    }
     o->fp = NULL;
     free(o->buf);
     o->buf = NULL;

@@ -13,7 +13,7 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 here=$(dirname "$0")
 export PREP="rm -rf '$dir/out' && mkdir '$dir/out' && sync"
-sh "$here/process.sh" "$n" "$lin" -o "$dir/out/lin" --speed 0:28:0.1
-sh "$here/process.sh" "$n" "$sim" --controller attitude --command "$cmd" --duration 60 \
+bash "$here/process.sh" "$n" "$lin" -o "$dir/out/lin" --speed 0:28:0.1
+bash "$here/process.sh" "$n" "$sim" --controller attitude --command "$cmd" --duration 60 \
     --output-step 0.01 -o "$dir/out/h.csv"
 echo "(60 s of flight: the real-time factor is 60 s over the jp-sim time)"

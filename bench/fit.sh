@@ -14,9 +14,9 @@ set_true="--set duct.position.z=0.30 --set vane.pitch.area=0.07 --set duct.cp_he
 free="--free duct.position.z --free vane.pitch.area --free duct.cp_height_max"
 "$trim" $set_true --format csv -o "$tmp/t.csv" 2> /dev/null
 "$sim" $set_true --command "$cmd" --duration 60 --output-step 0.01 -o "$tmp/f.csv" > /dev/null
-sh "$(dirname "$0")/process.sh" 3 "$fit" $free --trim-data "$tmp/t.csv" --sigma eta_deg=0.5 --sigma airspeed_mps=0.3 --sigma throttle=0.005
-sh "$(dirname "$0")/process.sh" 3 "$fit" $free --controller attitude --flight-data "$tmp/f.csv" --columns theta_deg,q_radps,eta_deg --sigma theta_deg=0.2 --sigma q_radps=0.01 --sigma eta_deg=0.5
+bash "$(dirname "$0")/process.sh" 3 "$fit" $free --trim-data "$tmp/t.csv" --sigma eta_deg=0.5 --sigma airspeed_mps=0.3 --sigma throttle=0.005
+bash "$(dirname "$0")/process.sh" 3 "$fit" $free --controller attitude --flight-data "$tmp/f.csv" --columns theta_deg,q_radps,eta_deg --sigma theta_deg=0.2 --sigma q_radps=0.01 --sigma eta_deg=0.5
 # the same flight by equation error (every state recorded, no simulation),
 # and output error started from it
-sh "$(dirname "$0")/process.sh" 3 "$fit" $free --flight-data "$tmp/f.csv" --method equation-error
-sh "$(dirname "$0")/process.sh" 3 "$fit" $free --controller attitude --flight-data "$tmp/f.csv" --columns theta_deg,q_radps,eta_deg --sigma theta_deg=0.2 --sigma q_radps=0.01 --sigma eta_deg=0.5 --method equation-error+output-error --sigma ee:u_dot_mps2=0.01 --sigma ee:w_dot_mps2=0.01 --sigma ee:q_dot_radps2=0.01
+bash "$(dirname "$0")/process.sh" 3 "$fit" $free --flight-data "$tmp/f.csv" --method equation-error
+bash "$(dirname "$0")/process.sh" 3 "$fit" $free --controller attitude --flight-data "$tmp/f.csv" --columns theta_deg,q_radps,eta_deg --sigma theta_deg=0.2 --sigma q_radps=0.01 --sigma eta_deg=0.5 --method equation-error+output-error --sigma ee:u_dot_mps2=0.01 --sigma ee:w_dot_mps2=0.01 --sigma ee:q_dot_radps2=0.01

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "linfiles.h"
+#include "numfmt.h"
 #include "trimcli.h"
 
 #define DEG (M_PI / 180.0)
@@ -221,6 +222,21 @@ static void point_values(const struct app *a, const struct jp_model *m,
     *pd = a->t.have_pitch ? given : -P->trim.x[JP_THETA] / DEG;
 }
 
+/* s appended to the string in buf (size n) at *used, cut to fit: *used
+ * becomes n when it no longer fits */
+static void append(char *buf, size_t n, size_t *used, const char *s)
+{
+    const size_t len = strlen(s);
+    if (*used + len < n) {
+        memcpy(buf + *used, s, len + 1);
+        *used += len;
+    } else {
+        memcpy(buf + *used, s, n - 1 - *used);
+        buf[n - 1] = '\0';
+        *used = n;
+    }
+}
+
 static void mode_rows(struct table *t, const struct app *a, const struct jp_model *m,
                       const struct jp_envelope_point *P, double given)
 {
@@ -228,12 +244,20 @@ static void mode_rows(struct table *t, const struct app *a, const struct jp_mode
     point_values(a, m, P, given, &V, &pd);
     for (int k = 0; k < P->modes.n_modes; k++) {
         const struct jp_mode *md = &P->modes.mode[k];
+        /* "u(0.87) w(0.12)", cut where it fills dom (as snprintf would) */
         char dom[96] = "";
         size_t used = 0;
-        for (int q = 0; q < md->n_dominant && used < sizeof dom; q++)
-            used += (size_t)snprintf(dom + used, sizeof dom - used, "%s%s(%.2f)", q ? " " : "",
-                                     P->modes.label[md->dominant[q]],
-                                     md->participation[md->dominant[q]]);
+        for (int q = 0; q < md->n_dominant && used < sizeof dom; q++) {
+            const double part = md->participation[md->dominant[q]];
+            char num[NUMFMT_MAX];
+            if (numfmt_f(num, part, 2) < 0)
+                snprintf(num, sizeof num, "%.2f", part);
+            const char *piece[4] = {q ? " " : "", P->modes.label[md->dominant[q]], "(", num};
+            for (int j = 0; j < 4 && used < sizeof dom; j++)
+                append(dom, sizeof dom, &used, piece[j]);
+            if (used < sizeof dom)
+                append(dom, sizeof dom, &used, ")");
+        }
         const double v[NMODE_COLS] = {V, pd, 0, 0, md->id, md->re, md->im, md->d.damping,
                                       md->d.wn, md->d.wd, md->d.period, md->d.tau,
                                       md->d.t_half, md->d.t_double, 0};

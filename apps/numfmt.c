@@ -20,6 +20,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#define P10_19 10000000000000000000ULL
+
 struct digits {
     uint64_t R;    /* P digits: 10^(P-1) <= R < 10^P */
     int x10;       /* decimal exponent of R's first digit */
@@ -161,12 +163,39 @@ static int decimal(double v, int P, struct digits *d)
     return 0;
 }
 
+/* round(|v| 10^dec), 0 <= dec <= 17; -1 where printf is to do it (|v|
+ * from about 1e17, or beyond the exact range) */
+static int fixed(double v, int dec, uint64_t *R)
+{
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    const int E = (int)((bits >> 52) & 0x7ff);
+    if (E == 0x7ff)
+        return -1;
+    if (E == 0 || fabs(v) < 1e-19) { /* zero, subnormal, below half the last digit */
+        *R = 0;
+        return 0;
+    }
+    const uint64_t m = (bits & ((1ULL << 52) - 1)) | (1ULL << 52);
+    u128 dist, rhs;
+    int below;
+    return scaled(m, E - 1075, dec, R, &dist, &rhs, &below);
+}
+
 #else /* no 128-bit integers: printf does every number */
 static int decimal(double v, int P, struct digits *d)
 {
     (void)v;
     (void)P;
     (void)d;
+    return -1;
+}
+
+static int fixed(double v, int dec, uint64_t *R)
+{
+    (void)v;
+    (void)dec;
+    (void)R;
     return -1;
 }
 #endif
@@ -244,6 +273,31 @@ int numfmt_g(char *buf, double v, int prec)
     if (prec >= 1 && prec <= 17 && decimal(v, prec, &d) == 0)
         return format_g(buf, signbit(v) != 0, &d, prec);
     return snprintf(buf, NUMFMT_MAX, "%.*g", prec, v);
+}
+
+int numfmt_f(char *buf, double v, int dec)
+{
+    uint64_t R;
+    if (dec < 0 || dec > 17 || !isfinite(v) || fixed(v, dec, &R) != 0 || R >= P10_19)
+        return -1;
+    char dig[24];
+    int nd = 0;
+    do { /* at least dec + 1 digits: "0.05", not ".05" */
+        dig[nd++] = (char)('0' + R % 10);
+        R /= 10;
+    } while (R || nd <= dec);
+    char *p = buf;
+    if (signbit(v))
+        *p++ = '-';
+    while (nd > dec)
+        *p++ = dig[--nd];
+    if (dec > 0) {
+        *p++ = '.';
+        while (nd > 0)
+            *p++ = dig[--nd];
+    }
+    *p = '\0';
+    return (int)(p - buf);
 }
 
 /* an integer's digits, |n| < 1e15 */

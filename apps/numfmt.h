@@ -16,6 +16,11 @@
 /* v finite, 1 <= prec <= 17; returns the length written to buf */
 int numfmt_g(char *buf, double v, int prec);
 
+/* printf's "%.{dec}f" of v, 0 <= dec <= 17, where |v| 10^dec is below
+ * 1e18 (18 digits: at most 21 bytes); -1, nothing written, where it has
+ * 19 digits or more or v is not finite: the caller's printf then */
+int numfmt_f(char *buf, double v, int dec);
+
 /* v finite; "0" for either zero, an integer below 1e15 as its digits
  * (what %.15g writes for it); returns the length */
 int numfmt_exact(char *buf, double v);

@@ -1,5 +1,6 @@
 /* numfmt (apps/numfmt.c) against printf and strtod, its reference: the
- * same bytes as "%.*g" for every precision 1..17, and as the shortest of
+ * same bytes as "%.*g" for every precision 1..17 and "%.*f" for 0..17
+ * decimals, and as the shortest of
  * %.15g, %.16g, %.17g that strtod reads back, over random bit patterns
  * (every exponent: the exact range, and printf beyond it), random
  * mantissas at every exponent of the exact range, decimal fractions,
@@ -81,6 +82,25 @@ static void check_g(double v, int p)
     }
 }
 
+static void check_f(double v, int dec)
+{
+    if (!isfinite(v))
+        return;
+    char a[NUMFMT_MAX], b[400];
+    const int n = numfmt_f(a, v, dec);
+    checks++;
+    if (n < 0) { /* printf's then: only where |v| 10^dec has 19 digits or more */
+        if (fabs(v) * pow(10.0, dec) < 1e18 && fails++ < 20)
+            printf("FAIL %%.%df of %a: numfmt_f declined\n", dec, v);
+        return;
+    }
+    snprintf(b, sizeof b, "%.*f", dec, v);
+    if (strcmp(a, b) != 0 || n != (int)strlen(b)) {
+        if (fails++ < 20)
+            printf("FAIL %%.%df of %a: \"%s\" (length %d), printf \"%s\"\n", dec, v, a, n, b);
+    }
+}
+
 static void check(double v, int all_precisions)
 {
     check_exact(v);
@@ -91,6 +111,12 @@ static void check(double v, int all_precisions)
     else
         check_g(v, 1 + (int)(next() % 17));
     check_g(-v, 17);
+    if (all_precisions)
+        for (int d = 0; d <= 17; d++)
+            check_f(v, d);
+    else
+        check_f(v, (int)(next() % 18));
+    check_f(-v, 2);
 }
 
 int main(void)
@@ -162,6 +188,16 @@ int main(void)
     check_g(0.0, 17);
     check_g(-0.0, 17);
     check_g(0.0, 1);
+    for (int d = 0; d <= 17; d++) {
+        check_f(0.0, d);
+        check_f(-0.0, d);
+        check_f(-1e-300, d);
+        check_f(0.005, d);    /* a tie in decimal, not in binary */
+        check_f(0.125, d);    /* ties in binary: half to even */
+        check_f(0.375, d);
+        check_f(2.5, d);
+        check_f(999.9999999, d);
+    }
 
     printf("%d of %d checks failed\n", fails, checks);
     return fails != 0;

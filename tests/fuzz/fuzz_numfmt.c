@@ -1,6 +1,7 @@
 /* libFuzzer harness for the apps' number formatter (apps/numfmt.c): the
  * input's bytes, 8 at a time, are doubles; numfmt_g must write printf's
- * "%.*g" bytes for every precision 1..17 and numfmt_exact the shortest of
+ * "%.*g" bytes for every precision 1..17, numfmt_f (where it accepts the
+ * number) "%.*f"'s for 0..17 decimals, and numfmt_exact the shortest of
  * %.15g, %.16g, %.17g that strtod reads back, for each (the sanitizers
  * watch the 128-bit shifts). */
 #include <math.h>
@@ -30,6 +31,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             snprintf(want, sizeof want, "%.*g", p, v);
             if (strcmp(got, want) != 0 || n != (int)strlen(want))
                 fail("%.*g", v, got, want);
+        }
+        for (int d = 0; d <= 17; d++) {
+            char wf[400];
+            const int nf = numfmt_f(got, v, d);
+            if (nf < 0)
+                continue; /* the caller's printf: |v| 10^d of 19 digits or more */
+            snprintf(wf, sizeof wf, "%.*f", d, v);
+            if (strcmp(got, wf) != 0 || nf != (int)strlen(wf))
+                fail("%.*f", v, got, wf);
         }
         const int n = numfmt_exact(got, v);
         if (v == 0.0) {

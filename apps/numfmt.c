@@ -200,22 +200,37 @@ static int fixed(double v, int dec, uint64_t *R)
 }
 #endif
 
-/* %.{P}g of the digits of d (sign: v's) */
-static int format_g(char *buf, int negative, const struct digits *d, int P)
+/* The decimal digits of v into out, most significant first, with leading
+ * zeros to at least min (<= 20) of them; their count */
+static int utoa_min(uint64_t v, int min, char *out)
 {
     static const char pairs[201] = "00010203040506070809101112131415161718192021222324"
                                    "25262728293031323334353637383940414243444546474849"
                                    "50515253545556575859606162636465666768697071727374"
                                    "75767778798081828384858687888990919293949596979899";
-    char dig[20];
-    uint64_t R = d->R;
-    int i = P;
-    for (; i >= 2; i -= 2) {
-        memcpy(dig + i - 2, pairs + 2 * (R % 100), 2);
-        R /= 100;
+    char t[20];
+    int i = 20;
+    for (; v >= 100; v /= 100) {
+        i -= 2;
+        memcpy(t + i, pairs + 2 * (v % 100), 2);
     }
-    if (i == 1)
-        dig[0] = (char)('0' + R);
+    if (v >= 10) {
+        i -= 2;
+        memcpy(t + i, pairs + 2 * v, 2);
+    } else {
+        t[--i] = (char)('0' + v);
+    }
+    while (20 - i < min)
+        t[--i] = '0';
+    memcpy(out, t + i, (size_t)(20 - i));
+    return 20 - i;
+}
+
+/* %.{P}g of the digits of d (sign: v's) */
+static int format_g(char *buf, int negative, const struct digits *d, int P)
+{
+    char dig[20];
+    utoa_min(d->R, P, dig); /* P digits: 10^(P-1) <= R < 10^P */
     int nd = P;
     while (nd > 1 && dig[nd - 1] == '0')
         nd--;
@@ -278,23 +293,29 @@ int numfmt_g(char *buf, double v, int prec)
 int numfmt_f(char *buf, double v, int dec)
 {
     uint64_t R;
-    if (dec < 0 || dec > 17 || !isfinite(v) || fixed(v, dec, &R) != 0 || R >= P10_19)
+    if (dec < 0 || dec > 17 || !isfinite(v))
         return -1;
-    char dig[24];
-    int nd = 0;
-    do { /* at least dec + 1 digits: "0.05", not ".05" */
-        dig[nd++] = (char)('0' + R % 10);
-        R /= 10;
-    } while (R || nd <= dec);
+    if (fixed(v, dec, &R) != 0 || R >= P10_19) {
+        /* printf's, where the arithmetic cannot (no 128-bit integers, or
+         * 20 digits and more), if its text fits */
+        char t[NUMFMT_MAX];
+        const int n = snprintf(t, sizeof t, "%.*f", dec, v);
+        if (n < 0 || n >= (int)sizeof t)
+            return -1;
+        memcpy(buf, t, (size_t)n + 1);
+        return n;
+    }
+    char dig[20];
+    const int nd = utoa_min(R, dec + 1, dig); /* "0.05", not ".05" */
     char *p = buf;
     if (signbit(v))
         *p++ = '-';
-    while (nd > dec)
-        *p++ = dig[--nd];
+    memcpy(p, dig, (size_t)(nd - dec));
+    p += nd - dec;
     if (dec > 0) {
         *p++ = '.';
-        while (nd > 0)
-            *p++ = dig[--nd];
+        memcpy(p, dig + nd - dec, (size_t)dec);
+        p += dec;
     }
     *p = '\0';
     return (int)(p - buf);
@@ -303,20 +324,43 @@ int numfmt_f(char *buf, double v, int dec)
 /* an integer's digits, |n| < 1e15 */
 static int format_int(char *buf, long long n)
 {
-    char tmp[24];
-    int len = 0;
-    unsigned long long u = n < 0 ? 0ULL - (unsigned long long)n : (unsigned long long)n;
-    do {
-        tmp[len++] = (char)('0' + u % 10);
-        u /= 10;
-    } while (u);
     char *p = buf;
     if (n < 0)
         *p++ = '-';
-    while (len)
-        *p++ = tmp[--len];
+    p += utoa_min(n < 0 ? 0ULL - (unsigned long long)n : (unsigned long long)n, 1, p);
     *p = '\0';
     return (int)(p - buf);
+}
+
+/* v's P significant digits and whether they read back: by integer
+ * arithmetic (digits, formatted only if written), or printf's text and
+ * strtod's reading of it where that cannot */
+struct candidate {
+    int P, exact;
+    struct digits d;
+    char text[NUMFMT_MAX];
+    int reads_back;
+};
+
+static void candidate(double v, int P, struct candidate *c)
+{
+    c->P = P;
+    c->exact = decimal(v, P, &c->d) == 0;
+    if (c->exact) {
+        c->reads_back = c->d.reads_back;
+    } else {
+        snprintf(c->text, sizeof c->text, "%.*g", P, v);
+        c->reads_back = strtod(c->text, NULL) == v;
+    }
+}
+
+static int write_candidate(char *buf, double v, const struct candidate *c)
+{
+    if (c->exact)
+        return format_g(buf, signbit(v) != 0, &c->d, c->P);
+    const size_t n = strlen(c->text);
+    memcpy(buf, c->text, n + 1);
+    return (int)n;
 }
 
 int numfmt_exact(char *buf, double v)
@@ -337,36 +381,15 @@ int numfmt_exact(char *buf, double v)
     uint64_t bits;
     memcpy(&bits, &v, sizeof bits);
     const int pow2 = (bits & ((1ULL << 52) - 1)) == 0;
-    struct digits d16, d15, d17;
-    const int neg = signbit(v) != 0;
-    if (decimal(v, 16, &d16) == 0) {
-        const int r16 = d16.reads_back;
-        if (r16 || pow2) {
-            if (decimal(v, 15, &d15) != 0)
-                goto by_printf;
-            if (d15.reads_back)
-                return format_g(buf, neg, &d15, 15);
-        }
-        if (r16)
-            return format_g(buf, neg, &d16, 16);
-        if (decimal(v, 17, &d17) == 0)
-            return format_g(buf, neg, &d17, 17);
+    struct candidate c16, c15, c17;
+    candidate(v, 16, &c16);
+    if (c16.reads_back || pow2) {
+        candidate(v, 15, &c15);
+        if (c15.reads_back)
+            return write_candidate(buf, v, &c15);
     }
-by_printf:;
-    /* printf's conversions and strtod's read back, in the same order */
-    char b16[NUMFMT_MAX], b15[NUMFMT_MAX];
-    snprintf(b16, sizeof b16, "%.16g", v);
-    const int r16 = strtod(b16, NULL) == v;
-    if (r16 || pow2) {
-        snprintf(b15, sizeof b15, "%.15g", v);
-        if (strtod(b15, NULL) == v) {
-            memcpy(buf, b15, sizeof b15);
-            return (int)strlen(buf);
-        }
-    }
-    if (r16) {
-        memcpy(buf, b16, sizeof b16);
-        return (int)strlen(buf);
-    }
-    return snprintf(buf, NUMFMT_MAX, "%.17g", v);
+    if (c16.reads_back)
+        return write_candidate(buf, v, &c16);
+    candidate(v, 17, &c17);
+    return write_candidate(buf, v, &c17);
 }

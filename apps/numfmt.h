@@ -16,9 +16,10 @@
 /* v finite, 1 <= prec <= 17; returns the length written to buf */
 int numfmt_g(char *buf, double v, int prec);
 
-/* printf's "%.{dec}f" of v, 0 <= dec <= 17, where |v| 10^dec is below
- * 1e18 (18 digits: at most 21 bytes); -1, nothing written, where it has
- * 19 digits or more or v is not finite: the caller's printf then */
+/* printf's "%.{dec}f" of v, 0 <= dec <= 17 (by printf itself beyond 19
+ * digits or without 128-bit integers); -1, nothing written, where v is not
+ * finite or the text would not fit in NUMFMT_MAX bytes: the caller's
+ * printf then */
 int numfmt_f(char *buf, double v, int dec);
 
 /* v finite; "0" for either zero, an integer below 1e15 as its digits

@@ -15,6 +15,13 @@
 
 #include "numfmt.h"
 
+/* built a second time with -U__SIZEOF_INT128__ -DSHARE=10 (tests/meson.build):
+ * numfmt as on a machine without 128-bit integers, printf doing every
+ * number, on a tenth of the random cases (printf is slower) */
+#ifndef SHARE
+#define SHARE 1
+#endif
+
 static int fails, checks;
 
 static uint64_t rng = 0x9e3779b97f4a7c15ULL;
@@ -89,12 +96,12 @@ static void check_f(double v, int dec)
     char a[NUMFMT_MAX], b[400];
     const int n = numfmt_f(a, v, dec);
     checks++;
-    if (n < 0) { /* printf's then: only where |v| 10^dec has 19 digits or more */
-        if (fabs(v) * pow(10.0, dec) < 1e18 && fails++ < 20)
-            printf("FAIL %%.%df of %a: numfmt_f declined\n", dec, v);
+    const int len = snprintf(b, sizeof b, "%.*f", dec, v);
+    if (n < 0) { /* the caller's printf then: only where the text does not fit */
+        if (len < NUMFMT_MAX && fails++ < 20)
+            printf("FAIL %%.%df of %a: numfmt_f declined \"%s\"\n", dec, v, b);
         return;
     }
-    snprintf(b, sizeof b, "%.*f", dec, v);
     if (strcmp(a, b) != 0 || n != (int)strlen(b)) {
         if (fails++ < 20)
             printf("FAIL %%.%df of %a: \"%s\" (length %d), printf \"%s\"\n", dec, v, a, n, b);
@@ -122,22 +129,22 @@ static void check(double v, int all_precisions)
 int main(void)
 {
     /* random bit patterns: every exponent */
-    for (int i = 0; i < 400000; i++)
+    for (int i = 0; i < 400000 / SHARE; i++)
         check(from_bits(next() & ~(1ULL << 63)), i < 20000);
     /* random mantissas at each binary exponent from 2^-140 to 2^140 (the exact
      * range, three-limb products below about 1e-15, and beyond) */
     for (int e = -140; e <= 140; e++)
-        for (int i = 0; i < 3000; i++)
+        for (int i = 0; i < 3000 / SHARE; i++)
             check(ldexp(1.0 + (double)(next() >> 12) / 4503599627370496.0, e), i < 60);
     /* decimal fractions: n 10^-j */
-    for (int i = 0; i < 300000; i++) {
+    for (int i = 0; i < 300000 / SHARE; i++) {
         const double n = (double)(next() % 100000000000000000ULL);
         const int j = (int)(next() % 40);
         check(n / pow(10.0, j), i < 10000);
         check((double)(next() % 100000) * pow(10.0, -(int)(next() % 12)), i < 10000);
     }
     /* ties of the rounding: few-bit binary fractions, n 2^-j */
-    for (int i = 0; i < 200000; i++) {
+    for (int i = 0; i < 200000 / SHARE; i++) {
         const double n = (double)(next() % 100000);
         check(ldexp(n, -(int)(next() % 40)), i < 20000);
     }

@@ -36,7 +36,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             char wf[400];
             const int nf = numfmt_f(got, v, d);
             if (nf < 0)
-                continue; /* the caller's printf: |v| 10^d of 19 digits or more */
+                continue; /* the caller's printf: the text would not fit */
             snprintf(wf, sizeof wf, "%.*f", d, v);
             if (strcmp(got, wf) != 0 || nf != (int)strlen(wf))
                 fail("%.*f", v, got, wf);

@@ -20,7 +20,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define P10_19 10000000000000000000ULL
+static const uint64_t P10[20] = {
+    1ULL, 10ULL, 100ULL, 1000ULL, 10000ULL, 100000ULL, 1000000ULL, 10000000ULL,
+    100000000ULL, 1000000000ULL, 10000000000ULL, 100000000000ULL, 1000000000000ULL,
+    10000000000000ULL, 100000000000000ULL, 1000000000000000ULL, 10000000000000000ULL,
+    100000000000000000ULL, 1000000000000000000ULL, 10000000000000000000ULL};
 
 struct digits {
     uint64_t R;    /* P digits: 10^(P-1) <= R < 10^P */
@@ -30,12 +34,6 @@ struct digits {
 
 #ifdef __SIZEOF_INT128__ /* GCC and clang on 64-bit machines */
 __extension__ typedef unsigned __int128 u128;
-
-static const uint64_t P10[20] = {
-    1ULL, 10ULL, 100ULL, 1000ULL, 10000ULL, 100000ULL, 1000000ULL, 10000000ULL,
-    100000000ULL, 1000000000ULL, 10000000000ULL, 100000000000ULL, 1000000000000ULL,
-    10000000000000ULL, 100000000000000ULL, 1000000000000000ULL, 10000000000000000ULL,
-    100000000000000000ULL, 1000000000000000000ULL, 10000000000000000000ULL};
 
 /* 5^k, 0 <= k <= 55 (below 2^128) */
 static u128 pow5(int k)
@@ -208,22 +206,23 @@ static int utoa_min(uint64_t v, int min, char *out)
                                    "25262728293031323334353637383940414243444546474849"
                                    "50515253545556575859606162636465666768697071727374"
                                    "75767778798081828384858687888990919293949596979899";
-    char t[20];
-    int i = 20;
+    int n = min > 1 ? min : 1;
+    while (n < 20 && v >= P10[n])
+        n++;
+    char *p = out + n; /* filled from the right */
     for (; v >= 100; v /= 100) {
-        i -= 2;
-        memcpy(t + i, pairs + 2 * (v % 100), 2);
+        p -= 2;
+        memcpy(p, pairs + 2 * (v % 100), 2);
     }
     if (v >= 10) {
-        i -= 2;
-        memcpy(t + i, pairs + 2 * v, 2);
+        p -= 2;
+        memcpy(p, pairs + 2 * v, 2);
     } else {
-        t[--i] = (char)('0' + v);
+        *--p = (char)('0' + v);
     }
-    while (20 - i < min)
-        t[--i] = '0';
-    memcpy(out, t + i, (size_t)(20 - i));
-    return 20 - i;
+    while (p > out)
+        *--p = '0';
+    return n;
 }
 
 /* %.{P}g of the digits of d (sign: v's) */
@@ -295,7 +294,7 @@ int numfmt_f(char *buf, double v, int dec)
     uint64_t R;
     if (dec < 0 || dec > 17 || !isfinite(v))
         return -1;
-    if (fixed(v, dec, &R) != 0 || R >= P10_19) {
+    if (fixed(v, dec, &R) != 0 || R >= P10[19]) {
         /* printf's, where the arithmetic cannot (no 128-bit integers, or
          * 20 digits and more), if its text fits */
         char t[NUMFMT_MAX];
@@ -342,7 +341,7 @@ struct candidate {
     int reads_back;
 };
 
-static void candidate(double v, int P, struct candidate *c)
+static inline void candidate(double v, int P, struct candidate *c)
 {
     c->P = P;
     c->exact = decimal(v, P, &c->d) == 0;

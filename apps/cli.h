@@ -131,8 +131,7 @@ void cli_gp_string(FILE *fp, const char *s);
 /* A number for CSV: the shortest form that reads back exactly, NaN, Inf. */
 void cli_csv_number(FILE *out, double v);
 /* A finite number as printf's "%.17g" of v + 0.0 writes it (17 digits,
- * the .m and JSON matrices' form), zeros and integers without the float
- * conversion: the same bytes, faster. */
+ * the .m and JSON matrices' form), by numfmt: the same bytes, faster. */
 void cli_number17(FILE *out, double v);
 /* printf's "%.{prec}g" of v, 1 <= prec <= 17, the same bytes (numfmt.h),
  * without printf's conversion for most finite numbers */

@@ -331,10 +331,6 @@ static double summary_value(const struct app *a, const struct jp_sweep_point *p,
     }
 }
 
-/* Data files for gnuplot beside the CSV: reading the full trims.csv once
- * per curve is slow for big sweeps, so the curves to draw get their own
- * blocks (one gnuplot index each): every design point's trim curve (with
- * its parameter values), and the summary per design point. */
 /* A number of the plots' data files, printf's %.10g (a space before all
  * but the first of a line) */
 static void dat(FILE *fp, int first, double v)
@@ -344,6 +340,10 @@ static void dat(FILE *fp, int first, double v)
     cli_g(fp, v, 10);
 }
 
+/* Data files for gnuplot beside the CSV: reading the full trims.csv once
+ * per curve is slow for big sweeps, so the curves to draw get their own
+ * blocks (one gnuplot index each): every design point's trim curve (with
+ * its parameter values), and the summary per design point. */
 static void write_plot_data(const struct app *a, const struct jp_sweep_point *pts, int n,
                             int n_trim)
 {

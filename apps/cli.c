@@ -537,18 +537,61 @@ void cli_json_string(FILE *out, const char *s)
     fputc('"', out);
 }
 
-static void csv_text(FILE *out, const char *s)
+/* A table's or a row's text, gathered 4 KB at a time (a table is
+ * thousands of cells: one stdio call each, and one a space of padding,
+ * cost more than their digits) */
+struct lbuf {
+    FILE *out;
+    size_t n;
+    char b[4096];
+};
+
+static void lb_put(struct lbuf *l, const char *s, size_t len)
+{
+    if (l->n + len > sizeof l->b) {
+        fwrite(l->b, 1, l->n, l->out);
+        l->n = 0;
+        if (len > sizeof l->b) {
+            fwrite(s, 1, len, l->out);
+            return;
+        }
+    }
+    memcpy(l->b + l->n, s, len);
+    l->n += len;
+}
+
+static void lb_flush(struct lbuf *l)
+{
+    fwrite(l->b, 1, l->n, l->out);
+    l->n = 0;
+}
+
+static void lb_str(struct lbuf *l, const char *s)
+{
+    lb_put(l, s, strlen(s));
+}
+
+static void lb_spaces(struct lbuf *l, int k)
+{
+    static const char sp[32] = "                                ";
+    for (; k > 0; k -= 32)
+        lb_put(l, sp, (size_t)(k < 32 ? k : 32));
+}
+
+/* s as a CSV field: quoted, its quotes doubled, where it holds a comma, a
+ * quote or a line break */
+static void csv_text(struct lbuf *l, const char *s)
 {
     if (strpbrk(s, ",\"\n")) {
-        fputc('"', out);
-        for (; *s; s++) {
-            if (*s == '"')
-                fputc('"', out);
-            fputc(*s, out);
+        lb_put(l, "\"", 1);
+        for (const char *q; (q = strchr(s, '"')) != NULL; s = q + 1) {
+            lb_put(l, s, (size_t)(q - s + 1)); /* through the quote */
+            lb_put(l, "\"", 1);                /* doubled */
         }
-        fputc('"', out);
+        lb_str(l, s);
+        lb_put(l, "\"", 1);
     } else {
-        fputs(s, out);
+        lb_str(l, s);
     }
 }
 
@@ -631,36 +674,6 @@ static int fmt_cell(char *cell, size_t n, double v)
     return snprintf(cell, n, "%.6g", v + 0.0);
 }
 
-/* An aligned table's output, gathered 4 KB at a time (a table is
- * thousands of cells: one stdio call each, and one a space of padding,
- * cost more than their digits) */
-struct lbuf {
-    FILE *out;
-    size_t n;
-    char b[4096];
-};
-
-static void lb_put(struct lbuf *l, const char *s, size_t len)
-{
-    if (l->n + len > sizeof l->b) {
-        fwrite(l->b, 1, l->n, l->out);
-        l->n = 0;
-        if (len > sizeof l->b) {
-            fwrite(s, 1, len, l->out);
-            return;
-        }
-    }
-    memcpy(l->b + l->n, s, len);
-    l->n += len;
-}
-
-static void lb_spaces(struct lbuf *l, int k)
-{
-    static const char sp[32] = "                                ";
-    for (; k > 0; k -= 32)
-        lb_put(l, sp, (size_t)(k < 32 ? k : 32));
-}
-
 /* A cell: two spaces before all but the first (col 0), s right-aligned in
  * w columns, left-aligned in -w (printf's "%*s") */
 static void padded(struct lbuf *l, int col, int w, const char *s)
@@ -679,24 +692,30 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
 {
     const int nc = t->ncol;
     if (f == FMT_CSV) {
+        struct lbuf l;
+        l.out = out;
+        l.n = 0;
         for (int i = 0; i < nc; i++) {
             if (i)
-                fputc(',', out);
-            fputs(t->names[i], out);
+                lb_put(&l, ",", 1);
+            lb_str(&l, t->names[i]);
         }
-        fputc('\n', out);
+        lb_put(&l, "\n", 1);
         for (int r = 0; r < t->nrow; r++) {
             for (int i = 0; i < nc; i++) {
                 const long k = (long)r * nc + i;
                 if (i)
-                    fputc(',', out);
-                if (t->is_text[i])
-                    csv_text(out, t->text[k] ? t->text[k] : "");
-                else
-                    cli_csv_number(out, t->num[k]);
+                    lb_put(&l, ",", 1);
+                if (t->is_text[i]) {
+                    csv_text(&l, t->text[k] ? t->text[k] : "");
+                } else {
+                    char b[NUMFMT_MAX];
+                    lb_put(&l, b, (size_t)csv_cell(b, t->num[k]));
+                }
             }
-            fputc('\n', out);
+            lb_put(&l, "\n", 1);
         }
+        lb_flush(&l);
     } else if (f == FMT_JSON) {
         /* each column's key, quoted and escaped, once: ", \"key\": " */
         char *keys = NULL;
@@ -772,7 +791,7 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
             }
             lb_put(&l, "\n", 1);
         }
-        fwrite(l.b, 1, l.n, out);
+        lb_flush(&l);
         free(w);
     }
 }
@@ -803,21 +822,19 @@ void stream_row(struct stream *st, const double *v)
 {
     FILE *fp = st->fp;
     if (st->format == FMT_CSV) {
-        /* the row in one buffer, one stdio call (a history has 35 columns
-         * and thousands of rows) */
-        char line[64 * (NUMFMT_MAX + 1)];
-        size_t n = 0;
+        /* the row in one stdio call (a history has 35 columns and
+         * thousands of rows) */
+        struct lbuf l;
+        l.out = fp;
+        l.n = 0;
         for (int i = 0; i < st->ncol; i++) {
-            if (n + NUMFMT_MAX + 2 > sizeof line) {
-                fwrite(line, 1, n, fp);
-                n = 0;
-            }
+            char b[NUMFMT_MAX];
             if (i)
-                line[n++] = ',';
-            n += (size_t)csv_cell(line + n, v[i]);
+                lb_put(&l, ",", 1);
+            lb_put(&l, b, (size_t)csv_cell(b, v[i]));
         }
-        line[n++] = '\n';
-        fwrite(line, 1, n, fp);
+        lb_put(&l, "\n", 1);
+        lb_flush(&l);
     } else {
         fputs(st->nrow ? ",\n  {" : "  {", fp);
         for (int i = 0; i < st->ncol; i++) {

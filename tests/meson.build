@@ -24,6 +24,7 @@ test('numfmt-printf', executable('test_numfmt_printf', 'test_numfmt.c',
 sh = find_program('sh')
 # OpenBLAS's thread pool stopped at the apps' start (env -u: the pool only
 # exists without OPENBLAS_NUM_THREADS)
+test('writers', executable('test_writers', 'test_writers.c', dependencies: cli_dep), suite: 'apps')
 test('threads', find_program('env'), args: ['-u', 'OPENBLAS_NUM_THREADS',
   executable('test_threads', 'test_threads.c', dependencies: cli_dep)], suite: 'apps')
 test('bad-aircraft', sh,

@@ -1,0 +1,108 @@
+/* The apps' table and stream writers (apps/cli.c) on a small table of
+ * every kind of cell: CSV (a text with a comma and quotes quoted, its
+ * quotes doubled; NaN, Inf), JSON (escapes, null for a blank or an
+ * infinity) against the texts those formats define, and the aligned
+ * table against printf's "%*s" and "%.6g" (its reference). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../apps/cli.h"
+
+static int fails;
+
+static char *printed(const struct table *t, enum cli_format f)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *fp = open_memstream(&buf, &len);
+    table_print(t, f, fp);
+    fclose(fp);
+    return buf;
+}
+
+static void expect(const char *what, const char *got, const char *want)
+{
+    if (strcmp(got, want) != 0) {
+        fails++;
+        printf("FAIL %s:\n--- got\n%s--- expected\n%s", what, got, want);
+    } else {
+        printf("ok %s\n", what);
+    }
+}
+
+int main(void)
+{
+    const char *names[3] = {"x_m", "note", "y"};
+    const int is_text[3] = {0, 1, 0};
+    const double x[3] = {0.1, -2.5, 1e-20}, y[3] = {NAN, INFINITY, 3.0};
+    const char *notes[3] = {"a \"b\", c", "plain", ""};
+    struct table *t = table_new(3, names, is_text);
+    for (int r = 0; r < 3; r++) {
+        const double v[3] = {x[r], 0.0, y[r]};
+        const char *tx[3] = {NULL, notes[r], NULL};
+        table_row(t, v, tx);
+    }
+
+    char *csv = printed(t, FMT_CSV);
+    expect("CSV", csv,
+           "x_m,note,y\n"
+           "0.1,\"a \"\"b\"\", c\",NaN\n"
+           "-2.5,plain,Inf\n"
+           "1e-20,,3\n");
+    char *json = printed(t, FMT_JSON);
+    expect("JSON", json,
+           "[\n"
+           "  {\"x_m\": 0.1, \"note\": \"a \\\"b\\\", c\", \"y\": null},\n"
+           "  {\"x_m\": -2.5, \"note\": \"plain\", \"y\": null},\n"
+           "  {\"x_m\": 1e-20, \"note\": \"\", \"y\": 3}\n"
+           "]\n");
+
+    /* aligned: each column as wide as its widest cell, numbers right and
+     * texts left, two spaces between, a blank "-" and an infinity "inf" */
+    const char *ycell[3] = {"-", "inf", "3"};
+    char want[1024], cell[64];
+    int w[3] = {3, 4, 1};
+    for (int r = 0; r < 3; r++) {
+        snprintf(cell, sizeof cell, "%.6g", x[r]);
+        if ((int)strlen(cell) > w[0])
+            w[0] = (int)strlen(cell);
+        if ((int)strlen(notes[r]) > w[1])
+            w[1] = (int)strlen(notes[r]);
+        if ((int)strlen(ycell[r]) > w[2])
+            w[2] = (int)strlen(ycell[r]);
+    }
+    size_t n = (size_t)snprintf(want, sizeof want, "%*s  %-*s  %*s\n", w[0], "x_m", w[1], "note",
+                                w[2], "y");
+    for (int r = 0; r < 3; r++) {
+        snprintf(cell, sizeof cell, "%.6g", x[r]);
+        n += (size_t)snprintf(want + n, sizeof want - n, "%*s  %-*s  %*s\n", w[0], cell, w[1],
+                              notes[r], w[2], ycell[r]);
+    }
+    char *aligned = printed(t, FMT_TABLE);
+    expect("aligned table", aligned, want);
+
+    /* a stream: the same numbers row by row */
+    char *sbuf = NULL;
+    size_t slen = 0;
+    FILE *fp = open_memstream(&sbuf, &slen);
+    const char *snames[2] = {"x_m", "y"};
+    struct stream st;
+    stream_begin(&st, fp, FMT_CSV, 2, snames);
+    for (int r = 0; r < 3; r++) {
+        const double v[2] = {x[r], y[r]};
+        stream_row(&st, v);
+    }
+    stream_end(&st);
+    fclose(fp);
+    expect("CSV stream", sbuf, "x_m,y\n0.1,NaN\n-2.5,Inf\n1e-20,3\n");
+
+    free(csv);
+    free(json);
+    free(aligned);
+    free(sbuf);
+    table_free(t);
+    printf("%d failed\n", fails);
+    return fails != 0;
+}

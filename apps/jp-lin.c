@@ -284,9 +284,10 @@ static void engine_only_note(const struct jp_model *m, FILE *fp)
             continue;
         count++;
         thr = !strcmp(L->control[c].name, "thr");
+        if (count > 1 && used < sizeof names)
+            append(names, sizeof names, &used, ", ");
         if (used < sizeof names)
-            used += (size_t)snprintf(names + used, sizeof names - used, "%s%s", count > 1 ? ", " : "",
-                                     L->control[c].name);
+            append(names, sizeof names, &used, L->control[c].name);
     }
     if (count == 1 && thr && L->n_engines == 1)
         fputs("the throttle acts only through the engine\n"

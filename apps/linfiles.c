@@ -202,12 +202,10 @@ static void m_names(FILE *fp, const char *var, const char *const *names,
     fputs(" = {", fp);
     for (int i = 0; i < n; i++) {
         fputs(i ? ", '" : "'", fp);
-        fputs(names[i], fp);
-        if (units) {
-            fputs(" [", fp);
-            fputs(units[i], fp);
-            fputc(']', fp);
-        }
+        if (units)
+            name_unit(fp, names[i], units[i]);
+        else
+            fputs(names[i], fp);
         fputc('\'', fp);
     }
     fputs("};\n", fp);
@@ -326,12 +324,9 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     json_names(fp, "input_units", uu, nu);
     json_names(fp, "outputs", a->outputs, a->ny);
     json_names(fp, "output_units", yu, a->ny);
-    fputs("  \"scale_x\": [", fp);
-    for (int i = 0; i < nx; i++) {
-        fputs(i ? ", " : "", fp);
-        cli_g(fp, xs[i], 17);
-    }
-    fputs("],\n  \"index\": {", fp);
+    fputs("  \"scale_x\": ", fp);
+    json_g17(fp, xs, nx, 0);
+    fputs(",\n  \"index\": {", fp);
     for (int k = 0; k < 3; k++) {
         fprintf(fp, "%s\"%s\": {\"states\": ", k ? ", " : "", set_names[k]);
         json_ints(fp, S.x[k], S.nx[k]);

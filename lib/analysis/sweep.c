@@ -391,6 +391,14 @@ int jp_sweep_run(const struct jp_model *m, const struct jp_sweep_spec *spec,
         pthread_join(th[t], NULL);
     free(th);
     pthread_mutex_destroy(&S.lock);
+    /* a worker that could not get its model or buffer takes no points:
+     * where none could, points are left undone, not reported as results */
+    if (atomic_load(&S.done) < n) {
+        jp_sweep_free(pts, n);
+        snprintf(err, errlen, "out of memory for the sweep's workers (%d of %d design points done)",
+                 atomic_load(&S.done), n);
+        return JP_ENOMEM;
+    }
     *out = pts;
     *n_out = n;
     return JP_OK;

@@ -4,20 +4,23 @@ set datafile separator ","
 set termoption noenhanced
 set grid
 set multiplot layout 2,2 title "p11: identification of duct height, pitch-vane area and CP cap from synthetic flight-test data (points: measured, lines: fitted)"
-set key top left box opaque reverse Left
+# the keys boxed wide enough for their text (pngcairo's metrics), where
+# no data lies
+set key bottom left box opaque reverse Left width 1
 set xlabel "Pitch-down attitude [deg]"
 set ylabel "Pitch-vane deflection eta [deg]"
 plot dir.'/trims.csv' using "pitch_down_deg":"eta_deg" with points pt 7 ps 0.6 lc rgb "#444444" title "measured", \
      dir.'/trims-fitted.csv' using "pitch_down_deg":"eta_deg" with lines lw 2 lc rgb "#1f4e9c" title "fitted"
 set ylabel "Airspeed [m/s]"
+set key top left box opaque reverse Left width 1
 plot dir.'/trims.csv' using "pitch_down_deg":"airspeed_mps" with points pt 7 ps 0.6 lc rgb "#444444" title "measured", \
      dir.'/trims-fitted.csv' using "pitch_down_deg":"airspeed_mps" with lines lw 2 lc rgb "#1f4e9c" title "fitted"
 set xlabel "Time [s]"
 set ylabel "Pitch attitude [deg]"
-set key bottom left box opaque reverse Left
+set key bottom left box opaque reverse Left width 1
 plot dir.'/flight.csv' using "t_s":"theta_deg" with points pt 7 ps 0.3 lc rgb "#444444" title "measured", \
      dir.'/flight-fitted.csv' using "t_s":"theta_deg" with lines lw 2 lc rgb "#1f4e9c" title "fitted"
 set ylabel "Residual of theta [deg]"
-set key top left box opaque reverse Left
+set key top left box opaque reverse Left width 1
 plot "< paste -d, ".dir."/flight.csv ".dir."/flight-fitted.csv" using 1:(column(9) - column(44)) with lines lw 1 lc rgb "#b2182b" title "measured - fitted"
 unset multiplot

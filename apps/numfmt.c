@@ -46,11 +46,11 @@ static u128 pow5(int k)
     return p * p5[j];
 }
 
-/* R = round(|v| 10^k) for |v| = m 2^e, and the distance to |v| 10^k
- * times Den, with rhs = 2^e 10^k Den (twice half an ulp at that scale);
- * -1 outside the exact range.  |v| 10^k = m 2^(e+k) 5^k: the powers with
- * a positive exponent go into Num, the others into Den. */
-static int scaled(uint64_t m, int e, int k, uint64_t *R, u128 *dist, u128 *rhs, int *below)
+/* |v| 10^k for |v| = m 2^e exactly, as q + r / den (q = floor, 0 <= r <
+ * den), with rhs = 2^e 10^k den (twice half an ulp at that scale); -1
+ * outside the exact range.  |v| 10^k = m 2^(e+k) 5^k: the powers with a
+ * positive exponent go into Num, the others into Den. */
+static int split(uint64_t m, int e, int k, u128 *q, u128 *r, u128 *den, u128 *rhs)
 {
     const int a2 = e + k, b5 = k;
     if (a2 > 72 || a2 < -126 || b5 > 55 || b5 < -54)
@@ -59,31 +59,30 @@ static int scaled(uint64_t m, int e, int k, uint64_t *R, u128 *dist, u128 *rhs, 
     /* bits of 5^n5: at most n5 log2(5) + 1; of m: 53 */
     const int bits5 = n5 * 2322 / 1000 + 1;
     const u128 p5 = pow5(n5);
-    u128 q, r, den;
     if (a2 >= 0 && b5 >= 0) { /* an integer */
         if (53 + n2 + bits5 > 126)
             return -1;
-        q = ((u128)m << n2) * p5;
-        r = 0;
-        den = 1;
+        *q = ((u128)m << n2) * p5;
+        *r = 0;
+        *den = 1;
         *rhs = p5 << n2;
     } else if (a2 >= 0) {
         if (53 + n2 > 126 || bits5 > 126)
             return -1;
         const u128 num = (u128)m << n2;
-        den = p5;
-        q = num / den;
-        r = num % den;
+        *den = p5;
+        *q = num / p5;
+        *r = num % p5;
         *rhs = (u128)1 << n2;
     } else if (b5 >= 0) { /* m 5^n5 / 2^n2: a shift */
         if (n2 > 126)
             return -1;
-        den = (u128)1 << n2;
+        *den = (u128)1 << n2;
         *rhs = p5;
         if (53 + bits5 <= 126) {
             const u128 num = m * p5;
-            q = num >> n2;
-            r = num & (den - 1);
+            *q = num >> n2;
+            *r = num & (*den - 1);
         } else {
             /* the product in three 64-bit limbs (the smallest numbers, to
              * about 1e-38) */
@@ -94,25 +93,89 @@ static int scaled(uint64_t m, int e, int k, uint64_t *R, u128 *dist, u128 *rhs, 
             const uint64_t n0 = (uint64_t)A, n1 = (uint64_t)mid;
             const uint64_t top = (uint64_t)((B >> 64) + (mid >> 64));
             const int t = n2 - 64; /* 0..62 */
-            q = (((u128)top << 64) | n1) >> t;
-            r = ((u128)(n1 & ((1ULL << t) - 1)) << 64) | n0;
+            *q = (((u128)top << 64) | n1) >> t;
+            *r = ((u128)(n1 & ((1ULL << t) - 1)) << 64) | n0;
         }
     } else {
         if (n2 + bits5 > 126)
             return -1;
-        den = ((u128)1 << n2) * p5;
-        q = m / den;
-        r = m % den;
+        *den = ((u128)1 << n2) * p5;
+        *q = m / *den;
+        *r = m % *den;
         *rhs = 1;
     }
-    if (q >= (u128)P10[19])
-        return -1;
-    const u128 twice = r << 1; /* r < den < 2^126 */
+    return 0;
+}
+
+/* q + r / den rounded half to even (glibc's rule) to R, and its distance
+ * to q + r / den times den; whether R is below it */
+static void round_half_even(uint64_t q, u128 r, u128 den, uint64_t *R, u128 *dist, int *below)
+{
+    const u128 twice = r << 1; /* r < den < 2^127 */
     const int up = twice > den || (twice == den && (q & 1));
-    *R = (uint64_t)q + (uint64_t)up;
+    *R = q + (uint64_t)up;
     *dist = up ? den - r : r;
     *below = !up;
+}
+
+/* R = round(|v| 10^k), and as split's, the distance to |v| 10^k times
+ * Den; -1 outside the exact range */
+static int scaled(uint64_t m, int e, int k, uint64_t *R, u128 *dist, u128 *rhs, int *below)
+{
+    u128 q, r, den;
+    if (split(m, e, k, &q, &r, &den, rhs) != 0 || q >= (u128)P10[19])
+        return -1;
+    round_half_even((uint64_t)q, r, den, R, dist, below);
     return 0;
+}
+
+/* whether R, at dist (times Den) from |v| 10^k on the side below says,
+ * reads back as v: c dist < rhs (c = 2, 4 below a power of two), or
+ * equal with m even (strtod rounding half to even) */
+static int reads_back(uint64_t m, u128 dist, u128 rhs, int below)
+{
+    const int c = below && m == (1ULL << 52) ? 4 : 2;
+    const u128 lhs = dist * (u128)c;
+    return lhs < rhs || (lhs == rhs && (m & 1) == 0);
+}
+
+/* |v| 10^k at 17 digits, split once, from which its 17, 16 and 15
+ * digits are all rounded: |v| 10^(k-j) = (q + r / den) / 10^j, so
+ * q div 10^j + ((q mod 10^j) den + r) / (10^j den), and the read-back
+ * bound 2^e 10^(k-j) (10^j den) is the same rhs.  den < 2^119 keeps
+ * 100 den and 4 times a distance below 2^128. */
+struct scale17 {
+    uint64_t m, q; /* 10^16 <= q < 10^17 */
+    u128 r, den, rhs;
+    int x10;
+};
+
+static int split17(double v, struct scale17 *s)
+{
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    const int E = (int)((bits >> 52) & 0x7ff);
+    if (E == 0 || E == 0x7ff)
+        return -1;
+    s->m = (bits & ((1ULL << 52) - 1)) | (1ULL << 52);
+    const int e = E - 1075;
+    int x10 = ((e + 52) * 78913) >> 18; /* floor((e+52) log10 2), or one short */
+    for (int tries = 0; tries < 3; tries++) {
+        u128 q;
+        if (split(s->m, e, 16 - x10, &q, &s->r, &s->den, &s->rhs) != 0
+            || (s->den >> 119) != 0)
+            return -1;
+        if (q >= (u128)P10[17]) {
+            x10++;
+        } else if (q < (u128)P10[16]) {
+            x10--;
+        } else {
+            s->q = (uint64_t)q;
+            s->x10 = x10;
+            return 0;
+        }
+    }
+    return -1;
 }
 
 /* The P significant digits of |v|, and whether they read back as v;
@@ -153,12 +216,26 @@ static int decimal(double v, int P, struct digits *d)
     }
     d->R = R;
     d->x10 = x10;
-    /* read back: c dist < rhs (c = 2, 4 below a power of two), or equal
-     * with m even */
-    const int c = below && m == (1ULL << 52) ? 4 : 2;
-    const u128 lhs = dist * (u128)c;
-    d->reads_back = lhs < rhs || (lhs == rhs && (m & 1) == 0);
+    d->reads_back = reads_back(m, dist, rhs, below);
     return 0;
+}
+
+/* the P = 17 - j (j = 0, 1, 2) digits of |v| from its split at 17 */
+static void digits17(const struct scale17 *s, int P, struct digits *d)
+{
+    static const unsigned D10[3] = {1, 10, 100};
+    const unsigned D = D10[17 - P];
+    uint64_t R;
+    u128 dist;
+    int below;
+    round_half_even(s->q / D, (u128)(s->q % D) * s->den + s->r, s->den * D, &R, &dist, &below);
+    d->x10 = s->x10;
+    if (R == P10[P]) { /* rounded up to the next decade: the same number */
+        R = P10[P - 1];
+        d->x10++;
+    }
+    d->R = R;
+    d->reads_back = reads_back(s->m, dist, s->rhs, below);
 }
 
 /* round(|v| 10^dec), 0 <= dec <= 17; -1 where printf is to do it (|v|
@@ -196,29 +273,63 @@ static int fixed(double v, int dec, uint64_t *R)
     (void)R;
     return -1;
 }
+
+struct scale17 {
+    int unused;
+};
+
+static int split17(double v, struct scale17 *s)
+{
+    (void)v;
+    (void)s;
+    return -1;
+}
+
+static void digits17(const struct scale17 *s, int P, struct digits *d)
+{
+    (void)s;
+    (void)P;
+    (void)d;
+}
 #endif
+
+static const char pairs[201] = "00010203040506070809101112131415161718192021222324"
+                               "25262728293031323334353637383940414243444546474849"
+                               "50515253545556575859606162636465666768697071727374"
+                               "75767778798081828384858687888990919293949596979899";
+
+/* v < 10^8 as exactly 8 digits (32-bit arithmetic: cheaper divisions) */
+static void put8(char *p, uint32_t v)
+{
+    const uint32_t hi = v / 10000, lo = v % 10000;
+    memcpy(p, pairs + 2 * (hi / 100), 2);
+    memcpy(p + 2, pairs + 2 * (hi % 100), 2);
+    memcpy(p + 4, pairs + 2 * (lo / 100), 2);
+    memcpy(p + 6, pairs + 2 * (lo % 100), 2);
+}
 
 /* The decimal digits of v into out, most significant first, with leading
  * zeros to at least min (<= 20) of them; their count */
 static int utoa_min(uint64_t v, int min, char *out)
 {
-    static const char pairs[201] = "00010203040506070809101112131415161718192021222324"
-                                   "25262728293031323334353637383940414243444546474849"
-                                   "50515253545556575859606162636465666768697071727374"
-                                   "75767778798081828384858687888990919293949596979899";
     int n = min > 1 ? min : 1;
     while (n < 20 && v >= P10[n])
         n++;
-    char *p = out + n; /* filled from the right */
-    for (; v >= 100; v /= 100) {
-        p -= 2;
-        memcpy(p, pairs + 2 * (v % 100), 2);
+    char *p = out + n; /* filled from the right, 8 digits at a time */
+    for (; p - out > 8; v /= 100000000) {
+        p -= 8;
+        put8(p, (uint32_t)(v % 100000000));
     }
-    if (v >= 10) {
+    uint32_t w = (uint32_t)v; /* at most 8 digits left */
+    for (; w >= 100; w /= 100) {
         p -= 2;
-        memcpy(p, pairs + 2 * v, 2);
+        memcpy(p, pairs + 2 * (w % 100), 2);
+    }
+    if (w >= 10) {
+        p -= 2;
+        memcpy(p, pairs + 2 * w, 2);
     } else {
-        *--p = (char)('0' + v);
+        *--p = (char)('0' + w);
     }
     while (p > out)
         *--p = '0';
@@ -341,10 +452,12 @@ struct candidate {
     int reads_back;
 };
 
-static inline void candidate(double v, int P, struct candidate *c)
+static inline void candidate(double v, int P, const struct scale17 *s, struct candidate *c)
 {
     c->P = P;
-    c->exact = decimal(v, P, &c->d) == 0;
+    if (s)
+        digits17(s, P, &c->d);
+    c->exact = s || decimal(v, P, &c->d) == 0;
     if (c->exact) {
         c->reads_back = c->d.reads_back;
     } else {
@@ -380,15 +493,17 @@ int numfmt_exact(char *buf, double v)
     uint64_t bits;
     memcpy(&bits, &v, sizeof bits);
     const int pow2 = (bits & ((1ULL << 52) - 1)) == 0;
+    struct scale17 split;
+    const struct scale17 *s = split17(v, &split) == 0 ? &split : NULL;
     struct candidate c16, c15, c17;
-    candidate(v, 16, &c16);
+    candidate(v, 16, s, &c16);
     if (c16.reads_back || pow2) {
-        candidate(v, 15, &c15);
+        candidate(v, 15, s, &c15);
         if (c15.reads_back)
             return write_candidate(buf, v, &c15);
     }
     if (c16.reads_back)
         return write_candidate(buf, v, &c16);
-    candidate(v, 17, &c17);
+    candidate(v, 17, s, &c17);
     return write_candidate(buf, v, &c17);
 }

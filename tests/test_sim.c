@@ -353,6 +353,56 @@ static void actuator_lag(void)
     jp_model_free(m);
 }
 
+/* The feed-forward schedule: the end values beyond its ends, each knot's
+ * own controls at the knot, and the straight line between two knots
+ * (uneven spacing, so a wrong interval gives a wrong value) */
+static void feedforward_schedule(void)
+{
+    const double th[5] = {-0.5, -0.3, -0.25, 0.0, 0.4};
+    double uu[5 * JP_NU];
+    for (int k = 0; k < 5; k++)
+        for (int i = 0; i < JP_NU; i++)
+            uu[k * JP_NU + i] = (k + 1) * (i + 1) + 0.1 * k * k;
+    struct jp_sim_config c;
+    jp_sim_config_init(&c);
+    c.mode = JP_CTL_ATTITUDE;
+    c.n_ff = 5;
+    c.ff_theta = th;
+    c.ff_u = uu;
+    double u[JP_NU];
+    for (int k = 0; k < 5; k++) {
+        jp_sim_feedforward(&c, th[k], u);
+        for (int i = 0; i < JP_NU; i++)
+            CHECK(u[i] == uu[k * JP_NU + i], "knot %d control %d: %.17g, expected %.17g", k, i,
+                  u[i], uu[k * JP_NU + i]);
+    }
+    const double beyond[2] = {-2.0, 1.0};
+    for (int e = 0; e < 2; e++) {
+        jp_sim_feedforward(&c, beyond[e], u);
+        for (int i = 0; i < JP_NU; i++)
+            CHECK(u[i] == uu[(e ? 4 : 0) * JP_NU + i], "beyond the schedule at %g: control %d %g",
+                  beyond[e], i, u[i]);
+    }
+    for (int k = 0; k < 4; k++)
+        for (int q = 1; q < 4; q++) {
+            const double f = q / 4.0, t = th[k] + f * (th[k + 1] - th[k]);
+            jp_sim_feedforward(&c, t, u);
+            for (int i = 0; i < JP_NU; i++) {
+                const double want = uu[k * JP_NU + i] + f * (uu[(k + 1) * JP_NU + i]
+                                                             - uu[k * JP_NU + i]);
+                CHECK(fabs(u[i] - want) <= 1e-12 * fabs(want), "between knots %d and %d at %g: "
+                      "control %d %.17g, expected %.17g", k, k + 1, t, i, u[i], want);
+            }
+        }
+    /* another mode, or no schedule: the trim's controls */
+    c.mode = JP_CTL_RATE;
+    for (int i = 0; i < JP_NU; i++)
+        c.u_trim[i] = -1.0 - i;
+    jp_sim_feedforward(&c, 0.1, u);
+    for (int i = 0; i < JP_NU; i++)
+        CHECK(u[i] == c.u_trim[i], "rate mode: control %d %g, expected the trim's", i, u[i]);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -367,5 +417,6 @@ int main(void)
     free_fall();
     drop_on_gear();
     actuator_lag();
+    feedforward_schedule();
     return check_done("test_sim");
 }

@@ -20,6 +20,7 @@
 #include <string.h>
 
 #include <gsl/gsl_errno.h>
+#include <gsl/gsl_interp.h>
 #include <gsl/gsl_odeiv2.h>
 
 #include "jetpack/linear.h"
@@ -123,7 +124,6 @@ void jp_sim_feedforward(const struct jp_sim_config *c, double pitch, double u[JP
         return;
     }
     const int n = c->n_ff;
-    int k = 0;
     if (pitch <= c->ff_theta[0]) {
         memcpy(u, c->ff_u, sizeof(double) * JP_NU);
         return;
@@ -132,8 +132,9 @@ void jp_sim_feedforward(const struct jp_sim_config *c, double pitch, double u[JP
         memcpy(u, c->ff_u + (n - 1) * JP_NU, sizeof(double) * JP_NU);
         return;
     }
-    while (k + 1 < n - 1 && c->ff_theta[k + 1] < pitch)
-        k++;
+    /* theta[k] <= pitch < theta[k + 1] (at a knot, f = 0 there rather than
+     * 1 on the interval below: the same controls) */
+    const int k = (int)gsl_interp_bsearch(c->ff_theta, pitch, 0, (size_t)n - 1);
     const double f = (pitch - c->ff_theta[k]) / (c->ff_theta[k + 1] - c->ff_theta[k]);
     for (int i = 0; i < JP_NU; i++)
         u[i] = (1.0 - f) * c->ff_u[k * JP_NU + i] + f * c->ff_u[(k + 1) * JP_NU + i];

@@ -8,6 +8,8 @@
 
 #define DEG (M_PI / 180.0)
 #define CM(x) ((const double(*)[JP_LIN_MAXN])(x))
+/* a mode-shape part below this fraction of the largest has no phase (rounding) */
+#define JP_SHAPE_PHASE_MIN 1e-12
 
 double linfiles_airspeed(const struct jp_model *m, const struct jp_trim_result *r)
 {
@@ -375,24 +377,33 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
             cli_g(fp, md->participation[q], 6);
         }
         /* the mode shape: the right eigenvector in the states'
-         * characteristic sizes, unit norm, phase from its largest part */
+         * characteristic sizes, unit norm, phase from its largest part.
+         * A part at the rounding of the largest (exactly zero where the
+         * blocks decouple) has no phase: null, not the angle of the sign
+         * of a zero or of rounding noise. */
         int big = 0;
         for (int q = 1; q < P->modes.n; q++)
             if (hypot(md->vre[q], md->vim[q]) > hypot(md->vre[big], md->vim[big]))
                 big = q;
         const double ph0 = atan2(md->vim[big], md->vre[big]);
+        const double mag0 = hypot(md->vre[big], md->vim[big]);
         fputs("}, \"shape\": {", fp);
         for (int q = 0; q < P->modes.n; q++) {
-            double ph = (atan2(md->vim[q], md->vre[q]) - ph0) / DEG;
-            while (ph > 180.0)
-                ph -= 360.0;
-            while (ph <= -180.0)
-                ph += 360.0;
+            const double mag = hypot(md->vre[q], md->vim[q]);
             json_key(fp, q, ms[q]);
             fputs("{\"magnitude\": ", fp);
-            cli_g(fp, hypot(md->vre[q], md->vim[q]), 6);
+            cli_g(fp, mag, 6);
             fputs(", \"phase_deg\": ", fp);
-            cli_g(fp, ph, 6);
+            if (mag > JP_SHAPE_PHASE_MIN * mag0) {
+                double ph = (atan2(md->vim[q], md->vre[q]) - ph0) / DEG;
+                while (ph > 180.0)
+                    ph -= 360.0;
+                while (ph <= -180.0)
+                    ph += 360.0;
+                cli_g(fp, ph, 6);
+            } else {
+                fputs("null", fp);
+            }
             fputc('}', fp);
         }
         fputs("}}", fp);

@@ -20,6 +20,26 @@ grep -q '"airspeed_mps": 10' "$j" && grep -q '"pitch_down_deg": ' "$j" && ok || 
 grep -q '"states": \["u", "v", "w", "p", "q", "r", "phi", "theta", "psi", "xg", "yg", "zg", "Pe"\]' "$j" && ok || bad "json states"
 grep -q '"inputs": \["xi", "eta", "zeta", "thr"\]' "$j" && ok || bad "json inputs"
 grep -q '"trim": {"status": "converged"' "$j" && ok || bad "json trim"
+# mode shapes: the largest part has phase 0, a part at the rounding of
+# the largest (the zeros of decoupled blocks at hover) has no phase (null:
+# it used to print the angle of the sign of a zero), every other a phase
+# in (-180, 180]; hover has such zeros
+python3 - "$tmp/out/V0.json" "$j" <<'PY' && ok || bad "mode-shape phases"
+import json, sys
+nulls = 0
+for f in sys.argv[1:]:
+    for m in json.load(open(f))["modes"]:
+        sh = m["shape"]
+        big = max(sh, key=lambda k: sh[k]["magnitude"])
+        assert sh[big]["phase_deg"] == 0, (f, m["name"], big, sh[big])
+        for k, v in sh.items():
+            if v["magnitude"] <= 1e-12 * sh[big]["magnitude"]:
+                assert v["phase_deg"] is None, (f, m["name"], k, v)
+                nulls += 1
+            else:
+                assert -180 < v["phase_deg"] <= 180, (f, m["name"], k, v)
+assert nulls > 0
+PY
 # A.csv: a header and 13 rows of 13 values with units
 [ "$(wc -l < "$tmp/out/V10_A.csv")" -eq 14 ] && ok || bad "A.csv rows"
 head -n 1 "$tmp/out/V10_A.csv" | grep -q '^row,u \[m/s\],v \[m/s\]' && ok || bad "A.csv header: $(head -n 1 "$tmp/out/V10_A.csv")"

@@ -15,13 +15,14 @@ double jp_cp_height(double mdot, double rho, double V0, double Vn, double V1, do
 {
     if (V0 <= 0.0)
         return hmax;
-    const double r = sqrt(mdot / (M_PI * rho * V0));
     /* tan(alpha/2) for alpha = atan2(|Vn|, V1), by the half-angle identities
      * sin a / (1 + cos a) = (1 - cos a) / sin a, each used where it has no
      * cancellation; alpha = 180 deg (Vn = 0, V1 < 0) gives h = inf, h~ = hmax */
-    const double an = fabs(Vn), hyp = sqrt(an * an + V1 * V1); /* airspeeds: no overflow */
+    const double an = fabs(Vn);
     if (an == 0.0 && V1 >= 0.0)
         return 0.0; /* axial inflow (or none along this axis): alpha = 0 */
+    const double r = sqrt(mdot / (M_PI * rho * V0));
+    const double hyp = sqrt(an * an + V1 * V1); /* airspeeds: no overflow */
     const double t = V1 >= 0.0 ? an / (hyp + V1) : (an > 0.0 ? (hyp - V1) / an : INFINITY);
     return hmax * tanh(r * t / hmax);
 }

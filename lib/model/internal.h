@@ -20,6 +20,9 @@ struct jp_table {
     double x[JP_TABLE2], cl[JP_TABLE2], cd[JP_TABLE2];
     double poly_cl[JP_TABLE2][4], poly_cd[JP_TABLE2][4];
     gsl_interp *interp_cl, *interp_cd;
+    /* the lookup at zero deflection, kept (level flight: most lookups) */
+    int has_zero;
+    double cl0, cd0;
 };
 
 /* One term of a mixer row: coefficient k of control c. */

@@ -18,6 +18,11 @@
 
 void jp_table_coefficients(const struct jp_table *t, double delta, double *cl, double *cd)
 {
+    if (delta == 0.0 && t->has_zero) { /* the same bits as the lookup below */
+        *cl = t->cl0;
+        *cd = t->cd0;
+        return;
+    }
     const int n = t->n_mirror;
     const double lo = t->x[0], hi = t->x[n - 1];
     if (delta <= lo) {

@@ -5,9 +5,11 @@
 #include <errno.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <gsl/gsl_errno.h>
@@ -911,18 +913,41 @@ static int follow_links(const char *path, char *out, size_t n, int *exists, stru
 
 #define OUT_BUFSIZE 65536
 
-/* The process's umask, read once (umask(2) can only read it by setting
- * it: two calls a file otherwise); the apps never change it. */
-static mode_t process_umask(void)
+/* A new file beside real, real.tmp.XXXXXX with six random letters and
+ * digits, opened for writing with O_CREAT | O_EXCL (fopen's "x") and
+ * O_CLOEXEC ("e"); another name where one exists; NULL and errno if none
+ * can be made.  The letters come from a generator seeded once from the
+ * clock, the process id and the address space (the names only need not
+ * to collide; O_EXCL makes them safe). */
+static FILE *open_exclusive(char *tmp, size_t n, const char *real)
 {
-    static int known;
-    static mode_t um;
-    if (!known) {
-        um = umask(0);
-        umask(um);
-        known = 1;
+    static const char az[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+    static uint64_t state;
+    if (!state) {
+        struct timespec ts;
+        clock_gettime(CLOCK_REALTIME, &ts);
+        state = ((uint64_t)ts.tv_sec << 30) ^ (uint64_t)ts.tv_nsec ^ ((uint64_t)getpid() << 20)
+            ^ (uint64_t)(uintptr_t)&ts;
     }
-    return um;
+    for (int attempt = 0; attempt < 100; attempt++) {
+        uint64_t z = (state += 0x9e3779b97f4a7c15ULL); /* splitmix64 */
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+        z ^= z >> 31;
+        char sfx[7];
+        for (int k = 0; k < 6; k++, z /= 62)
+            sfx[k] = az[z % 62];
+        sfx[6] = '\0';
+        if (snprintf(tmp, n, "%s.tmp.%s", real, sfx) >= (int)n) {
+            errno = ENAMETOOLONG;
+            return NULL;
+        }
+        FILE *fp = fopen(tmp, "wxe");
+        if (fp || errno != EEXIST)
+            return fp;
+    }
+    errno = EEXIST;
+    return NULL;
 }
 
 FILE *out_open(struct out *o, const struct cli *c)
@@ -950,28 +975,30 @@ FILE *out_open(struct out *o, const struct cli *c)
         o->direct = 1;
         return o->fp;
     }
-    snprintf(o->tmp, sizeof o->tmp, "%s.tmp.XXXXXX", o->real);
-    const int fd = mkstemp(o->tmp);
-    if (fd < 0)
+    /* a new file: created exclusively (O_EXCL: never through a link, never
+     * over another's file) as 0666 less the umask, like any program's
+     * output, in one open (mkstemp, fchmod and fdopen's fcntl were three
+     * system calls a file); a replaced file keeps its mode */
+    o->fp = exists ? NULL : open_exclusive(o->tmp, sizeof o->tmp, o->real);
+    if (!exists && !o->fp)
         cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output,
                 strerror(errno));
-    /* mkstemp makes 0600; a new file gets 0666 less the umask like any
-     * program's output, a replaced one keeps its mode */
-    mode_t mode;
     if (exists) {
-        mode = st.st_mode & 07777;
-    } else {
-        mode = 0666 & ~process_umask();
+        snprintf(o->tmp, sizeof o->tmp, "%s.tmp.XXXXXX", o->real);
+        const int fd = mkstemp(o->tmp);
+        if (fd < 0)
+            cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output,
+                    strerror(errno));
+        if (fchmod(fd, st.st_mode & 07777) != 0) {
+            const int e = errno;
+            close(fd);
+            unlink(o->tmp);
+            cli_die(c, "-o %s: cannot set the file mode: %s", c->output, strerror(e));
+        }
+        o->fp = fdopen(fd, "w");
+        if (!o->fp)
+            cli_die(c, "-o %s: %s", c->output, strerror(errno));
     }
-    if (fchmod(fd, mode) != 0) {
-        const int e = errno;
-        close(fd);
-        unlink(o->tmp);
-        cli_die(c, "-o %s: cannot set the file mode: %s", c->output, strerror(e));
-    }
-    o->fp = fdopen(fd, "w");
-    if (!o->fp)
-        cli_die(c, "-o %s: %s", c->output, strerror(errno));
     /* our own buffer: stdio would fstat the file to size one, and most
      * files then go in one write */
     o->buf = malloc(OUT_BUFSIZE);

@@ -318,9 +318,11 @@ int main(int argc, char **argv)
     trimcli_spec(&a.t, m, 0, &base);
     const int n = a.t.n;
     double *values = malloc(sizeof(double) * (size_t)n);
+    struct jp_envelope_point *P = jp_envelope_points_new(n);
+    if (!values || !P)
+        cli_die(c, "out of memory for %d operating points", n);
     for (int k = 0; k < n; k++)
         values[k] = a.t.have_pitch ? -a.t.values[k] * DEG : a.t.values[k];
-    struct jp_envelope_point *P = calloc((size_t)n, sizeof *P);
     struct jp_envelope_options eo;
     jp_envelope_options_init(&eo);
     eo.max_step = a.t.have_pitch ? a.track_step * DEG : a.track_step;
@@ -543,7 +545,7 @@ int main(int argc, char **argv)
     free(lab);
     free(dtext);
     free(dcols);
-    free(P);
+    jp_envelope_points_free(P);
     free(values);
     free(a.t.values);
     jp_model_free(m);

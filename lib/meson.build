@@ -19,6 +19,7 @@ jetpack_sources = files(
   'analysis/derivatives.c',   # analysis: the stability and control derivative table
   'analysis/envelope.c',      # analysis: trims, linearisations, tracked modes along a curve
   'analysis/sweep.c',         # analysis: design sweeps on all cores
+  'analysis/bigmem.c',        # large zeroed result arrays on huge pages
   'analysis/control.c',       # the rate and attitude controllers
   'analysis/sim.c',           # analysis: simulation (GSL odeiv2)
   'analysis/identify.c',      # analysis: parameter identification from trims and flights (GSL multifit)

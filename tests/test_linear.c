@@ -2,6 +2,7 @@
  * linear function, the error estimates at p11 trims, the eigen routine on
  * known matrices, the damp columns, heave at hover, the longitudinal-lateral
  * decoupling and the gyro coupling, and mode names along the envelope. */
+#include <stdint.h>
 #include <string.h>
 
 #include "check.h"
@@ -552,6 +553,52 @@ static void tracking(void)
     jp_model_free(m);
 }
 
+/* jp_envelope_points_new: zeroed and aligned whether mapped (many points:
+ * huge pages) or from calloc (few), NULL for none, and a run into it the
+ * same, bit for bit, as into an array of the caller's */
+static void envelope_points(void)
+{
+    CHECK(jp_envelope_points_new(0) == NULL && jp_envelope_points_new(-3) == NULL,
+          "no points: NULL");
+    jp_envelope_points_free(NULL);
+    const int counts[3] = {1, 3, 300}; /* 300: 16 MB, mapped */
+    for (int c = 0; c < 3; c++) {
+        const int n = counts[c];
+        struct jp_envelope_point *P = jp_envelope_points_new(n);
+        CHECK(P != NULL, "%d points", n);
+        if (!P)
+            continue;
+        CHECK((uintptr_t)P % 16 == 0, "%d points: aligned (%p)", n, (void *)P);
+        const unsigned char *b = (const unsigned char *)P;
+        size_t nonzero = 0;
+        for (size_t i = 0; i < (size_t)n * sizeof *P; i++)
+            nonzero += b[i] != 0;
+        CHECK(nonzero == 0, "%d points: %zu bytes not zero", n, nonzero);
+        P[0].value = 1.5; /* the ends are ours */
+        P[n - 1].reason[sizeof P[n - 1].reason - 1] = 'x';
+        CHECK(P[0].value == 1.5 && P[n - 1].reason[sizeof P[n - 1].reason - 1] == 'x', "written");
+        jp_envelope_points_free(P);
+    }
+    struct jp_model *m = check_model("p11");
+    struct jp_opspec s;
+    jp_opspec_init(&s, m, JP_TRIM_LEVEL_SPEED);
+    const double v[3] = {0.0, 10.0, 20.0};
+    static struct jp_envelope_point own[3];
+    struct jp_envelope_point *P = jp_envelope_points_new(3);
+    CHECK(P != NULL, "3 points");
+    if (P) {
+        CHECK(jp_envelope(m, &s, v, 3, 0.1, JP_RED_RIGID9, own) == 3
+              && jp_envelope(m, &s, v, 3, 0.1, JP_RED_RIGID9, P) == 3, "envelopes");
+        for (int k = 0; k < 3; k++)
+            CHECK(!memcmp(own[k].lin.A, P[k].lin.A, sizeof own[k].lin.A)
+                  && own[k].modes.n_modes == P[k].modes.n_modes
+                  && !strcmp(own[k].modes.mode[0].name, P[k].modes.mode[0].name),
+                  "V %g: the same results in either array", v[k]);
+        jp_envelope_points_free(P);
+    }
+    jp_model_free(m);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -563,5 +610,6 @@ int main(void)
     damp_columns();
     heave_and_coupling();
     tracking();
+    envelope_points();
     return check_done("test_linear");
 }

@@ -34,6 +34,14 @@ struct jp_envelope_options {
     int ny;
 };
 
+/* n zeroed points for the runs below (55 KB each), NULL if n < 1 or out of
+ * memory; free them with jp_envelope_points_free.  Many points are mapped
+ * on huge pages where the kernel offers them (Linux), with a page fault a
+ * 2 MB instead of one a 4 KB: 281 points fault about 10 times, not 3,800.
+ * An array of the caller's own works as well. */
+JP_API struct jp_envelope_point *jp_envelope_points_new(int n);
+JP_API void jp_envelope_points_free(struct jp_envelope_point *p);
+
 /* Defaults: tracking every 0.1, rigid-body model, open loop, 4-point
  * stencil, no outputs. */
 JP_API void jp_envelope_options_init(struct jp_envelope_options *o);

@@ -85,7 +85,8 @@ struct jp_sweep_point {
     char unstable[JP_SWEEP_MAXMODES][160]; /* names of unstable modes, "; "-separated */
     struct jp_hq_point hq[JP_SWEEP_MAXMODES]; /* with hq_mode; hq_ok says where computed */
     int hq_ok[JP_SWEEP_MAXMODES];
-    struct jp_sweep_trim *trims;  /* n_trim, owned; NULL with spec.summary_only */
+    struct jp_sweep_trim *trims;  /* n_trim (all points' in one block, jp_sweep_free
+                                   * frees it); NULL with spec.summary_only */
 };
 
 /* Checks the spec against the model (parameter names exist, at most 2

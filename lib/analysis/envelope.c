@@ -7,6 +7,8 @@
 #include "jetpack/envelope.h"
 #include "jetpack/sim.h"
 
+#include "bigmem.h"
+
 void jp_envelope_options_init(struct jp_envelope_options *o)
 {
     memset(o, 0, sizeof *o);
@@ -14,6 +16,16 @@ void jp_envelope_options_init(struct jp_envelope_options *o)
     o->which = JP_RED_RIGID9;
     o->mode = JP_CTL_NONE;
     o->stencil = JP_STENCIL_4;
+}
+
+struct jp_envelope_point *jp_envelope_points_new(int n)
+{
+    return n < 1 ? NULL : jp_big_calloc((size_t)n, sizeof(struct jp_envelope_point));
+}
+
+void jp_envelope_points_free(struct jp_envelope_point *p)
+{
+    jp_big_free(p);
 }
 
 /* One operating point: trim (warm from *last if have), linearise, modes.

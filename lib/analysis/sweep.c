@@ -13,6 +13,8 @@
 #include "jetpack/params.h"
 #include "jetpack/sweep.h"
 
+#include "bigmem.h"
+
 int jp_sweep_size(const struct jp_sweep_spec *spec, int *in_shard)
 {
     int n = 1;
@@ -338,16 +340,20 @@ int jp_sweep_run(const struct jp_model *m, const struct jp_sweep_spec *spec,
         return st;
     int n;
     jp_sweep_size(spec, &n);
-    struct jp_sweep_point *pts = calloc((size_t)(n > 0 ? n : 1), sizeof *pts);
+    /* the points, and every point's trims in one block after them (on
+     * huge pages: 52 MB for the 41 x 41 x 31 sweep, bigmem.c) */
+    struct jp_sweep_point *pts = jp_big_calloc((size_t)(n > 0 ? n : 1), sizeof *pts);
     if (!pts)
         return JP_ENOMEM;
-    for (int i = 0; i < n && !spec->summary_only; i++) {
-        pts[i].trims = calloc((size_t)spec->n_trim, sizeof *pts[i].trims);
-        if (!pts[i].trims) {
-            jp_sweep_free(pts, i);
+    if (n > 0 && spec->n_trim > 0 && !spec->summary_only) {
+        struct jp_sweep_trim *all = jp_big_calloc((size_t)n * (size_t)spec->n_trim, sizeof *all);
+        if (!all) {
+            jp_sweep_free(pts, n);
             snprintf(err, errlen, "out of memory for %d design points", n);
             return JP_ENOMEM;
         }
+        for (int i = 0; i < n; i++)
+            pts[i].trims = all + (size_t)i * (size_t)spec->n_trim;
     }
     struct shared S;
     S.base = m;
@@ -408,7 +414,7 @@ void jp_sweep_free(struct jp_sweep_point *p, int n)
 {
     if (!p)
         return;
-    for (int i = 0; i < n; i++)
-        free(p[i].trims);
-    free(p);
+    if (n > 0)
+        jp_big_free(p[0].trims); /* the block of every point's trims */
+    jp_big_free(p);
 }

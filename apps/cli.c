@@ -520,57 +520,57 @@ int table_rows(const struct table *t) { return t->nrow; }
 
 void cli_json_string(FILE *out, const char *s)
 {
-    fputc('"', out);
-    for (;;) {
-        /* a run that needs no escape in one write (a JSON table's keys,
-         * once a row) */
-        const char *p = s;
-        while (*p && *p != '"' && *p != '\\' && (unsigned char)*p >= 0x20)
-            p++;
-        fwrite(s, 1, (size_t)(p - s), out);
-        if (!*p)
-            break;
-        if (*p == '"' || *p == '\\')
-            fprintf(out, "\\%c", *p);
-        else
-            fprintf(out, "\\u%04x", (unsigned)(unsigned char)*p);
-        s = p + 1;
-    }
-    fputc('"', out);
+    struct lbuf l;
+    lb_init(&l, out);
+    lb_json_string(&l, s);
+    lb_flush(&l);
 }
 
-/* A table's or a row's text, gathered 4 KB at a time (a table is
- * thousands of cells: one stdio call each, and one a space of padding,
- * cost more than their digits) */
-struct lbuf {
-    FILE *out;
-    size_t n;
-    char b[4096];
-};
-
-static void lb_put(struct lbuf *l, const char *s, size_t len)
+void lb_init(struct lbuf *l, FILE *out)
 {
-    if (l->n + len > sizeof l->b) {
-        fwrite(l->b, 1, l->n, l->out);
-        l->n = 0;
-        if (len > sizeof l->b) {
-            fwrite(s, 1, len, l->out);
-            return;
-        }
-    }
-    memcpy(l->b + l->n, s, len);
-    l->n += len;
+    l->out = out;
+    l->n = 0;
 }
 
-static void lb_flush(struct lbuf *l)
+void lb_put_slow(struct lbuf *l, const char *s, size_t len)
+{
+    fwrite(l->b, 1, l->n, l->out);
+    l->n = 0;
+    if (len > sizeof l->b) {
+        fwrite(s, 1, len, l->out);
+        return;
+    }
+    memcpy(l->b, s, len);
+    l->n = len;
+}
+
+void lb_flush(struct lbuf *l)
 {
     fwrite(l->b, 1, l->n, l->out);
     l->n = 0;
 }
 
-static void lb_str(struct lbuf *l, const char *s)
+
+void lb_json_string(struct lbuf *l, const char *s)
 {
-    lb_put(l, s, strlen(s));
+    lb_put(l, "\"", 1);
+    for (;;) {
+        /* a run that needs no escape at once (a JSON table's keys, once a
+         * row) */
+        const char *p = s;
+        while (*p && *p != '"' && *p != '\\' && (unsigned char)*p >= 0x20)
+            p++;
+        lb_put(l, s, (size_t)(p - s));
+        if (!*p)
+            break;
+        char e[8];
+        const int n = *p == '"' || *p == '\\'
+            ? snprintf(e, sizeof e, "\\%c", *p)
+            : snprintf(e, sizeof e, "\\u%04x", (unsigned)(unsigned char)*p);
+        lb_put(l, e, (size_t)n);
+        s = p + 1;
+    }
+    lb_put(l, "\"", 1);
 }
 
 static void lb_spaces(struct lbuf *l, int k)
@@ -619,22 +619,46 @@ void cli_gp_string(FILE *fp, const char *s)
     fputc('\'', fp);
 }
 
+/* cli_number17's and cli_g's text into b (NUMFMT_MAX bytes), its length */
+static int number17_text(char *b, double v)
+{
+    if (v == 0.0) {
+        b[0] = '0';
+        b[1] = '\0';
+        return 1;
+    }
+    return numfmt_g(b, v, 17);
+}
+
+static int g_text(char *b, double v, int prec)
+{
+    if (isfinite(v))
+        return numfmt_g(b, v, prec);
+    return snprintf(b, NUMFMT_MAX, "%.*g", prec, v); /* inf, -inf, nan, -nan */
+}
+
 void cli_number17(FILE *out, double v)
 {
     char b[NUMFMT_MAX];
-    if (v == 0.0)
-        putc('0', out);
-    else
-        fwrite(b, 1, (size_t)numfmt_g(b, v, 17), out);
+    fwrite(b, 1, (size_t)number17_text(b, v), out);
 }
 
 void cli_g(FILE *out, double v, int prec)
 {
     char b[NUMFMT_MAX];
-    if (isfinite(v))
-        fwrite(b, 1, (size_t)numfmt_g(b, v, prec), out);
-    else
-        fprintf(out, "%.*g", prec, v);
+    fwrite(b, 1, (size_t)g_text(b, v, prec), out);
+}
+
+void lb_number17(struct lbuf *l, double v)
+{
+    char b[NUMFMT_MAX];
+    lb_put(l, b, (size_t)number17_text(b, v));
+}
+
+void lb_g(struct lbuf *l, double v, int prec)
+{
+    char b[NUMFMT_MAX];
+    lb_put(l, b, (size_t)g_text(b, v, prec));
 }
 
 /* A CSV number into b (NUMFMT_MAX bytes), its length: the shortest exact
@@ -654,6 +678,31 @@ void cli_csv_number(FILE *out, double v)
 {
     char b[NUMFMT_MAX];
     fwrite(b, 1, (size_t)csv_cell(b, v), out);
+}
+
+void lb_csv_number(struct lbuf *l, double v)
+{
+    char b[NUMFMT_MAX];
+    lb_put(l, b, (size_t)csv_cell(b, v));
+}
+
+void lb_printf(struct lbuf *l, const char *fmt, ...)
+{
+    char t[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    const int n = vsnprintf(t, sizeof t, fmt, ap);
+    va_end(ap);
+    if (n < 0)
+        return;
+    if ((size_t)n < sizeof t) {
+        lb_put(l, t, (size_t)n);
+        return;
+    }
+    lb_flush(l); /* longer than the buffer here: printf's own */
+    va_start(ap, fmt);
+    vfprintf(l->out, fmt, ap);
+    va_end(ap);
 }
 
 static void json_number(FILE *out, double v)
@@ -695,8 +744,7 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
     const int nc = t->ncol;
     if (f == FMT_CSV) {
         struct lbuf l;
-        l.out = out;
-        l.n = 0;
+        lb_init(&l, out);
         for (int i = 0; i < nc; i++) {
             if (i)
                 lb_put(&l, ",", 1);
@@ -776,8 +824,7 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
                     w[i] = l;
             }
         struct lbuf l;
-        l.out = out;
-        l.n = 0;
+        lb_init(&l, out);
         for (int i = 0; i < nc; i++)
             padded(&l, i, t->is_text[i] ? -w[i] : w[i], t->names[i]);
         lb_put(&l, "\n", 1);
@@ -827,8 +874,7 @@ void stream_row(struct stream *st, const double *v)
         /* the row in one stdio call (a history has 35 columns and
          * thousands of rows) */
         struct lbuf l;
-        l.out = fp;
-        l.n = 0;
+        lb_init(&l, fp);
         for (int i = 0; i < st->ncol; i++) {
             char b[NUMFMT_MAX];
             if (i)

@@ -5,6 +5,7 @@
 #define JETPACK_APPS_CLI_H
 
 #include <stdio.h>
+#include <string.h>
 
 #include "jetpack/jetpack.h"
 
@@ -139,6 +140,36 @@ void cli_g(FILE *out, double v, int prec);
 
 /* Writes s as a JSON string, quoted and escaped. */
 void cli_json_string(FILE *out, const char *s);
+
+/* Text gathered 4 KB at a time and written to out in one call: a file of
+ * thousands of small pieces (a table's cells, a matrix's numbers) costs
+ * a stdio call each otherwise, more than their digits.  Everything put
+ * reaches out at lb_flush, in order; write nothing to out directly in
+ * between.  The lb_ writers put the same text as the cli_ ones above. */
+struct lbuf {
+    FILE *out;
+    size_t n;
+    char b[4096];
+};
+void lb_init(struct lbuf *l, FILE *out);
+void lb_put_slow(struct lbuf *l, const char *s, size_t len); /* flushes first */
+/* inline: most pieces are a few bytes, often of a constant length */
+static inline void lb_put(struct lbuf *l, const char *s, size_t len)
+{
+    if (l->n + len <= sizeof l->b) {
+        memcpy(l->b + l->n, s, len);
+        l->n += len;
+    } else {
+        lb_put_slow(l, s, len);
+    }
+}
+static inline void lb_str(struct lbuf *l, const char *s) { lb_put(l, s, strlen(s)); }
+void lb_printf(struct lbuf *l, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+void lb_csv_number(struct lbuf *l, double v);
+void lb_number17(struct lbuf *l, double v);
+void lb_g(struct lbuf *l, double v, int prec);
+void lb_json_string(struct lbuf *l, const char *s);
+void lb_flush(struct lbuf *l);
 
 /* Names with units of the 13 state derivatives, e.g. "u_dot_mps2". */
 extern const char *const cli_xdot_names[JP_NX];

@@ -45,12 +45,12 @@ static void point_label(const struct linfiles *a, const struct jp_envelope_point
 }
 
 /* "name [unit]" */
-static void name_unit(FILE *fp, const char *name, const char *unit)
+static void name_unit(struct lbuf *w, const char *name, const char *unit)
 {
-    fputs(name, fp);
-    fputs(" [", fp);
-    fputs(unit, fp);
-    fputc(']', fp);
+    lb_str(w, name);
+    lb_str(w, " [");
+    lb_str(w, unit);
+    lb_put(w, "]", 1);
 }
 
 static void write_matrix_csv(const struct linfiles *a, const char *path, int rows, int cols,
@@ -59,101 +59,112 @@ static void write_matrix_csv(const struct linfiles *a, const char *path, int row
                              const double (*M)[JP_LIN_MAXN])
 {
     struct out o;
-    FILE *fp = out_open_path(&o, a->c, path);
-    fputs("row", fp);
+    struct lbuf wb, *w = &wb;
+    lb_init(w, out_open_path(&o, a->c, path));
+    lb_str(w, "row");
     for (int j = 0; j < cols; j++) {
-        fputc(',', fp);
-        name_unit(fp, cnames[j], cunits[j]);
+        lb_put(w, ",", 1);
+        name_unit(w, cnames[j], cunits[j]);
     }
-    fputc('\n', fp);
+    lb_put(w, "\n", 1);
     for (int i = 0; i < rows; i++) {
-        name_unit(fp, rnames[i], runits[i]);
+        name_unit(w, rnames[i], runits[i]);
         for (int j = 0; j < cols; j++) {
-            fputc(',', fp);
-            cli_csv_number(fp, M[i][j] + 0.0);
+            lb_put(w, ",", 1);
+            lb_csv_number(w, M[i][j] + 0.0);
         }
-        fputc('\n', fp);
+        lb_put(w, "\n", 1);
     }
+    lb_flush(w);
     if (out_commit(&o, a->c))
         exit(2);
 }
 
-static void json_names(FILE *fp, const char *key, const char *const *names, int n)
+/* an object member's start: '  "key": [' */
+static void json_member(struct lbuf *w, const char *key)
 {
-    fprintf(fp, "  \"%s\": [", key);
-    for (int i = 0; i < n; i++) {
-        fputs(i ? ", " : "", fp);
-        cli_json_string(fp, names[i]);
-    }
-    fputs("],\n", fp);
+    lb_str(w, "  \"");
+    lb_str(w, key);
+    lb_str(w, "\": [");
 }
 
-static void json_matrix(FILE *fp, const char *key, int rows, int cols,
+static void json_names(struct lbuf *w, const char *key, const char *const *names, int n)
+{
+    json_member(w, key);
+    for (int i = 0; i < n; i++) {
+        lb_str(w, i ? ", " : "");
+        lb_json_string(w, names[i]);
+    }
+    lb_str(w, "],\n");
+}
+
+static void json_matrix(struct lbuf *w, const char *key, int rows, int cols,
                         const double (*M)[JP_LIN_MAXN], int last)
 {
-    fprintf(fp, "  \"%s\": [", key);
+    json_member(w, key);
     for (int i = 0; i < rows; i++) {
-        fputs(i ? ",\n    [" : "\n    [", fp);
+        lb_str(w, i ? ",\n    [" : "\n    [");
         for (int j = 0; j < cols; j++) {
             if (isfinite(M[i][j])) {
                 if (j)
-                    fputs(", ", fp);
-                cli_number17(fp, M[i][j]);
+                    lb_str(w, ", ");
+                lb_number17(w, M[i][j]);
             } else {
-                fputs(j ? ", null" : "null", fp);
+                lb_str(w, j ? ", null" : "null");
             }
         }
-        fputc(']', fp);
+        lb_put(w, "]", 1);
     }
-    fprintf(fp, "]%s\n", last ? "" : ",");
+    lb_str(w, last ? "]\n" : "],\n");
 }
 
 /* a JSON array of n numbers as %.17g (of v + 0.0 with plus_zero) */
-static void json_g17(FILE *fp, const double *v, int n, int plus_zero)
+static void json_g17(struct lbuf *w, const double *v, int n, int plus_zero)
 {
-    fputc('[', fp);
+    lb_put(w, "[", 1);
     for (int i = 0; i < n; i++) {
-        fputs(i ? ", " : "", fp);
-        cli_g(fp, plus_zero ? v[i] + 0.0 : v[i], 17);
+        lb_str(w, i ? ", " : "");
+        lb_g(w, plus_zero ? v[i] + 0.0 : v[i], 17);
     }
-    fputc(']', fp);
+    lb_put(w, "]", 1);
 }
 
 /* "key": after the first of an object's members, a comma before it */
-static void json_key(FILE *fp, int not_first, const char *key)
+static void json_key(struct lbuf *w, int not_first, const char *key)
 {
-    fputs(not_first ? ", \"" : "\"", fp);
-    fputs(key, fp);
-    fputs("\": ", fp);
+    lb_str(w, not_first ? ", \"" : "\"");
+    lb_str(w, key);
+    lb_str(w, "\": ");
 }
 
-static void json_kinds(FILE *fp, const char *key, int rows, int cols,
+static void json_kinds(struct lbuf *w, const char *key, int rows, int cols,
                        const unsigned char (*K)[JP_LIN_MAXN])
 {
-    fprintf(fp, "  \"%s\": [", key);
+    json_member(w, key);
     for (int i = 0; i < rows; i++) {
-        fputs(i ? ",\n    [" : "\n    [", fp);
+        lb_str(w, i ? ",\n    [" : "\n    [");
         for (int j = 0; j < cols; j++) {
-            fputs(j ? ", \"" : "\"", fp);
-            fputs(jp_fd_kind_name(K[i][j]), fp);
-            fputc('"', fp);
+            lb_str(w, j ? ", \"" : "\"");
+            lb_str(w, jp_fd_kind_name(K[i][j]));
+            lb_put(w, "\"", 1);
         }
-        fputc(']', fp);
+        lb_put(w, "]", 1);
     }
-    fputs("],\n", fp);
+    lb_str(w, "],\n");
 }
 
-static void m_matrix(FILE *fp, const char *name, int rows, int cols, const double (*M)[JP_LIN_MAXN])
+static void m_matrix(struct lbuf *w, const char *name, int rows, int cols, const double (*M)[JP_LIN_MAXN])
 {
-    fprintf(fp, "%s = [\n", name);
+    lb_str(w, name);
+    lb_str(w, " = [\n");
     for (int i = 0; i < rows; i++) {
         for (int j = 0; j < cols; j++) {
-            putc(' ', fp);
-            cli_number17(fp, M[i][j]);
+            lb_put(w, " ", 1);
+            lb_number17(w, M[i][j]);
         }
-        fputs(i + 1 < rows ? ";\n" : "\n", fp);
+        lb_str(w, i + 1 < rows ? ";\n" : "\n");
     }
-    fputs("];\n", fp);
+    lb_str(w, "];\n");
 }
 
 /* A matrix with its rows and columns scaled: M[i][j] * cs[j] / rs[i]. */
@@ -197,41 +208,41 @@ static void index_sets(const struct linfiles *a, const struct jp_model *m,
     }
 }
 
-static void m_names(FILE *fp, const char *var, const char *const *names,
+static void m_names(struct lbuf *w, const char *var, const char *const *names,
                     const char *const *units, int n)
 {
-    fputs(var, fp);
-    fputs(" = {", fp);
+    lb_str(w, var);
+    lb_str(w, " = {");
     for (int i = 0; i < n; i++) {
-        fputs(i ? ", '" : "'", fp);
+        lb_str(w, i ? ", '" : "'");
         if (units)
-            name_unit(fp, names[i], units[i]);
+            name_unit(w, names[i], units[i]);
         else
-            fputs(names[i], fp);
-        fputc('\'', fp);
+            lb_str(w, names[i]);
+        lb_put(w, "'", 1);
     }
-    fputs("};\n", fp);
+    lb_str(w, "};\n");
 }
 
-static void m_vector(FILE *fp, const char *var, const int *v, int n, int one_based)
+static void m_vector(struct lbuf *w, const char *var, const int *v, int n, int one_based)
 {
-    fputs(var, fp);
-    fputs(" = [", fp);
+    lb_str(w, var);
+    lb_str(w, " = [");
     for (int i = 0; i < n; i++) {
-        fputs(i ? " " : "", fp);
-        cli_g(fp, v[i] + one_based, 17);
+        lb_str(w, i ? " " : "");
+        lb_g(w, v[i] + one_based, 17);
     }
-    fputs("];\n", fp);
+    lb_str(w, "];\n");
 }
 
-static void json_ints(FILE *fp, const int *v, int n)
+static void json_ints(struct lbuf *w, const int *v, int n)
 {
-    fputc('[', fp);
+    lb_put(w, "[", 1);
     for (int i = 0; i < n; i++) {
-        fputs(i ? ", " : "", fp);
-        cli_g(fp, v[i], 17);
+        lb_str(w, i ? ", " : "");
+        lb_g(w, v[i], 17);
     }
-    fputc(']', fp);
+    lb_put(w, "]", 1);
 }
 
 void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
@@ -311,70 +322,74 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     }
     /* JSON */
     struct out o;
-    FILE *fp = out_open_path(&o, a->c, PATH(".json"));
-    fputs("{\n  \"aircraft\": ", fp);
-    cli_json_string(fp, jp_model_params(m)->name);
-    fputs(",\n", fp);
-    fputs("  \"airspeed_mps\": ", fp);
-    cli_g(fp, linfiles_airspeed(m, &P->trim), 17);
-    fputs(",\n  \"pitch_down_deg\": ", fp);
-    cli_g(fp, -P->trim.x[JP_THETA] / DEG + 0.0, 17);
-    fputs(",\n", fp);
-    json_names(fp, "states", sn, nx);
-    json_names(fp, "state_units", su, nx);
-    json_names(fp, "inputs", un, nu);
-    json_names(fp, "input_units", uu, nu);
-    json_names(fp, "outputs", a->outputs, a->ny);
-    json_names(fp, "output_units", yu, a->ny);
-    fputs("  \"scale_x\": ", fp);
-    json_g17(fp, xs, nx, 0);
-    fputs(",\n  \"index\": {", fp);
+    struct lbuf wb, *w = &wb;
+    lb_init(w, out_open_path(&o, a->c, PATH(".json")));
+    lb_str(w, "{\n  \"aircraft\": ");
+    lb_json_string(w, jp_model_params(m)->name);
+    lb_str(w, ",\n");
+    lb_str(w, "  \"airspeed_mps\": ");
+    lb_g(w, linfiles_airspeed(m, &P->trim), 17);
+    lb_str(w, ",\n  \"pitch_down_deg\": ");
+    lb_g(w, -P->trim.x[JP_THETA] / DEG + 0.0, 17);
+    lb_str(w, ",\n");
+    json_names(w, "states", sn, nx);
+    json_names(w, "state_units", su, nx);
+    json_names(w, "inputs", un, nu);
+    json_names(w, "input_units", uu, nu);
+    json_names(w, "outputs", a->outputs, a->ny);
+    json_names(w, "output_units", yu, a->ny);
+    lb_str(w, "  \"scale_x\": ");
+    json_g17(w, xs, nx, 0);
+    lb_str(w, ",\n  \"index\": {");
     for (int k = 0; k < 3; k++) {
-        fprintf(fp, "%s\"%s\": {\"states\": ", k ? ", " : "", set_names[k]);
-        json_ints(fp, S.x[k], S.nx[k]);
-        fputs(", \"inputs\": ", fp);
-        json_ints(fp, S.u[k], S.nu[k]);
-        fputc('}', fp);
+        lb_printf(w, "%s\"%s\": {\"states\": ", k ? ", " : "", set_names[k]);
+        json_ints(w, S.x[k], S.nx[k]);
+        lb_str(w, ", \"inputs\": ");
+        json_ints(w, S.u[k], S.nu[k]);
+        lb_put(w, "}", 1);
     }
-    fputs("},\n", fp);
+    lb_str(w, "},\n");
     const char *ms[JP_LIN_MAXN];
     for (int q = 0; q < P->modes.n; q++)
         ms[q] = P->modes.label[q];
-    json_names(fp, "modal_states", ms, P->modes.n);
-    fputs("  \"trim\": {\"status\": \"", fp);
-    fputs(jp_trim_status_string(P->trim.status), fp);
-    fputs("\", \"warning\": ", fp);
-    cli_json_string(fp, P->trim.warning);
-    fputs(", \"residual\": ", fp);
-    cli_g(fp, isfinite(P->trim.residual) ? P->trim.residual : 0.0, 17);
-    fputs(", \"x\": ", fp);
-    json_g17(fp, x0, nx, 1);
-    fputs(", \"u\": ", fp);
-    json_g17(fp, L->u0, nu, 1);
-    fputs("},\n", fp);
-    fprintf(fp, "  \"stencil\": %d,\n  \"steps_x\": ", L->stencil);
-    json_g17(fp, L->hx, nx, 0);
-    fputs(",\n  \"steps_u\": ", fp);
-    json_g17(fp, L->hu, nu, 0);
-    fputs(",\n", fp);
-    fputs("  \"modes\": [", fp);
+    json_names(w, "modal_states", ms, P->modes.n);
+    lb_str(w, "  \"trim\": {\"status\": \"");
+    lb_str(w, jp_trim_status_string(P->trim.status));
+    lb_str(w, "\", \"warning\": ");
+    lb_json_string(w, P->trim.warning);
+    lb_str(w, ", \"residual\": ");
+    lb_g(w, isfinite(P->trim.residual) ? P->trim.residual : 0.0, 17);
+    lb_str(w, ", \"x\": ");
+    json_g17(w, x0, nx, 1);
+    lb_str(w, ", \"u\": ");
+    json_g17(w, L->u0, nu, 1);
+    lb_str(w, "},\n");
+    lb_printf(w, "  \"stencil\": %d,\n  \"steps_x\": ", L->stencil);
+    json_g17(w, L->hx, nx, 0);
+    lb_str(w, ",\n  \"steps_u\": ");
+    json_g17(w, L->hu, nu, 0);
+    lb_str(w, ",\n");
+    lb_str(w, "  \"modes\": [");
     for (int k = 0; k < P->modes.n_modes; k++) {
         const struct jp_mode *md = &P->modes.mode[k];
-        fputs(k ? ",\n    {\"name\": " : "\n    {\"name\": ", fp);
-        cli_json_string(fp, md->name);
-        fprintf(fp, ", \"kind\": \"%s\", \"track\": %d, \"re\": ", jp_mode_kind(md->re, md->im),
-                md->id);
-        cli_g(fp, md->re, 17);
-        fputs(", \"im\": ", fp);
-        cli_g(fp, md->im, 17);
-        fputs(", \"damping\": ", fp);
-        cli_g(fp, md->d.damping, 17);
-        fputs(", \"wn_radps\": ", fp);
-        cli_g(fp, md->d.wn, 17);
-        fputs(", \"participation\": {", fp);
+        lb_str(w, k ? ",\n    {\"name\": " : "\n    {\"name\": ");
+        lb_json_string(w, md->name);
+        lb_str(w, ", \"kind\": \"");
+        lb_str(w, jp_mode_kind(md->re, md->im));
+        lb_str(w, "\", \"track\": ");
+        lb_g(w, md->id, 17);
+        lb_str(w, ", \"re\": ");
+        lb_g(w, md->re, 17);
+        lb_str(w, ", \"im\": ");
+        lb_g(w, md->im, 17);
+        lb_str(w, ", \"damping\": ");
+        lb_g(w, md->d.damping, 17);
+        lb_str(w, ", \"wn_radps\": ");
+        lb_g(w, md->d.wn, 17);
+        lb_str(w, ", \"participation\": {");
         for (int q = 0; q < P->modes.n; q++) {
-            json_key(fp, q, ms[q]);
-            cli_g(fp, md->participation[q], 6);
+            json_key(w, q, ms[q]);
+            lb_g(w, md->participation[q], 6);
         }
         /* the mode shape: the right eigenvector in the states'
          * characteristic sizes, unit norm, phase from its largest part.
@@ -387,103 +402,104 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
                 big = q;
         const double ph0 = atan2(md->vim[big], md->vre[big]);
         const double mag0 = hypot(md->vre[big], md->vim[big]);
-        fputs("}, \"shape\": {", fp);
+        lb_str(w, "}, \"shape\": {");
         for (int q = 0; q < P->modes.n; q++) {
             const double mag = hypot(md->vre[q], md->vim[q]);
-            json_key(fp, q, ms[q]);
-            fputs("{\"magnitude\": ", fp);
-            cli_g(fp, mag, 6);
-            fputs(", \"phase_deg\": ", fp);
+            json_key(w, q, ms[q]);
+            lb_str(w, "{\"magnitude\": ");
+            lb_g(w, mag, 6);
+            lb_str(w, ", \"phase_deg\": ");
             if (mag > JP_SHAPE_PHASE_MIN * mag0) {
                 double ph = (atan2(md->vim[q], md->vre[q]) - ph0) / DEG;
                 while (ph > 180.0)
                     ph -= 360.0;
                 while (ph <= -180.0)
                     ph += 360.0;
-                cli_g(fp, ph, 6);
+                lb_g(w, ph, 6);
             } else {
-                fputs("null", fp);
+                lb_str(w, "null");
             }
-            fputc('}', fp);
+            lb_put(w, "}", 1);
         }
-        fputs("}}", fp);
+        lb_str(w, "}}");
     }
-    fputs("],\n", fp);
-    json_matrix(fp, "A", nx, nx, CM(A), 0);
-    json_matrix(fp, "B", nx, nu, CM(B), 0);
-    json_matrix(fp, "errA", nx, nx, CM(eA), 0);
-    json_matrix(fp, "errB", nx, nu, CM(eB), 0);
-    json_matrix(fp, "errC", a->ny, nx, CM(eC), 0);
-    json_matrix(fp, "errD", a->ny, nu, CM(eD), 0);
-    json_kinds(fp, "kindA", nx, nx, L->kindA);
-    json_kinds(fp, "kindB", nx, nu, L->kindB);
-    json_kinds(fp, "kindC", a->ny, nx, L->kindC);
-    json_kinds(fp, "kindD", a->ny, nu, L->kindD);
-    json_matrix(fp, "C", a->ny, nx, CM(C), 0);
-    json_matrix(fp, "D", a->ny, nu, CM(D), 1);
-    fputs("}\n", fp);
+    lb_str(w, "],\n");
+    json_matrix(w, "A", nx, nx, CM(A), 0);
+    json_matrix(w, "B", nx, nu, CM(B), 0);
+    json_matrix(w, "errA", nx, nx, CM(eA), 0);
+    json_matrix(w, "errB", nx, nu, CM(eB), 0);
+    json_matrix(w, "errC", a->ny, nx, CM(eC), 0);
+    json_matrix(w, "errD", a->ny, nu, CM(eD), 0);
+    json_kinds(w, "kindA", nx, nx, L->kindA);
+    json_kinds(w, "kindB", nx, nu, L->kindB);
+    json_kinds(w, "kindC", a->ny, nx, L->kindC);
+    json_kinds(w, "kindD", a->ny, nu, L->kindD);
+    json_matrix(w, "C", a->ny, nx, CM(C), 0);
+    json_matrix(w, "D", a->ny, nu, CM(D), 1);
+    lb_str(w, "}\n");
+    lb_flush(w);
     if (out_commit(&o, a->c))
         exit(2);
 
     /* Octave / MATLAB: one run line to a system (MATLAB syntax only) */
-    fp = out_open_path(&o, a->c, PATH(".m"));
-    fprintf(fp, "%% jp-lin: %s%s linearised at airspeed %.6g m/s, pitch-down %.6g deg\n",
+    lb_init(w, out_open_path(&o, a->c, PATH(".m")));
+    lb_printf(w, "%% jp-lin: %s%s linearised at airspeed %.6g m/s, pitch-down %.6g deg\n",
             jp_model_params(m)->name, a->closed ? " (closed loop)" : "",
             linfiles_airspeed(m, &P->trim), -P->trim.x[JP_THETA] / DEG);
-    fputs("% d/dt dx = A dx + B du, dy = C dx + D du: dx, du, dy are perturbations from the\n"
-          "% trim xtrim, utrim.  SI units and radians", fp);
-    fputs(a->scale ? ", Pe in kW (scale_x: SI per unit of each state).\n" : ".\n", fp);
-    fputs("% With the control package loaded (Octave: pkg load control), sys is the\n"
+    lb_str(w, "% d/dt dx = A dx + B du, dy = C dx + D du: dx, du, dy are perturbations from the\n"
+          "% trim xtrim, utrim.  SI units and radians");
+    lb_str(w, a->scale ? ", Pe in kW (scale_x: SI per unit of each state).\n" : ".\n");
+    lb_str(w, "% With the control package loaded (Octave: pkg load control), sys is the\n"
           "% state-space system; sys_rigid, sys_long, sys_lat the reduced models\n"
-          "% (indices rigid, long, lat; their outputs are their states).\n", fp);
-    m_names(fp, "states", sn, su, nx);
-    m_names(fp, "inputs", un, uu, nu);
+          "% (indices rigid, long, lat; their outputs are their states).\n");
+    m_names(w, "states", sn, su, nx);
+    m_names(w, "inputs", un, uu, nu);
     if (a->ny)
-        m_names(fp, "outputs", a->outputs, yu, a->ny);
+        m_names(w, "outputs", a->outputs, yu, a->ny);
     else
-        fputs("outputs = states;\n", fp);
-    m_matrix(fp, "A", nx, nx, CM(A));
-    m_matrix(fp, "B", nx, nu, CM(B));
+        lb_str(w, "outputs = states;\n");
+    m_matrix(w, "A", nx, nx, CM(A));
+    m_matrix(w, "B", nx, nu, CM(B));
     if (a->ny) {
-        m_matrix(fp, "C", a->ny, nx, CM(C));
-        m_matrix(fp, "D", a->ny, nu, CM(D));
+        m_matrix(w, "C", a->ny, nx, CM(C));
+        m_matrix(w, "D", a->ny, nu, CM(D));
     } else {
-        fprintf(fp, "C = eye(%d);\nD = zeros(%d, %d);\n", nx, nx, nu);
+        lb_printf(w, "C = eye(%d);\nD = zeros(%d, %d);\n", nx, nx, nu);
     }
-    fputs("scale_x = [", fp);
+    lb_str(w, "scale_x = [");
     for (int i = 0; i < nx; i++) {
-        fputs(i ? " " : "", fp);
-        cli_g(fp, xs[i], 17);
+        lb_str(w, i ? " " : "");
+        lb_g(w, xs[i], 17);
     }
-    fputs("]';\n", fp);
+    lb_str(w, "]';\n");
     for (int k = 0; k < 3; k++) {
         char var[32];
-        m_vector(fp, set_names[k], S.x[k], S.nx[k], 1);
+        m_vector(w, set_names[k], S.x[k], S.nx[k], 1);
         snprintf(var, sizeof var, "%s_inputs", set_names[k]);
-        m_vector(fp, var, S.u[k], S.nu[k], 1);
+        m_vector(w, var, S.u[k], S.nu[k], 1);
     }
-    fputs("xtrim = [", fp);
+    lb_str(w, "xtrim = [");
     for (int i = 0; i < nx; i++) {
-        fputc(' ', fp);
-        cli_g(fp, x0[i] + 0.0, 17);
+        lb_put(w, " ", 1);
+        lb_g(w, x0[i] + 0.0, 17);
     }
-    fputs("]';\nutrim = [", fp);
+    lb_str(w, "]';\nutrim = [");
     for (int i = 0; i < nu; i++) {
-        fputc(' ', fp);
-        cli_g(fp, L->u0[i] + 0.0, 17);
+        lb_put(w, " ", 1);
+        lb_g(w, L->u0[i] + 0.0, 17);
     }
-    fputs("]';\n", fp);
-    fputs("if exist('ss')\n"
-          "  sys = ss(A, B, C, D, 'StateName', states, 'InputName', inputs, 'OutputName', outputs);\n",
-          fp);
+    lb_str(w, "]';\n");
+    lb_str(w, "if exist('ss')\n"
+          "  sys = ss(A, B, C, D, 'StateName', states, 'InputName', inputs, 'OutputName', outputs);\n");
     for (int k = 0; k < 3; k++)
-        fprintf(fp, "  sys_%s = ss(A(%s, %s), B(%s, %s_inputs), eye(numel(%s)), "
+        lb_printf(w, "  sys_%s = ss(A(%s, %s), B(%s, %s_inputs), eye(numel(%s)), "
                     "zeros(numel(%s), numel(%s_inputs)), 'StateName', states(%s), 'InputName', "
                     "inputs(%s_inputs), 'OutputName', states(%s));\n",
                 set_names[k], set_names[k], set_names[k], set_names[k], set_names[k],
                 set_names[k], set_names[k], set_names[k], set_names[k], set_names[k],
                 set_names[k]);
-    fputs("end\n", fp);
+    lb_str(w, "end\n");
+    lb_flush(w);
     if (out_commit(&o, a->c))
         exit(2);
 #undef PATH

@@ -26,7 +26,17 @@ static void expect(const char *what, const char *got, const char *want)
 {
     if (strcmp(got, want) != 0) {
         fails++;
-        printf("FAIL %s:\n--- got\n%s--- expected\n%s", what, got, want);
+        size_t k = 0;
+        while (got[k] && got[k] == want[k])
+            k++;
+        if (strlen(got) + strlen(want) < 2000) {
+            printf("FAIL %s:\n--- got\n%s--- expected\n%s", what, got, want);
+        } else { /* the first difference, in context */
+            const size_t from = k > 40 ? k - 40 : 0;
+            printf("FAIL %s: byte %zu of %zu (expected %zu) differs:\n--- got\n%.80s\n"
+                   "--- expected\n%.80s\n", what, k, strlen(got), strlen(want), got + from,
+                   want + from);
+        }
     } else {
         printf("ok %s\n", what);
     }
@@ -97,6 +107,49 @@ int main(void)
     stream_end(&st);
     fclose(fp);
     expect("CSV stream", sbuf, "x_m,y\n0.1,NaN\n-2.5,Inf\n1e-20,3\n");
+
+    /* the gathered writer (struct lbuf) against the FILE writers and
+     * printf: numbers of every kind, a JSON string with each escape, and
+     * pieces that cross its 4 KB buffer and one longer than it, in order */
+    char *lbt = NULL, *ref = NULL;
+    size_t lbn = 0, refn = 0;
+    FILE *lf = open_memstream(&lbt, &lbn), *rf = open_memstream(&ref, &refn);
+    struct lbuf lb;
+    lb_init(&lb, lf);
+    const double nums[8] = {0.0, -0.0, 0.1, -2.5e-300, 1.0 / 3.0, INFINITY, -INFINITY, NAN};
+    char big[5000];
+    memset(big, 'x', sizeof big - 1);
+    big[sizeof big - 1] = '\0';
+    for (int rep = 0; rep < 300; rep++) {
+        for (int k = 0; k < 8; k++) {
+            lb_g(&lb, nums[k], 1 + (rep + k) % 17);
+            fprintf(rf, "%.*g", 1 + (rep + k) % 17, nums[k]);
+            lb_put(&lb, " ", 1);
+            fputc(' ', rf);
+            lb_csv_number(&lb, nums[k]);
+            cli_csv_number(rf, nums[k]);
+            lb_str(&lb, ";");
+            fputs(";", rf);
+            if (isfinite(nums[k])) {
+                lb_number17(&lb, nums[k]);
+                fprintf(rf, "%.17g", nums[k] + 0.0);
+            }
+            lb_printf(&lb, "<%d>", rep);
+            fprintf(rf, "<%d>", rep);
+        }
+        lb_json_string(&lb, "q\"b\\s\ttab\x01");
+        fputs("\"q\\\"b\\\\s\\u0009tab\\u0001\"", rf);
+        if (rep % 100 == 7) {
+            lb_str(&lb, big); /* longer than the buffer: written through */
+            fputs(big, rf);
+        }
+    }
+    lb_flush(&lb);
+    fclose(lf);
+    fclose(rf);
+    expect("gathered writer (lbuf) vs FILE writers and printf", lbt, ref);
+    free(lbt);
+    free(ref);
 
     free(csv);
     free(json);

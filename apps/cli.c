@@ -607,6 +607,24 @@ static void exact(FILE *out, double v)
     fwrite(b, 1, (size_t)numfmt_exact(b, v), out);
 }
 
+int cli_join(char *out, size_t n, const char *a, const char *b, const char *c)
+{
+    const char *part[3] = {a, b, c};
+    size_t used = 0, total = 0;
+    for (int k = 0; k < 3; k++) {
+        const size_t len = strlen(part[k]);
+        total += len;
+        if (n > 0 && used < n - 1) {
+            const size_t room = n - 1 - used, take = len < room ? len : room;
+            memcpy(out + used, part[k], take);
+            used += take;
+        }
+    }
+    if (n > 0)
+        out[used] = '\0';
+    return (int)total;
+}
+
 void cli_gp_string(FILE *fp, const char *s)
 {
     fputc('\'', fp);
@@ -930,11 +948,11 @@ FILE *out_open_path(struct out *o, const struct cli *c, const char *path)
 static int follow_links(const char *path, char *out, size_t n, int *exists, struct stat *st)
 {
     char cur[4096], link[4096];
-    snprintf(cur, sizeof cur, "%s", path);
+    cli_join(cur, sizeof cur, path, "", "");
     for (int depth = 0; depth < 40; depth++) {
         *exists = lstat(cur, st) == 0;
         if (!*exists || !S_ISLNK(st->st_mode)) {
-            snprintf(out, n, "%s", cur);
+            cli_join(out, n, cur, "", "");
             return 0;
         }
         const ssize_t l = readlink(cur, link, sizeof link - 1);

@@ -171,6 +171,12 @@ void lb_g(struct lbuf *l, double v, int prec);
 void lb_json_string(struct lbuf *l, const char *s);
 void lb_flush(struct lbuf *l);
 
+/* a, b and c joined into out, cut to its n bytes: what snprintf(out, n,
+ * "%s%s%s", a, b, c) writes and returns, without printf's conversion
+ * (which here is slow: cli.c's numbers paragraph); for names and paths
+ * built thousands of times a run */
+int cli_join(char *out, size_t n, const char *a, const char *b, const char *c);
+
 /* Names with units of the 13 state derivatives, e.g. "u_dot_mps2". */
 extern const char *const cli_xdot_names[JP_NX];
 

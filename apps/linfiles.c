@@ -44,6 +44,20 @@ static void point_label(const struct linfiles *a, const struct jp_envelope_point
     out[k] = '\0';
 }
 
+/* DIR/label+suffix into path (n bytes); a path that does not fit is an
+ * error, never a file written under a cut name */
+static const char *point_path(const struct linfiles *a, char *path, size_t n, const char *label,
+                              const char *suffix)
+{
+    const size_t dl = strlen(a->dir);
+    if (dl + 1 >= n || (size_t)cli_join(path + dl + 1, n - dl - 1, label, suffix, "") >= n - dl - 1)
+        cli_die(a->c, "-o %s: the path of its files is too long (%zu bytes at most)", a->dir,
+                n - 1);
+    memcpy(path, a->dir, dl);
+    path[dl] = '/';
+    return path;
+}
+
 /* "name [unit]" */
 static void name_unit(struct lbuf *w, const char *name, const char *unit)
 {
@@ -265,16 +279,16 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
         sn[i] = jp_sim_state_label(m, i, sb[i], sizeof sb[i], &unit);
         xs[i] = a->scale && engine ? 1000.0 : 1.0;
         su[i] = a->scale && engine ? "kW" : unit;
-        snprintf(rn[i], sizeof rn[i], "%s_dot", sn[i]);
+        cli_join(rn[i], sizeof rn[i], sn[i], "_dot", "");
         /* the rate of the state's unit */
         static const char *const rowunit[JP_NRIGID] = {
             "m/s^2", "m/s^2", "m/s^2", "rad/s^2", "rad/s^2", "rad/s^2", "rad/s", "rad/s",
             "rad/s", "m/s", "m/s", "m/s"};
         if (i < JP_NRIGID || engine)
-            snprintf(runit[i], sizeof runit[i], "%s",
-                     i < JP_NRIGID ? rowunit[i] : a->scale ? "kW/s" : "W/s");
+            cli_join(runit[i], sizeof runit[i], i < JP_NRIGID ? rowunit[i] : a->scale ? "kW/s" : "W/s",
+                     "", "");
         else /* an actuator: its control's unit per second */
-            snprintf(runit[i], sizeof runit[i], "%s/s", strcmp(unit, "-") ? unit : "1");
+            cli_join(runit[i], sizeof runit[i], strcmp(unit, "-") ? unit : "1", "/s", "");
         rnames[i] = rn[i];
         runits[i] = runit[i];
     }
@@ -313,7 +327,7 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
 
     char label[64], path[1400];
     point_label(a, P, label, sizeof label);
-#define PATH(suffix) (snprintf(path, sizeof path, "%s/%s%s", a->dir, label, suffix), path)
+#define PATH(suffix) point_path(a, path, sizeof path, label, suffix)
     write_matrix_csv(a, PATH("_A.csv"), nx, nx, rnames, runits, sn, su, CM(A));
     write_matrix_csv(a, PATH("_B.csv"), nx, nu, rnames, runits, un, uu, CM(B));
     if (a->ny) {

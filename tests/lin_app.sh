@@ -40,6 +40,15 @@ for f in sys.argv[1:]:
                 assert -180 < v["phase_deg"] <= 180, (f, m["name"], k, v)
 assert nulls > 0
 PY
+# -o DIR whose files' paths would not fit: an error naming it, and no file
+# written under a cut name (it wrote "V0_A.c" and the like before)
+long="$tmp"
+for k in 1 2 3 4 5 6; do long="$long/$(printf '%0225d' 0)"; done
+long="$long/$(printf '%030d' 0)"
+mkdir -p "$long"
+"$lin" --speed 0:4:2 -o "$long/out" > /dev/null 2> "$tmp/long.err"; rc=$?
+[ $rc -eq 2 ] && grep -q 'the path of its files is too long' "$tmp/long.err" \
+    && [ -z "$(ls -A "$long/out" 2>/dev/null)" ] && ok || bad "long -o path: rc $rc, $(ls -A "$long/out" 2>/dev/null | head -3)"
 # A.csv: a header and 13 rows of 13 values with units
 [ "$(wc -l < "$tmp/out/V10_A.csv")" -eq 14 ] && ok || bad "A.csv rows"
 head -n 1 "$tmp/out/V10_A.csv" | grep -q '^row,u \[m/s\],v \[m/s\]' && ok || bad "A.csv header: $(head -n 1 "$tmp/out/V10_A.csv")"

@@ -151,6 +151,23 @@ int main(void)
     free(lbt);
     free(ref);
 
+    /* cli_join: what snprintf's "%s%s%s" writes and returns, at every
+     * size of the output from none to room to spare */
+    const char *pa[4] = {"", "state", "_dot", "a longer piece/of a path"};
+    int join_bad = 0;
+    for (int i = 0; i < 4; i++)
+        for (int j = 0; j < 4; j++)
+            for (int k = 0; k < 4; k++)
+                for (size_t n = 0; n <= 60; n++) {
+                    char got[64], want[64];
+                    memset(got, '#', sizeof got);
+                    memset(want, '#', sizeof want);
+                    const int rg = cli_join(got, n, pa[i], pa[j], pa[k]);
+                    const int rw = snprintf(want, n, "%s%s%s", pa[i], pa[j], pa[k]);
+                    join_bad += rg != rw || memcmp(got, want, sizeof got) != 0;
+                }
+    expect("cli_join against snprintf", join_bad ? "differs\n" : "same\n", "same\n");
+
     free(csv);
     free(json);
     free(aligned);

@@ -625,6 +625,16 @@ int cli_join(char *out, size_t n, const char *a, const char *b, const char *c)
     return (int)total;
 }
 
+const char *cli_path(const struct cli *c, char *out, size_t n, const char *a, const char *b,
+                     const char *d)
+{
+    const size_t len = (size_t)cli_join(out, n, a, b, d);
+    if (len >= n)
+        cli_die(c, "%s%s%s: the path is too long (%zu bytes; at most %zu here)", a, b, d, len,
+                n - 1);
+    return out;
+}
+
 void cli_gp_string(FILE *fp, const char *s)
 {
     fputc('\'', fp);
@@ -948,11 +958,17 @@ FILE *out_open_path(struct out *o, const struct cli *c, const char *path)
 static int follow_links(const char *path, char *out, size_t n, int *exists, struct stat *st)
 {
     char cur[4096], link[4096];
-    cli_join(cur, sizeof cur, path, "", "");
+    if ((size_t)cli_join(cur, sizeof cur, path, "", "") >= sizeof cur) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
     for (int depth = 0; depth < 40; depth++) {
         *exists = lstat(cur, st) == 0;
         if (!*exists || !S_ISLNK(st->st_mode)) {
-            cli_join(out, n, cur, "", "");
+            if ((size_t)cli_join(out, n, cur, "", "") >= n) {
+                errno = ENAMETOOLONG;
+                return -1;
+            }
             return 0;
         }
         const ssize_t l = readlink(cur, link, sizeof link - 1);
@@ -1028,7 +1044,8 @@ FILE *out_open(struct out *o, const struct cli *c)
     struct stat st;
     int exists;
     if (follow_links(c->output, o->real, sizeof o->real, &exists, &st) != 0)
-        cli_die(c, "-o %s: cannot follow the link: %s", c->output, strerror(errno));
+        cli_die(c, "-o %s: cannot resolve the path (following its links): %s", c->output,
+                strerror(errno));
     if (exists && S_ISDIR(st.st_mode))
         cli_die(c, "-o %s: is a directory (expected a file)", c->output);
     if (exists && !S_ISREG(st.st_mode)) {
@@ -1048,8 +1065,8 @@ FILE *out_open(struct out *o, const struct cli *c)
         cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output,
                 strerror(errno));
     if (exists) {
-        snprintf(o->tmp, sizeof o->tmp, "%s.tmp.XXXXXX", o->real);
-        const int fd = mkstemp(o->tmp);
+        const int fd = cli_join(o->tmp, sizeof o->tmp, o->real, ".tmp.XXXXXX", "")
+                < (int)sizeof o->tmp ? mkstemp(o->tmp) : (errno = ENAMETOOLONG, -1);
         if (fd < 0)
             cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output,
                     strerror(errno));

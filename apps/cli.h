@@ -177,6 +177,12 @@ void lb_flush(struct lbuf *l);
  * built thousands of times a run */
 int cli_join(char *out, size_t n, const char *a, const char *b, const char *c);
 
+/* A file's path a, b, c (a directory, "/", a name; or a prefix and its
+ * suffixes) into out (n bytes); a path that does not fit exits with the
+ * error (status 2), never a file written under a cut name.  Returns out. */
+const char *cli_path(const struct cli *c, char *out, size_t n, const char *a, const char *b,
+                     const char *d);
+
 /* Names with units of the 13 state derivatives, e.g. "u_dot_mps2". */
 extern const char *const cli_xdot_names[JP_NX];
 

@@ -533,8 +533,9 @@ static int plot_set(const struct cli *c, const char *aircraft, const char *prefi
                     const char *set, const char *xcol, const double *x, int n, int ns,
                     const struct series *S)
 {
-    char csv[4200], img[4200];
-    snprintf(csv, sizeof csv, "%s-%s.csv", prefix, set);
+    char stem[4200], csv[4200], img[4200];
+    cli_path(c, stem, sizeof stem, prefix, "-", set);
+    cli_path(c, csv, sizeof csv, stem, ".csv", "");
     struct out o;
     FILE *fp = out_open_path(&o, c, csv);
     fputs(xcol, fp);
@@ -562,7 +563,7 @@ static int plot_set(const struct cli *c, const char *aircraft, const char *prefi
     fputs("set datafile separator ','\nset grid\nset key top left font ',9' box opaque\n", pp);
     const int flight = !strcmp(set, "flight");
     for (int f = 0; f < 2; f++) {
-        snprintf(img, sizeof img, "%s-%s.%s", prefix, set, f ? "svg" : "png");
+        cli_path(c, img, sizeof img, stem, f ? ".svg" : ".png", "");
         fprintf(pp, "set terminal %s size 1100,%d font 'Sans,10'\nset termoption noenhanced\n"
                     "set output ", f ? "svg" : "pngcairo", 80 + 240 * ns);
         cli_gp_string(pp, img);

@@ -424,11 +424,11 @@ int main(int argc, char **argv)
         struct cli cc = *c;
         static const char *const ext[2] = {"csv", "json"};
         for (int f = 0; f < 2; f++) {
-            snprintf(path, sizeof path, "%s/modes.%s", a.dir, ext[f]);
+            cli_path(c, path, sizeof path, a.dir, "/modes.", ext[f]);
             table_print(tm, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
             if (out_commit(&o, &cc))
                 return 2;
-            snprintf(path, sizeof path, "%s/derivatives.%s", a.dir, ext[f]);
+            cli_path(c, path, sizeof path, a.dir, "/derivatives.", ext[f]);
             table_print(td, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
             if (out_commit(&o, &cc))
                 return 2;
@@ -482,7 +482,7 @@ int main(int argc, char **argv)
             struct out o;
             struct cli cc = *c;
             for (int f = 0; f < 2; f++) {
-                snprintf(path, sizeof path, "%s/hq.%s", a.dir, f ? "json" : "csv");
+                cli_path(c, path, sizeof path, a.dir, "/hq.", f ? "json" : "csv");
                 table_print(th, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
                 if (out_commit(&o, &cc))
                     return 2;

@@ -286,7 +286,7 @@ static void summary_row(const struct app *a, const struct jp_sweep_point *p, dou
 static void write_table(const struct app *a, struct table *t, const char *file, enum cli_format f)
 {
     char path[1200];
-    snprintf(path, sizeof path, "%s/%s", a->dir, file);
+    cli_path(&a->c, path, sizeof path, a->dir, "/", file);
     struct out o;
     table_print(t, f, out_open_path(&o, &a->c, path));
     if (out_commit(&o, &a->c))
@@ -349,7 +349,7 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
 {
     char path[1200];
     struct out o;
-    snprintf(path, sizeof path, "%s/trim-curves.dat", a->dir);
+    cli_path(&a->c, path, sizeof path, a->dir, "/trim-curves.dat", "");
     FILE *fp = out_open_path(&o, &a->c, path);
     const char *du = a->pitch_angle ? "_deg" : ""; /* as the CSV's columns */
     fprintf(fp, "# pitch_down_deg %s%s airspeed_mps value1 [value2], one block per design point\n",
@@ -376,7 +376,7 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
     }
     if (out_commit(&o, &a->c))
         exit(2);
-    snprintf(path, sizeof path, "%s/summary-curve.dat", a->dir);
+    cli_path(&a->c, path, sizeof path, a->dir, "/summary-curve.dat", "");
     fp = out_open_path(&o, &a->c, path);
     fprintf(fp, "# value1 %s_max_abs%s control_margin%s %s_zero_cross_pitch_down_deg "
             "max_trimmable_pitch_down_deg hover_throttle airspeed_at_max_mps [value2]; "
@@ -405,7 +405,7 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
     if (out_commit(&o, &a->c))
         exit(2);
     if (a->n_axes == 2) {
-        snprintf(path, sizeof path, "%s/margin-grid.dat", a->dir);
+        cli_path(&a->c, path, sizeof path, a->dir, "/margin-grid.dat", "");
         fp = out_open_path(&o, &a->c, path);
         fprintf(fp, "# value1 value2 control_margin%s, blank lines between rows of value1\n", du);
         for (int i = 0; i < n; i++) {
@@ -567,7 +567,7 @@ static void write_plots(const struct app *a, const struct jp_sweep_point *pts, i
              "  set label 2 'no design point trims here' at graph 0.5, 0.5 center front\n",
              any_trim ? pd_lo : 0.0, any_trim && pd_hi > pd_lo ? pd_hi : (any_trim ? pd_lo + 1.0 : 30.0),
              -a->pitch_max, a->pitch_max);
-    snprintf(path, sizeof path, "%s/plots.gp", a->dir);
+    cli_path(&a->c, path, sizeof path, a->dir, "/plots.gp", "");
     FILE *gp = out_open_path(&o, &a->c, path);
     fputs("# jp-sweep plots: gnuplot plots.gp (from this directory or with dir set)\n", gp);
     fputs("if (!exists('dir')) dir = ", gp);
@@ -823,11 +823,11 @@ int main(int argc, char **argv)
         } else {
             char path[1200];
             struct out o;
-            snprintf(path, sizeof path, "%s/summary.csv", a.dir);
+            cli_path(c, path, sizeof path, a.dir, "/summary.csv", "");
             csv_no_header(ts, out_open_path(&o, c, path));
             if (out_commit(&o, c))
                 return 2;
-            snprintf(path, sizeof path, "%s/trims.csv", a.dir);
+            cli_path(c, path, sizeof path, a.dir, "/trims.csv", "");
             csv_no_header(tt, out_open_path(&o, c, path));
             if (out_commit(&o, c))
                 return 2;

@@ -44,18 +44,14 @@ static void point_label(const struct linfiles *a, const struct jp_envelope_point
     out[k] = '\0';
 }
 
-/* DIR/label+suffix into path (n bytes); a path that does not fit is an
- * error, never a file written under a cut name */
+/* DIR/label+suffix into path (n bytes): cli_path's, an error where it
+ * does not fit */
 static const char *point_path(const struct linfiles *a, char *path, size_t n, const char *label,
                               const char *suffix)
 {
-    const size_t dl = strlen(a->dir);
-    if (dl + 1 >= n || (size_t)cli_join(path + dl + 1, n - dl - 1, label, suffix, "") >= n - dl - 1)
-        cli_die(a->c, "-o %s: the path of its files is too long (%zu bytes at most)", a->dir,
-                n - 1);
-    memcpy(path, a->dir, dl);
-    path[dl] = '/';
-    return path;
+    char name[128];
+    cli_join(name, sizeof name, label, suffix, "");
+    return cli_path(a->c, path, n, a->dir, "/", name);
 }
 
 /* "name [unit]" */
@@ -544,11 +540,11 @@ int linfiles_write_bode(const struct linfiles *a, const struct jp_envelope_point
     char label[64], csv[1400], path[1400];
     point_label(a, P, label, sizeof label);
     struct out o;
-    snprintf(csv, sizeof csv, "%s/%s_bode.csv", a->dir, label);
+    point_path(a, csv, sizeof csv, label, "_bode.csv");
     table_print(t, FMT_CSV, out_open_path(&o, a->c, csv));
     if (out_commit(&o, a->c))
         exit(2);
-    snprintf(path, sizeof path, "%s/%s_bode.json", a->dir, label);
+    point_path(a, path, sizeof path, label, "_bode.json");
     table_print(t, FMT_JSON, out_open_path(&o, a->c, path));
     if (out_commit(&o, a->c))
         exit(2);
@@ -563,7 +559,7 @@ int linfiles_write_bode(const struct linfiles *a, const struct jp_envelope_point
     static const char *const lab[4] = {"theta / pitch command", "phi / roll command",
                                        "psi / yaw-rate command", "climb rate / its command"};
     for (int f = 0; f < 2; f++) {
-        snprintf(path, sizeof path, "%s/%s_bode.%s", a->dir, label, f ? "svg" : "png");
+        point_path(a, path, sizeof path, label, f ? "_bode.svg" : "_bode.png");
         fprintf(pp, "set terminal %s size 1000,700 font 'Sans,10'\nset termoption noenhanced\n"
                     "set output ", f ? "svg" : "pngcairo");
         cli_gp_string(pp, path);

@@ -74,4 +74,19 @@ mkdir -p "$tmp/lindir2/modes.csv"
 st=0; "$lin" --speed 0 -o "$tmp/lindir2" > /dev/null 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && grep -q "modes.csv" "$tmp/err" && [ -z "$(ls "$tmp/lindir2" | grep '\.tmp\.')" ] \
     && ok || bad "unwritable file in DIR: $st $(cat "$tmp/err") $(ls "$tmp/lindir2")"
+# a path longer than the system takes (4096 bytes): an error that says
+# so, no file written (it was cut to 4095 bytes, and the error was about
+# the temporary file); and a sweep's DIR whose files' paths would not fit
+# in its buffer: an error naming the file, where summary.csv and the rest
+# were written under a cut name before
+long="$tmp/$(printf '%04200d' 0)"
+st=0; "$trim" --pitch 0 -o "$long" 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "cannot resolve the path" "$tmp/err" && [ -z "$(ls "$tmp" | grep '^0000')" ] \
+    && ok || bad "-o longer than PATH_MAX: $st $(cut -c1-80 "$tmp/err")"
+deep="$tmp"
+for k in 1 2 3 4 5 6; do deep="$deep/$(printf '%0230d' 0)"; done
+mkdir -p "$deep"
+st=0; "$sweep" --param duct.position.z=0,0.1 -o "$deep/out" > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "summary.csv: the path is too long" "$tmp/err" && [ -z "$(ls -A "$deep/out" 2>/dev/null)" ] \
+    && [ "$(ls -A "$deep")" = out ] && ok || bad "sweep -o DIR too long: $st $(tail -c 100 "$tmp/err") $(ls -A "$deep")"
 finish

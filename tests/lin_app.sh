@@ -47,7 +47,7 @@ for k in 1 2 3 4 5 6; do long="$long/$(printf '%0225d' 0)"; done
 long="$long/$(printf '%030d' 0)"
 mkdir -p "$long"
 "$lin" --speed 0:4:2 -o "$long/out" > /dev/null 2> "$tmp/long.err"; rc=$?
-[ $rc -eq 2 ] && grep -q 'the path of its files is too long' "$tmp/long.err" \
+[ $rc -eq 2 ] && grep -q 'V0_A.csv: the path is too long' "$tmp/long.err" \
     && [ -z "$(ls -A "$long/out" 2>/dev/null)" ] && ok || bad "long -o path: rc $rc, $(ls -A "$long/out" 2>/dev/null | head -3)"
 # A.csv: a header and 13 rows of 13 values with units
 [ "$(wc -l < "$tmp/out/V10_A.csv")" -eq 14 ] && ok || bad "A.csv rows"

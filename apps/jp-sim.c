@@ -92,7 +92,6 @@ static const char *const hist_cols[] = {
 
 struct outctx {
     const struct jp_model *m;
-    struct gust *g;
     struct stream st; /* the history, written as it is integrated */
     int jetpack;      /* the jetpack's columns (hist_cols), else the layout's */
 };
@@ -139,20 +138,17 @@ static int layout_columns(const struct jp_model *m, char (*buf)[JP_NAME_LEN + 16
     return n;
 }
 
+/* a history row from the sample's state, controls, derivatives and forces
+ * (f's, as the run evaluated it there) */
 static int output(void *vctx, double t, const double *x, const double u[JP_NU],
-                  const struct jp_command *cmd)
+                  const struct jp_command *cmd, const double *xd, const struct jp_breakdown *b)
 {
     struct outctx *o = vctx;
-    double w[3];
-    wind_at(o->g, t, w);
-    struct jp_breakdown b;
-    double xd[JP_MAX_NX];
-    jp_f_wind(o->m, x, u, w, xd, &b);
     /* each contact point's earth-vertical force (positive up), and their sum */
     double C[3][3], gear[JP_MAX_GEAR], gear_up = 0.0;
     jp_dcm(x[JP_PHI], x[JP_THETA], x[JP_PSI], C);
-    for (int i = 0; i < b.n_gear; i++) {
-        gear[i] = -(C[0][2] * b.gear[i].F[0] + C[1][2] * b.gear[i].F[1] + C[2][2] * b.gear[i].F[2]);
+    for (int i = 0; i < b->n_gear; i++) {
+        gear[i] = -(C[0][2] * b->gear[i].F[0] + C[1][2] * b->gear[i].F[1] + C[2][2] * b->gear[i].F[2]);
         gear_up += gear[i];
     }
     if (!o->jetpack) {
@@ -165,21 +161,21 @@ static int output(void *vctx, double t, const double *x, const double u[JP_NU],
         for (int e = 0; e < L->n_engines; e++)
             v[n++] = x[JP_PE + e];
         v[n++] = jp_model_params(o->m)->ground - x[JP_ZG];
-        v[n++] = b.airspeed;
+        v[n++] = b->airspeed;
         v[n++] = -xd[JP_ZG];
         for (int c = 0; c < L->n_controls; c++)
             v[n++] = L->control[c].is_angle ? u[c] / DEG : u[c];
         for (int d = 0; d < L->n_ducts; d++)
-            v[n++] = b.duct[d].flow.Td;
+            v[n++] = b->duct[d].flow.Td;
         for (int q = 0; q < L->n_vanes; q++) /* its force along its lift direction */
-            v[n++] = b.vane[q].F[0] * L->vane[q].lift[0] + b.vane[q].F[1] * L->vane[q].lift[1]
-                + b.vane[q].F[2] * L->vane[q].lift[2];
+            v[n++] = b->vane[q].F[0] * L->vane[q].lift[0] + b->vane[q].F[1] * L->vane[q].lift[1]
+                + b->vane[q].F[2] * L->vane[q].lift[2];
         v[n++] = gear_up;
         v[n++] = cmd->roll / DEG;
         v[n++] = cmd->pitch / DEG;
         v[n++] = cmd->yaw_rate / DEG;
         v[n++] = cmd->climb_rate;
-        for (int i = 0; i < b.n_gear; i++)
+        for (int i = 0; i < b->n_gear; i++)
             v[n++] = gear[i];
         stream_row(&o->st, v);
         return ferror(o->st.fp) ? 1 : 0;
@@ -187,13 +183,13 @@ static int output(void *vctx, double t, const double *x, const double u[JP_NU],
     double v[NHIST + JP_MAX_GEAR] = {
         t, x[JP_U], x[JP_V], x[JP_W], x[JP_P], x[JP_Q], x[JP_R], x[JP_PHI] / DEG,
         x[JP_THETA] / DEG, x[JP_PSI] / DEG, x[JP_XG], x[JP_YG], x[JP_ZG], x[JP_PE],
-        jp_model_params(o->m)->ground - x[JP_ZG], b.airspeed, -xd[JP_ZG], u[JP_XI] / DEG,
-        u[JP_ETA] / DEG, u[JP_ZETA] / DEG, u[JP_THR], b.duct[0].flow.Td, b.duct[1].flow.Td,
-        b.vane[JP_VANE_INDEX(0, JP_VANE_ROLL)].F[1] + b.vane[JP_VANE_INDEX(1, JP_VANE_ROLL)].F[1],
-        b.vane[JP_VANE_INDEX(0, JP_VANE_PITCH)].F[0] + b.vane[JP_VANE_INDEX(1, JP_VANE_PITCH)].F[0],
-        b.vane[JP_VANE_INDEX(0, JP_VANE_YAW)].F[0], gear_up,
+        jp_model_params(o->m)->ground - x[JP_ZG], b->airspeed, -xd[JP_ZG], u[JP_XI] / DEG,
+        u[JP_ETA] / DEG, u[JP_ZETA] / DEG, u[JP_THR], b->duct[0].flow.Td, b->duct[1].flow.Td,
+        b->vane[JP_VANE_INDEX(0, JP_VANE_ROLL)].F[1] + b->vane[JP_VANE_INDEX(1, JP_VANE_ROLL)].F[1],
+        b->vane[JP_VANE_INDEX(0, JP_VANE_PITCH)].F[0] + b->vane[JP_VANE_INDEX(1, JP_VANE_PITCH)].F[0],
+        b->vane[JP_VANE_INDEX(0, JP_VANE_YAW)].F[0], gear_up,
         cmd->roll / DEG, cmd->pitch / DEG, cmd->yaw_rate / DEG, cmd->climb_rate};
-    for (int i = 0; i < b.n_gear; i++)
+    for (int i = 0; i < b->n_gear; i++)
         v[NHIST + i] = gear[i];
     stream_row(&o->st, v);
     return ferror(o->st.fp) ? 1 : 0; /* a write error stops the run */
@@ -510,13 +506,12 @@ int main(int argc, char **argv)
     struct outctx oc;
     memset(&oc, 0, sizeof oc);
     oc.m = m;
-    oc.g = &g;
     oc.jetpack = jetpack;
     struct out o;
     if (c.output) { /* without a history file the samples are not needed */
         struct cli cc2 = c;
         stream_begin(&oc.st, out_open(&o, &cc2), c.format, ncols, cols);
-        cfg.output = output;
+        cfg.output_f = output;
         cfg.output_ctx = &oc;
     }
 

@@ -403,6 +403,65 @@ static void feedforward_schedule(void)
         CHECK(u[i] == c.u_trim[i], "rate mode: control %d %g, expected the trim's", i, u[i]);
 }
 
+/* output_f: each sample's derivatives and breakdown are f's at the
+ * sample's state and controls (recomputed here, bit for bit), with the
+ * wind the run applied; its non-zero return stops the run */
+struct fcheck {
+    const struct jp_model *m;
+    double wind[3];
+    int n, bad, stop_at;
+};
+
+static void steady_wind(void *ctx, double t, double w[3])
+{
+    (void)t;
+    const struct fcheck *f = ctx;
+    memcpy(w, f->wind, sizeof f->wind);
+}
+
+static int f_out(void *ctx, double t, const double *x, const double u[JP_NU],
+                 const struct jp_command *cmd, const double *xd, const struct jp_breakdown *b)
+{
+    (void)t;
+    (void)cmd;
+    struct fcheck *f = ctx;
+    double want[JP_MAX_NX];
+    struct jp_breakdown wb;
+    jp_f_wind(f->m, x, u, f->wind, want, &wb);
+    const int nx = jp_model_nx(f->m);
+    f->bad += memcmp(want, xd, sizeof(double) * (size_t)nx) != 0
+        || memcmp(wb.total.F, b->total.F, sizeof wb.total.F) != 0
+        || wb.duct[0].flow.Td != b->duct[0].flow.Td || wb.airspeed != b->airspeed;
+    return ++f->n == f->stop_at;
+}
+
+static void output_with_f(void)
+{
+    struct jp_model *m = check_model("p11");
+    double x0[JP_NX], u0[JP_NU];
+    CHECK(jp_hover_point(m, 5.0, x0, u0) == JP_OK, "hover point");
+    struct fcheck f = {m, {1.0, -0.5, 0.2}, 0, 0, 0};
+    struct jp_sim_config c;
+    jp_sim_config_init(&c);
+    c.mode = JP_CTL_ATTITUDE;
+    memcpy(c.u_trim, u0, sizeof c.u_trim);
+    c.duration = 2.0;
+    c.output_step = 0.05;
+    c.wind = steady_wind;
+    c.wind_ctx = &f;
+    c.output_f = f_out;
+    c.output_ctx = &f;
+    struct jp_sim_result R;
+    CHECK(jp_sim_run(m, &c, x0, &R) == JP_SIM_DONE, "%s", R.reason);
+    CHECK(f.n == 41 && f.bad == 0, "output_f: %d samples (expected 41), %d not f's", f.n, f.bad);
+    f.n = f.bad = 0;
+    f.stop_at = 5;
+    jp_sim_run(m, &c, x0, &R);
+    CHECK(f.n == 5 && strstr(R.reason, "stopped by the output"), "output_f stops the run: %d "
+          "samples, '%s'", f.n, R.reason);
+    jp_model_free(m);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -418,5 +477,6 @@ int main(void)
     drop_on_gear();
     actuator_lag();
     feedforward_schedule();
+    output_with_f();
     return check_done("test_sim");
 }

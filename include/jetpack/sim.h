@@ -72,6 +72,14 @@ struct jp_sim_config {
     int (*output)(void *ctx, double t, const double *xs, const double u[JP_NU],
                   const struct jp_command *cmd);
     void *output_ctx;
+    /* instead of output, where set: the same call with the sample's state
+     * derivatives (jp_sim_nstates of them; the first jp_model_nx are f's)
+     * and f's breakdown, which the run computes at each sample for the
+     * controls anyway (an output that needs the forces then evaluates f
+     * no second time); output_ctx is its context too */
+    int (*output_f)(void *ctx, double t, const double *xs, const double u[JP_NU],
+                    const struct jp_command *cmd, const double *xsdot,
+                    const struct jp_breakdown *b);
 };
 
 /* Defaults: no controller, 10 s, output every 0.01 s, tolerances 1e-7,

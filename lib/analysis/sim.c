@@ -304,17 +304,21 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
         feedforward_at(c, t, cmd.pitch, uff);
         /* the controls applied are only needed for the output; without one
          * the state is checked alone, which costs no evaluation of f */
-        const int bad = c->output ? jp_sim_derivs(m, c->mode, y, &cmd, uff, wp, dy, u, NULL) != JP_OK
-                                  : jp_model_check_input(m, y, uff, NULL, 0) != JP_OK;
+        const int out = c->output || c->output_f;
+        struct jp_breakdown b;
+        const int bad = out ? jp_sim_derivs(m, c->mode, y, &cmd, uff, wp, dy, u,
+                                            c->output_f ? &b : NULL) != JP_OK
+                            : jp_model_check_input(m, y, uff, NULL, 0) != JP_OK;
         if (bad) {
             char msg[200];
-            if (jp_model_check_input(m, y, c->output ? u : uff, msg, sizeof msg) == JP_OK)
-                jp_f_explain(m, y, c->output ? u : uff, wp, msg, sizeof msg);
+            if (jp_model_check_input(m, y, out ? u : uff, msg, sizeof msg) == JP_OK)
+                jp_f_explain(m, y, out ? u : uff, wp, msg, sizeof msg);
             R->status = JP_SIM_INVALID;
             snprintf(R->reason, sizeof R->reason, "at t = %.3f s: %s", t, msg);
             break;
         }
-        if (c->output && c->output(c->output_ctx, t, y, u, &cmd)) {
+        if (c->output_f ? c->output_f(c->output_ctx, t, y, u, &cmd, dy, &b)
+                        : c->output && c->output(c->output_ctx, t, y, u, &cmd)) {
             snprintf(R->reason, sizeof R->reason, "stopped by the output at t = %.3f s", t);
             break;
         }

@@ -300,8 +300,9 @@ static void summary(const struct cli *c, const struct jp_sim_result *R, int mode
                "%.3f deg, psi %.3f deg\n",
                R->t_end, p->ground - R->x[JP_ZG], R->x[JP_U], R->x[JP_W], R->x[JP_PHI] / DEG,
                R->x[JP_THETA] / DEG, R->x[JP_PSI] / DEG);
-        printf("integrator: %ld steps, %ld evaluations, %.3f ms wall, %.0f times faster than "
-               "real time\n", R->steps, R->fevals, wall * 1e3,
+        printf("integrator: %ld steps, %ld evaluations, %.3f ms wall (the run%s; not the "
+               "start or the schedule's trims), %.0f times faster than real time\n", R->steps,
+               R->fevals, wall * 1e3, c->output ? ", with the history's rows" : "",
                wall > 0 ? R->t_end / wall : INFINITY);
         return;
     }

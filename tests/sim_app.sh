@@ -9,6 +9,10 @@ fig13=$2
 "$sim" --command "$fig13" --duration 60 -o "$tmp/fig13.csv" > "$tmp/out" 2>&1 && ok || bad "fig13 run: $(cat "$tmp/out")"
 grep -q "^done: ran to t = 60.000 s (attitude)" "$tmp/out" && ok || bad "summary: $(cat "$tmp/out")"
 [ "$(wc -l < "$tmp/fig13.csv")" -eq 6002 ] && ok || bad "expected 6001 samples"
+# the summary's wall time says what it times: the history's rows with -o only
+grep -q "ms wall (the run, with the history's rows; " "$tmp/out" && ok || bad "wall label with -o: $(grep integrator "$tmp/out")"
+"$sim" --command "$fig13" --duration 2 > "$tmp/out2" 2>&1
+grep -q "ms wall (the run; not the start" "$tmp/out2" && ok || bad "wall label without -o: $(grep integrator "$tmp/out2")"
 head -n 1 "$tmp/fig13.csv" | grep -q '^t_s,u_mps,v_mps,w_mps,p_radps,q_radps,r_radps,phi_deg,theta_deg,psi_deg,xg_m,yg_m,zg_m,Pe_W,altitude_m,airspeed_mps,climb_rate_mps,xi_deg,eta_deg,zeta_deg,throttle,thrust_rh_N,thrust_lh_N,vane_roll_Fy_N,vane_pitch_Fx_N,vane_yaw_Fx_rh_N,gear_up_N,cmd_roll_deg,cmd_pitch_deg,cmd_yaw_rate_degps,cmd_climb_rate_mps,gear_1_up_N,gear_2_up_N,gear_3_up_N,gear_4_up_N$' \
     && ok || bad "history header: $(head -n 1 "$tmp/fig13.csv")"
 # the pitch attitude follows the command: at 47.9 s (15 deg held for 3.7 s) within 1 deg

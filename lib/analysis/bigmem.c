@@ -11,8 +11,8 @@
  * when transparent huge pages are "always" or "madvise"), so that the
  * kernel backs it with 2 MB pages: a fault per 2 MB.  Anonymous mappings
  * are zero, as calloc's memory.  Smaller blocks, and systems without
- * mmap or MADV_HUGEPAGE, get calloc.  A header before the block says how
- * it was made, for jp_big_free.
+ * mmap or MADV_HUGEPAGE, and builds under AddressSanitizer, get calloc.
+ * A header before the block says how it was made, for jp_big_free.
  */
 #include "bigmem.h"
 
@@ -21,6 +21,22 @@
 
 #if defined(__linux__)
 #include <sys/mman.h>
+#endif
+
+/* under AddressSanitizer, calloc's blocks, whose ends it watches (a mapping
+ * has slack it cannot see into) */
+#if defined(__SANITIZE_ADDRESS__)
+#define JP_BIGMEM_MAP 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define JP_BIGMEM_MAP 0
+#endif
+#endif
+#if !defined(JP_BIGMEM_MAP) && defined(__linux__) && defined(MADV_HUGEPAGE)
+#define JP_BIGMEM_MAP 1
+#endif
+#ifndef JP_BIGMEM_MAP
+#define JP_BIGMEM_MAP 0
 #endif
 
 #define HUGE_PAGE ((size_t)2 << 20)
@@ -38,7 +54,7 @@ void *jp_big_calloc(size_t n, size_t size)
     if (n == 0 || size == 0 || n > (SIZE_MAX - 2 * HUGE_PAGE) / size)
         return NULL;
     const size_t bytes = n * size;
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
+#if JP_BIGMEM_MAP
     if (bytes >= HUGE_PAGE) {
         const size_t len = (bytes + HUGE_PAGE - 1) / HUGE_PAGE * HUGE_PAGE;
         const size_t maplen = len + HUGE_PAGE; /* room to align, and for the header */
@@ -68,7 +84,7 @@ void jp_big_free(void *p)
     if (!p)
         return;
     const struct header *h = (const struct header *)((char *)p - HDR);
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
+#if JP_BIGMEM_MAP
     if (h->len) {
         munmap(h->base, h->len);
         return;

@@ -142,6 +142,8 @@ int main(void)
         if (rep % 100 == 7) {
             lb_str(&lb, big); /* longer than the buffer: written through */
             fputs(big, rf);
+            lb_printf(&lb, "[%.1500s|%d]", big, rep); /* longer than lb_printf's own */
+            fprintf(rf, "[%.1500s|%d]", big, rep);
         }
     }
     lb_flush(&lb);

@@ -10,7 +10,9 @@
  * rounding interval (half an ulp each side, a quarter below a power of
  * two; the boundary itself when m is even, strtod rounding half to even):
  * 2 |R - |v| 10^k| Den (4 below a power of two) against
- * 2^e 10^k Den = 2^max(e+k,0) 5^max(k,0), in integers.
+ * 2^e 10^k Den = 2^max(e+k,0) 5^max(k,0), in integers.  The shortest
+ * form scales |v| once, at 17 digits (split17), and rounds its 16 and 15
+ * digits from that quotient and remainder (digits17).
  */
 #include "numfmt.h"
 

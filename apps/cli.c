@@ -598,14 +598,6 @@ static void csv_text(struct lbuf *l, const char *s)
 }
 
 
-/* The shortest of 15, 16 and 17 significant digits that reads back as the
- * same double: files keep every bit, without 0.1 printed as
- * 0.10000000000000001 (numfmt.h: printf's bytes, by integer arithmetic) */
-static void exact(FILE *out, double v)
-{
-    char b[NUMFMT_MAX];
-    fwrite(b, 1, (size_t)numfmt_exact(b, v), out);
-}
 
 int cli_join(char *out, size_t n, const char *a, const char *b, const char *c)
 {
@@ -733,12 +725,23 @@ void lb_printf(struct lbuf *l, const char *fmt, ...)
     va_end(ap);
 }
 
-static void json_number(FILE *out, double v)
+/* A JSON number: the shortest exact form, null for NaN or an infinity */
+static void json_number(struct lbuf *l, double v)
 {
-    if (isfinite(v))
-        exact(out, v);
-    else
-        fputs("null", out);
+    if (isfinite(v)) {
+        char b[NUMFMT_MAX];
+        lb_put(l, b, (size_t)numfmt_exact(b, v));
+    } else {
+        lb_put(l, "null", 4);
+    }
+}
+
+void lb_json_key(struct lbuf *l, int not_first, const char *key)
+{
+    if (not_first)
+        lb_put(l, ", ", 2);
+    lb_json_string(l, key);
+    lb_put(l, ": ", 2);
 }
 
 /* A number for the aligned table: 6 significant digits, "-" for a blank. */
@@ -795,45 +798,23 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
         }
         lb_flush(&l);
     } else if (f == FMT_JSON) {
-        /* each column's key, quoted and escaped, once: ", \"key\": " */
-        char *keys = NULL;
-        size_t keys_len = 0;
-        long *at = malloc(sizeof(long) * (size_t)(nc > 0 ? nc : 1));
-        FILE *ks = at ? open_memstream(&keys, &keys_len) : NULL;
-        for (int i = 0; i < nc && ks; i++) {
-            at[i] = ftell(ks);
-            fputs(i ? ", " : "", ks);
-            cli_json_string(ks, t->names[i]);
-            fputs(": ", ks);
-            fputc('\0', ks);
-        }
-        if (ks && fclose(ks) != 0) {
-            free(keys);
-            keys = NULL;
-        }
-        fputs("[\n", out);
+        struct lbuf l;
+        lb_init(&l, out);
+        lb_str(&l, "[\n");
         for (int r = 0; r < t->nrow; r++) {
-            fputs("  {", out);
+            lb_str(&l, "  {");
             for (int i = 0; i < nc; i++) {
                 const long k = (long)r * nc + i;
-                if (keys) {
-                    fputs(keys + at[i], out);
-                } else {
-                    if (i)
-                        fputs(", ", out);
-                    cli_json_string(out, t->names[i]);
-                    fputs(": ", out);
-                }
+                lb_json_key(&l, i, t->names[i]);
                 if (t->is_text[i])
-                    cli_json_string(out, t->text[k] ? t->text[k] : "");
+                    lb_json_string(&l, t->text[k] ? t->text[k] : "");
                 else
-                    json_number(out, t->num[k]);
+                    json_number(&l, t->num[k]);
             }
-            fputs(r + 1 < t->nrow ? "},\n" : "}\n", out);
+            lb_str(&l, r + 1 < t->nrow ? "},\n" : "}\n");
         }
-        fputs("]\n", out);
-        free(keys);
-        free(at);
+        lb_str(&l, "]\n");
+        lb_flush(&l);
     } else {
         /* aligned: numbers %.6g, each column as wide as its widest cell */
         int *w = calloc((size_t)nc, sizeof(int));
@@ -912,15 +893,15 @@ void stream_row(struct stream *st, const double *v)
         lb_put(&l, "\n", 1);
         lb_flush(&l);
     } else {
-        fputs(st->nrow ? ",\n  {" : "  {", fp);
+        struct lbuf l;
+        lb_init(&l, fp);
+        lb_str(&l, st->nrow ? ",\n  {" : "  {");
         for (int i = 0; i < st->ncol; i++) {
-            if (i)
-                fputs(", ", fp);
-            cli_json_string(fp, st->names[i]);
-            fputs(": ", fp);
-            json_number(fp, v[i]);
+            lb_json_key(&l, i, st->names[i]);
+            json_number(&l, v[i]);
         }
-        fputc('}', fp);
+        lb_put(&l, "}", 1);
+        lb_flush(&l);
     }
     st->nrow++;
 }
@@ -1018,7 +999,7 @@ static FILE *open_exclusive(char *tmp, size_t n, const char *real)
         for (int k = 0; k < 6; k++, z /= 62)
             sfx[k] = az[z % 62];
         sfx[6] = '\0';
-        if (snprintf(tmp, n, "%s.tmp.%s", real, sfx) >= (int)n) {
+        if ((size_t)cli_join(tmp, n, real, ".tmp.", sfx) >= n) {
             errno = ENAMETOOLONG;
             return NULL;
         }
@@ -1060,13 +1041,14 @@ FILE *out_open(struct out *o, const struct cli *c)
      * over another's file) as 0666 less the umask, like any program's
      * output, in one open (mkstemp, fchmod and fdopen's fcntl were three
      * system calls a file); a replaced file keeps its mode */
-    o->fp = exists ? NULL : open_exclusive(o->tmp, sizeof o->tmp, o->real);
-    if (!exists && !o->fp)
-        cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output,
-                strerror(errno));
-    if (exists) {
-        const int fd = cli_join(o->tmp, sizeof o->tmp, o->real, ".tmp.XXXXXX", "")
-                < (int)sizeof o->tmp ? mkstemp(o->tmp) : (errno = ENAMETOOLONG, -1);
+    if (!exists) {
+        o->fp = open_exclusive(o->tmp, sizeof o->tmp, o->real);
+        if (!o->fp)
+            cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output,
+                    strerror(errno));
+    } else {
+        const int fd = (size_t)cli_join(o->tmp, sizeof o->tmp, o->real, ".tmp.XXXXXX", "")
+                < sizeof o->tmp ? mkstemp(o->tmp) : (errno = ENAMETOOLONG, -1);
         if (fd < 0)
             cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output,
                     strerror(errno));

@@ -169,6 +169,9 @@ void lb_csv_number(struct lbuf *l, double v);
 void lb_number17(struct lbuf *l, double v);
 void lb_g(struct lbuf *l, double v, int prec);
 void lb_json_string(struct lbuf *l, const char *s);
+/* a JSON object's key, quoted and escaped, with its separators: ", \"key\": "
+ * (no comma before the first) */
+void lb_json_key(struct lbuf *l, int not_first, const char *key);
 void lb_flush(struct lbuf *l);
 
 /* a, b and c joined into out, cut to its n bytes: what snprintf(out, n,

@@ -139,14 +139,6 @@ static void json_g17(struct lbuf *w, const double *v, int n, int plus_zero)
     lb_put(w, "]", 1);
 }
 
-/* "key": after the first of an object's members, a comma before it */
-static void json_key(struct lbuf *w, int not_first, const char *key)
-{
-    lb_str(w, not_first ? ", \"" : "\"");
-    lb_str(w, key);
-    lb_str(w, "\": ");
-}
-
 static void json_kinds(struct lbuf *w, const char *key, int rows, int cols,
                        const unsigned char (*K)[JP_LIN_MAXN])
 {
@@ -398,7 +390,7 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
         lb_g(w, md->d.wn, 17);
         lb_str(w, ", \"participation\": {");
         for (int q = 0; q < P->modes.n; q++) {
-            json_key(w, q, ms[q]);
+            lb_json_key(w, q, ms[q]);
             lb_g(w, md->participation[q], 6);
         }
         /* the mode shape: the right eigenvector in the states'
@@ -415,7 +407,7 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
         lb_str(w, "}, \"shape\": {");
         for (int q = 0; q < P->modes.n; q++) {
             const double mag = hypot(md->vre[q], md->vim[q]);
-            json_key(w, q, ms[q]);
+            lb_json_key(w, q, ms[q]);
             lb_str(w, "{\"magnitude\": ");
             lb_g(w, mag, 6);
             lb_str(w, ", \"phase_deg\": ");

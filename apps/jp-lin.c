@@ -222,21 +222,6 @@ static void point_values(const struct app *a, const struct jp_model *m,
     *pd = a->t.have_pitch ? given : -P->trim.x[JP_THETA] / DEG;
 }
 
-/* s appended to the string in buf (size n) at *used, cut to fit: *used
- * becomes n when it no longer fits */
-static void append(char *buf, size_t n, size_t *used, const char *s)
-{
-    const size_t len = strlen(s);
-    if (*used + len < n) {
-        memcpy(buf + *used, s, len + 1);
-        *used += len;
-    } else {
-        memcpy(buf + *used, s, n - 1 - *used);
-        buf[n - 1] = '\0';
-        *used = n;
-    }
-}
-
 static void mode_rows(struct table *t, const struct app *a, const struct jp_model *m,
                       const struct jp_envelope_point *P, double given)
 {
@@ -244,7 +229,8 @@ static void mode_rows(struct table *t, const struct app *a, const struct jp_mode
     point_values(a, m, P, given, &V, &pd);
     for (int k = 0; k < P->modes.n_modes; k++) {
         const struct jp_mode *md = &P->modes.mode[k];
-        /* "u(0.87) w(0.12)", cut where it fills dom (as snprintf would) */
+        /* "u(0.87) w(0.12)", cut where it fills dom (cli_join cuts as
+         * snprintf does and returns the uncut length) */
         char dom[96] = "";
         size_t used = 0;
         for (int q = 0; q < md->n_dominant && used < sizeof dom; q++) {
@@ -252,11 +238,10 @@ static void mode_rows(struct table *t, const struct app *a, const struct jp_mode
             char num[NUMFMT_MAX];
             if (numfmt_f(num, part, 2) < 0)
                 snprintf(num, sizeof num, "%.2f", part);
-            const char *piece[4] = {q ? " " : "", P->modes.label[md->dominant[q]], "(", num};
-            for (int j = 0; j < 4 && used < sizeof dom; j++)
-                append(dom, sizeof dom, &used, piece[j]);
+            used += (size_t)cli_join(dom + used, sizeof dom - used, q ? " " : "",
+                                     P->modes.label[md->dominant[q]], "(");
             if (used < sizeof dom)
-                append(dom, sizeof dom, &used, ")");
+                used += (size_t)cli_join(dom + used, sizeof dom - used, num, ")", "");
         }
         const double v[NMODE_COLS] = {V, pd, 0, 0, md->id, md->re, md->im, md->d.damping,
                                       md->d.wn, md->d.wd, md->d.period, md->d.tau,
@@ -284,10 +269,9 @@ static void engine_only_note(const struct jp_model *m, FILE *fp)
             continue;
         count++;
         thr = !strcmp(L->control[c].name, "thr");
-        if (count > 1 && used < sizeof names)
-            append(names, sizeof names, &used, ", ");
         if (used < sizeof names)
-            append(names, sizeof names, &used, L->control[c].name);
+            used += (size_t)cli_join(names + used, sizeof names - used, count > 1 ? ", " : "",
+                                     L->control[c].name, "");
     }
     if (count == 1 && thr && L->n_engines == 1)
         fputs("the throttle acts only through the engine\n"

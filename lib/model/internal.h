@@ -20,8 +20,8 @@ struct jp_table {
     double x[JP_TABLE2], cl[JP_TABLE2], cd[JP_TABLE2];
     double poly_cl[JP_TABLE2][4], poly_cd[JP_TABLE2][4];
     gsl_interp *interp_cl, *interp_cd;
-    /* the lookup at zero deflection, kept (level flight: most lookups) */
-    int has_zero;
+    /* the lookup at zero deflection, kept (level flight: most lookups) by
+     * jp_table_keep_zero, which building a table ends with */
     double cl0, cd0;
 };
 
@@ -159,6 +159,7 @@ void jp_duct_cp(const struct jp_model *m, const struct jp_duct_m *d, const doubl
  * duct d's vanes in its slipstream of exit velocity V4 (coefficients by
  * vane group), each written to out[vane] and added to sum. */
 void jp_table_coefficients(const struct jp_table *t, double delta, double *cl, double *cd);
+void jp_table_keep_zero(struct jp_table *t);
 
 
 /* body_drag.c (40), (41) */

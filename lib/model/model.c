@@ -188,9 +188,7 @@ static int build_table(struct jp_table *t, const struct jp_vane_def *V, char *er
     for (int i = 0; i + 1 < t->n_mirror; i++)
         if (!(fabs(t->x[i + 1] - t->x[i] - mean) <= 0.01 * mean))
             t->inv_step = 0.0;
-    t->has_zero = 0;
-    jp_table_coefficients(t, 0.0, &t->cl0, &t->cd0);
-    t->has_zero = 1;
+    jp_table_keep_zero(t);
     return JP_OK;
 }
 

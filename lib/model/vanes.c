@@ -16,13 +16,8 @@
 
 #include "internal.h"
 
-void jp_table_coefficients(const struct jp_table *t, double delta, double *cl, double *cd)
+static void lookup(const struct jp_table *t, double delta, double *cl, double *cd)
 {
-    if (delta == 0.0 && t->has_zero) { /* the same bits as the lookup below */
-        *cl = t->cl0;
-        *cd = t->cd0;
-        return;
-    }
     const int n = t->n_mirror;
     const double lo = t->x[0], hi = t->x[n - 1];
     if (delta <= lo) {
@@ -51,6 +46,21 @@ void jp_table_coefficients(const struct jp_table *t, double delta, double *cl, d
         const double *a = t->poly_cl[lo_i], *b = t->poly_cd[lo_i];
         *cl = a[0] + h * (a[1] + h * (a[2] + h * a[3]));
         *cd = b[0] + h * (b[1] + h * (b[2] + h * b[3]));
+    }
+}
+
+void jp_table_keep_zero(struct jp_table *t)
+{
+    lookup(t, 0.0, &t->cl0, &t->cd0);
+}
+
+void jp_table_coefficients(const struct jp_table *t, double delta, double *cl, double *cd)
+{
+    if (delta == 0.0) { /* kept at build: the same bits as the lookup */
+        *cl = t->cl0;
+        *cd = t->cd0;
+    } else {
+        lookup(t, delta, cl, cd);
     }
 }
 

@@ -11,8 +11,8 @@
  * two; the boundary itself when m is even, strtod rounding half to even):
  * 2 |R - |v| 10^k| Den (4 below a power of two) against
  * 2^e 10^k Den = 2^max(e+k,0) 5^max(k,0), in integers.  The shortest
- * form scales |v| once, at 17 digits (split17), and rounds its 16 and 15
- * digits from that quotient and remainder (digits17).
+ * form scales |v| once, at 17 digits (scale_at), and rounds its 16 and 15
+ * digits from that quotient and remainder (round_at).
  */
 #include "numfmt.h"
 
@@ -120,17 +120,6 @@ static void round_half_even(uint64_t q, u128 r, u128 den, uint64_t *R, u128 *dis
     *below = !up;
 }
 
-/* R = round(|v| 10^k), and as split's, the distance to |v| 10^k times
- * Den; -1 outside the exact range */
-static int scaled(uint64_t m, int e, int k, uint64_t *R, u128 *dist, u128 *rhs, int *below)
-{
-    u128 q, r, den;
-    if (split(m, e, k, &q, &r, &den, rhs) != 0 || q >= (u128)P10[19])
-        return -1;
-    round_half_even((uint64_t)q, r, den, R, dist, below);
-    return 0;
-}
-
 /* whether R, at dist (times Den) from |v| 10^k on the side below says,
  * reads back as v: c dist < rhs (c = 2, 4 below a power of two), or
  * equal with m even (strtod rounding half to even) */
@@ -141,35 +130,38 @@ static int reads_back(uint64_t m, u128 dist, u128 rhs, int below)
     return lhs < rhs || (lhs == rhs && (m & 1) == 0);
 }
 
-/* |v| 10^k at 17 digits, split once, from which its 17, 16 and 15
- * digits are all rounded: |v| 10^(k-j) = (q + r / den) / 10^j, so
+/* |v| 10^k at P digits, truncated: q + r / den with 10^(P-1) <= q < 10^P
+ * (split's, with k = P - 1 - x10).  Its P, P - 1 and P - 2 digits are
+ * all rounded from it: |v| 10^(k-j) = (q + r / den) / 10^j, so
  * q div 10^j + ((q mod 10^j) den + r) / (10^j den), and the read-back
- * bound 2^e 10^(k-j) (10^j den) is the same rhs.  den < 2^119 keeps
- * 100 den and 4 times a distance below 2^128. */
-struct scale17 {
-    uint64_t m, q; /* 10^16 <= q < 10^17 */
+ * bound 2^e 10^(k-j) (10^j den) is the same rhs.  The shortest form
+ * scales once, at 17 digits, for its 17, 16 and 15. */
+struct scale {
+    uint64_t m, q;
     u128 r, den, rhs;
-    int x10;
+    int x10, P;
 };
 
-static int split17(double v, struct scale17 *s)
+static int scale_at(double v, int P, struct scale *s)
 {
     uint64_t bits;
     memcpy(&bits, &v, sizeof bits);
     const int E = (int)((bits >> 52) & 0x7ff);
-    if (E == 0 || E == 0x7ff)
+    if (E == 0 || E == 0x7ff) /* zero, subnormal, inf, nan */
         return -1;
     s->m = (bits & ((1ULL << 52) - 1)) | (1ULL << 52);
+    s->P = P;
     const int e = E - 1075;
-    int x10 = ((e + 52) * 78913) >> 18; /* floor((e+52) log10 2), or one short */
+    /* 2^(e+52) <= |v| < 2^(e+53): x10 is floor((e+52) log10 2) or one
+     * more; floor(x log10 2) for |x| < 1650, or one short */
+    int x10 = ((e + 52) * 78913) >> 18;
     for (int tries = 0; tries < 3; tries++) {
         u128 q;
-        if (split(s->m, e, 16 - x10, &q, &s->r, &s->den, &s->rhs) != 0
-            || (s->den >> 119) != 0)
+        if (split(s->m, e, P - 1 - x10, &q, &s->r, &s->den, &s->rhs) != 0)
             return -1;
-        if (q >= (u128)P10[17]) {
+        if (q >= (u128)P10[P]) {
             x10++;
-        } else if (q < (u128)P10[16]) {
+        } else if (q < (u128)P10[P - 1]) {
             x10--;
         } else {
             s->q = (uint64_t)q;
@@ -180,53 +172,15 @@ static int split17(double v, struct scale17 *s)
     return -1;
 }
 
-/* The P significant digits of |v|, and whether they read back as v;
- * -1 where printf is to do it */
-static int decimal(double v, int P, struct digits *d)
-{
-    uint64_t bits;
-    memcpy(&bits, &v, sizeof bits);
-    const int E = (int)((bits >> 52) & 0x7ff);
-    if (E == 0 || E == 0x7ff) /* zero, subnormal, inf, nan */
-        return -1;
-    const uint64_t m = (bits & ((1ULL << 52) - 1)) | (1ULL << 52);
-    const int e = E - 1075;
-    /* 2^(e+52) <= |v| < 2^(e+53): x10 is floor((e+52) log10 2) or one more */
-    int x10 = ((e + 52) * 78913) >> 18; /* floor(x log10 2) for |x| < 1650 (the loop
-                                          * below corrects it by one either way) */
-    uint64_t R;
-    u128 dist, rhs;
-    int below;
-    for (int tries = 0;; tries++) {
-        if (tries == 3)
-            return -1;
-        if (scaled(m, e, P - 1 - x10, &R, &dist, &rhs, &below) != 0)
-            return -1;
-        if (R >= P10[P]) { /* x10 was one short, or R rounded up to 10^P */
-            if (R == P10[P] && tries > 0)
-                break;
-            x10++;
-        } else if (R < P10[P - 1]) {
-            x10--;
-        } else {
-            break;
-        }
-    }
-    if (R == P10[P]) { /* rounded up to the next decade: the same number */
-        R = P10[P - 1];
-        x10++;
-    }
-    d->R = R;
-    d->x10 = x10;
-    d->reads_back = reads_back(m, dist, rhs, below);
-    return 0;
-}
-
-/* the P = 17 - j (j = 0, 1, 2) digits of |v| from its split at 17 */
-static void digits17(const struct scale17 *s, int P, struct digits *d)
+/* The P = s->P - j (j = 0, 1, 2) significant digits of |v| from its
+ * scaling, and whether they read back as v; -1 where 10^j den would not
+ * stay below 2^121 (100 den and 4 times a distance below 2^128) */
+static int round_at(const struct scale *s, int P, struct digits *d)
 {
     static const unsigned D10[3] = {1, 10, 100};
-    const unsigned D = D10[17 - P];
+    const unsigned D = D10[s->P - P];
+    if (D > 1 && (s->den >> 119) != 0)
+        return -1;
     uint64_t R;
     u128 dist;
     int below;
@@ -238,6 +192,7 @@ static void digits17(const struct scale17 *s, int P, struct digits *d)
     }
     d->R = R;
     d->reads_back = reads_back(s->m, dist, s->rhs, below);
+    return 0;
 }
 
 /* round(|v| 10^dec), 0 <= dec <= 17; -1 where printf is to do it (|v|
@@ -254,15 +209,30 @@ static int fixed(double v, int dec, uint64_t *R)
         return 0;
     }
     const uint64_t m = (bits & ((1ULL << 52) - 1)) | (1ULL << 52);
-    u128 dist, rhs;
+    u128 q, r, den, rhs, dist;
     int below;
-    return scaled(m, E - 1075, dec, R, &dist, &rhs, &below);
+    if (split(m, E - 1075, dec, &q, &r, &den, &rhs) != 0 || q >= (u128)P10[19])
+        return -1;
+    round_half_even((uint64_t)q, r, den, R, &dist, &below);
+    return 0;
 }
 
 #else /* no 128-bit integers: printf does every number */
-static int decimal(double v, int P, struct digits *d)
+struct scale {
+    int unused;
+};
+
+static int scale_at(double v, int P, struct scale *s)
 {
     (void)v;
+    (void)P;
+    (void)s;
+    return -1;
+}
+
+static int round_at(const struct scale *s, int P, struct digits *d)
+{
+    (void)s;
     (void)P;
     (void)d;
     return -1;
@@ -275,25 +245,15 @@ static int fixed(double v, int dec, uint64_t *R)
     (void)R;
     return -1;
 }
-
-struct scale17 {
-    int unused;
-};
-
-static int split17(double v, struct scale17 *s)
-{
-    (void)v;
-    (void)s;
-    return -1;
-}
-
-static void digits17(const struct scale17 *s, int P, struct digits *d)
-{
-    (void)s;
-    (void)P;
-    (void)d;
-}
 #endif
+
+/* The P significant digits of |v|, and whether they read back as v;
+ * -1 where printf is to do it */
+static int decimal(double v, int P, struct digits *d)
+{
+    struct scale s;
+    return scale_at(v, P, &s) == 0 ? round_at(&s, P, d) : -1;
+}
 
 static const char pairs[201] = "00010203040506070809101112131415161718192021222324"
                                "25262728293031323334353637383940414243444546474849"
@@ -454,12 +414,10 @@ struct candidate {
     int reads_back;
 };
 
-static inline void candidate(double v, int P, const struct scale17 *s, struct candidate *c)
+static inline void candidate(double v, int P, const struct scale *s, struct candidate *c)
 {
     c->P = P;
-    if (s)
-        digits17(s, P, &c->d);
-    c->exact = s || decimal(v, P, &c->d) == 0;
+    c->exact = (s && round_at(s, P, &c->d) == 0) || decimal(v, P, &c->d) == 0;
     if (c->exact) {
         c->reads_back = c->d.reads_back;
     } else {
@@ -495,8 +453,8 @@ int numfmt_exact(char *buf, double v)
     uint64_t bits;
     memcpy(&bits, &v, sizeof bits);
     const int pow2 = (bits & ((1ULL << 52) - 1)) == 0;
-    struct scale17 split;
-    const struct scale17 *s = split17(v, &split) == 0 ? &split : NULL;
+    struct scale at17;
+    const struct scale *s = scale_at(v, 17, &at17) == 0 ? &at17 : NULL;
     struct candidate c16, c15, c17;
     candidate(v, 16, s, &c16);
     if (c16.reads_back || pow2) {

@@ -142,7 +142,7 @@ struct scale {
     int x10, P;
 };
 
-static int scale_at(double v, int P, struct scale *s)
+static inline int scale_at(double v, int P, struct scale *s)
 {
     uint64_t bits;
     memcpy(&bits, &v, sizeof bits);
@@ -175,7 +175,7 @@ static int scale_at(double v, int P, struct scale *s)
 /* The P = s->P - j (j = 0, 1, 2) significant digits of |v| from its
  * scaling, and whether they read back as v; -1 where 10^j den would not
  * stay below 2^121 (100 den and 4 times a distance below 2^128) */
-static int round_at(const struct scale *s, int P, struct digits *d)
+static inline int round_at(const struct scale *s, int P, struct digits *d)
 {
     static const unsigned D10[3] = {1, 10, 100};
     const unsigned D = D10[s->P - P];
@@ -222,7 +222,7 @@ struct scale {
     int unused;
 };
 
-static int scale_at(double v, int P, struct scale *s)
+static inline int scale_at(double v, int P, struct scale *s)
 {
     (void)v;
     (void)P;
@@ -230,7 +230,7 @@ static int scale_at(double v, int P, struct scale *s)
     return -1;
 }
 
-static int round_at(const struct scale *s, int P, struct digits *d)
+static inline int round_at(const struct scale *s, int P, struct digits *d)
 {
     (void)s;
     (void)P;

@@ -488,6 +488,25 @@ static void names_true(const struct jp_modes *ms, double v, const char *what)
         for (int j = 0; j < i; j++)
             CHECK(strcmp(md->name, ms->mode[j].name), "%s %g: two modes named '%s'", what, v,
                   md->name);
+        /* a name in a buffer too small for it is cut as snprintf cuts: the
+         * part that fits, terminated; a generic name "kind (states)" drops
+         * whole states instead, so it is never longer than the buffer */
+        char full[128], cut[128];
+        jp_mode_name(ms, md, full, sizeof full);
+        const size_t len = strlen(full);
+        for (size_t n = 0; n <= len + 2; n++) {
+            memset(cut, '#', sizeof cut);
+            jp_mode_name(ms, md, cut, n);
+            if (n == 0) {
+                CHECK(cut[0] == '#', "%s %g: '%s' written into 0 bytes", what, v, full);
+                continue;
+            }
+            const size_t lc = strnlen(cut, n);
+            CHECK(lc < n, "%s %g: '%s' in %zu bytes is not terminated", what, v, full, n);
+            if (!strchr(full, '('))
+                CHECK(lc == (len < n - 1 ? len : n - 1) && !memcmp(cut, full, lc),
+                      "%s %g: '%s' in %zu bytes is '%.*s'", what, v, full, n, (int)lc, cut);
+        }
     }
 }
 

@@ -138,6 +138,25 @@ static const char *base_name(const struct jp_modes *ms, const struct jp_mode *m)
     }
 }
 
+/* a, b, c and d one after the other into out (n bytes), cut to fit and
+ * terminated as snprintf's "%s%s%s%s" would cut them.  The names are made
+ * for every mode at every point: by snprintf they cost 17,800 instructions
+ * a point (callgrind, bench_lin), half of the modes' work beside dgeev. */
+static void join4(char *out, size_t n, const char *a, const char *b, const char *c,
+                  const char *d)
+{
+    if (n == 0)
+        return;
+    const char *part[4] = {a, b, c, d};
+    size_t used = 0;
+    for (int k = 0; k < 4 && used < n - 1; k++) {
+        const size_t len = strlen(part[k]), room = n - 1 - used, take = len < room ? len : room;
+        memcpy(out + used, part[k], take);
+        used += take;
+    }
+    out[used] = '\0';
+}
+
 /* The dominant states' names, largest first, as many as fit in n bytes
  * whole (a name is never cut: "Pe_m_rl" is not written as "Pe"), then
  * "..." if some did not fit and that does. */
@@ -155,7 +174,7 @@ static void dominant_list(const struct jp_modes *ms, const struct jp_mode *m, ch
                 memcpy(out + used, " ...", 5);
             return;
         }
-        snprintf(out + used, n - used, "%s%s", k ? " " : "", s);
+        join4(out + used, n - used, k ? " " : "", s, "", "");
         used += need;
     }
 }
@@ -165,18 +184,18 @@ void jp_mode_name(const struct jp_modes *ms, const struct jp_mode *m, char *out,
     const char *kind = jp_mode_kind(m->re, m->im);
     const char *base = base_name(ms, m);
     if (base && m->im == 0.0 && m->re == 0.0) {
-        snprintf(out, n, "neutral %s mode", base);
+        join4(out, n, "neutral ", base, " mode", "");
         return;
     }
     if (base) {
-        snprintf(out, n, "%s %s", base, kind);
+        join4(out, n, base, " ", kind, "");
         return;
     }
     /* an honest generic name: its kind and as many whole state names as fit */
     char dom[64];
     const size_t lk = strlen(kind), room = n > lk + 3 ? n - lk - 3 : 0;
     dominant_list(ms, m, dom, room < sizeof dom ? room : sizeof dom);
-    snprintf(out, n, "%s (%s)", kind, dom);
+    join4(out, n, kind, " (", dom, ")");
 }
 
 /* Names unique at a point: a name that two modes share gets the dominant
@@ -198,9 +217,9 @@ static void unique_names(struct jp_modes *ms)
         const size_t lr = strlen(ms->mode[a].rule), room = sizeof t > lr + 7 ? sizeof t - lr - 7 : 0;
         dominant_list(ms, &ms->mode[a], dom, room < sizeof dom ? room : sizeof dom);
         if (room > 1 && dom[0])
-            snprintf(t, sizeof t, "%s (%s)", ms->mode[a].rule, dom);
+            join4(t, sizeof t, ms->mode[a].rule, " (", dom, ")");
         else
-            snprintf(t, sizeof t, "%s", ms->mode[a].rule);
+            join4(t, sizeof t, ms->mode[a].rule, "", "", "");
         memcpy(ms->mode[a].rule, t, sizeof t);
     }
     for (int a = 0; a < n; a++) {
@@ -230,8 +249,8 @@ int jp_modes_compute_ex(int n, const double *A, const int *state, const char *co
         return -1;
     out->n_engines = n_engines;
     for (int k = 0; k < n; k++)
-        snprintf(out->label[k], sizeof out->label[k], "%s",
-                 labels ? labels[k] : jp_state_name(state[k]));
+        join4(out->label[k], sizeof out->label[k], labels ? labels[k] : jp_state_name(state[k]),
+              "", "", "");
     double wr[JP_MODES_MAXN], wi[JP_MODES_MAXN], VR[JP_MODES_MAXN * JP_MODES_MAXN],
         VL[JP_MODES_MAXN * JP_MODES_MAXN];
     const int info = jp_eig(n, A, wr, wi, VR, VL);
@@ -239,14 +258,33 @@ int jp_modes_compute_ex(int n, const double *A, const int *state, const char *co
         return info;
     out->n = n;
     memcpy(out->state, state, sizeof(int) * (size_t)n);
-    int nm = 0;
+    /* one mode per real root or pair (the conjugate column skipped);
+     * below the finite-difference noise of A a root is neutral */
+    int nm = 0, col[JP_MODES_MAXN];
+    double kre[JP_MODES_MAXN], kim[JP_MODES_MAXN];
     for (int j = 0; j < n; j++) {
         if (wi[j] < 0.0)
-            continue; /* the conjugate of the previous column */
-        struct jp_mode *m = &out->mode[nm++];
-        /* below the finite-difference noise of A a root is neutral */
-        m->re = fabs(wr[j]) < JP_MODES_ZERO ? 0.0 : wr[j];
-        m->im = fabs(wi[j]) < JP_MODES_ZERO ? 0.0 : wi[j];
+            continue;
+        col[nm] = j;
+        kre[nm] = fabs(wr[j]) < JP_MODES_ZERO ? 0.0 : wr[j];
+        kim[nm] = fabs(wi[j]) < JP_MODES_ZERO ? 0.0 : wi[j];
+        nm++;
+    }
+    /* least stable first; ties (pairs) by frequency: the order is decided
+     * on the eigenvalues alone, and each mode is then made in its place */
+    for (int a = 0; a < nm; a++)
+        for (int b = a + 1; b < nm; b++)
+            if (kre[b] > kre[a] || (kre[b] == kre[a] && kim[b] > kim[a])) {
+                const int tc = col[a];
+                const double tr = kre[a], ti = kim[a];
+                col[a] = col[b], kre[a] = kre[b], kim[a] = kim[b];
+                col[b] = tc, kre[b] = tr, kim[b] = ti;
+            }
+    for (int k = 0; k < nm; k++) {
+        const int j = col[k];
+        struct jp_mode *m = &out->mode[k];
+        m->re = kre[k];
+        m->im = kim[k];
         jp_damp(m->re, m->im, &m->d);
         double complex r[JP_MODES_MAXN], l[JP_MODES_MAXN];
         vec(n, VR, wi, j, r);
@@ -290,15 +328,6 @@ int jp_modes_compute_ex(int n, const double *A, const int *state, const char *co
         m->id = -1;
     }
     out->n_modes = nm;
-    /* least stable first; ties (pairs) by frequency */
-    for (int a = 0; a < nm; a++)
-        for (int b = a + 1; b < nm; b++)
-            if (out->mode[b].re > out->mode[a].re
-                || (out->mode[b].re == out->mode[a].re && out->mode[b].im > out->mode[a].im)) {
-                const struct jp_mode t = out->mode[a];
-                out->mode[a] = out->mode[b];
-                out->mode[b] = t;
-            }
     for (int k = 0; k < nm; k++) {
         jp_mode_name(out, &out->mode[k], out->mode[k].rule, sizeof out->mode[k].rule);
         out->mode[k].name[0] = '\0';

@@ -7,6 +7,7 @@
 #include <lapacke.h>
 
 #include "jetpack/modes.h"
+#include "join.h"
 
 int jp_eig(int n, const double *A, double *wr, double *wi, double *VR, double *VL)
 {
@@ -138,25 +139,6 @@ static const char *base_name(const struct jp_modes *ms, const struct jp_mode *m)
     }
 }
 
-/* a, b, c and d one after the other into out (n bytes), cut to fit and
- * terminated as snprintf's "%s%s%s%s" would cut them.  The names are made
- * for every mode at every point: by snprintf they cost 17,800 instructions
- * a point (callgrind, bench_lin), half of the modes' work beside dgeev. */
-static void join4(char *out, size_t n, const char *a, const char *b, const char *c,
-                  const char *d)
-{
-    if (n == 0)
-        return;
-    const char *part[4] = {a, b, c, d};
-    size_t used = 0;
-    for (int k = 0; k < 4 && used < n - 1; k++) {
-        const size_t len = strlen(part[k]), room = n - 1 - used, take = len < room ? len : room;
-        memcpy(out + used, part[k], take);
-        used += take;
-    }
-    out[used] = '\0';
-}
-
 /* The dominant states' names, largest first, as many as fit in n bytes
  * whole (a name is never cut: "Pe_m_rl" is not written as "Pe"), then
  * "..." if some did not fit and that does. */
@@ -174,7 +156,7 @@ static void dominant_list(const struct jp_modes *ms, const struct jp_mode *m, ch
                 memcpy(out + used, " ...", 5);
             return;
         }
-        join4(out + used, n - used, k ? " " : "", s, "", "");
+        jp_join4(out + used, n - used, k ? " " : "", s, "", "");
         used += need;
     }
 }
@@ -184,18 +166,18 @@ void jp_mode_name(const struct jp_modes *ms, const struct jp_mode *m, char *out,
     const char *kind = jp_mode_kind(m->re, m->im);
     const char *base = base_name(ms, m);
     if (base && m->im == 0.0 && m->re == 0.0) {
-        join4(out, n, "neutral ", base, " mode", "");
+        jp_join4(out, n, "neutral ", base, " mode", "");
         return;
     }
     if (base) {
-        join4(out, n, base, " ", kind, "");
+        jp_join4(out, n, base, " ", kind, "");
         return;
     }
     /* an honest generic name: its kind and as many whole state names as fit */
     char dom[64];
     const size_t lk = strlen(kind), room = n > lk + 3 ? n - lk - 3 : 0;
     dominant_list(ms, m, dom, room < sizeof dom ? room : sizeof dom);
-    join4(out, n, kind, " (", dom, ")");
+    jp_join4(out, n, kind, " (", dom, ")");
 }
 
 /* Names unique at a point: a name that two modes share gets the dominant
@@ -217,9 +199,9 @@ static void unique_names(struct jp_modes *ms)
         const size_t lr = strlen(ms->mode[a].rule), room = sizeof t > lr + 7 ? sizeof t - lr - 7 : 0;
         dominant_list(ms, &ms->mode[a], dom, room < sizeof dom ? room : sizeof dom);
         if (room > 1 && dom[0])
-            join4(t, sizeof t, ms->mode[a].rule, " (", dom, ")");
+            jp_join4(t, sizeof t, ms->mode[a].rule, " (", dom, ")");
         else
-            join4(t, sizeof t, ms->mode[a].rule, "", "", "");
+            jp_join4(t, sizeof t, ms->mode[a].rule, "", "", "");
         memcpy(ms->mode[a].rule, t, sizeof t);
     }
     for (int a = 0; a < n; a++) {
@@ -249,7 +231,7 @@ int jp_modes_compute_ex(int n, const double *A, const int *state, const char *co
         return -1;
     out->n_engines = n_engines;
     for (int k = 0; k < n; k++)
-        join4(out->label[k], sizeof out->label[k], labels ? labels[k] : jp_state_name(state[k]),
+        jp_join4(out->label[k], sizeof out->label[k], labels ? labels[k] : jp_state_name(state[k]),
               "", "", "");
     double wr[JP_MODES_MAXN], wi[JP_MODES_MAXN], VR[JP_MODES_MAXN * JP_MODES_MAXN],
         VL[JP_MODES_MAXN * JP_MODES_MAXN];

@@ -26,6 +26,7 @@
 #include "jetpack/linear.h"
 #include "jetpack/sim.h"
 #include "jetpack/trim.h"
+#include "join.h"
 
 int jp_sim_nstates(const struct jp_model *m)
 {
@@ -37,7 +38,7 @@ const char *jp_sim_state_label(const struct jp_model *m, int i, char *buf, size_
 {
     const int nx = jp_model_nx(m);
     if (i < nx) {
-        snprintf(buf, n, "%s", jp_model_state_name(m, i));
+        jp_join4(buf, n, jp_model_state_name(m, i), "", "", "");
         if (unit)
             *unit = jp_model_state_unit(m, i);
         return buf;
@@ -45,7 +46,7 @@ const char *jp_sim_state_label(const struct jp_model *m, int i, char *buf, size_
     int ctl[4];
     jp_model_axis_controls(m, ctl, NULL, 0);
     const int c = i - nx < 3 ? ctl[i - nx] : -1;
-    snprintf(buf, n, "%s_act", c >= 0 ? jp_model_control_name(m, c) : "?");
+    jp_join4(buf, n, c >= 0 ? jp_model_control_name(m, c) : "?", "_act", "", "");
     if (unit)
         *unit = c >= 0 ? jp_model_control_unit(m, c) : "?";
     return buf;

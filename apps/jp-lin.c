@@ -488,10 +488,16 @@ int main(int argc, char **argv)
                     continue;
                 char coupling[160] = "";
                 double shift, sr, si;
-                if (!a.closed && jp_coupling_shift(&P[k].lin, &shift, &sr, &si) == 0)
-                    snprintf(coupling, sizeof coupling,
-                             " (longitudinal-lateral coupling moves a root by up to %.3g 1/s: "
-                             "%.4g%+.4gi)", shift, sr, si);
+                if (!a.closed && jp_coupling_shift(&P[k].lin, &shift, &sr, &si) == 0) {
+                    if (shift > 0.0)
+                        snprintf(coupling, sizeof coupling,
+                                 " (longitudinal-lateral coupling moves a root by up to %.3g "
+                                 "1/s: %.4g%+.4gi)", shift, sr, si);
+                    else
+                        snprintf(coupling, sizeof coupling,
+                                 " (longitudinal-lateral coupling moves no root beyond the "
+                                 "roots' error bounds)");
+                }
                 fprintf(fp, "== %s%s%s: airspeed %.4g m/s, pitch-down %.4g deg, throttle %.4f%s\n",
                         jp_model_params(m)->name, a.closed ? ", closed loop, controller " : "",
                         a.closed ? jp_ctl_mode_name(a.closed) : "", linfiles_airspeed(m, &P[k].trim),

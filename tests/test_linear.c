@@ -336,6 +336,63 @@ static void eigen(void)
     CHECK(has_eig(wr, wi, 4, 1, 0, 1e-10) && has_eig(wr, wi, 4, -2, 0, 1e-10)
               && has_eig(wr, wi, 4, -0.1, 0.7, 1e-10) && has_eig(wr, wi, 4, -0.1, -0.7, 1e-10),
           "similar matrix keeps the spectrum");
+
+    /* jp_eig_bounds against perturbed matrices: entries uncertain by E =
+     * 1e-9 |M| + 1e-10.  For a real root the worst perturbation is
+     * E_ik sign(u_i v_k) (u, v its left and right vectors), which moves
+     * it by |u|^T E |v| / |u^T v| to first order: the bound, less the
+     * rounding part, is reached to 1e-6 of itself; random perturbations
+     * within E never move a root beyond its bound. */
+    double E[16], bw[4], br[4], bi[4], b0[4];
+    for (int k = 0; k < 16; k++)
+        E[k] = 1e-9 * fabs(M[k]) + 1e-10;
+    CHECK(jp_eig_bounds(4, M, E, br, bi, bw) == 0 && jp_eig_bounds(4, M, NULL, br, bi, b0) == 0,
+          "dgeevx");
+    for (int j = 0; j < 4; j++) {
+        CHECK(fabs(br[j] - wr[j]) <= 1e-14 && fabs(bi[j] - wi[j]) <= 1e-14,
+              "jp_eig_bounds root %d: %.17g%+.17gi, jp_eig's %.17g%+.17gi", j, br[j], bi[j],
+              wr[j], wi[j]);
+        CHECK(b0[j] > 0.0 && b0[j] < 1e-14, "root %d: rounding bound %.3g", j, b0[j]);
+    }
+    for (int j = 0; j < 4; j++) {
+        if (wi[j] != 0.0)
+            continue;
+        double uv = 0.0, P[16];
+        for (int k = 0; k < 4; k++)
+            uv += VL[k * 4 + j] * VR[k * 4 + j];
+        for (int i = 0; i < 4; i++)
+            for (int k = 0; k < 4; k++) {
+                const double sgn = (VL[i * 4 + j] * VR[k * 4 + j] >= 0.0) == (uv >= 0.0) ? 1.0 : -1.0;
+                P[i * 4 + k] = M[i * 4 + k] + sgn * E[i * 4 + k];
+            }
+        double pr[4], pi[4];
+        jp_eig(4, P, pr, pi, NULL, NULL);
+        double moved = INFINITY;
+        for (int k = 0; k < 4; k++)
+            moved = fmin(moved, hypot(pr[k] - wr[j], pi[k] - wi[j]));
+        const double be = bw[j] - b0[j];
+        /* moved is the difference of two computed roots, M's and P's,
+         * each rounded by about b0 */
+        CHECK(moved <= bw[j] + b0[j] && fabs(moved - be) <= 1e-6 * be + 2.0 * b0[j],
+              "root %g: the worst perturbation moves it by %.9g, bound %.9g (E part %.9g)", wr[j],
+              moved, bw[j], be);
+    }
+    unsigned long long seed = 7;
+    double worst = 0.0;
+    for (int t = 0; t < 200; t++) {
+        double P[16], pr[4], pi[4];
+        for (int k = 0; k < 16; k++)
+            P[k] = M[k] + check_rand(&seed, -1.0, 1.0) * E[k];
+        jp_eig(4, P, pr, pi, NULL, NULL);
+        for (int j = 0; j < 4; j++) {
+            double moved = INFINITY;
+            for (int k = 0; k < 4; k++)
+                moved = fmin(moved, hypot(pr[k] - wr[j], pi[k] - wi[j]));
+            worst = fmax(worst, moved / (bw[j] + b0[j]));
+        }
+    }
+    CHECK(worst <= 1.0 && worst > 0.05, "random perturbations within E: worst move %.3g of the bound",
+          worst);
 }
 
 static void damp_columns(void)
@@ -428,6 +485,37 @@ static void heave_and_coupling(void)
               "V %g: a decoupled reduced model has the coupled roots", V);
         CHECK(jp_coupling_shift(&L1, &shift, &sr, &si) == 0 && shift > 1.0,
               "V %g: the gyro moves the roots by %.3g 1/s", V, shift);
+        /* a thousandth of the gyro still couples measurably: less, but
+         * beyond the roots' error bounds */
+        struct jp_params q3 = *p;
+        q3.gyro_inertia = 1e-3 * p->gyro_inertia;
+        struct jp_model *m3 = jp_model_new(&q3, NULL, 0);
+        struct jp_linear L3;
+        trim_lin(m3, V, &L3);
+        double s3;
+        CHECK(jp_coupling_shift(&L3, &s3, &sr, &si) == 0 && s3 > 0.0 && s3 < shift && !isnan(sr),
+              "V %g: a thousandth of the gyro moves the roots by %.3g 1/s (all of it %.3g)", V,
+              s3, shift);
+        jp_model_free(m3);
+    }
+    /* the quad at hover: its counter-rotating rotors cancel, A is block
+     * triangular to 1e-27 (theta_dot's r entry, -sin(phi) at a trimmed
+     * phi of 1e-27), and its roots with and without the coupling blocks
+     * differ only by rounding (4e-15 1/s): no shift, and no root named */
+    {
+        struct jp_model *mq = check_model("quad");
+        struct jp_opspec s;
+        jp_opspec_init(&s, mq, JP_TRIM_GENERAL);
+        s.speed = 0.0;
+        struct jp_trim_result r;
+        jp_trim(mq, &s, NULL, &r);
+        struct jp_linear Lq;
+        jp_linearise(mq, r.x, r.u, JP_STENCIL_4, NULL, 0, &Lq);
+        double shift = -1.0, sr = 0.0, si = 0.0;
+        CHECK(jp_coupling_shift(&Lq, &shift, &sr, &si) == 0 && shift == 0.0 && isnan(sr)
+                  && isnan(si),
+              "quad hover: shift %.3g (%g%+gi), expected none", shift, sr, si);
+        jp_model_free(mq);
     }
     /* at 12 m/s the longitudinal model alone diverges at about +1.7 1/s, a
      * real root that the coupled model has not (its unstable roots there are

@@ -173,9 +173,14 @@ JP_API void jp_coupling(const struct jp_linear *lin, double *lat_to_long, double
  * (v p r phi) subsets of the 9-state model, as what it does to the roots:
  * the eigenvalues of the 9-state A against those of A with the two
  * coupling blocks set to zero, matched one to one (nearest first).
- * *shift is the largest |lambda - lambda_decoupled| (1/s), and the
- * coupled root that moved most goes to *re_coupled, *im_coupled (either
- * may be NULL).  Returns 0 or LAPACK's info. */
+ * *shift is the largest |lambda - lambda_decoupled| (1/s) among the
+ * pairs that lie further apart than their error bounds (jp_eig_bounds:
+ * each root's rounding, and for the coupled root the move that the
+ * coupling entries' errA allow), 0 if no pair does: a shift at the
+ * eigenvalues' rounding level (a quad's 4e-15 1/s) is no coupling that A
+ * resolves.  The coupled root that moved most goes to *re_coupled,
+ * *im_coupled (either may be NULL; NaN when the shift is 0).  Returns 0
+ * or LAPACK's info. */
 JP_API int jp_coupling_shift(const struct jp_linear *lin, double *shift, double *re_coupled,
                              double *im_coupled);
 

@@ -27,6 +27,17 @@ extern "C" {
  * 0, or LAPACK's info. */
 JP_API int jp_eig(int n, const double *A, double *wr, double *wi, double *VR, double *VL);
 
+/* Eigenvalues of the n x n row-major A with an error bound for each
+ * (bound[j], 1/s): LAPACK's bound on the rounding of the computed
+ * eigenvalue (n EPS ||A|| / s(lambda), A balanced, s the reciprocal
+ * condition number from dgeevx: LAPACK Users' Guide 4.8.1.1, with n for
+ * its p(n)) and, if E is not NULL, the first-order
+ * move that A's entries allow if each is uncertain by E (row-major, >= 0):
+ * |y|^T E |x| / |y^H x| for the unit right and left vectors x, y.  Returns
+ * 0, or LAPACK's info. */
+JP_API int jp_eig_bounds(int n, const double *A, const double *E, double *wr, double *wi,
+                         double *bound);
+
 /* The damp-style numbers of one eigenvalue, as MATLAB's damp: damping
  * -cos(angle(lambda)) (1 for a stable real root, -1 for an unstable one
  * or for 0), natural frequency |lambda|, damped frequency |im|, period

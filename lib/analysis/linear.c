@@ -562,41 +562,69 @@ static void match_roots(int n, const double *ar, const double *ai, int nb, const
     }
 }
 
+/* the lateral states of the 9-state model (the rest are longitudinal) */
+static int is_lateral(int state)
+{
+    return state == JP_V || state == JP_P || state == JP_R || state == JP_PHI;
+}
+
 int jp_coupling_shift(const struct jp_linear *lin, double *shift, double *re_coupled,
                       double *im_coupled)
 {
     int xi[JP_LIN_MAXN], ui[JP_MAX_NU], nu;
     const int n = jp_reduced_indices(lin, JP_RED_RIGID9, xi, ui, &nu);
-    double A[JP_LIN_MAXN * JP_LIN_MAXN], Ad[JP_LIN_MAXN * JP_LIN_MAXN];
+    double A[JP_LIN_MAXN * JP_LIN_MAXN], Ec[JP_LIN_MAXN * JP_LIN_MAXN];
     jp_reduce(lin, JP_RED_RIGID9, A, NULL, &nu);
     for (int i = 0; i < n; i++)
         for (int j = 0; j < n; j++) {
-            const int li = xi[i] == JP_V || xi[i] == JP_P || xi[i] == JP_R || xi[i] == JP_PHI;
-            const int lj = xi[j] == JP_V || xi[j] == JP_P || xi[j] == JP_R || xi[j] == JP_PHI;
-            Ad[i * n + j] = li == lj ? A[i * n + j] : 0.0;
+            /* the coupling entries' own error bounds (the rest of A's
+             * errors move both root sets alike) */
+            Ec[i * n + j] = is_lateral(xi[i]) == is_lateral(xi[j]) ? 0.0 : lin->errA[xi[i]][xi[j]];
         }
-    double wr[JP_LIN_MAXN], wi[JP_LIN_MAXN], dr[JP_LIN_MAXN], di[JP_LIN_MAXN];
-    int info = jp_eig(n, A, wr, wi, NULL, NULL);
-    if (!info)
-        info = jp_eig(n, Ad, dr, di, NULL, NULL);
+    double wr[JP_LIN_MAXN], wi[JP_LIN_MAXN], dr[JP_LIN_MAXN], di[JP_LIN_MAXN],
+        bw[JP_LIN_MAXN], bd[JP_LIN_MAXN];
+    int info = jp_eig_bounds(n, A, Ec, wr, wi, bw);
     if (info)
         return info;
+    /* the decoupled roots are those of its two diagonal blocks, each
+     * solved on its own (a quarter of the work of the whole) */
+    int nd = 0;
+    for (int lat = 0; lat < 2; lat++) {
+        int idx[JP_LIN_MAXN], nb = 0;
+        for (int i = 0; i < n; i++)
+            if (is_lateral(xi[i]) == lat)
+                idx[nb++] = i;
+        if (nb == 0)
+            continue;
+        double Ab[JP_LIN_MAXN * JP_LIN_MAXN];
+        for (int i = 0; i < nb; i++)
+            for (int j = 0; j < nb; j++)
+                Ab[i * nb + j] = A[idx[i] * n + idx[j]];
+        if ((info = jp_eig_bounds(nb, Ab, NULL, dr + nd, di + nd, bd + nd)) != 0)
+            return info;
+        nd += nb;
+    }
     int match[JP_LIN_MAXN];
-    match_roots(n, wr, wi, n, dr, di, match);
+    match_roots(n, wr, wi, nd, dr, di, match);
+    /* a root has moved where its distance from its match is beyond the
+     * two roots' error bounds: their rounding, and what the coupling
+     * entries' finite-difference errors allow */
     double worst = 0.0;
-    int wk = 0;
+    int wk = -1;
     for (int i = 0; i < n; i++) {
-        const double dd = match[i] >= 0 ? hypot(wr[i] - dr[match[i]], wi[i] - di[match[i]]) : 0.0;
-        if (dd > worst) {
+        if (match[i] < 0)
+            continue;
+        const double dd = hypot(wr[i] - dr[match[i]], wi[i] - di[match[i]]);
+        if (dd > bw[i] + bd[match[i]] && dd > worst) {
             worst = dd;
             wk = i;
         }
     }
     *shift = worst;
     if (re_coupled)
-        *re_coupled = wr[wk];
+        *re_coupled = wk >= 0 ? wr[wk] : NAN;
     if (im_coupled)
-        *im_coupled = fabs(wi[wk]);
+        *im_coupled = wk >= 0 ? fabs(wi[wk]) : NAN;
     return 0;
 }
 

@@ -1,5 +1,6 @@
 /* Modal analysis; see modes.h. */
 #include <complex.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -37,6 +38,56 @@ int jp_eig(int n, const double *A, double *wr, double *wi, double *VR, double *V
             if (VL)
                 VL[k * n + j] = sgn * vr[j * n + k];
         }
+    }
+    return 0;
+}
+
+int jp_eig_bounds(int n, const double *A, const double *E, double *wr, double *wi,
+                  double *bound)
+{
+    if (n < 1 || n > JP_MODES_MAXN)
+        return -1;
+    /* As jp_eig, A^T read column-major: its right vectors (vr) are the
+     * conjugates of A's left ones, its left vectors (vl) of A's right ones,
+     * and its eigenvalues and their condition numbers are A's. */
+    enum { LWORK = JP_MODES_MAXN * (JP_MODES_MAXN + 64) };
+    double a[JP_MODES_MAXN * JP_MODES_MAXN], vr[JP_MODES_MAXN * JP_MODES_MAXN],
+        vl[JP_MODES_MAXN * JP_MODES_MAXN], work[LWORK], scale[JP_MODES_MAXN],
+        rconde[JP_MODES_MAXN], rcondv[JP_MODES_MAXN], abnrm;
+    lapack_int ilo, ihi, iwork[2 * JP_MODES_MAXN];
+    memcpy(a, A, sizeof(double) * (size_t)(n * n));
+    const lapack_int info = LAPACKE_dgeevx_work(LAPACK_COL_MAJOR, 'B', 'V', 'V', 'E', n, a, n,
+                                                wr, wi, vl, n, vr, n, &ilo, &ihi, scale, &abnrm,
+                                                rconde, rcondv, work, LWORK, iwork);
+    if (info != 0)
+        return (int)info;
+    for (int j = 0; j < n; j++) {
+        /* LAPACK's error bound of a computed eigenvalue (Users' Guide
+         * 4.8.1.1): p(n) EPS ||A|| / s, A balanced, s = |y^H x| (unit x, y)
+         * the reciprocal condition number, and p(n) "a modestly growing
+         * function of n" that its approximate bound leaves out: n here
+         * (without it, the roots of the quad's, the tandem's, the single
+         * duct's and the gyro-free jetpack's 9-state A, solved whole and
+         * in its decoupled blocks, differ by up to 1.9 of those bounds) */
+        double b = n * DBL_EPSILON * abnrm / rconde[j];
+        if (E) {
+            /* the first-order move that entries uncertain by E allow:
+             * |y|^T E |x| / |y^H x| (x, y A's unit right and left vectors;
+             * a pair's columns j and j+1 hold the real and imaginary parts) */
+            const int c = wi[j] > 0.0 ? j : (wi[j] < 0.0 ? j - 1 : j);
+            double ax[JP_MODES_MAXN], ay[JP_MODES_MAXN], m = 0.0;
+            for (int k = 0; k < n; k++) {
+                const double xr = vl[c * n + k], xi = wi[j] != 0.0 ? vl[(c + 1) * n + k] : 0.0;
+                const double yr = vr[c * n + k], yi = wi[j] != 0.0 ? vr[(c + 1) * n + k] : 0.0;
+                ax[k] = hypot(xr, xi);
+                ay[k] = hypot(yr, yi);
+            }
+            for (int i = 0; i < n; i++)
+                for (int k = 0; k < n; k++)
+                    m += ay[i] * E[i * n + k] * ax[k];
+            b += m / rconde[j];
+        }
+        bound[j] = b;
     }
     return 0;
 }

@@ -1,6 +1,11 @@
-/* Benchmark: linearisation + eigenvalues + modes per operating point, and
- * the whole envelope of 15 speeds (0..28 m/s) with trims and mode tracking.
- * Run: meson test -C build --benchmark -v */
+/* Benchmark: linearisation + eigenvalues + modes per operating point
+ * (level flight at 14 m/s), and the whole envelope of 15 speeds (0..28
+ * m/s) with trims and mode tracking.
+ * Run: meson test -C build --benchmark -v
+ * bench_lin N: only N linearisations + modes of the point, untimed, for
+ *   valgrind --tool=callgrind --toggle-collect=jp_linearise
+ *   --toggle-collect=jp_reduce --toggle-collect=jp_modes_compute
+ *   (the instructions per point are the total over N) */
 #include <math.h>
 #include <stdio.h>
 #include <time.h>
@@ -9,7 +14,7 @@
 
 #include "benchlib.h"
 
-int main(void)
+int main(int argc, char **argv)
 {
     struct jp_model *m = bench_model("p11");
     struct jp_opspec s;
@@ -26,6 +31,18 @@ int main(void)
     for (int k = 0; k < n; k++)
         size[k] = xs[xi[k]];
     static struct jp_modes ms;
+    if (argc > 1) {
+        const int N = atoi(argv[1]);
+        for (int k = 0; k < N; k++) {
+            double A[JP_NX * JP_NX];
+            jp_linearise(m, r.x, r.u, JP_STENCIL_4, NULL, 0, &L);
+            jp_reduce(&L, JP_RED_RIGID9, A, NULL, &nu);
+            jp_modes_compute(n, A, xi, size, &ms);
+        }
+        printf("%d linearisations + modes at 14 m/s: %d modes\n", N, ms.n_modes);
+        jp_model_free(m);
+        return 0;
+    }
     double best = 1e30;
     int fe = 0;
     for (int rep = 0; rep < 20; rep++) {

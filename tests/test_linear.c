@@ -703,6 +703,35 @@ static void envelope_points(void)
                   "V %g: the same results in either array", v[k]);
         jp_envelope_points_free(P);
     }
+    /* every byte of a point's parts is written by the run, whatever the
+     * array held: points that trim, one that does not (60 m/s needs more
+     * power than the engine has) and one beyond it, into zeroed points and
+     * into points full of 0xa5, give the same trims, linearisations, modes
+     * and reasons; a failed point's linearisation and modes are zero */
+    const double w[4] = {10.0, 60.0, 12.0, 0.0};
+    struct jp_envelope_point *Z = jp_envelope_points_new(4), *G = jp_envelope_points_new(4);
+    CHECK(Z && G, "4 points");
+    if (Z && G) {
+        memset(G, 0xa5, 4 * sizeof *G);
+        const int nz = jp_envelope(m, &s, w, 4, 0.5, JP_RED_RIGID9, Z);
+        const int ng = jp_envelope(m, &s, w, 4, 0.5, JP_RED_RIGID9, G);
+        CHECK(nz == 3 && ng == 3 && !Z[1].ok, "3 of 4 points: %d, %d", nz, ng);
+        static const struct jp_linear zl;
+        static const struct jp_modes zm;
+        for (int k = 0; k < 4; k++) {
+            CHECK(Z[k].value == G[k].value && Z[k].ok == G[k].ok
+                      && !memcmp(&Z[k].trim, &G[k].trim, sizeof Z[k].trim)
+                      && !memcmp(&Z[k].lin, &G[k].lin, sizeof Z[k].lin)
+                      && !memcmp(&Z[k].modes, &G[k].modes, sizeof Z[k].modes)
+                      && !memcmp(Z[k].reason, G[k].reason, sizeof Z[k].reason),
+                  "V %g: a point written over 0xa5 differs from one written over zeros", w[k]);
+            if (!Z[k].ok)
+                CHECK(!memcmp(&G[k].lin, &zl, sizeof zl) && !memcmp(&G[k].modes, &zm, sizeof zm),
+                      "V %g: a failed point's linearisation and modes are not zero", w[k]);
+        }
+    }
+    jp_envelope_points_free(Z);
+    jp_envelope_points_free(G);
     jp_model_free(m);
 }
 

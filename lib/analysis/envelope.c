@@ -39,6 +39,8 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v,
     jp_trim(m, s, *have ? last : NULL, tr);
     if (tr->status != JP_TRIM_CONVERGED) {
         snprintf(why, nwhy, "%s", tr->reason);
+        memset(lin, 0, sizeof *lin);
+        memset(ms, 0, sizeof *ms);
         return 0;
     }
     *last = *tr;
@@ -57,6 +59,7 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v,
     if (st != JP_OK) {
         snprintf(why, nwhy, "the trim converged, but the linearisation failed: %s",
                  lin->fail_reason[0] ? lin->fail_reason : jp_status_string(st));
+        memset(ms, 0, sizeof *ms);
         return 0;
     }
     double A[JP_LIN_MAXN * JP_LIN_MAXN], xs[JP_MAX_NX], us[JP_MAX_NU], size[JP_LIN_MAXN];
@@ -127,8 +130,12 @@ int jp_envelope_run(const struct jp_model *m, const struct jp_opspec *base, cons
                 prev = ms;
             }
         }
+        /* every part of the point is written: the trim, the linearisation
+         * and the modes by their modules from zero (zeroed by point() where
+         * it stops before them), the rest here; zeroing the whole point
+         * first wrote 55 KB twice */
         struct jp_envelope_point *P = &out[k];
-        memset(P, 0, sizeof *P);
+        memset(P->reason, 0, sizeof P->reason);
         P->value = values[k];
         P->ok = point(m, &s, values[k], o, &last, &have, &P->trim, &P->lin, &P->modes, P->reason,
                       sizeof P->reason);

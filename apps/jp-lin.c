@@ -207,9 +207,9 @@ static const int hq_text[NHQ_COLS] = {0, 0, 1, [23] = 1};
 
 static const char *const mode_cols[] = {
     "airspeed_mps", "pitch_down_deg", "mode", "kind", "track", "re_1ps", "im_radps", "damping",
-    "wn_radps", "wd_radps", "period_s", "tau_s", "t_half_s", "t_double_s", "dominant"};
-static const int mode_text[] = {0, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
-#define NMODE_COLS 15
+    "wn_radps", "wd_radps", "period_s", "tau_s", "t_half_s", "t_double_s", "err_1ps", "dominant"};
+static const int mode_text[] = {0, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
+#define NMODE_COLS 16
 
 
 /* The airspeed and pitch-down of a point: the one given (given, in the
@@ -245,10 +245,10 @@ static void mode_rows(struct table *t, const struct app *a, const struct jp_mode
         }
         const double v[NMODE_COLS] = {V, pd, 0, 0, md->id, md->re, md->im, md->d.damping,
                                       md->d.wn, md->d.wd, md->d.period, md->d.tau,
-                                      md->d.t_half, md->d.t_double, 0};
+                                      md->d.t_half, md->d.t_double, md->err, 0};
         const char *tx[NMODE_COLS] = {NULL, NULL, md->name, jp_mode_kind(md->re, md->im),
                                       NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL,
-                                      NULL, NULL, dom};
+                                      NULL, NULL, NULL, dom};
         table_row(t, v, tx);
     }
 }

@@ -384,6 +384,8 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
         lb_g(w, md->re, 17);
         lb_str(w, ", \"im\": ");
         lb_g(w, md->im, 17);
+        lb_str(w, ", \"err_1ps\": ");
+        lb_g(w, md->err, 17);
         lb_str(w, ", \"damping\": ");
         lb_g(w, md->d.damping, 17);
         lb_str(w, ", \"wn_radps\": ");

@@ -99,6 +99,10 @@ claim $R "+0.020 at 10 m/s: the ducts are" 0.020 0.0005 "$(deriv "$tmp/l10.csv" 
 claim $R "Lv = -0.421 rad/(m s) at 0 m/s" -0.421 0.0005 "$(deriv "$tmp/d0.csv" Lv 3)"
 claim $R "but +0.140 at 0.02 m/s" 0.140 0.0005 "$(deriv "$tmp/d0.02.csv" Lv 3)"
 claim $R "2 (z_d - h_max) mdot / Ixx = -0.421 rad/(m s)" -0.421 0.0005 "$(deriv "$tmp/d0.csv" Lv 3)"
+# a slow pair within its error bound is neutral (README, mode name)
+"$lin" --aircraft single-duct --climb 0 --speed 1 --print modes --format csv > "$tmp/sd1.csv" 2>/dev/null
+claim $R "a slow pair of roots within their bound of 3.1e-4 1/s" 3.1e-4 0.05e-4 "$(mode "$tmp/sd1.csv" 1 "neutral coupled pitch-roll mode" err_1ps)"
+truth $R "a \`neutral coupled pitch-roll mode\`" "$(awk -F, '$1 == 1 && $3 == "neutral coupled pitch-roll mode" && $6 == 0 && $7 == 0 { f = 1 } END { exit !f }' "$tmp/sd1.csv"; echo $?)"
 "$lin" --speed 0.02 -o "$tmp/lin002" --print modes > /dev/null 2>&1
 j=$(ls "$tmp"/lin002/*.json | grep -v 'modes\|derivatives' | head -n 1)
 claim $R "0.1401 with an error bound of 4e-4" 0.1401 0.00005 "$(deriv "$tmp/d0.02.csv" Lv 3)"

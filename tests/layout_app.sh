@@ -93,6 +93,17 @@ st=0; "$apps/jp-sweep" --aircraft single-duct --param vane.pitch.area=0.004,0.00
     && ok || bad "single duct level sweep: exit $st $(cat "$tmp/sl" "$tmp/err")"
 "$apps/jp-sweep" --aircraft single-duct --param vane.pitch.area=0.004,0.005 --pitch 0:10:5 --climb 0 --format csv > "$tmp/sl" 2> "$tmp/err"
 [ ! -s "$tmp/err" ] && ! grep -q lateral "$tmp/sl" && ok || bad "single duct 6-DOF sweep: $(cat "$tmp/sl" "$tmp/err")"
+# a mode's kind says only what A resolves: no printed part of a root lies
+# within its error bound (err_1ps), and near hover, where the single
+# duct's CP model has a kink in v (A's one-sided entries, errA 3e-6), the
+# slow roots within their bounds (3e-4 1/s) are neutral, not a 5.7e-5 1/s
+# "coupled pitch-roll oscillation" of a 25,000 s period
+"$apps/jp-lin" --aircraft single-duct --climb 0 --speed 0:10:0.5 --print modes --format csv > "$tmp/sdm" 2> /dev/null
+head -n 1 "$tmp/sdm" | grep -q ',re_1ps,im_radps,.*,err_1ps,dominant$' \
+    && awk -F, 'NR > 1 && (($6 != 0 && ($6 < 0 ? -$6 : $6) <= $15) || ($7 != 0 && $7 <= $15)) { bad = 1 }
+                NR > 1 && $6 == 0 && $15 > 1e-7 { z++ } END { exit bad || z < 2 }' "$tmp/sdm" \
+    && grep -q '^1,[^,]*,neutral coupled pitch-roll mode,neutral,' "$tmp/sdm" \
+    && ok || bad "single-duct modes within their bounds: $(cut -d, -f1,3,6,7,15 "$tmp/sdm" | head -20 | tr '\n' '|')"
 # mode names never cut a state's name: the quad's engine-lag modes (a
 # name the two share, told apart by their dominant states) list whole
 # engine powers; every token in a name's parentheses is one of its states

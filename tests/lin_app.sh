@@ -67,7 +67,7 @@ grep -q '^Z_xi,' "$tmp/turn.csv" && ! grep -q '_thr,' "$tmp/turn.csv" && ok || b
 zq=$("$lin" --speed 20 --print derivatives --format csv | awk -F, '$1 == "Zq" { print $3 }')
 awk -v v="$zq" 'BEGIN { exit !(v < 1e-6 && v > -1e-6) }' && ok || bad "Zq at 20 m/s is $zq: the kinematic U0 is not a derivative"
 # csv on stdout: the modes table
-"$lin" --speed 5 --print modes --format csv | head -n 1 | grep -q '^airspeed_mps,pitch_down_deg,mode,kind,track,re_1ps,im_radps,damping,wn_radps,wd_radps,period_s,tau_s,t_half_s,t_double_s,dominant$' \
+"$lin" --speed 5 --print modes --format csv | head -n 1 | grep -q '^airspeed_mps,pitch_down_deg,mode,kind,track,re_1ps,im_radps,damping,wn_radps,wd_radps,period_s,tau_s,t_half_s,t_double_s,err_1ps,dominant$' \
     && ok || bad "modes csv header"
 # the local-velocity option adds roll damping: Lp < 0
 lp=$("$lin" --speed 10 --duct-local-velocity --print derivatives --format csv | awk -F, '$1 == "Lp" { print $3 }')

@@ -395,6 +395,44 @@ static void eigen(void)
           worst);
 }
 
+/* jp_modes_compute_bounded: a part of a root within its error bound is 0,
+ * so the kind says only what A resolves.  A slow real root of 2e-5 1/s
+ * whose entry is uncertain by 3e-5 is neutral (a divergence without E);
+ * a pair -1 +- 1e-5 i whose entries are uncertain by 1e-4 (bound 2e-4:
+ * |y|^T E |x| with |x| = |y| = (1, 1)/sqrt(2)) is a subsidence, not an
+ * oscillation; mode.err is jp_eig_bounds' bound of its root. */
+static void bounded_modes(void)
+{
+    const int st[2] = {JP_U, JP_W};
+    const double size[2] = {1.0, 1.0};
+    static struct jp_modes ms;
+    const double R[4] = {-1.0, 0.0, 0.0, 2e-5}, ER[4] = {0.0, 0.0, 0.0, 3e-5};
+    CHECK(jp_modes_compute_bounded(2, R, NULL, st, NULL, 1, size, &ms) == 0 && ms.n_modes == 2
+              && ms.mode[0].re == 2e-5 && !strcmp(jp_mode_kind(ms.mode[0].re, ms.mode[0].im),
+                                                  "divergence"),
+          "2e-5 without E: %g (%s)", ms.mode[0].re, ms.mode[0].name);
+    CHECK(jp_modes_compute_bounded(2, R, ER, st, NULL, 1, size, &ms) == 0 && ms.n_modes == 2
+              && ms.mode[0].re == 0.0 && ms.mode[0].im == 0.0
+              && fabs(ms.mode[0].err - 3e-5) <= 1e-12 && strstr(ms.mode[0].name, "neutral"),
+          "2e-5 within 3e-5: %g, err %g (%s)", ms.mode[0].re, ms.mode[0].err, ms.mode[0].name);
+    CHECK(ms.mode[1].re == -1.0 && !strcmp(jp_mode_kind(ms.mode[1].re, ms.mode[1].im), "subsidence"),
+          "-1 stays: %g", ms.mode[1].re);
+    const double C[4] = {-1.0, 1e-5, -1e-5, -1.0}, EC[4] = {1e-4, 1e-4, 1e-4, 1e-4};
+    CHECK(jp_modes_compute_bounded(2, C, NULL, st, NULL, 1, size, &ms) == 0 && ms.n_modes == 1
+              && fabs(ms.mode[0].im - 1e-5) <= 1e-15
+              && !strcmp(jp_mode_kind(ms.mode[0].re, ms.mode[0].im), "oscillation"),
+          "-1 +- 1e-5 i without E: %g%+gi", ms.mode[0].re, ms.mode[0].im);
+    CHECK(jp_modes_compute_bounded(2, C, EC, st, NULL, 1, size, &ms) == 0 && ms.n_modes == 1
+              && ms.mode[0].im == 0.0 && fabs(ms.mode[0].re + 1.0) <= 1e-15
+              && fabs(ms.mode[0].err - 2e-4) <= 1e-12
+              && !strcmp(jp_mode_kind(ms.mode[0].re, ms.mode[0].im), "subsidence"),
+          "-1 +- 1e-5 i within 2e-4: %g%+gi, err %g (%s)", ms.mode[0].re, ms.mode[0].im,
+          ms.mode[0].err, ms.mode[0].name);
+    double wr[2], wi[2], b[2];
+    jp_eig_bounds(2, C, EC, wr, wi, b);
+    CHECK(ms.mode[0].err == b[0], "mode.err %g is jp_eig_bounds' %g", ms.mode[0].err, b[0]);
+}
+
 static void damp_columns(void)
 {
     struct jp_damp d;
@@ -743,6 +781,7 @@ int main(void)
     position_columns();
     error_estimates();
     eigen();
+    bounded_modes();
     damp_columns();
     heave_and_coupling();
     tracking();

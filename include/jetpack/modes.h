@@ -60,6 +60,10 @@ struct jp_mode {
                                         * neighbouring points of a curve (jp_modes_track) */
     char name[64];                     /* the name at this point, unique at the point */
     char rule[64];                     /* the same (kept for callers of 0.1) */
+    double err;                        /* the root's error bound, 1/s (jp_eig_bounds: its
+                                        * rounding, and with jp_modes_compute_bounded the
+                                        * move that A's entry errors allow); a part of re,
+                                        * im within it is given as 0 */
 };
 
 struct jp_modes {
@@ -87,6 +91,16 @@ JP_API int jp_modes_compute(int n, const double *A, const int *state, const doub
 JP_API int jp_modes_compute_ex(int n, const double *A, const int *state,
                                const char *const *labels, int n_engines, const double *size,
                                struct jp_modes *out);
+
+/* The same for an A whose entries are uncertain by E (row-major, >= 0; a
+ * linearisation's errA, or NULL): each root's error bound (mode.err) adds
+ * the first-order move that E allows, and a real or imaginary part within
+ * it is 0, so a root that A cannot tell from zero is neutral and a pair
+ * that it cannot tell from real roots is not called an oscillation.  The
+ * envelope (envelope.h) passes the linearisation's errA. */
+JP_API int jp_modes_compute_bounded(int n, const double *A, const double *E, const int *state,
+                                    const char *const *labels, int n_engines,
+                                    const double *size, struct jp_modes *out);
 
 /* "oscillation" for a complex pair (im != 0), "subsidence" for a stable
  * real root, "divergence" for an unstable one, "neutral" for 0. */

@@ -62,7 +62,8 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v,
         memset(ms, 0, sizeof *ms);
         return 0;
     }
-    double A[JP_LIN_MAXN * JP_LIN_MAXN], xs[JP_MAX_NX], us[JP_MAX_NU], size[JP_LIN_MAXN];
+    double A[JP_LIN_MAXN * JP_LIN_MAXN], E[JP_LIN_MAXN * JP_LIN_MAXN], xs[JP_MAX_NX],
+        us[JP_MAX_NU], size[JP_LIN_MAXN];
     int xi[JP_LIN_MAXN], ui[JP_MAX_NU], nu;
     const int nxm = jp_model_nx(m);
     int n = jp_reduced_indices(lin, o->which, xi, ui, &nu);
@@ -74,10 +75,13 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v,
     for (int i = 0; i < n; i++) {
         size[i] = xi[i] < nxm ? xs[xi[i]] : 0.1;
         labels[i] = jp_sim_state_label(m, xi[i], lab[i], sizeof lab[i], NULL);
-        for (int j = 0; j < n; j++)
+        for (int j = 0; j < n; j++) {
             A[i * n + j] = lin->A[xi[i]][xi[j]];
+            E[i * n + j] = lin->errA[xi[i]][xi[j]];
+        }
     }
-    if (jp_modes_compute_ex(n, A, xi, labels, jp_model_layout(m)->n_engines, size, ms) != 0) {
+    if (jp_modes_compute_bounded(n, A, E, xi, labels, jp_model_layout(m)->n_engines, size, ms)
+        != 0) {
         snprintf(why, nwhy, "the eigenvalue solver (LAPACK dgeev) failed");
         return 0;
     }

@@ -42,8 +42,10 @@ int jp_eig(int n, const double *A, double *wr, double *wi, double *VR, double *V
     return 0;
 }
 
-int jp_eig_bounds(int n, const double *A, const double *E, double *wr, double *wi,
-                  double *bound)
+/* dgeevx's eigenvalues of the row-major A, with jp_eig's packing of the
+ * vectors (VR, VL may be NULL) and jp_eig_bounds' error bounds. */
+static int eigx(int n, const double *A, const double *E, double *wr, double *wi, double *VR,
+                double *VL, double *bound)
 {
     if (n < 1 || n > JP_MODES_MAXN)
         return -1;
@@ -89,7 +91,23 @@ int jp_eig_bounds(int n, const double *A, const double *E, double *wr, double *w
         }
         bound[j] = b;
     }
+    /* the vectors row-major, as jp_eig hands them back */
+    for (int j = 0; j < n; j++) {
+        const double sgn = j > 0 && wi[j - 1] > 0.0 && wi[j] < 0.0 ? -1.0 : 1.0;
+        for (int k = 0; k < n; k++) {
+            if (VR)
+                VR[k * n + j] = sgn * vl[j * n + k];
+            if (VL)
+                VL[k * n + j] = sgn * vr[j * n + k];
+        }
+    }
     return 0;
+}
+
+int jp_eig_bounds(int n, const double *A, const double *E, double *wr, double *wi,
+                  double *bound)
+{
+    return eigx(n, A, E, wr, wi, NULL, NULL, bound);
 }
 
 void jp_damp(double re, double im, struct jp_damp *d)
@@ -277,6 +295,13 @@ int jp_modes_compute(int n, const double *A, const int *state, const double *siz
 int jp_modes_compute_ex(int n, const double *A, const int *state, const char *const *labels,
                         int n_engines, const double *size, struct jp_modes *out)
 {
+    return jp_modes_compute_bounded(n, A, NULL, state, labels, n_engines, size, out);
+}
+
+int jp_modes_compute_bounded(int n, const double *A, const double *E, const int *state,
+                             const char *const *labels, int n_engines, const double *size,
+                             struct jp_modes *out)
+{
     memset(out, 0, sizeof *out);
     if (n < 1 || n > JP_MODES_MAXN)
         return -1;
@@ -285,22 +310,24 @@ int jp_modes_compute_ex(int n, const double *A, const int *state, const char *co
         jp_join4(out->label[k], sizeof out->label[k], labels ? labels[k] : jp_state_name(state[k]),
               "", "", "");
     double wr[JP_MODES_MAXN], wi[JP_MODES_MAXN], VR[JP_MODES_MAXN * JP_MODES_MAXN],
-        VL[JP_MODES_MAXN * JP_MODES_MAXN];
-    const int info = jp_eig(n, A, wr, wi, VR, VL);
+        VL[JP_MODES_MAXN * JP_MODES_MAXN], bnd[JP_MODES_MAXN];
+    const int info = eigx(n, A, E, wr, wi, VR, VL, bnd);
     if (info)
         return info;
     out->n = n;
     memcpy(out->state, state, sizeof(int) * (size_t)n);
-    /* one mode per real root or pair (the conjugate column skipped);
-     * below the finite-difference noise of A a root is neutral */
+    /* one mode per real root or pair (the conjugate column skipped); a
+     * part within the root's error bound, or below the finite-difference
+     * noise JP_MODES_ZERO, is zero: its sign, or whether the root is real,
+     * is more than A can tell */
     int nm = 0, col[JP_MODES_MAXN];
     double kre[JP_MODES_MAXN], kim[JP_MODES_MAXN];
     for (int j = 0; j < n; j++) {
         if (wi[j] < 0.0)
             continue;
         col[nm] = j;
-        kre[nm] = fabs(wr[j]) < JP_MODES_ZERO ? 0.0 : wr[j];
-        kim[nm] = fabs(wi[j]) < JP_MODES_ZERO ? 0.0 : wi[j];
+        kre[nm] = fabs(wr[j]) < JP_MODES_ZERO || fabs(wr[j]) <= bnd[j] ? 0.0 : wr[j];
+        kim[nm] = fabs(wi[j]) < JP_MODES_ZERO || fabs(wi[j]) <= bnd[j] ? 0.0 : wi[j];
         nm++;
     }
     /* least stable first; ties (pairs) by frequency: the order is decided
@@ -318,6 +345,7 @@ int jp_modes_compute_ex(int n, const double *A, const int *state, const char *co
         struct jp_mode *m = &out->mode[k];
         m->re = kre[k];
         m->im = kim[k];
+        m->err = bnd[j];
         jp_damp(m->re, m->im, &m->d);
         double complex r[JP_MODES_MAXN], l[JP_MODES_MAXN];
         vec(n, VR, wi, j, r);

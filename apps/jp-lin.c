@@ -488,7 +488,14 @@ int main(int argc, char **argv)
                     continue;
                 char coupling[160] = "";
                 double shift, sr, si;
-                if (!a.closed && jp_coupling_shift(&P[k].lin, &shift, &sr, &si) == 0) {
+                int cst = -1;
+                if (P[k].has_coupling) {
+                    shift = P[k].coupling_shift, sr = P[k].coupling_re, si = P[k].coupling_im;
+                    cst = 0;
+                } else if (!a.closed) {
+                    cst = jp_coupling_shift(&P[k].lin, &shift, &sr, &si);
+                }
+                if (cst == 0) {
                     if (shift > 0.0)
                         snprintf(coupling, sizeof coupling,
                                  " (longitudinal-lateral coupling moves a root by up to %.3g "

@@ -770,6 +770,25 @@ static void envelope_points(void)
     }
     jp_envelope_points_free(Z);
     jp_envelope_points_free(G);
+    /* the coupling shift the envelope computes from its modes' roots is
+     * jp_coupling_shift's, bit for bit; none with the longitudinal modes */
+    const double cv[3] = {0.0, 8.0, 16.0};
+    struct jp_envelope_point *C = jp_envelope_points_new(3);
+    CHECK(C && jp_envelope(m, &s, cv, 3, 0.0, JP_RED_RIGID9, C) == 3, "3 points");
+    for (int k = 0; C && k < 3; k++) {
+        double sh, sr, si;
+        CHECK(jp_coupling_shift(&C[k].lin, &sh, &sr, &si) == 0 && C[k].has_coupling
+                  && !memcmp(&sh, &C[k].coupling_shift, sizeof sh)
+                  && !memcmp(&sr, &C[k].coupling_re, sizeof sr)
+                  && !memcmp(&si, &C[k].coupling_im, sizeof si) && sh > 1.0,
+              "V %g: the envelope's coupling shift %.17g (%.17g%+.17gi), jp_coupling_shift's "
+              "%.17g (%.17g%+.17gi)", cv[k], C[k].coupling_shift, C[k].coupling_re,
+              C[k].coupling_im, sh, sr, si);
+    }
+    CHECK(C && jp_envelope(m, &s, cv, 3, 0.0, JP_RED_LONG, C) == 3 && !C[0].has_coupling
+              && !C[2].has_coupling,
+          "no coupling shift with the longitudinal modes");
+    jp_envelope_points_free(C);
     jp_model_free(m);
 }
 

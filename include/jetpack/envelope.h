@@ -22,6 +22,11 @@ struct jp_envelope_point {
     int ok;                       /* trimmed and linearised */
     char reason[256];             /* "ok", or why not: the trim's reason, or the failure
                                    * of the linearisation or eigenvalue solver */
+    /* jp_coupling_shift(&lin, ...), computed with the modes from their
+     * own roots (the same numbers, one eigen solution less); set where
+     * has_coupling is 1: an open loop with the 9-state modes */
+    int has_coupling;
+    double coupling_shift, coupling_re, coupling_im;
 };
 
 /* What an envelope run does at each point. */

@@ -8,6 +8,7 @@
 #include "jetpack/sim.h"
 
 #include "bigmem.h"
+#include "eig.h"
 
 void jp_envelope_options_init(struct jp_envelope_options *o)
 {
@@ -33,7 +34,7 @@ void jp_envelope_points_free(struct jp_envelope_point *p)
 static int point(const struct jp_model *m, struct jp_opspec *s, double v,
                  const struct jp_envelope_options *o, struct jp_trim_result *last, int *have,
                  struct jp_trim_result *tr, struct jp_linear *lin, struct jp_modes *ms,
-                 char *why, size_t nwhy)
+                 struct jp_envelope_point *cp, char *why, size_t nwhy)
 {
     jp_opspec_set_value(s, v);
     jp_trim(m, s, *have ? last : NULL, tr);
@@ -62,8 +63,8 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v,
         memset(ms, 0, sizeof *ms);
         return 0;
     }
-    double A[JP_LIN_MAXN * JP_LIN_MAXN], E[JP_LIN_MAXN * JP_LIN_MAXN], xs[JP_MAX_NX],
-        us[JP_MAX_NU], size[JP_LIN_MAXN];
+    double A[JP_LIN_MAXN * JP_LIN_MAXN], E[JP_LIN_MAXN * JP_LIN_MAXN],
+        Ec[JP_LIN_MAXN * JP_LIN_MAXN], xs[JP_MAX_NX], us[JP_MAX_NU], size[JP_LIN_MAXN];
     int xi[JP_LIN_MAXN], ui[JP_MAX_NU], nu;
     const int nxm = jp_model_nx(m);
     int n = jp_reduced_indices(lin, o->which, xi, ui, &nu);
@@ -78,13 +79,20 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v,
         for (int j = 0; j < n; j++) {
             A[i * n + j] = lin->A[xi[i]][xi[j]];
             E[i * n + j] = lin->errA[xi[i]][xi[j]];
+            Ec[i * n + j] = jp_is_lateral(xi[i]) == jp_is_lateral(xi[j]) ? 0.0 : E[i * n + j];
         }
     }
-    if (jp_modes_compute_bounded(n, A, E, xi, labels, jp_model_layout(m)->n_engines, size, ms)
-        != 0) {
-        snprintf(why, nwhy, "the eigenvalue solver (LAPACK dgeev) failed");
+    /* the coupling shift's roots are the 9-state modes' own */
+    const int coupled = cp && o->mode == JP_CTL_NONE && o->which == JP_RED_RIGID9;
+    double wr[JP_LIN_MAXN], wi[JP_LIN_MAXN], bc[JP_LIN_MAXN];
+    if (jp_modes_compute_full(n, A, E, coupled ? Ec : NULL, xi, labels,
+                              jp_model_layout(m)->n_engines, size, ms, wr, wi, bc) != 0) {
+        snprintf(why, nwhy, "the eigenvalue solver (LAPACK dgeevx) failed");
         return 0;
     }
+    if (coupled)
+        cp->has_coupling = jp_coupling_shift_roots(lin, wr, wi, bc, &cp->coupling_shift,
+                                                   &cp->coupling_re, &cp->coupling_im) == 0;
     return 1;
 }
 
@@ -126,7 +134,7 @@ int jp_envelope_run(const struct jp_model *m, const struct jp_opspec *base, cons
             const int nsub = (int)ceil(fabs(b - a) / o->max_step - 1e-9);
             for (int j = 1; j < nsub; j++) {
                 const double v = a + (b - a) * j / nsub;
-                if (!point(m, &s, v, o, &last, &have, &tr, &lin, &ms, why, sizeof why)) {
+                if (!point(m, &s, v, o, &last, &have, &tr, &lin, &ms, NULL, why, sizeof why)) {
                     have_prev = 0;
                     break;
                 }
@@ -141,7 +149,9 @@ int jp_envelope_run(const struct jp_model *m, const struct jp_opspec *base, cons
         struct jp_envelope_point *P = &out[k];
         memset(P->reason, 0, sizeof P->reason);
         P->value = values[k];
-        P->ok = point(m, &s, values[k], o, &last, &have, &P->trim, &P->lin, &P->modes, P->reason,
+        P->has_coupling = 0;
+        P->coupling_shift = P->coupling_re = P->coupling_im = 0.0;
+        P->ok = point(m, &s, values[k], o, &last, &have, &P->trim, &P->lin, &P->modes, P, P->reason,
                       sizeof P->reason);
         if (!P->ok) {
             have_prev = 0;

@@ -41,6 +41,8 @@
 #include "jetpack/linear.h"
 #include "jetpack/modes.h"
 
+#include "eig.h"
+
 #define STEP 1e-4
 #define STEP_V 1e-7
 #define ROUND 4.0  /* machine epsilons of S per evaluation of f */
@@ -562,12 +564,6 @@ static void match_roots(int n, const double *ar, const double *ai, int nb, const
     }
 }
 
-/* the lateral states of the 9-state model (the rest are longitudinal) */
-static int is_lateral(int state)
-{
-    return state == JP_V || state == JP_P || state == JP_R || state == JP_PHI;
-}
-
 int jp_coupling_shift(const struct jp_linear *lin, double *shift, double *re_coupled,
                       double *im_coupled)
 {
@@ -575,24 +571,35 @@ int jp_coupling_shift(const struct jp_linear *lin, double *shift, double *re_cou
     const int n = jp_reduced_indices(lin, JP_RED_RIGID9, xi, ui, &nu);
     double A[JP_LIN_MAXN * JP_LIN_MAXN], Ec[JP_LIN_MAXN * JP_LIN_MAXN];
     jp_reduce(lin, JP_RED_RIGID9, A, NULL, &nu);
+    /* the coupling entries' own error bounds (the rest of A's errors move
+     * both root sets alike) */
     for (int i = 0; i < n; i++)
-        for (int j = 0; j < n; j++) {
-            /* the coupling entries' own error bounds (the rest of A's
-             * errors move both root sets alike) */
-            Ec[i * n + j] = is_lateral(xi[i]) == is_lateral(xi[j]) ? 0.0 : lin->errA[xi[i]][xi[j]];
-        }
-    double wr[JP_LIN_MAXN], wi[JP_LIN_MAXN], dr[JP_LIN_MAXN], di[JP_LIN_MAXN],
-        bw[JP_LIN_MAXN], bd[JP_LIN_MAXN];
-    int info = jp_eig_bounds(n, A, Ec, wr, wi, bw);
+        for (int j = 0; j < n; j++)
+            Ec[i * n + j] = jp_is_lateral(xi[i]) == jp_is_lateral(xi[j]) ? 0.0
+                : lin->errA[xi[i]][xi[j]];
+    double wr[JP_LIN_MAXN], wi[JP_LIN_MAXN], bw[JP_LIN_MAXN];
+    const int info = jp_eigx(n, A, Ec, NULL, wr, wi, NULL, NULL, bw, NULL);
     if (info)
         return info;
+    return jp_coupling_shift_roots(lin, wr, wi, bw, shift, re_coupled, im_coupled);
+}
+
+int jp_coupling_shift_roots(const struct jp_linear *lin, const double *wr, const double *wi,
+                            const double *bw, double *shift, double *re_coupled,
+                            double *im_coupled)
+{
+    int xi[JP_LIN_MAXN], ui[JP_MAX_NU], nu;
+    const int n = jp_reduced_indices(lin, JP_RED_RIGID9, xi, ui, &nu);
+    double A[JP_LIN_MAXN * JP_LIN_MAXN];
+    jp_reduce(lin, JP_RED_RIGID9, A, NULL, &nu);
     /* the decoupled roots are those of its two diagonal blocks, each
      * solved on its own (a quarter of the work of the whole) */
-    int nd = 0;
+    double dr[JP_LIN_MAXN], di[JP_LIN_MAXN], bd[JP_LIN_MAXN];
+    int nd = 0, info;
     for (int lat = 0; lat < 2; lat++) {
         int idx[JP_LIN_MAXN], nb = 0;
         for (int i = 0; i < n; i++)
-            if (is_lateral(xi[i]) == lat)
+            if (jp_is_lateral(xi[i]) == lat)
                 idx[nb++] = i;
         if (nb == 0)
             continue;

@@ -8,6 +8,7 @@
 #include <lapacke.h>
 
 #include "jetpack/modes.h"
+#include "eig.h"
 #include "join.h"
 
 int jp_eig(int n, const double *A, double *wr, double *wi, double *VR, double *VL)
@@ -42,10 +43,29 @@ int jp_eig(int n, const double *A, double *wr, double *wi, double *VR, double *V
     return 0;
 }
 
-/* dgeevx's eigenvalues of the row-major A, with jp_eig's packing of the
- * vectors (VR, VL may be NULL) and jp_eig_bounds' error bounds. */
-static int eigx(int n, const double *A, const double *E, double *wr, double *wi, double *VR,
-                double *VL, double *bound)
+/* the first-order move of root j that entries uncertain by E allow:
+ * |y|^T E |x| / |y^H x| (x, y A's unit right and left vectors, here the
+ * conjugates of A^T's left (vl) and right (vr) ones; a pair's columns c
+ * and c + 1 hold the real and imaginary parts) */
+static double moved_by(int n, const double *E, const double *vl, const double *vr,
+                       const double *wi, int j, double rconde)
+{
+    const int c = wi[j] > 0.0 ? j : (wi[j] < 0.0 ? j - 1 : j);
+    double ax[JP_MODES_MAXN], ay[JP_MODES_MAXN], m = 0.0;
+    for (int k = 0; k < n; k++) {
+        const double xr = vl[c * n + k], xi = wi[j] != 0.0 ? vl[(c + 1) * n + k] : 0.0;
+        const double yr = vr[c * n + k], yi = wi[j] != 0.0 ? vr[(c + 1) * n + k] : 0.0;
+        ax[k] = hypot(xr, xi);
+        ay[k] = hypot(yr, yi);
+    }
+    for (int i = 0; i < n; i++)
+        for (int k = 0; k < n; k++)
+            m += ay[i] * E[i * n + k] * ax[k];
+    return m / rconde;
+}
+
+int jp_eigx(int n, const double *A, const double *E, const double *E2, double *wr, double *wi,
+            double *VR, double *VL, double *bound, double *bound2)
 {
     if (n < 1 || n > JP_MODES_MAXN)
         return -1;
@@ -71,25 +91,10 @@ static int eigx(int n, const double *A, const double *E, double *wr, double *wi,
          * (without it, the roots of the quad's, the tandem's, the single
          * duct's and the gyro-free jetpack's 9-state A, solved whole and
          * in its decoupled blocks, differ by up to 1.9 of those bounds) */
-        double b = n * DBL_EPSILON * abnrm / rconde[j];
-        if (E) {
-            /* the first-order move that entries uncertain by E allow:
-             * |y|^T E |x| / |y^H x| (x, y A's unit right and left vectors;
-             * a pair's columns j and j+1 hold the real and imaginary parts) */
-            const int c = wi[j] > 0.0 ? j : (wi[j] < 0.0 ? j - 1 : j);
-            double ax[JP_MODES_MAXN], ay[JP_MODES_MAXN], m = 0.0;
-            for (int k = 0; k < n; k++) {
-                const double xr = vl[c * n + k], xi = wi[j] != 0.0 ? vl[(c + 1) * n + k] : 0.0;
-                const double yr = vr[c * n + k], yi = wi[j] != 0.0 ? vr[(c + 1) * n + k] : 0.0;
-                ax[k] = hypot(xr, xi);
-                ay[k] = hypot(yr, yi);
-            }
-            for (int i = 0; i < n; i++)
-                for (int k = 0; k < n; k++)
-                    m += ay[i] * E[i * n + k] * ax[k];
-            b += m / rconde[j];
-        }
-        bound[j] = b;
+        const double b = n * DBL_EPSILON * abnrm / rconde[j];
+        bound[j] = E ? b + moved_by(n, E, vl, vr, wi, j, rconde[j]) : b;
+        if (bound2)
+            bound2[j] = E2 ? b + moved_by(n, E2, vl, vr, wi, j, rconde[j]) : b;
     }
     /* the vectors row-major, as jp_eig hands them back */
     for (int j = 0; j < n; j++) {
@@ -107,7 +112,7 @@ static int eigx(int n, const double *A, const double *E, double *wr, double *wi,
 int jp_eig_bounds(int n, const double *A, const double *E, double *wr, double *wi,
                   double *bound)
 {
-    return eigx(n, A, E, wr, wi, NULL, NULL, bound);
+    return jp_eigx(n, A, E, NULL, wr, wi, NULL, NULL, bound, NULL);
 }
 
 void jp_damp(double re, double im, struct jp_damp *d)
@@ -302,6 +307,15 @@ int jp_modes_compute_bounded(int n, const double *A, const double *E, const int 
                              const char *const *labels, int n_engines, const double *size,
                              struct jp_modes *out)
 {
+    return jp_modes_compute_full(n, A, E, NULL, state, labels, n_engines, size, out, NULL, NULL,
+                                 NULL);
+}
+
+int jp_modes_compute_full(int n, const double *A, const double *E, const double *E2,
+                          const int *state, const char *const *labels, int n_engines,
+                          const double *size, struct jp_modes *out, double *wr_out,
+                          double *wi_out, double *bound2)
+{
     memset(out, 0, sizeof *out);
     if (n < 1 || n > JP_MODES_MAXN)
         return -1;
@@ -311,9 +325,13 @@ int jp_modes_compute_bounded(int n, const double *A, const double *E, const int 
               "", "", "");
     double wr[JP_MODES_MAXN], wi[JP_MODES_MAXN], VR[JP_MODES_MAXN * JP_MODES_MAXN],
         VL[JP_MODES_MAXN * JP_MODES_MAXN], bnd[JP_MODES_MAXN];
-    const int info = eigx(n, A, E, wr, wi, VR, VL, bnd);
+    const int info = jp_eigx(n, A, E, E2, wr, wi, VR, VL, bnd, bound2);
     if (info)
         return info;
+    if (wr_out)
+        memcpy(wr_out, wr, sizeof(double) * (size_t)n);
+    if (wi_out)
+        memcpy(wi_out, wi, sizeof(double) * (size_t)n);
     out->n = n;
     memcpy(out->state, state, sizeof(int) * (size_t)n);
     /* one mode per real root or pair (the conjugate column skipped); a

@@ -268,8 +268,10 @@ static void unique_names(struct jp_modes *ms)
         if (!dup[a])
             continue;
         /* the rule and as many whole state names as the name's room holds,
-         * leaving room for a number (" #99", below) */
-        char dom[64], t[64];
+         * leaving room for a number (" #99", below); t zeroed, so that the
+         * name's bytes past its end are zero, not the stack's (a point's
+         * results are the same bytes however often they are made) */
+        char dom[64], t[64] = "";
         const size_t lr = strlen(ms->mode[a].rule), room = sizeof t > lr + 7 ? sizeof t - lr - 7 : 0;
         dominant_list(ms, &ms->mode[a], dom, room < sizeof dom ? room : sizeof dom);
         if (room > 1 && dom[0])
@@ -282,7 +284,7 @@ static void unique_names(struct jp_modes *ms)
         int count = 1;
         for (int b = a + 1; b < n; b++)
             if (!strcmp(ms->mode[a].rule, ms->mode[b].rule)) {
-                char t[64];
+                char t[64] = "";
                 snprintf(t, sizeof t, "%.58s #%d", ms->mode[b].rule, ++count % 100);
                 memcpy(ms->mode[b].rule, t, sizeof t);
             }

@@ -391,8 +391,11 @@ int main(int argc, char **argv)
         for (int k = 0; k < n; k++)
             if (P[k].ok) {
                 double e;
-                row[col_of[k]] = jp_derivative_value(m, open ? &open[k] : &P[k].lin, &D[d], &e);
-                nonzero |= fabs(row[col_of[k]]) > e;
+                const double v = jp_derivative_value(m, open ? &open[k] : &P[k].lin, &D[d], &e);
+                /* a value within its error bound is 0: A cannot tell it
+                 * from zero (as a root's part within its bound, modes.h) */
+                row[col_of[k]] = fabs(v) > e ? v : 0.0;
+                nonzero |= fabs(v) > e;
             }
         /* the textbook set always; any other where it is not zero within
          * its error bound at some point */
@@ -522,8 +525,10 @@ int main(int argc, char **argv)
                   "   (Padfield: Xu = (1/m) dX/du, Lv = (1/Ixx) dL/dv; L, N primed when Ixz != 0). "
                   "The kinematic, gravity and\n"
                   "   inertial terms (U0 in w_dot/q, -g cos theta in u_dot/theta) are in A, not "
-                  "here.  Listed: the textbook set\n"
-                  "   and every other that exceeds its error bound at some point; ", fp);
+                  "here.  A value within its error\n"
+                  "   bound (errA, errB of the point) is 0.  Listed: the textbook set and every "
+                  "other that exceeds its error bound\n"
+                  "   at some point; ", fp);
             engine_only_note(m, fp);
             table_print(td, FMT_TABLE, fp);
         }

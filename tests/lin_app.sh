@@ -66,6 +66,23 @@ grep -q "^Xu  *1/s" "$tmp/tables.txt" && grep -q "^M_eta  *1/s^2" "$tmp/tables.t
 grep -q '^Z_xi,' "$tmp/turn.csv" && ! grep -q '_thr,' "$tmp/turn.csv" && ok || bad "turn derivatives: $(cut -d, -f1 "$tmp/turn.csv" | tr '\n' ' ')"
 zq=$("$lin" --speed 20 --print derivatives --format csv | awk -F, '$1 == "Zq" { print $3 }')
 awk -v v="$zq" 'BEGIN { exit !(v < 1e-6 && v > -1e-6) }' && ok || bad "Zq at 20 m/s is $zq: the kinematic U0 is not a derivative"
+# a derivative within its error bound is 0: at 14 m/s Xq, A's u_dot/q
+# less the kinematic -w0, comes out of the differences as about 1e-11
+# against a bound of 1e-9, and the table gives 0; Xu, far beyond its bound,
+# is A's entry itself
+"$lin" --speed 14 -o "$tmp/x14" --print derivatives --format csv > "$tmp/d14.csv" 2> /dev/null
+xq=$(awk -F, '$1 == "Xq" { print $3 }' "$tmp/d14.csv"); xu=$(awk -F, '$1 == "Xu" { print $3 }' "$tmp/d14.csv")
+python3 - "$tmp/x14/V14.json" "$xq" "$xu" <<'PY' && ok || bad "Xq within its bound at 14 m/s: table $xq, Xu $xu"
+import json, sys
+d = json.load(open(sys.argv[1])); S = d["states"]; A = d["A"]; E = d["errA"]
+u, q, w = S.index("u"), S.index("q"), S.index("w")
+raw = A[u][q] + d["trim"]["x"][w]          # u_dot/q = Xq - w0
+assert raw != 0.0 and abs(raw) <= E[u][q], (raw, E[u][q])
+# doc/outputs.md's figures: 1.4e-11 against a bound of 1.3e-9
+assert abs(raw - 1.4e-11) <= 0.05e-11 and abs(E[u][q] - 1.3e-9) <= 0.05e-9, (raw, E[u][q])
+assert float(sys.argv[2]) == 0.0, sys.argv[2]
+assert float(sys.argv[3]) == A[u][u] and abs(A[u][u]) > E[u][u], (sys.argv[3], A[u][u])
+PY
 # csv on stdout: the modes table
 "$lin" --speed 5 --print modes --format csv | head -n 1 | grep -q '^airspeed_mps,pitch_down_deg,mode,kind,track,re_1ps,im_radps,damping,wn_radps,wd_radps,period_s,tau_s,t_half_s,t_double_s,err_1ps,dominant$' \
     && ok || bad "modes csv header"

@@ -117,4 +117,18 @@ col() { awk -F, -v c="$2" -v r="$3" 'NR == 1 { for (k = 1; k <= NF; k++) if ($k 
     && ok || bad "--hq against jp-lin --hq: $(col "$tmp/hq.csv" pitch_bw_0mps_radps 2) vs $(col "$tmp/lin.csv" pitch_bw_radps 1)"
 awk -v a="$(col "$tmp/hq.csv" pitch_bw_0mps_radps 1)" -v b="$(col "$tmp/hq.csv" pitch_bw_0mps_radps 2)" -v c="$(col "$tmp/hq.csv" pitch_bw_0mps_radps 3)" \
     'BEGIN { exit !(a < b && b < c) }' && ok || bad "the pitch bandwidth does not rise with the gain: $(cat "$tmp/hq.csv")"
+# what the summary's curve columns are (doc/outputs.md): the zero crossing
+# of eta is the linear interpolation between the trimmed points around it,
+# the largest trimmable pitch-down the curve's last point when all of it
+# trims (n_trimmed = its points), the largest |eta| at a swept point
+"$sweep" --param vane.pitch.area=0.05 --pitch 0:30:10 -o "$tmp/zc" > /dev/null 2>&1
+awk -F, 'FNR == 1 { for (i = 1; i <= NF; i++) h[FILENAME, $i] = i; next }
+    FILENAME ~ /trims/ { n++; p[n] = $h[FILENAME, "pitch_down_deg"]; e[n] = $h[FILENAME, "eta_deg"]; next }
+    { zc = $h[FILENAME, "eta_zero_cross_pitch_down_deg"]; mt = $h[FILENAME, "max_trimmable_pitch_down_deg"]
+      nt = $h[FILENAME, "n_trimmed"]; ma = $h[FILENAME, "eta_max_at_pitch_down_deg"] }
+    END { for (k = 2; k <= n; k++) if (e[k - 1] > 1e-6 && e[k] < 0) want = p[k - 1] + (p[k] - p[k - 1]) * e[k - 1] / (e[k - 1] - e[k])
+          d = zc - want; if (d < 0) d = -d
+          exit !(n == 4 && nt == 4 && mt == p[n] && d <= 1e-9 * (1 + want) && (ma == 0 || ma == 10 || ma == 20 || ma == 30)) }' \
+    "$tmp/zc/trims.csv" "$tmp/zc/summary.csv" \
+    && ok || bad "summary curve columns: $(cat "$tmp/zc/summary.csv")"
 finish

@@ -11,6 +11,26 @@
 #include "eig.h"
 #include "join.h"
 
+/* LAPACK's vectors of A^T (the row-major A read column-major) as A's:
+ * vl holds the conjugates of A's right vectors and vr those of its left
+ * ones (u^H A^T = lambda u^H gives A conj(u) = lambda conj(u)),
+ * column-major: element (k, j) at [j * n + k].  Hands them back row-major
+ * into VR, VL (either may be NULL), with the imaginary column of each pair
+ * negated. */
+static void unpack_vectors(int n, const double *wi, const double *vl, const double *vr,
+                           double *VR, double *VL)
+{
+    for (int j = 0; j < n; j++) {
+        const double sgn = j > 0 && wi[j - 1] > 0.0 && wi[j] < 0.0 ? -1.0 : 1.0;
+        for (int k = 0; k < n; k++) {
+            if (VR)
+                VR[k * n + j] = sgn * vl[j * n + k];
+            if (VL)
+                VL[k * n + j] = sgn * vr[j * n + k];
+        }
+    }
+}
+
 int jp_eig(int n, const double *A, double *wr, double *wi, double *VR, double *VL)
 {
     if (n < 1 || n > JP_MODES_MAXN)
@@ -27,19 +47,7 @@ int jp_eig(int n, const double *A, double *wr, double *wi, double *VR, double *V
                                                n, a, n, wr, wi, vl, n, vr, n, work, LWORK);
     if (info != 0)
         return (int)info;
-    /* vl now holds the conjugates of A's right vectors and vr those of its
-     * left ones (u^H A^T = lambda u^H gives A conj(u) = lambda conj(u)),
-     * column-major: element (k, j) at [j * n + k].  Hand them back
-     * row-major, with the imaginary column of each pair negated. */
-    for (int j = 0; j < n; j++) {
-        const double sgn = j > 0 && wi[j - 1] > 0.0 && wi[j] < 0.0 ? -1.0 : 1.0;
-        for (int k = 0; k < n; k++) {
-            if (VR)
-                VR[k * n + j] = sgn * vl[j * n + k];
-            if (VL)
-                VL[k * n + j] = sgn * vr[j * n + k];
-        }
-    }
+    unpack_vectors(n, wi, vl, vr, VR, VL);
     return 0;
 }
 
@@ -96,16 +104,7 @@ int jp_eigx(int n, const double *A, const double *E, const double *E2, double *w
         if (bound2)
             bound2[j] = E2 ? b + moved_by(n, E2, vl, vr, wi, j, rconde[j]) : b;
     }
-    /* the vectors row-major, as jp_eig hands them back */
-    for (int j = 0; j < n; j++) {
-        const double sgn = j > 0 && wi[j - 1] > 0.0 && wi[j] < 0.0 ? -1.0 : 1.0;
-        for (int k = 0; k < n; k++) {
-            if (VR)
-                VR[k * n + j] = sgn * vl[j * n + k];
-            if (VL)
-                VL[k * n + j] = sgn * vr[j * n + k];
-        }
-    }
+    unpack_vectors(n, wi, vl, vr, VR, VL);
     return 0;
 }
 

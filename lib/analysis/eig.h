@@ -27,11 +27,17 @@ int jp_modes_compute_full(int n, const double *A, const double *E, const double 
                           const double *size, struct jp_modes *out, double *wr, double *wi,
                           double *bound2);
 
-/* jp_coupling_shift from the 9-state A's roots (wr, wi) and their bounds
- * for the coupling entries' errA (bw), as jp_coupling_shift computes them:
- * the decoupled blocks' roots, the matching and the shift. */
-int jp_coupling_shift_roots(const struct jp_linear *lin, const double *wr, const double *wi,
-                            const double *bw, double *shift, double *re_coupled,
-                            double *im_coupled);
+/* The coupling entries' error bounds of lin's n-state reduced A over the
+ * states xi: errA where one state is lateral and the other not, 0 in the
+ * diagonal blocks (whose errors move both root sets alike); row-major. */
+void jp_coupling_errors(const struct jp_linear *lin, int n, const int *xi, double *Ec);
+
+/* jp_coupling_shift from the 9-state A (n x n over the states xi, as
+ * jp_reduced_indices and jp_reduce give them), its roots (wr, wi) and
+ * their bounds for jp_coupling_errors (bw): the decoupled blocks' roots,
+ * the matching and the shift. */
+int jp_coupling_shift_roots(int n, const int *xi, const double *A, const double *wr,
+                            const double *wi, const double *bw, double *shift,
+                            double *re_coupled, double *im_coupled);
 
 #endif

@@ -79,11 +79,13 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v,
         for (int j = 0; j < n; j++) {
             A[i * n + j] = lin->A[xi[i]][xi[j]];
             E[i * n + j] = lin->errA[xi[i]][xi[j]];
-            Ec[i * n + j] = jp_is_lateral(xi[i]) == jp_is_lateral(xi[j]) ? 0.0 : E[i * n + j];
         }
     }
-    /* the coupling shift's roots are the 9-state modes' own */
+    /* the coupling shift's roots are the 9-state modes' own (this A is
+     * jp_reduce's 9-state one: an open loop has no actuator states) */
     const int coupled = cp && o->mode == JP_CTL_NONE && o->which == JP_RED_RIGID9;
+    if (coupled)
+        jp_coupling_errors(lin, n, xi, Ec);
     double wr[JP_LIN_MAXN], wi[JP_LIN_MAXN], bc[JP_LIN_MAXN];
     if (jp_modes_compute_full(n, A, E, coupled ? Ec : NULL, xi, labels,
                               jp_model_layout(m)->n_engines, size, ms, wr, wi, bc) != 0) {
@@ -91,7 +93,7 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v,
         return 0;
     }
     if (coupled)
-        cp->has_coupling = jp_coupling_shift_roots(lin, wr, wi, bc, &cp->coupling_shift,
+        cp->has_coupling = jp_coupling_shift_roots(n, xi, A, wr, wi, bc, &cp->coupling_shift,
                                                    &cp->coupling_re, &cp->coupling_im) == 0;
     return 1;
 }

@@ -564,6 +564,14 @@ static void match_roots(int n, const double *ar, const double *ai, int nb, const
     }
 }
 
+void jp_coupling_errors(const struct jp_linear *lin, int n, const int *xi, double *Ec)
+{
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++)
+            Ec[i * n + j] = jp_is_lateral(xi[i]) == jp_is_lateral(xi[j]) ? 0.0
+                : lin->errA[xi[i]][xi[j]];
+}
+
 int jp_coupling_shift(const struct jp_linear *lin, double *shift, double *re_coupled,
                       double *im_coupled)
 {
@@ -571,27 +579,18 @@ int jp_coupling_shift(const struct jp_linear *lin, double *shift, double *re_cou
     const int n = jp_reduced_indices(lin, JP_RED_RIGID9, xi, ui, &nu);
     double A[JP_LIN_MAXN * JP_LIN_MAXN], Ec[JP_LIN_MAXN * JP_LIN_MAXN];
     jp_reduce(lin, JP_RED_RIGID9, A, NULL, &nu);
-    /* the coupling entries' own error bounds (the rest of A's errors move
-     * both root sets alike) */
-    for (int i = 0; i < n; i++)
-        for (int j = 0; j < n; j++)
-            Ec[i * n + j] = jp_is_lateral(xi[i]) == jp_is_lateral(xi[j]) ? 0.0
-                : lin->errA[xi[i]][xi[j]];
+    jp_coupling_errors(lin, n, xi, Ec);
     double wr[JP_LIN_MAXN], wi[JP_LIN_MAXN], bw[JP_LIN_MAXN];
     const int info = jp_eigx(n, A, Ec, NULL, wr, wi, NULL, NULL, bw, NULL);
     if (info)
         return info;
-    return jp_coupling_shift_roots(lin, wr, wi, bw, shift, re_coupled, im_coupled);
+    return jp_coupling_shift_roots(n, xi, A, wr, wi, bw, shift, re_coupled, im_coupled);
 }
 
-int jp_coupling_shift_roots(const struct jp_linear *lin, const double *wr, const double *wi,
-                            const double *bw, double *shift, double *re_coupled,
-                            double *im_coupled)
+int jp_coupling_shift_roots(int n, const int *xi, const double *A, const double *wr,
+                            const double *wi, const double *bw, double *shift,
+                            double *re_coupled, double *im_coupled)
 {
-    int xi[JP_LIN_MAXN], ui[JP_MAX_NU], nu;
-    const int n = jp_reduced_indices(lin, JP_RED_RIGID9, xi, ui, &nu);
-    double A[JP_LIN_MAXN * JP_LIN_MAXN];
-    jp_reduce(lin, JP_RED_RIGID9, A, NULL, &nu);
     /* the decoupled roots are those of its two diagonal blocks, each
      * solved on its own (a quarter of the work of the whole) */
     double dr[JP_LIN_MAXN], di[JP_LIN_MAXN], bd[JP_LIN_MAXN];

@@ -108,11 +108,14 @@ for f in "$tmp"/q/*.json; do python3 -c 'import json, sys; json.load(open(sys.ar
 "$lin" --speed 0:8:8 --print modes | grep '^==' > "$tmp/hdr"
 [ "$(grep -c 'coupling moves a root by up to [0-9.]* 1/s' "$tmp/hdr")" -eq 2 ] && [ "$(sed 's/.*up to \([0-9.]*\).*/\1/' "$tmp/hdr" | sort -u | wc -l)" -eq 2 ] \
     && ok || bad "coupling header: $(cat "$tmp/hdr")"
-# the quad's hover roots differ by rounding only (4e-15 1/s) with and
-# without the coupling blocks: no shift is claimed for it
-"$lin" --aircraft quad --speed 0 --climb 0 --print modes | grep '^==' > "$tmp/hdr"
-grep -q "(longitudinal-lateral coupling moves no root beyond the roots' error bounds)$" "$tmp/hdr" \
-    && ok || bad "quad coupling header: $(cat "$tmp/hdr")"
+# the quad's and the tandem's hover roots differ by rounding only (4e-15
+# and 1e-15 1/s) with and without the coupling blocks: no shift is claimed
+# for them (README)
+for ac in quad tandem; do
+    "$lin" --aircraft $ac --speed 0 --climb 0 --print modes 2> /dev/null | grep '^==' > "$tmp/hdr"
+    grep -q "(longitudinal-lateral coupling moves no root beyond the roots' error bounds)$" "$tmp/hdr" \
+        && ok || bad "$ac coupling header: $(cat "$tmp/hdr")"
+done
 # --stencil 2 is what the JSON says and gives another A
 "$lin" --speed 10 --stencil 2 -o "$tmp/s2" --print modes > /dev/null 2>&1 && "$lin" --speed 10 -o "$tmp/s4" --print modes > /dev/null 2>&1 && ok || bad "stencil runs"
 grep -q '"stencil": 2' "$tmp/s2/V10.json" && grep -q '"stencil": 4' "$tmp/s4/V10.json" && ok || bad "stencil in JSON"

@@ -17,13 +17,13 @@ aircraft_install_dir = datadir / 'aircraft'
 
 add_project_arguments('-D_DEFAULT_SOURCE', language: 'c')  # POSIX 2008 and M_PI with -std=c11
 add_project_arguments('-DJP_VERSION="' + meson.project_version() + '"', language: 'c')
-# the installed apps find their library and aircraft files relative to
-# themselves (a relocatable install: any prefix, DESTDIR, no LD_LIBRARY_PATH)
+# the installed apps carry the library's code (apps/meson.build) and find
+# the aircraft files relative to themselves (a relocatable install: any
+# prefix, DESTDIR, no LD_LIBRARY_PATH)
 bin_up = ''
 foreach part : get_option('bindir').split('/')
   bin_up += '../'
 endforeach
-app_rpath = '$ORIGIN/' + bin_up + get_option('libdir')
 aircraft_rel_dir = bin_up + get_option('datadir') / 'jetpack' / 'aircraft'
 
 inc = include_directories('include')

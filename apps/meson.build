@@ -1,18 +1,19 @@
+# The apps link the library's objects statically (lib/meson.build's
+# jetpack_static_dep), and LAPACKE only where they reach the eigen solver
+# (jp-lin: modes, coupling; jp-sweep: the handling-quality columns).
+# jp-sim, jp-trim, jp-eval and jp-fit then do not load liblapacke, LAPACK
+# and OpenBLAS, whose mapping and relocation cost every process 7-8 ms on
+# the benchmark machine (README, Performance).
 cli_lib = static_library('jpcli', 'cli.c', 'trimcli.c', 'numfmt.c',
   include_directories: inc,
-  dependencies: [jetpack_dep])
+  dependencies: [gsl_dep])
 cli_dep = declare_dependency(link_with: cli_lib, include_directories: inc,
-  dependencies: [jetpack_dep])
+  dependencies: [jetpack_static_dep])
+lapack_cli_dep = [cli_dep, lapacke_dep]
 
-jp_eval = executable('jp-eval', 'jp-eval.c', dependencies: cli_dep, install: true,
-  install_rpath: app_rpath)
-jp_trim = executable('jp-trim', 'jp-trim.c', dependencies: cli_dep, install: true,
-  install_rpath: app_rpath)
-jp_lin = executable('jp-lin', 'jp-lin.c', 'linfiles.c', dependencies: cli_dep, install: true,
-  install_rpath: app_rpath)
-jp_sweep = executable('jp-sweep', 'jp-sweep.c', dependencies: cli_dep, install: true,
-  install_rpath: app_rpath)
-jp_sim = executable('jp-sim', 'jp-sim.c', 'simcmd.c', dependencies: cli_dep, install: true,
-  install_rpath: app_rpath)
-jp_fit = executable('jp-fit', 'jp-fit.c', dependencies: cli_dep, install: true,
-  install_rpath: app_rpath)
+jp_eval = executable('jp-eval', 'jp-eval.c', dependencies: cli_dep, install: true)
+jp_trim = executable('jp-trim', 'jp-trim.c', dependencies: cli_dep, install: true)
+jp_lin = executable('jp-lin', 'jp-lin.c', 'linfiles.c', dependencies: lapack_cli_dep, install: true)
+jp_sweep = executable('jp-sweep', 'jp-sweep.c', dependencies: lapack_cli_dep, install: true)
+jp_sim = executable('jp-sim', 'jp-sim.c', 'simcmd.c', dependencies: cli_dep, install: true)
+jp_fit = executable('jp-fit', 'jp-fit.c', dependencies: cli_dep, install: true)

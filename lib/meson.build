@@ -15,6 +15,7 @@ jetpack_sources = files(
   'model/aircraft_layout.c', # INI aircraft files: an explicit layout's sections
   'analysis/trim.c',          # analysis: steady-flight trim (NLopt + Newton)
   'analysis/linear.c',        # analysis: finite-difference linearisation
+  'analysis/coupling.c',      # analysis: longitudinal-lateral coupling, reduced models' crossings (LAPACKE)
   'analysis/modes.c',         # analysis: eigenvalues, modes, names (LAPACKE)
   'analysis/derivatives.c',   # analysis: the stability and control derivative table
   'analysis/envelope.c',      # analysis: trims, linearisations, tracked modes along a curve
@@ -29,20 +30,36 @@ jetpack_sources = files(
 
 jetpack_deps = [gsl_dep, inih_dep, nlopt_dep, lapacke_dep, m_dep, dependency('threads')]
 
-libjetpack = library('jetpack', jetpack_sources,
+# The objects once, as an archive: the shared library is all of it, and the
+# apps link it statically, so that a process maps only the libraries its
+# own calls reach (apps/meson.build).
+jetpack_objs = static_library('jetpack_objs', jetpack_sources,
   include_directories: inc,
+  pic: true,
   c_args: ['-DJP_BUILDING_LIB',
            '-DJP_AIRCRAFT_SRC_DIR="' + aircraft_src_dir + '"',
            '-DJP_AIRCRAFT_INSTALL_DIR="' + aircraft_install_dir + '"',
            '-DJP_AIRCRAFT_REL_DIR="' + aircraft_rel_dir + '"',
            '-DJP_BUILD_ROOT="' + meson.project_build_root() + '"'],
   dependencies: jetpack_deps,
-  gnu_symbol_visibility: 'hidden',
+  gnu_symbol_visibility: 'hidden')
+
+libjetpack = library('jetpack',
+  link_whole: jetpack_objs,
+  dependencies: jetpack_deps,
   version: meson.project_version(),
   install: true)
 
 jetpack_dep = declare_dependency(link_with: libjetpack, include_directories: inc,
   dependencies: [gsl_dep, m_dep])
+
+# The library's objects for a static link, without LAPACKE: the linker
+# takes from the archive only the objects a program reaches, and only
+# modes.c calls LAPACK (from coupling.c, envelope.c, hq.c).  A program
+# that reaches them adds lapacke_dep (jp-lin, jp-sweep), and one that
+# reaches them without it fails to link, naming the LAPACKE symbol.
+jetpack_static_dep = declare_dependency(link_with: jetpack_objs, include_directories: inc,
+  dependencies: [gsl_dep, inih_dep, nlopt_dep, m_dep, dependency('threads')])
 
 pkg = import('pkgconfig')
 pkg.generate(libjetpack,

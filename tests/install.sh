@@ -1,6 +1,6 @@
 #!/bin/sh
 # An install into a temporary prefix (DESTDIR) works as a user gets it:
-# the apps run without LD_LIBRARY_PATH (their rpath finds the library),
+# the apps run without LD_LIBRARY_PATH (they carry the library's code),
 # find the installed aircraft files (not the source tree's), say so in
 # --help and in the message for an unknown name, and tell their version.
 # Usage: install.sh BUILD_DIR VERSION
@@ -18,6 +18,19 @@ data=$(find "$tmp/root" -type d -path '*/share/jetpack/aircraft' | head -n 1)
 for app in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit; do
     env -u LD_LIBRARY_PATH -u JETPACK_AIRCRAFT_PATH "$bindir/$app" --version > "$tmp/v" 2>&1 \
         && grep -qx "$app (jetpack) $version" "$tmp/v" && ok || bad "$app --version: $(cat "$tmp/v")"
+done
+# what each installed app loads (ldd: the whole closure): LAPACK and its
+# BLAS only in the two apps that solve eigenproblems (README, doc/
+# architecture.md); none of them needs libjetpack.so
+for app in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit; do
+    env -u LD_LIBRARY_PATH ldd "$bindir/$app" > "$tmp/ldd" 2>&1 || bad "ldd $app: $(cat "$tmp/ldd")"
+    ! grep -q 'not found' "$tmp/ldd" && ! grep -q 'libjetpack' "$tmp/ldd" && ok \
+        || bad "$app loads: $(cat "$tmp/ldd")"
+    case $app in
+    jp-lin|jp-sweep) grep -q 'liblapack' "$tmp/ldd" && ok || bad "$app does not load LAPACK: $(cat "$tmp/ldd")" ;;
+    *) ! grep -Eq 'liblapack|libopenblas|libblas|libgfortran' "$tmp/ldd" && ok \
+        || bad "$app loads LAPACK or BLAS: $(grep -E 'lapack|blas|fortran' "$tmp/ldd")" ;;
+    esac
 done
 # runs, from the installed data directory
 env -u LD_LIBRARY_PATH -u JETPACK_AIRCRAFT_PATH "$bindir/jp-trim" --pitch 10 --format csv > "$tmp/t.csv" 2> "$tmp/err" \

@@ -88,17 +88,31 @@ int table_rows(const struct table *t);
 void table_print(const struct table *t, enum cli_format f, FILE *out);
 
 /* A table written row by row as it is made (bounded memory), CSV or JSON
- * (a table format streams as CSV); numbers as in table_print. */
+ * (a table format streams as CSV); numbers as in table_print.
+ *
+ * stream_async hands the rows' text to a writer thread: stream_row then
+ * copies the row into a block of rows, and the thread formats and writes
+ * the blocks in order while the caller computes the next rows (on a
+ * second core, the history's numbers cost no time of the run's).  The
+ * bytes are the same as without it.  The rows in flight are bounded (a
+ * few blocks); stream_end writes the rest and joins the thread.  Without
+ * a thread (pthread_create fails) the stream stays synchronous. */
+struct stream_async;
 struct stream {
     FILE *fp;
     enum cli_format format;
     int ncol;
     const char *const *names;
     long nrow;
+    struct stream_async *async;
 };
 void stream_begin(struct stream *st, FILE *fp, enum cli_format f, int ncol,
                   const char *const *names);
+void stream_async(struct stream *st);
 void stream_row(struct stream *st, const double *v);
+/* whether a write has failed so far (asynchronously: as far as the
+ * writer has come) */
+int stream_failed(const struct stream *st);
 void stream_end(struct stream *st);
 
 /* Output to -o PATH.  A missing or regular file (or one a symbolic link
@@ -114,8 +128,13 @@ struct out {
     int direct;          /* a device, FIFO or socket: written in place */
     const char *target;
     char *buf;           /* fp's buffer (owned; NULL: stdio's own) */
+    int locked;          /* fp's lock held by the thread that opened it */
 };
 FILE *out_open(struct out *o, const struct cli *c);
+/* Releases the lock out_open takes on the file for its thread (a regular
+ * file's stdio calls then only count it), before another thread writes
+ * the file (stream_async); out_commit and out_abort work either way. */
+void out_unlock(struct out *o);
 /* The same for a named file (the target path must outlive o). */
 FILE *out_open_path(struct out *o, const struct cli *c, const char *path);
 int out_commit(struct out *o, const struct cli *c);

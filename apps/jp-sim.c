@@ -178,7 +178,7 @@ static int output(void *vctx, double t, const double *x, const double u[JP_NU],
         for (int i = 0; i < b->n_gear; i++)
             v[n++] = gear[i];
         stream_row(&o->st, v);
-        return ferror(o->st.fp) ? 1 : 0;
+        return stream_failed(&o->st);
     }
     double v[NHIST + JP_MAX_GEAR] = {
         t, x[JP_U], x[JP_V], x[JP_W], x[JP_P], x[JP_Q], x[JP_R], x[JP_PHI] / DEG,
@@ -192,7 +192,7 @@ static int output(void *vctx, double t, const double *x, const double u[JP_NU],
     for (int i = 0; i < b->n_gear; i++)
         v[NHIST + i] = gear[i];
     stream_row(&o->st, v);
-    return ferror(o->st.fp) ? 1 : 0; /* a write error stops the run */
+    return stream_failed(&o->st); /* a write error stops the run */
 }
 
 /* The plot file beside the history: NAME.png from NAME.csv (or NAME). */
@@ -512,6 +512,8 @@ int main(int argc, char **argv)
     if (c.output) { /* without a history file the samples are not needed */
         struct cli cc2 = c;
         stream_begin(&oc.st, out_open(&o, &cc2), c.format, ncols, cols);
+        out_unlock(&o); /* the writer thread's file */
+        stream_async(&oc.st); /* the rows' text on another core */
         cfg.output_f = output;
         cfg.output_ctx = &oc;
     }
@@ -519,10 +521,11 @@ int main(int argc, char **argv)
     struct jp_sim_result R;
     const double t0 = now();
     jp_sim_run(m, &cfg, x0, &R);
+    if (c.output)
+        stream_end(&oc.st); /* the last rows written: part of the run's time */
     const double wall = now() - t0;
 
     if (c.output) {
-        stream_end(&oc.st);
         if (out_commit(&o, &c))
             return 2;
         if (plot && plot_history(&c, p->name, c.output, plot) != 0)

@@ -6,7 +6,7 @@
 # the benchmark machine (README, Performance).
 cli_lib = static_library('jpcli', 'cli.c', 'trimcli.c', 'numfmt.c',
   include_directories: inc,
-  dependencies: [gsl_dep])
+  dependencies: [gsl_dep, dependency('threads')])
 cli_dep = declare_dependency(link_with: cli_lib, include_directories: inc,
   dependencies: [jetpack_static_dep])
 lapack_cli_dep = [cli_dep, lapacke_dep]

@@ -12,6 +12,27 @@
 
 static int fails;
 
+/* a stream of nrow rows of ncol numbers of many kinds, written with or
+ * without the writer thread */
+static char *streamed(enum cli_format f, int nrow, int async)
+{
+    static const char *const names[3] = {"t_s", "a\"b", "y_m"};
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *fp = open_memstream(&buf, &len);
+    struct stream st;
+    stream_begin(&st, fp, f, 3, names);
+    if (async)
+        stream_async(&st);
+    for (int r = 0; r < nrow; r++) {
+        const double v[3] = {r * 0.01, r % 7 == 3 ? NAN : 1.0 / (r + 1), -r * 1e-9 + (r % 5) * 1e20};
+        stream_row(&st, v);
+    }
+    stream_end(&st);
+    fclose(fp);
+    return buf;
+}
+
 static char *printed(const struct table *t, enum cli_format f)
 {
     char *buf = NULL;
@@ -107,6 +128,49 @@ int main(void)
     stream_end(&st);
     fclose(fp);
     expect("CSV stream", sbuf, "x_m,y\n0.1,NaN\n-2.5,Inf\n1e-20,3\n");
+
+    /* the writer thread writes the same bytes as the caller itself, for
+     * every number of rows about its blocks (128 rows, 4 of them) */
+    static const int nrows[] = {0, 1, 127, 128, 129, 511, 512, 513, 640, 3000};
+    for (int fi = 0; fi < 2; fi++)
+        for (size_t k = 0; k < sizeof nrows / sizeof nrows[0]; k++) {
+            const enum cli_format f = fi ? FMT_JSON : FMT_CSV;
+            char *a = streamed(f, nrows[k], 1), *b = streamed(f, nrows[k], 0), what[80];
+            snprintf(what, sizeof what, "%s stream of %d rows, writer thread", fi ? "JSON" : "CSV",
+                     nrows[k]);
+            expect(what, a, b);
+            free(a);
+            free(b);
+        }
+    {
+        /* a write error reaches the caller: a 64-byte unbuffered file
+         * fails in its first block, and once the fifth block has been
+         * handed over the writer has finished at least one */
+        for (int async = 0; async < 2; async++) {
+            char small[64];
+            FILE *fp = fmemopen(small, sizeof small, "w");
+            setvbuf(fp, NULL, _IONBF, 0);
+            const char *nm[1] = {"x"};
+            struct stream s1;
+            stream_begin(&s1, fp, FMT_CSV, 1, nm);
+            if (async)
+                stream_async(&s1);
+            int failed_at = -1;
+            for (int r = 0; r < 5 * 128 && failed_at < 0; r++) {
+                const double v[1] = {r + 0.5};
+                stream_row(&s1, v);
+                if (stream_failed(&s1))
+                    failed_at = r;
+            }
+            stream_end(&s1);
+            const int err = ferror(fp) != 0;
+            fclose(fp);
+            char what[80], got[80];
+            snprintf(what, sizeof what, "a write error, %s", async ? "writer thread" : "no thread");
+            snprintf(got, sizeof got, "%s\n", failed_at >= 0 && err ? "reported" : "not reported");
+            expect(what, got, "reported\n");
+        }
+    }
 
     /* the gathered writer (struct lbuf) against the FILE writers and
      * printf: numbers of every kind, a JSON string with each escape, and

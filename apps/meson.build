@@ -6,7 +6,8 @@
 # the benchmark machine (README, Performance).
 cli_lib = static_library('jpcli', 'cli.c', 'trimcli.c', 'numfmt.c',
   include_directories: inc,
-  dependencies: [gsl_dep, dependency('threads')])
+  dependencies: [gsl_dep.partial_dependency(compile_args: true, includes: true),
+                 dependency('threads')])
 cli_dep = declare_dependency(link_with: cli_lib, include_directories: inc,
   dependencies: [jetpack_static_dep])
 lapack_cli_dep = [cli_dep, lapacke_dep]

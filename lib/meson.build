@@ -29,6 +29,12 @@ jetpack_sources = files(
 )
 
 jetpack_deps = [gsl_dep, inih_dep, nlopt_dep, lapacke_dep, m_dep, dependency('threads')]
+# what the objects compile against, without linking any of it: each program
+# that links them says which libraries it links, and how
+jetpack_compile_deps = []
+foreach d : jetpack_deps
+  jetpack_compile_deps += d.partial_dependency(compile_args: true, includes: true)
+endforeach
 
 # The objects once, as an archive: the shared library is all of it, and the
 # apps link it statically, so that a process maps only the libraries its
@@ -41,7 +47,7 @@ jetpack_objs = static_library('jetpack_objs', jetpack_sources,
            '-DJP_AIRCRAFT_INSTALL_DIR="' + aircraft_install_dir + '"',
            '-DJP_AIRCRAFT_REL_DIR="' + aircraft_rel_dir + '"',
            '-DJP_BUILD_ROOT="' + meson.project_build_root() + '"'],
-  dependencies: jetpack_deps,
+  dependencies: jetpack_compile_deps,
   gnu_symbol_visibility: 'hidden')
 
 libjetpack = library('jetpack',
@@ -57,9 +63,14 @@ jetpack_dep = declare_dependency(link_with: libjetpack, include_directories: inc
 # takes from the archive only the objects a program reaches, and only
 # modes.c calls LAPACK (from coupling.c, envelope.c, hq.c).  A program
 # that reaches them adds lapacke_dep (jp-lin, jp-sweep), and one that
-# reaches them without it fails to link, naming the LAPACKE symbol.
+# reaches them without it fails to link, naming the LAPACKE symbol.  GSL
+# and inih are linked statically too (their Debian -dev packages carry the
+# archives; pkg-config --static): a process then maps neither libgsl nor
+# libgslcblas, 0.7-0.8 ms of every start on the benchmark machine.
+# NLopt has no archive in Debian and stays shared.
 jetpack_static_dep = declare_dependency(link_with: jetpack_objs, include_directories: inc,
-  dependencies: [gsl_dep, inih_dep, nlopt_dep, m_dep, dependency('threads')])
+  dependencies: [dependency('gsl', static: true), dependency('inih', static: true), nlopt_dep,
+                 m_dep, dependency('threads')])
 
 pkg = import('pkgconfig')
 pkg.generate(libjetpack,

@@ -23,10 +23,13 @@ test('numfmt-printf', executable('test_numfmt_printf', 'test_numfmt.c',
 
 sh = find_program('sh')
 # OpenBLAS's thread pool stopped at the apps' start (env -u: the pool only
-# exists without OPENBLAS_NUM_THREADS)
+# exists without OPENBLAS_NUM_THREADS), linked as jp-lin is, with LAPACKE
+# kept although the test calls none of it (--no-as-needed): the apps that
+# load LAPACK are the ones with the pool
 test('writers', executable('test_writers', 'test_writers.c', dependencies: cli_dep), suite: 'apps')
 test('threads', find_program('env'), args: ['-u', 'OPENBLAS_NUM_THREADS',
-  executable('test_threads', 'test_threads.c', dependencies: cli_dep)], suite: 'apps')
+  executable('test_threads', 'test_threads.c', dependencies: lapack_cli_dep,
+    link_args: ['-Wl,--no-as-needed'])], suite: 'apps')
 test('bad-aircraft', sh,
   args: [files('bad_aircraft.sh'), jp_eval, meson.current_source_dir() / 'aircraft'],
   suite: 'aircraft')

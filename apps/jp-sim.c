@@ -144,11 +144,18 @@ static int output(void *vctx, double t, const double *x, const double u[JP_NU],
                   const struct jp_command *cmd, const double *xd, const struct jp_breakdown *b)
 {
     struct outctx *o = vctx;
-    /* each contact point's earth-vertical force (positive up), and their sum */
+    /* each contact point's earth-vertical force (positive up), and their
+     * sum; in flight every contact force is zero, and so are these (the
+     * writers print either zero as 0), without the attitude's matrix */
     double C[3][3], gear[JP_MAX_GEAR], gear_up = 0.0;
-    jp_dcm(x[JP_PHI], x[JP_THETA], x[JP_PSI], C);
+    int contact = 0;
+    for (int i = 0; i < b->n_gear; i++)
+        contact |= b->gear[i].F[0] != 0.0 || b->gear[i].F[1] != 0.0 || b->gear[i].F[2] != 0.0;
+    if (contact)
+        jp_dcm(x[JP_PHI], x[JP_THETA], x[JP_PSI], C);
     for (int i = 0; i < b->n_gear; i++) {
-        gear[i] = -(C[0][2] * b->gear[i].F[0] + C[1][2] * b->gear[i].F[1] + C[2][2] * b->gear[i].F[2]);
+        gear[i] = contact ? -(C[0][2] * b->gear[i].F[0] + C[1][2] * b->gear[i].F[1]
+                              + C[2][2] * b->gear[i].F[2]) : 0.0;
         gear_up += gear[i];
     }
     if (!o->jetpack) {

@@ -13,7 +13,7 @@
 
 static const char *const axis_names[AX_N] = {"roll", "pitch", "yaw_rate", "climb_rate"};
 
-static double interp(const struct series *s, int ax, double t, double fallback)
+static double interp(struct series *s, int ax, double t, double fallback)
 {
     if (!s->has[ax] || s->n == 0)
         return fallback;
@@ -21,14 +21,16 @@ static double interp(const struct series *s, int ax, double t, double fallback)
         return s->v[ax][0];
     if (t >= s->t[s->n - 1])
         return s->v[ax][s->n - 1];
-    const int lo = (int)gsl_interp_bsearch(s->t, t, 0, (size_t)s->n - 1), hi = lo + 1;
+    /* t[lo] <= t < t[lo + 1] (the times increase): the interval of the
+     * last call, or GSL's bisection from it */
+    const int lo = (int)gsl_interp_accel_find(&s->acc, s->t, (size_t)s->n, t), hi = lo + 1;
     const double f = (t - s->t[lo]) / (s->t[hi] - s->t[lo]);
     return (1.0 - f) * s->v[ax][lo] + f * s->v[ax][hi];
 }
 
 void simcmd_command(void *vctx, double t, struct jp_command *cmd)
 {
-    const struct cmdctx *c = vctx;
+    struct cmdctx *c = vctx;
     double v[AX_N] = {c->base.roll, c->base.pitch, c->base.yaw_rate, c->base.climb_rate};
     for (int a = 0; a < AX_N; a++)
         v[a] = interp(&c->s, a, t, v[a]);

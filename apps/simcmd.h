@@ -4,6 +4,8 @@
 #ifndef JETPACK_APPS_SIMCMD_H
 #define JETPACK_APPS_SIMCMD_H
 
+#include <gsl/gsl_interp.h>
+
 #include "cli.h"
 
 #define MAXSHAPES 16
@@ -15,6 +17,7 @@ struct series {
     double *t;
     double *v[AX_N];   /* a column per axis, used where has[axis] */
     int has[AX_N];
+    gsl_interp_accel acc; /* the last interval found (all zero: none yet) */
 };
 
 struct shape {

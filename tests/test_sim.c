@@ -462,6 +462,65 @@ static void output_with_f(void)
     jp_model_free(m);
 }
 
+/* The simulation's derivatives (jp_sim_derivs: its controller and f share
+ * the attitude's sines and cosines, computed once) are the public
+ * controller and f composed, bit for bit: both control modes, the jetpack
+ * and the quad, states with angles of zero, of negative zero and of any
+ * size, with and without the breakdown. */
+static void derivs_compose(void)
+{
+    static const char *const aircraft[2] = {"p11", "quad"};
+    int bad = 0, n = 0;
+    for (int a = 0; a < 2; a++) {
+        struct jp_params p = check_params(aircraft[a]);
+        struct jp_model *m = jp_model_new(&p, NULL, 0);
+        CHECK(m != NULL, "%s", aircraft[a]);
+        if (!m)
+            continue;
+        const int nx = jp_model_nx(m), nu = jp_model_nu(m);
+        double x0[JP_MAX_NX], u0[JP_MAX_NU];
+        jp_hover_point(m, 10.0, x0, u0);
+        unsigned long long r = 88172645463325252ULL;
+        for (int k = 0; k < 400; k++) {
+            double x[JP_MAX_NX];
+            memcpy(x, x0, sizeof x);
+            for (int i = 0; i < JP_NRIGID; i++) {
+                r ^= r << 13, r ^= r >> 7, r ^= r << 17; /* xorshift64 */
+                const double z = (double)(r >> 11) / 9007199254740992.0 - 0.5;
+                x[i] += (i >= JP_PHI && i <= JP_PSI ? 1.5 : 4.0) * z;
+            }
+            if (k % 4 == 0) /* zero angles exactly: f's shortcut */
+                x[JP_PHI] = x[JP_PSI] = 0.0;
+            if (k % 8 == 1)
+                x[JP_PHI] = x[JP_THETA] = x[JP_PSI] = -0.0;
+            const struct jp_command cmd = {0.01 * (k % 5), -0.02 * (k % 3), 0.1, 0.5 - 0.1 * (k % 7)};
+            for (int mode = JP_CTL_NONE; mode <= JP_CTL_ATTITUDE; mode++) {
+                struct jp_breakdown b1, b2;
+                double d1[JP_SIM_MAXN], d2[JP_MAX_NX], u1[JP_MAX_NU], u2[JP_MAX_NU];
+                memset(&b1, 0, sizeof b1);
+                memset(&b2, 0, sizeof b2);
+                const int with_b = k % 2;
+                const int s1 = jp_sim_derivs(m, mode, x, &cmd, u0, NULL, d1, u1, with_b ? &b1 : NULL);
+                jp_control(m, mode, x, &cmd, u0, u2);
+                const int s2 = jp_f_wind(m, x, u2, p.wind, d2, with_b ? &b2 : NULL);
+                bad += s1 != s2 || memcmp(d1, d2, sizeof(double) * (size_t)nx) != 0
+                    || memcmp(u1, u2, sizeof(double) * (size_t)nu) != 0
+                    || (with_b && memcmp(&b1.total, &b2.total, sizeof b1.total) != 0);
+                n++;
+            }
+            /* and the climb rate the controller holds: jp_climb_rate's */
+            const double c1 = jp_climb_rate(x);
+            const double sf = sin(x[JP_PHI]), cf = cos(x[JP_PHI]);
+            const double st = sin(x[JP_THETA]), ct = cos(x[JP_THETA]);
+            const double c2 = -(-st * x[JP_U] + sf * ct * x[JP_V] + cf * ct * x[JP_W]);
+            bad += memcmp(&c1, &c2, sizeof c1) != 0;
+        }
+        jp_model_free(m);
+    }
+    CHECK(bad == 0, "jp_sim_derivs differs from jp_control and jp_f_wind composed in %d of %d cases",
+          bad, n);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -478,5 +537,6 @@ int main(void)
     actuator_lag();
     feedforward_schedule();
     output_with_f();
+    derivs_compose();
     return check_done("test_sim");
 }

@@ -8,6 +8,9 @@
 
 #include "jetpack/control.h"
 
+#include "../model/attitude.h"
+#include "control_sc.h"
+
 const char *jp_ctl_mode_name(int mode)
 {
     switch (mode) {
@@ -26,13 +29,19 @@ int jp_ctl_mode_parse(const char *name)
     return -1;
 }
 
-double jp_climb_rate(const double x[JP_NX])
+double jp_climb_rate_sc(const double sc[6], const double x[JP_NX])
 {
     /* earth z velocity, C^T [u v w] third row */
-    const double sf = sin(x[JP_PHI]), cf = cos(x[JP_PHI]);
-    const double st = sin(x[JP_THETA]), ct = cos(x[JP_THETA]);
+    const double sf = sc[0], cf = sc[1], st = sc[2], ct = sc[3];
     const double zdot = -st * x[JP_U] + sf * ct * x[JP_V] + cf * ct * x[JP_W];
     return -zdot;
+}
+
+double jp_climb_rate(const double x[JP_NX])
+{
+    double sc[6];
+    jp_attitude_sc(x, sc);
+    return jp_climb_rate_sc(sc, x);
 }
 
 void jp_command_of_trim(int mode, const double x[JP_NX], struct jp_command *cmd)
@@ -52,6 +61,14 @@ static double clamp(double v, double lo, double hi) { return v < lo ? lo : (v > 
 
 void jp_control(const struct jp_model *m, int mode, const double *x,
                 const struct jp_command *cmd, const double *u_trim, double *u)
+{
+    double sc[6];
+    jp_attitude_sc(x, sc);
+    jp_control_sc(m, mode, x, sc, cmd, u_trim, u);
+}
+
+void jp_control_sc(const struct jp_model *m, int mode, const double *x, const double sc[6],
+                   const struct jp_command *cmd, const double *u_trim, double *u)
 {
     const struct jp_params *p = jp_model_params(m);
     memcpy(u, u_trim, sizeof(double) * (size_t)jp_model_nu(m));
@@ -81,7 +98,7 @@ void jp_control(const struct jp_model *m, int mode, const double *x,
     jp_model_axis_controls(m, ctl, NULL, 0);
     const double e[4] = {ki[0] * (p_cmd - x[JP_P]), ki[1] * (q_cmd - x[JP_Q]),
                          p->ctl_rate[2] * (cmd->yaw_rate - x[JP_R]),
-                         p->ctl_climb * (cmd->climb_rate - jp_climb_rate(x))};
+                         p->ctl_climb * (cmd->climb_rate - jp_climb_rate_sc(sc, x))};
     for (int k = 0; k < 4; k++) {
         const int c = ctl[k];
         u[c] = clamp(u_trim[c] + jp_model_control_sense(m, c) * e[k], C[c].lo, C[c].hi);

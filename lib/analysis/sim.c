@@ -26,6 +26,8 @@
 #include "jetpack/linear.h"
 #include "jetpack/sim.h"
 #include "jetpack/trim.h"
+#include "../model/attitude.h"
+#include "control_sc.h"
 #include "join.h"
 
 int jp_sim_nstates(const struct jp_model *m)
@@ -58,8 +60,9 @@ int jp_sim_derivs(const struct jp_model *m, int mode, const double *xs,
 {
     const struct jp_params *p = jp_model_params(m);
     const int nx = jp_model_nx(m), nu = jp_model_nu(m);
-    double uc[JP_MAX_NU], u[JP_MAX_NU];
-    jp_control(m, mode, xs, cmd, u_trim, uc);
+    double uc[JP_MAX_NU], u[JP_MAX_NU], sc[6];
+    jp_attitude_sc(xs, sc); /* once, for the controller and f */
+    jp_control_sc(m, mode, xs, sc, cmd, u_trim, uc);
     memcpy(u, uc, sizeof(double) * (size_t)nu);
     const int lag = p->ctl_actuator_tau > 0.0;
     int ctl[4];
@@ -68,7 +71,7 @@ int jp_sim_derivs(const struct jp_model *m, int mode, const double *xs,
         for (int k = 0; k < 3; k++)
             u[ctl[k]] = xs[nx + k];
     }
-    const int st = jp_f_wind(m, xs, u, wind ? wind : p->wind, dxs, bd);
+    const int st = jp_f_wind_sc(m, xs, u, wind ? wind : p->wind, sc, dxs, bd);
     if (lag)
         for (int k = 0; k < 3; k++)
             dxs[nx + k] = (uc[ctl[k]] - xs[nx + k]) / p->ctl_actuator_tau;

@@ -8,6 +8,7 @@
 #include <gsl/gsl_linalg.h>
 
 #include "jetpack/duct.h"
+#include "attitude.h"
 #include "internal.h"
 
 static inline void sincos_(double a, double *s, double *c)
@@ -115,19 +116,53 @@ int jp_f(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
     return jp_f_wind(m, x, u, m->p.wind, xdot, bd);
 }
 
-/* f without the check of its result (the input is checked). */
-static int eval(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
-                const double wind[3], double xdot[JP_NX], struct jp_breakdown *bd);
+/* f without the check of its result (the input is checked); sc is
+ * jp_attitude_sc's of x, or NULL: computed here (in registers). */
+static inline __attribute__((always_inline)) int eval(const struct jp_model *m,
+    const double x[JP_NX], const double u[JP_NU], const double wind[3], const double sc[6],
+    double xdot[JP_NX], struct jp_breakdown *bd);
 
+static inline void attitude_sc(const double x[JP_NX], double sc[6])
+{
+    sincos_(x[JP_PHI], &sc[0], &sc[1]);
+    sincos_(x[JP_THETA], &sc[2], &sc[3]);
+    sincos_(x[JP_PSI], &sc[4], &sc[5]);
+}
+
+void jp_attitude_sc(const double x[JP_NX], double sc[6])
+{
+    attitude_sc(x, sc);
+}
+
+/* jp_f_wind_sc's body, for it and jp_f_wind (no call between them) */
+static inline __attribute__((always_inline)) int f_sc(const struct jp_model *m,
+                       const double x[JP_NX], const double u[JP_NU],
+                       const double wind[3], const double sc[6], double xdot[JP_NX],
+                       struct jp_breakdown *bd);
 
 int jp_f_wind(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
               const double wind[3], double xdot[JP_NX], struct jp_breakdown *bd)
+{
+    return f_sc(m, x, u, wind, NULL, xdot, bd);
+}
+
+int jp_f_wind_sc(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
+                 const double wind[3], const double sc[6], double xdot[JP_NX],
+                 struct jp_breakdown *bd)
+{
+    return f_sc(m, x, u, wind, sc, xdot, bd);
+}
+
+static inline __attribute__((always_inline)) int f_sc(const struct jp_model *m,
+                       const double x[JP_NX], const double u[JP_NU],
+                       const double wind[3], const double sc[6], double xdot[JP_NX],
+                       struct jp_breakdown *bd)
 {
     if (!all_finite(wind, 3)) {
         memset(xdot, 0, (size_t)m->nx * sizeof xdot[0]);
         return JP_ENONFINITE;
     }
-    const int st = eval(m, x, u, wind, xdot, bd);
+    const int st = eval(m, x, u, wind, sc, xdot, bd);
     const int fin = m->nx == JP_NX ? all_finite(xdot, JP_NX) : all_finite(xdot, m->nx);
     if (st == JP_OK && !fin) {
         /* finite input that overflowed inside the model: never an OK NaN */
@@ -203,7 +238,7 @@ int jp_f_explain(const struct jp_model *m, const double x[JP_NX], const double u
         return st;
     struct jp_breakdown b;
     double xd[JP_MAX_NX];
-    eval(m, x, u, w, xd, &b);
+    eval(m, x, u, w, NULL, xd, &b);
     for (int i = 0; i < m->nx; i++) {
         if (isfinite(xd[i]))
             continue;
@@ -220,15 +255,20 @@ int jp_f_explain(const struct jp_model *m, const double x[JP_NX], const double u
     return JP_OK;
 }
 
-static int eval(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
-                const double wind[3], double xdot[JP_NX], struct jp_breakdown *bd)
+static inline __attribute__((always_inline)) int eval(const struct jp_model *m,
+    const double x[JP_NX], const double u[JP_NU], const double wind[3], const double sc[6],
+    double xdot[JP_NX], struct jp_breakdown *bd)
 {
-    /* the trigonometry of the attitude, once (a non-finite angle gives NaN
-     * here, which the check below rejects first) */
+    /* the trigonometry of the attitude, once, here or by the caller (a
+     * non-finite angle gives NaN, which the check below rejects first) */
     double sf, cf, stt, ct, sp, cp;
-    sincos_(x[JP_PHI], &sf, &cf);
-    sincos_(x[JP_THETA], &stt, &ct);
-    sincos_(x[JP_PSI], &sp, &cp);
+    if (sc) {
+        sf = sc[0], cf = sc[1], stt = sc[2], ct = sc[3], sp = sc[4], cp = sc[5];
+    } else {
+        sincos_(x[JP_PHI], &sf, &cf);
+        sincos_(x[JP_THETA], &stt, &ct);
+        sincos_(x[JP_PSI], &sp, &cp);
+    }
     /* valid input, the jetpack's counts: the quick test; else check's */
     const int quick = m->nx == JP_NX && m->nu == JP_NU && all_finite(x, JP_NX)
         && all_finite(u, JP_NU) && fabs(ct) >= sin(JP_THETA_SINGULAR) && x[JP_PE] >= 0.0;

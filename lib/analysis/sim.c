@@ -111,6 +111,7 @@ struct ctx {
     int bad;
     double bad_x[JP_SIM_MAXN], bad_u[JP_NU], bad_w[3];
     int bad_has_wind;
+    gsl_interp_accel ff_acc; /* the schedule's last interval (zero: none yet) */
 };
 
 static void command_at(const struct jp_sim_config *c, double t, struct jp_command *cmd)
@@ -121,7 +122,10 @@ static void command_at(const struct jp_sim_config *c, double t, struct jp_comman
         *cmd = c->cmd0;
 }
 
-void jp_sim_feedforward(const struct jp_sim_config *c, double pitch, double u[JP_NU])
+/* jp_sim_feedforward, with the schedule's interval from acc's last one
+ * (GSL's bisection from it) where acc is not NULL: the same interval */
+static void feedforward_acc(const struct jp_sim_config *c, gsl_interp_accel *acc, double pitch,
+                            double u[JP_NU])
 {
     if (c->n_ff < 1 || c->mode != JP_CTL_ATTITUDE) {
         memcpy(u, c->u_trim, sizeof(double) * JP_NU);
@@ -138,21 +142,27 @@ void jp_sim_feedforward(const struct jp_sim_config *c, double pitch, double u[JP
     }
     /* theta[k] <= pitch < theta[k + 1] (at a knot, f = 0 there rather than
      * 1 on the interval below: the same controls) */
-    const int k = (int)gsl_interp_bsearch(c->ff_theta, pitch, 0, (size_t)n - 1);
+    const int k = (int)(acc ? gsl_interp_accel_find(acc, c->ff_theta, (size_t)n, pitch)
+                            : gsl_interp_bsearch(c->ff_theta, pitch, 0, (size_t)n - 1));
     const double f = (pitch - c->ff_theta[k]) / (c->ff_theta[k + 1] - c->ff_theta[k]);
     for (int i = 0; i < JP_NU; i++)
         u[i] = (1.0 - f) * c->ff_u[k * JP_NU + i] + f * c->ff_u[(k + 1) * JP_NU + i];
 }
 
+void jp_sim_feedforward(const struct jp_sim_config *c, double pitch, double u[JP_NU])
+{
+    feedforward_acc(c, NULL, pitch, u);
+}
+
 /* the feed-forward at t: the controls callback, or the schedule on the
  * pitch command */
-static void feedforward_at(const struct jp_sim_config *c, double t, double pitch,
-                           double u[JP_NU])
+static void feedforward_at(const struct jp_sim_config *c, gsl_interp_accel *acc, double t,
+                           double pitch, double u[JP_NU])
 {
     if (c->controls)
         c->controls(c->controls_ctx, t, u);
     else
-        jp_sim_feedforward(c, pitch, u);
+        feedforward_acc(c, acc, pitch, u);
 }
 
 int jp_sim_schedule(const struct jp_model *m, double theta_lo, double theta_hi, int n,
@@ -202,7 +212,7 @@ static int rhs(double t, const double y[], double dydt[], void *params)
     }
     X->fevals++;
     double uff[JP_NU];
-    feedforward_at(c, t, cmd.pitch, uff);
+    feedforward_at(c, &X->ff_acc, t, cmd.pitch, uff);
     double ua[JP_NU];
     if (jp_sim_derivs(X->m, c->mode, y, &cmd, uff, wp, dydt, ua, NULL) != JP_OK) {
         X->bad = 1;
@@ -305,7 +315,7 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
             wp = w;
         }
         double uff[JP_NU];
-        feedforward_at(c, t, cmd.pitch, uff);
+        feedforward_at(c, &X.ff_acc, t, cmd.pitch, uff);
         /* the controls applied are only needed for the output; without one
          * the state is checked alone, which costs no evaluation of f */
         const int out = c->output || c->output_f;

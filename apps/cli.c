@@ -1045,14 +1045,17 @@ void stream_end(struct stream *st)
         fputs(st->nrow ? "\n]\n" : "]\n", st->fp);
 }
 
-void cli_mkdir(const struct cli *c, const char *dir)
+int cli_mkdir(const struct cli *c, const char *dir)
 {
     /* DIR only: a missing parent is an error, not a chain to create */
-    if (mkdir(dir, 0777) != 0 && errno != EEXIST)
+    if (mkdir(dir, 0777) == 0)
+        return 1;
+    if (errno != EEXIST)
         cli_die(c, "-o %s: cannot create the directory: %s", dir, strerror(errno));
     struct stat st;
     if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode))
         cli_die(c, "-o %s: exists and is not a directory", dir);
+    return 0;
 }
 
 /* atomic output ------------------------------------------------------- */
@@ -1144,6 +1147,21 @@ static FILE *open_exclusive(char *tmp, size_t n, const char *real)
     return NULL;
 }
 
+/* out's file with our own buffer (stdio would fstat the file to size
+ * one, and most files then go in one write), and its lock: the file is
+ * this thread's alone, its lock taken once, and the thousands of stdio
+ * calls that write it only count it (each takes and releases it with
+ * atomic operations otherwise) */
+static FILE *buffered(struct out *o)
+{
+    o->buf = malloc(OUT_BUFSIZE);
+    if (o->buf)
+        setvbuf(o->fp, o->buf, _IOFBF, OUT_BUFSIZE);
+    flockfile(o->fp);
+    o->locked = 1;
+    return o->fp;
+}
+
 FILE *out_open(struct out *o, const struct cli *c)
 {
     o->target = c->output;
@@ -1196,17 +1214,27 @@ FILE *out_open(struct out *o, const struct cli *c)
         if (!o->fp)
             cli_die(c, "-o %s: %s", c->output, strerror(errno));
     }
-    /* our own buffer: stdio would fstat the file to size one, and most
-     * files then go in one write */
-    o->buf = malloc(OUT_BUFSIZE);
-    if (o->buf)
-        setvbuf(o->fp, o->buf, _IOFBF, OUT_BUFSIZE);
-    /* the file is this thread's alone: its lock taken once, and the
-     * thousands of stdio calls that write it only count it (each takes
-     * and releases it with atomic operations otherwise) */
-    flockfile(o->fp);
-    o->locked = 1;
-    return o->fp;
+    return buffered(o);
+}
+
+FILE *out_open_fresh(struct out *o, const struct cli *c, const char *path)
+{
+    o->target = path;
+    o->tmp[0] = '\0';
+    o->direct = 0;
+    o->buf = NULL;
+    o->locked = 0;
+    const size_t n = strlen(path);
+    if (n >= sizeof o->real)
+        cli_die(c, "-o %s: the path is too long", path);
+    memcpy(o->real, path, n + 1);
+    /* nothing to resolve: the directory is this run's own, and the only
+     * file the name can have is one this run wrote (the same name twice:
+     * replaced, as out_open replaces it) */
+    o->fp = open_exclusive(o->tmp, sizeof o->tmp, o->real);
+    if (!o->fp)
+        cli_die(c, "-o %s: cannot create a temporary file beside it: %s", path, strerror(errno));
+    return buffered(o);
 }
 
 void out_unlock(struct out *o)

@@ -131,6 +131,10 @@ struct out {
     int locked;          /* fp's lock held by the thread that opened it */
 };
 FILE *out_open(struct out *o, const struct cli *c);
+/* out_open_path for a file of a directory that this run created
+ * (cli_mkdir's 1): no target to resolve (no link, device or earlier file
+ * can be there but this run's own), which saves a system call a file. */
+FILE *out_open_fresh(struct out *o, const struct cli *c, const char *path);
 /* Releases the lock out_open takes on the file for its thread (a regular
  * file's stdio calls then only count it), before another thread writes
  * the file (stream_async); out_commit and out_abort work either way. */
@@ -141,8 +145,8 @@ int out_commit(struct out *o, const struct cli *c);
 void out_abort(struct out *o);
 
 /* Creates the directory DIR if it is missing (not its parents), or dies
- * naming it. */
-void cli_mkdir(const struct cli *c, const char *dir);
+ * naming it; 1 if this call created it, 0 if it was there. */
+int cli_mkdir(const struct cli *c, const char *dir);
 
 /* s as a gnuplot single-quoted string (a quote doubled, line breaks
  * dropped): a path or label in a script can then never run a command. */

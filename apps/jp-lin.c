@@ -317,8 +317,9 @@ int main(int argc, char **argv)
     eo.ny = a.ny;
     const int nok = jp_envelope_run(m, &base, values, n, &eo, P);
 
-    if (a.dir)
-        cli_mkdir(c, a.dir);
+    /* a directory this run creates holds no file but its own: its files
+     * need no resolving (out_open_fresh) */
+    const int fresh = a.dir ? cli_mkdir(c, a.dir) : 0;
     for (int k = 0; k < n; k++) {
         if (!P[k].ok) {
             fprintf(stderr, "%s: %s %g: no linearisation: %s\n", c->prog,
@@ -340,7 +341,7 @@ int main(int argc, char **argv)
                     P[k].lin.max_residual, jp_state_name(P[k].lin.max_residual_state));
         if (a.dir) {
             const struct linfiles lf = {c, a.dir, a.outputs, a.ny, a.closed, (int)a.stencil,
-                                        a.t.have_pitch, a.scale};
+                                        a.t.have_pitch, a.scale, fresh};
             linfiles_write_point(&lf, m, &P[k]);
         }
     }
@@ -457,7 +458,7 @@ int main(int argc, char **argv)
         }
         if (a.dir) {
             const struct linfiles lf = {c, a.dir, a.outputs, a.ny, a.closed, (int)a.stencil,
-                                        a.t.have_pitch, a.scale};
+                                        a.t.have_pitch, a.scale, fresh};
             int gp_failed = 0;
             for (int k = 0; k < n && a.closed; k++)
                 if (P[k].ok)

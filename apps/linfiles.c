@@ -23,6 +23,12 @@ double linfiles_airspeed(const struct jp_model *m, const struct jp_trim_result *
  * 'p' and '-' written 'm' ("V10", "V0p001", "pitchm5", "V1em05"): unique
  * for every point of a run and a valid MATLAB/Octave identifier, so
  * NAME.m runs as a script. */
+/* a point's file: out_open_fresh in a directory this run created */
+static FILE *lf_open(const struct linfiles *a, struct out *o, const char *path)
+{
+    return a->fresh ? out_open_fresh(o, a->c, path) : out_open_path(o, a->c, path);
+}
+
 static void point_label(const struct linfiles *a, const struct jp_envelope_point *P, char *out, size_t n)
 {
     const double v = a->by_pitch ? -P->value / DEG : P->value;
@@ -70,7 +76,7 @@ static void write_matrix_csv(const struct linfiles *a, const char *path, int row
 {
     struct out o;
     struct lbuf wb, *w = &wb;
-    lb_init(w, out_open_path(&o, a->c, path));
+    lb_init(w, lf_open(a, &o, path));
     lb_str(w, "row");
     for (int j = 0; j < cols; j++) {
         lb_put(w, ",", 1);
@@ -325,7 +331,7 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     /* JSON */
     struct out o;
     struct lbuf wb, *w = &wb;
-    lb_init(w, out_open_path(&o, a->c, PATH(".json")));
+    lb_init(w, lf_open(a, &o, PATH(".json")));
     lb_str(w, "{\n  \"aircraft\": ");
     lb_json_string(w, jp_model_params(m)->name);
     lb_str(w, ",\n");
@@ -446,7 +452,7 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
         exit(2);
 
     /* Octave / MATLAB: one run line to a system (MATLAB syntax only) */
-    lb_init(w, out_open_path(&o, a->c, PATH(".m")));
+    lb_init(w, lf_open(a, &o, PATH(".m")));
     lb_printf(w, "%% jp-lin: %s%s linearised at airspeed %.6g m/s, pitch-down %.6g deg\n",
             jp_model_params(m)->name, a->closed ? " (closed loop)" : "",
             linfiles_airspeed(m, &P->trim), -P->trim.x[JP_THETA] / DEG);
@@ -535,11 +541,11 @@ int linfiles_write_bode(const struct linfiles *a, const struct jp_envelope_point
     point_label(a, P, label, sizeof label);
     struct out o;
     point_path(a, csv, sizeof csv, label, "_bode.csv");
-    table_print(t, FMT_CSV, out_open_path(&o, a->c, csv));
+    table_print(t, FMT_CSV, lf_open(a, &o, csv));
     if (out_commit(&o, a->c))
         exit(2);
     point_path(a, path, sizeof path, label, "_bode.json");
-    table_print(t, FMT_JSON, out_open_path(&o, a->c, path));
+    table_print(t, FMT_JSON, lf_open(a, &o, path));
     if (out_commit(&o, a->c))
         exit(2);
     table_free(t);

@@ -13,6 +13,7 @@ struct linfiles {
     int stencil;
     int by_pitch;                 /* points named by pitch-down attitude, else by speed */
     int scale;                    /* --scale: Pe in kW in the files (scale_x says so) */
+    int fresh;                    /* dir created by this run (cli_mkdir): out_open_fresh */
 };
 
 /* The airspeed of a trim (m/s). */

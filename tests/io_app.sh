@@ -68,6 +68,20 @@ st=0; "$trim" --pitch 0 -o "$tmp/adir" 2> "$tmp/err" || st=$?
 st=0; "$lin" --speed 0 -o "$tmp/no/such/dir" > /dev/null 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && [ ! -e "$tmp/no" ] && grep -q "cannot create the directory" "$tmp/err" && ok || bad "-o missing parents: $st $(cat "$tmp/err")"
 "$lin" --speed 0 -o "$tmp/lindir" > /dev/null 2>&1 && [ -d "$tmp/lindir" ] && [ -s "$tmp/lindir/modes.csv" ] && ok || bad "-o new DIR"
+# a DIR the run creates takes its files without resolving each name
+# (out_open_fresh): the same files, modes and no temporary left, as in a
+# DIR that was there
+for um in 022 077; do
+    rm -rf "$tmp/fresh" "$tmp/there"
+    mkdir "$tmp/there"
+    (umask $um && "$lin" --speed 0:2:2 -o "$tmp/fresh" > /dev/null 2>&1 \
+        && "$lin" --speed 0:2:2 -o "$tmp/there" > /dev/null 2>&1) || bad "jp-lin -o (umask $um)"
+    diff -r "$tmp/fresh" "$tmp/there" > /dev/null && ok || bad "fresh DIR and existing DIR differ (umask $um)"
+    want=$(printf '%o' $((0666 & ~0$um)))
+    modes=$(cd "$tmp/fresh" && for f in *; do stat -c %a "$f"; done | sort -u)
+    [ "$modes" = "$want" ] && [ -z "$(ls -A "$tmp/fresh" | grep '\.tmp\.')" ] && [ -s "$tmp/fresh/V2_A.csv" ] \
+        && ok || bad "fresh DIR (umask $um): modes $modes, expected $want; $(ls -A "$tmp/fresh" | head -5)"
+done
 # a file of the directory that cannot be written: named, nothing half-written left
 rm -rf "$tmp/lindir2"
 mkdir -p "$tmp/lindir2/modes.csv"

@@ -454,8 +454,10 @@ int main(int argc, char **argv)
     cfg.command = simcmd_command;
     cfg.command_ctx = &cc;
     g.base = p->wind;
-    cfg.wind = wind_at;
-    cfg.wind_ctx = &g;
+    if (g.on) { /* without a gust the model's own wind (cfg.wind NULL) */
+        cfg.wind = wind_at;
+        cfg.wind_ctx = &g;
+    }
     cfg.duration = duration;
     cfg.output_step = dt;
     cfg.stop_on_touchdown = stop_td;

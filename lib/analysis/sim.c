@@ -342,7 +342,8 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
             snprintf(R->reason, sizeof R->reason, "at t = %.3f s: %s", t, why);
             break;
         }
-        const double depth = deepest(m, y);
+        /* ground contact after flight: only a run that stops there asks */
+        const double depth = c->stop_on_touchdown ? deepest(m, y) : -INFINITY;
         if (depth < 0.0)
             airborne = 1;
         else if (airborne && c->stop_on_touchdown) {

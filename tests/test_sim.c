@@ -454,6 +454,20 @@ static void output_with_f(void)
     struct jp_sim_result R;
     CHECK(jp_sim_run(m, &c, x0, &R) == JP_SIM_DONE, "%s", R.reason);
     CHECK(f.n == 41 && f.bad == 0, "output_f: %d samples (expected 41), %d not f's", f.n, f.bad);
+    /* the samples take the integrator's own evaluation at their (t, y),
+     * its step's last, and evaluate f themselves only where it has none:
+     * at t = 0; the run is the same without them */
+    {
+        struct jp_sim_config c0 = c;
+        c0.output_f = NULL;
+        struct jp_sim_result R0;
+        CHECK(jp_sim_run(m, &c0, x0, &R0) == JP_SIM_DONE, "%s", R0.reason);
+        CHECK(R.fevals == R0.fevals + 1 && R.steps == R0.steps
+                  && !memcmp(R.x, R0.x, sizeof(double) * (size_t)R.nx),
+              "with samples: %ld evaluations and %ld steps, without: %ld and %ld (expected one "
+              "evaluation more, the first sample's, and the same run)", R.fevals, R.steps,
+              R0.fevals, R0.steps);
+    }
     f.n = f.bad = 0;
     f.stop_at = 5;
     jp_sim_run(m, &c, x0, &R);

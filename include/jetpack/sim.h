@@ -74,9 +74,13 @@ struct jp_sim_config {
     void *output_ctx;
     /* instead of output, where set: the same call with the sample's state
      * derivatives (jp_sim_nstates of them; the first jp_model_nx are f's)
-     * and f's breakdown, which the run computes at each sample for the
-     * controls anyway (an output that needs the forces then evaluates f
-     * no second time); output_ctx is its context too */
+     * and f's breakdown, which the run has at each sample for the controls
+     * anyway (an output that needs the forces then evaluates f no second
+     * time); output_ctx is its context too.  With either output, a sample
+     * takes the integrator's own evaluation at its (t, xs), the last of
+     * the step that ended there, and evaluates f itself only where there
+     * is none (at t = 0): command, wind and controls are to be functions
+     * of t, as the integrator's repeated calls assume anyway */
     int (*output_f)(void *ctx, double t, const double *xs, const double u[JP_NU],
                     const struct jp_command *cmd, const double *xsdot,
                     const struct jp_breakdown *b);
@@ -93,7 +97,8 @@ struct jp_sim_result {
     int nx;
     double x[JP_SIM_MAXN];
     long steps;     /* accepted integrator steps */
-    long fevals;    /* evaluations of the closed-loop derivative */
+    long fevals;    /* evaluations of the closed-loop derivative: the integrator's, and
+                     * those of the samples that could not take one of its */
 };
 
 /* The name and unit of state i of a simulation or closed loop: the

@@ -112,6 +112,15 @@ struct ctx {
     double bad_x[JP_SIM_MAXN], bad_u[JP_NU], bad_w[3];
     int bad_has_wind;
     gsl_interp_accel ff_acc; /* the schedule's last interval (zero: none yet) */
+    /* the integrator's last evaluation: GSL's step ends with one at its
+     * end point (the derivative there, for its error control), which is
+     * the next sample's (t, y) when the step ends at the sample; the
+     * sample takes it, the same bits (the command, wind and feed-forward
+     * are functions of t, the model of its input) */
+    int keep_last, have_last; /* kept only for a run with output */
+    double last_t, last_y[JP_SIM_MAXN], last_dy[JP_SIM_MAXN], last_u[JP_NU];
+    struct jp_breakdown last_b;
+    long sample_evals; /* the samples' own evaluations */
 };
 
 static void command_at(const struct jp_sim_config *c, double t, struct jp_command *cmd)
@@ -214,7 +223,9 @@ static int rhs(double t, const double y[], double dydt[], void *params)
     double uff[JP_NU];
     feedforward_at(c, &X->ff_acc, t, cmd.pitch, uff);
     double ua[JP_NU];
-    if (jp_sim_derivs(X->m, c->mode, y, &cmd, uff, wp, dydt, ua, NULL) != JP_OK) {
+    X->have_last = 0;
+    if (jp_sim_derivs(X->m, c->mode, y, &cmd, uff, wp, dydt, ua,
+                      X->keep_last ? &X->last_b : NULL) != JP_OK) {
         X->bad = 1;
         memcpy(X->bad_x, y, sizeof(double) * (size_t)jp_sim_nstates(X->m));
         memcpy(X->bad_u, ua, sizeof ua);
@@ -222,6 +233,14 @@ static int rhs(double t, const double y[], double dydt[], void *params)
         if (wp)
             memcpy(X->bad_w, w, sizeof w);
         return GSL_EBADFUNC;
+    }
+    if (X->keep_last) {
+        const size_t n = (size_t)jp_sim_nstates(X->m);
+        X->have_last = 1;
+        X->last_t = t;
+        memcpy(X->last_y, y, n * sizeof y[0]);
+        memcpy(X->last_dy, dydt, n * sizeof dydt[0]);
+        memcpy(X->last_u, ua, sizeof ua);
     }
     return GSL_SUCCESS;
 }
@@ -290,6 +309,7 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
     memset(&X, 0, sizeof X);
     X.m = m;
     X.c = c;
+    X.keep_last = c->output || c->output_f;
     gsl_odeiv2_system sys = {rhs, NULL, (size_t)n, &X};
     const double dt = c->output_step > 0.0 ? c->output_step : 0.01;
     gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_scaled_new(
@@ -319,10 +339,20 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
         /* the controls applied are only needed for the output; without one
          * the state is checked alone, which costs no evaluation of f */
         const int out = c->output || c->output_f;
-        struct jp_breakdown b;
-        const int bad = out ? jp_sim_derivs(m, c->mode, y, &cmd, uff, wp, dy, u,
-                                            c->output_f ? &b : NULL) != JP_OK
-                            : jp_model_check_input(m, y, uff, NULL, 0) != JP_OK;
+        struct jp_breakdown *b = &X.last_b;
+        int bad;
+        if (out && X.have_last && X.last_t == t
+            && !memcmp(X.last_y, y, sizeof(double) * (size_t)n)) {
+            /* the integrator's own evaluation here */
+            memcpy(dy, X.last_dy, sizeof(double) * (size_t)n);
+            memcpy(u, X.last_u, sizeof u);
+            bad = 0;
+        } else if (out) {
+            X.sample_evals++;
+            bad = jp_sim_derivs(m, c->mode, y, &cmd, uff, wp, dy, u, b) != JP_OK;
+        } else {
+            bad = jp_model_check_input(m, y, uff, NULL, 0) != JP_OK;
+        }
         if (bad) {
             char msg[200];
             if (jp_model_check_input(m, y, out ? u : uff, msg, sizeof msg) == JP_OK)
@@ -331,7 +361,7 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
             snprintf(R->reason, sizeof R->reason, "at t = %.3f s: %s", t, msg);
             break;
         }
-        if (c->output_f ? c->output_f(c->output_ctx, t, y, u, &cmd, dy, &b)
+        if (c->output_f ? c->output_f(c->output_ctx, t, y, u, &cmd, dy, b)
                         : c->output && c->output(c->output_ctx, t, y, u, &cmd)) {
             snprintf(R->reason, sizeof R->reason, "stopped by the output at t = %.3f s", t);
             break;
@@ -375,7 +405,7 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
     R->t_end = t;
     memcpy(R->x, y, sizeof(double) * (size_t)n);
     R->steps = (long)d->e->count;
-    R->fevals = X.fevals;
+    R->fevals = X.fevals + X.sample_evals;
     gsl_odeiv2_driver_free(d);
     return R->status;
 }

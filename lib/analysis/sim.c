@@ -349,6 +349,7 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
             bad = 0;
         } else if (out) {
             X.sample_evals++;
+            X.have_last = 0; /* its breakdown is the sample's now */
             bad = jp_sim_derivs(m, c->mode, y, &cmd, uff, wp, dy, u, b) != JP_OK;
         } else {
             bad = jp_model_check_input(m, y, uff, NULL, 0) != JP_OK;

@@ -78,9 +78,10 @@ struct jp_sim_config {
      * anyway (an output that needs the forces then evaluates f no second
      * time); output_ctx is its context too.  With either output, a sample
      * takes the integrator's own evaluation at its (t, xs), the last of
-     * the step that ended there, and evaluates f itself only where there
-     * is none (at t = 0): command, wind and controls are to be functions
-     * of t, as the integrator's repeated calls assume anyway */
+     * the step that ended there (the same bits), and evaluates f itself
+     * only where there is none (normally only at t = 0): command, wind and
+     * controls are to be functions of t, as the integrator's repeated calls
+     * assume anyway */
     int (*output_f)(void *ctx, double t, const double *xs, const double u[JP_NU],
                     const struct jp_command *cmd, const double *xsdot,
                     const struct jp_breakdown *b);

@@ -122,37 +122,23 @@ static inline __attribute__((always_inline)) int eval(const struct jp_model *m,
     const double x[JP_NX], const double u[JP_NU], const double wind[3], const double sc[6],
     double xdot[JP_NX], struct jp_breakdown *bd);
 
-static inline void attitude_sc(const double x[JP_NX], double sc[6])
+/* the sines and cosines of x's phi, theta and psi, each a scalar of its
+ * own (in eval they stay in registers) */
+static inline __attribute__((always_inline)) void attitude_sc(const double x[JP_NX],
+    double *sf, double *cf, double *st, double *ct, double *sp, double *cp)
 {
-    sincos_(x[JP_PHI], &sc[0], &sc[1]);
-    sincos_(x[JP_THETA], &sc[2], &sc[3]);
-    sincos_(x[JP_PSI], &sc[4], &sc[5]);
+    sincos_(x[JP_PHI], sf, cf);
+    sincos_(x[JP_THETA], st, ct);
+    sincos_(x[JP_PSI], sp, cp);
 }
 
 void jp_attitude_sc(const double x[JP_NX], double sc[6])
 {
-    attitude_sc(x, sc);
+    attitude_sc(x, &sc[0], &sc[1], &sc[2], &sc[3], &sc[4], &sc[5]);
 }
 
-/* jp_f_wind_sc's body, for it and jp_f_wind (no call between them) */
-static inline __attribute__((always_inline)) int f_sc(const struct jp_model *m,
-                       const double x[JP_NX], const double u[JP_NU],
-                       const double wind[3], const double sc[6], double xdot[JP_NX],
-                       struct jp_breakdown *bd);
-
-int jp_f_wind(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
-              const double wind[3], double xdot[JP_NX], struct jp_breakdown *bd)
-{
-    return f_sc(m, x, u, wind, NULL, xdot, bd);
-}
-
-int jp_f_wind_sc(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
-                 const double wind[3], const double sc[6], double xdot[JP_NX],
-                 struct jp_breakdown *bd)
-{
-    return f_sc(m, x, u, wind, sc, xdot, bd);
-}
-
+/* jp_f_wind_sc's body, inlined into it and into jp_f_wind (where sc is
+ * NULL and eval's trigonometry stays in registers) */
 static inline __attribute__((always_inline)) int f_sc(const struct jp_model *m,
                        const double x[JP_NX], const double u[JP_NU],
                        const double wind[3], const double sc[6], double xdot[JP_NX],
@@ -170,6 +156,19 @@ static inline __attribute__((always_inline)) int f_sc(const struct jp_model *m,
         return JP_ERANGE;
     }
     return st;
+}
+
+int jp_f_wind(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
+              const double wind[3], double xdot[JP_NX], struct jp_breakdown *bd)
+{
+    return f_sc(m, x, u, wind, NULL, xdot, bd);
+}
+
+int jp_f_wind_sc(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
+                 const double wind[3], const double sc[6], double xdot[JP_NX],
+                 struct jp_breakdown *bd)
+{
+    return f_sc(m, x, u, wind, sc, xdot, bd);
 }
 
 /* The force sources of a breakdown, by name, for messages. */
@@ -262,13 +261,10 @@ static inline __attribute__((always_inline)) int eval(const struct jp_model *m,
     /* the trigonometry of the attitude, once, here or by the caller (a
      * non-finite angle gives NaN, which the check below rejects first) */
     double sf, cf, stt, ct, sp, cp;
-    if (sc) {
+    if (sc)
         sf = sc[0], cf = sc[1], stt = sc[2], ct = sc[3], sp = sc[4], cp = sc[5];
-    } else {
-        sincos_(x[JP_PHI], &sf, &cf);
-        sincos_(x[JP_THETA], &stt, &ct);
-        sincos_(x[JP_PSI], &sp, &cp);
-    }
+    else
+        attitude_sc(x, &sf, &cf, &stt, &ct, &sp, &cp);
     /* valid input, the jetpack's counts: the quick test; else check's */
     const int quick = m->nx == JP_NX && m->nu == JP_NU && all_finite(x, JP_NX)
         && all_finite(u, JP_NU) && fabs(ct) >= sin(JP_THETA_SINGULAR) && x[JP_PE] >= 0.0;

@@ -1,5 +1,5 @@
 /* The eigen solutions the analyses share inside the library (modes.c,
- * linear.c, envelope.c): one dgeevx call gives a model's roots, vectors
+ * coupling.c, envelope.c): one dgeevx call gives a model's roots, vectors
  * and error bounds for the modes and for the coupling shift at once. */
 #ifndef JETPACK_EIG_H
 #define JETPACK_EIG_H

@@ -147,8 +147,6 @@ static int is_long(const struct jp_modes *ms, int s)
     return s == JP_U || s == JP_W || s == JP_Q || s == JP_THETA || is_engine(ms, s);
 }
 
-static int is_lat(int s) { return s == JP_V || s == JP_P || s == JP_R || s == JP_PHI; }
-
 const char *jp_mode_kind(double re, double im)
 {
     if (im != 0.0)
@@ -169,7 +167,7 @@ static const char *base_name(const struct jp_modes *ms, const struct jp_mode *m)
         const int s = ms->state[k];
         if (is_long(ms, s))
             plong += m->participation[k];
-        if (is_lat(s))
+        if (jp_is_lateral(s))
             plat += m->participation[k];
         if (s == JP_P)
             pp = m->participation[k];

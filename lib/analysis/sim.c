@@ -309,7 +309,9 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
     memset(&X, 0, sizeof X);
     X.m = m;
     X.c = c;
-    X.keep_last = c->output || c->output_f;
+    /* with an output each sample needs its controls (and f there) */
+    const int out = c->output || c->output_f;
+    X.keep_last = out;
     gsl_odeiv2_system sys = {rhs, NULL, (size_t)n, &X};
     const double dt = c->output_step > 0.0 ? c->output_step : 0.01;
     gsl_odeiv2_driver *d = gsl_odeiv2_driver_alloc_scaled_new(
@@ -338,7 +340,6 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
         feedforward_at(c, &X.ff_acc, t, cmd.pitch, uff);
         /* the controls applied are only needed for the output; without one
          * the state is checked alone, which costs no evaluation of f */
-        const int out = c->output || c->output_f;
         struct jp_breakdown *b = &X.last_b;
         int bad;
         if (out && X.have_last && X.last_t == t

@@ -967,27 +967,23 @@ void stream_async(struct stream *st)
         return;
     struct stream_async *a = calloc(1, sizeof *a);
     double *rows = calloc((size_t)NBLOCK * BLOCK_ROWS, (size_t)(st->ncol > 0 ? st->ncol : 1) * sizeof *rows);
-    if (!a || !rows || pthread_mutex_init(&a->mu, NULL) != 0) {
-        free(a);
-        free(rows);
-        return; /* synchronous */
-    }
-    if (pthread_cond_init(&a->cv, NULL) != 0) {
-        pthread_mutex_destroy(&a->mu);
-        free(a);
-        free(rows);
-        return;
-    }
-    a->rows = rows;
-    atomic_init(&a->failed, 0);
-    st->async = a;
-    if (pthread_create(&a->thread, NULL, writer, st) != 0) {
+    const int mu = a && rows && pthread_mutex_init(&a->mu, NULL) == 0;
+    const int cv = mu && pthread_cond_init(&a->cv, NULL) == 0;
+    if (cv) {
+        a->rows = rows;
+        atomic_init(&a->failed, 0);
+        st->async = a;
+        if (pthread_create(&a->thread, NULL, writer, st) == 0)
+            return;
         st->async = NULL;
-        pthread_cond_destroy(&a->cv);
-        pthread_mutex_destroy(&a->mu);
-        free(rows);
-        free(a);
     }
+    /* no thread: the stream stays synchronous */
+    if (cv)
+        pthread_cond_destroy(&a->cv);
+    if (mu)
+        pthread_mutex_destroy(&a->mu);
+    free(rows);
+    free(a);
 }
 
 /* the caller's filled block to the writer; waits for a free one */
@@ -1162,13 +1158,31 @@ static FILE *buffered(struct out *o)
     return o->fp;
 }
 
-FILE *out_open(struct out *o, const struct cli *c)
+/* o for target, nothing opened yet */
+static void out_reset(struct out *o, const char *target)
 {
-    o->target = c->output;
+    o->target = target;
     o->tmp[0] = '\0';
     o->direct = 0;
     o->buf = NULL;
     o->locked = 0;
+}
+
+/* a new file for o->real: its temporary created exclusively (O_EXCL:
+ * never through a link, never over another's file) as 0666 less the
+ * umask, like any program's output, in one open (mkstemp, fchmod and
+ * fdopen's fcntl were three system calls a file) */
+static FILE *create_new(struct out *o, const struct cli *c, const char *name)
+{
+    o->fp = open_exclusive(o->tmp, sizeof o->tmp, o->real);
+    if (!o->fp)
+        cli_die(c, "-o %s: cannot create a temporary file beside it: %s", name, strerror(errno));
+    return buffered(o);
+}
+
+FILE *out_open(struct out *o, const struct cli *c)
+{
+    out_reset(o, c->output);
     if (!c->output || !strcmp(c->output, "-")) {
         o->fp = stdout;
         o->target = NULL;
@@ -1189,41 +1203,29 @@ FILE *out_open(struct out *o, const struct cli *c)
         o->direct = 1;
         return o->fp;
     }
-    /* a new file: created exclusively (O_EXCL: never through a link, never
-     * over another's file) as 0666 less the umask, like any program's
-     * output, in one open (mkstemp, fchmod and fdopen's fcntl were three
-     * system calls a file); a replaced file keeps its mode */
-    if (!exists) {
-        o->fp = open_exclusive(o->tmp, sizeof o->tmp, o->real);
-        if (!o->fp)
-            cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output,
-                    strerror(errno));
-    } else {
-        const int fd = (size_t)cli_join(o->tmp, sizeof o->tmp, o->real, ".tmp.XXXXXX", "")
-                < sizeof o->tmp ? mkstemp(o->tmp) : (errno = ENAMETOOLONG, -1);
-        if (fd < 0)
-            cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output,
-                    strerror(errno));
-        if (fchmod(fd, st.st_mode & 07777) != 0) {
-            const int e = errno;
-            close(fd);
-            unlink(o->tmp);
-            cli_die(c, "-o %s: cannot set the file mode: %s", c->output, strerror(e));
-        }
-        o->fp = fdopen(fd, "w");
-        if (!o->fp)
-            cli_die(c, "-o %s: %s", c->output, strerror(errno));
+    if (!exists)
+        return create_new(o, c, c->output);
+    /* a replaced file keeps its mode */
+    const int fd = (size_t)cli_join(o->tmp, sizeof o->tmp, o->real, ".tmp.XXXXXX", "")
+            < sizeof o->tmp ? mkstemp(o->tmp) : (errno = ENAMETOOLONG, -1);
+    if (fd < 0)
+        cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output,
+                strerror(errno));
+    if (fchmod(fd, st.st_mode & 07777) != 0) {
+        const int e = errno;
+        close(fd);
+        unlink(o->tmp);
+        cli_die(c, "-o %s: cannot set the file mode: %s", c->output, strerror(e));
     }
+    o->fp = fdopen(fd, "w");
+    if (!o->fp)
+        cli_die(c, "-o %s: %s", c->output, strerror(errno));
     return buffered(o);
 }
 
 FILE *out_open_fresh(struct out *o, const struct cli *c, const char *path)
 {
-    o->target = path;
-    o->tmp[0] = '\0';
-    o->direct = 0;
-    o->buf = NULL;
-    o->locked = 0;
+    out_reset(o, path);
     const size_t n = strlen(path);
     if (n >= sizeof o->real)
         cli_die(c, "-o %s: the path is too long", path);
@@ -1231,10 +1233,7 @@ FILE *out_open_fresh(struct out *o, const struct cli *c, const char *path)
     /* nothing to resolve: the directory is this run's own, and the only
      * file the name can have is one this run wrote (the same name twice:
      * replaced, as out_open replaces it) */
-    o->fp = open_exclusive(o->tmp, sizeof o->tmp, o->real);
-    if (!o->fp)
-        cli_die(c, "-o %s: cannot create a temporary file beside it: %s", path, strerror(errno));
-    return buffered(o);
+    return create_new(o, c, path);
 }
 
 void out_unlock(struct out *o)

@@ -131,6 +131,8 @@ struct out {
     int locked;          /* fp's lock held by the thread that opened it */
 };
 FILE *out_open(struct out *o, const struct cli *c);
+/* The same for a named file (the target path must outlive o). */
+FILE *out_open_path(struct out *o, const struct cli *c, const char *path);
 /* out_open_path for a file of a directory that this run created
  * (cli_mkdir's 1): no target to resolve (no link, device or earlier file
  * can be there but this run's own), which saves a system call a file. */
@@ -139,8 +141,6 @@ FILE *out_open_fresh(struct out *o, const struct cli *c, const char *path);
  * file's stdio calls then only count it), before another thread writes
  * the file (stream_async); out_commit and out_abort work either way. */
 void out_unlock(struct out *o);
-/* The same for a named file (the target path must outlive o). */
-FILE *out_open_path(struct out *o, const struct cli *c, const char *path);
 int out_commit(struct out *o, const struct cli *c);
 void out_abort(struct out *o);
 

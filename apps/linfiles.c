@@ -18,17 +18,17 @@ double linfiles_airspeed(const struct jp_model *m, const struct jp_trim_result *
     return e.airspeed;
 }
 
-/* The point's name for its files: V (airspeed, m/s) or pitch (pitch-down,
- * deg) and the specified value in its shortest exact form, '.' written
- * 'p' and '-' written 'm' ("V10", "V0p001", "pitchm5", "V1em05"): unique
- * for every point of a run and a valid MATLAB/Octave identifier, so
- * NAME.m runs as a script. */
 /* a point's file: out_open_fresh in a directory this run created */
 static FILE *lf_open(const struct linfiles *a, struct out *o, const char *path)
 {
     return a->fresh ? out_open_fresh(o, a->c, path) : out_open_path(o, a->c, path);
 }
 
+/* The point's name for its files: V (airspeed, m/s) or pitch (pitch-down,
+ * deg) and the specified value in its shortest exact form, '.' written
+ * 'p' and '-' written 'm' ("V10", "V0p001", "pitchm5", "V1em05"): unique
+ * for every point of a run and a valid MATLAB/Octave identifier, so
+ * NAME.m runs as a script. */
 static void point_label(const struct linfiles *a, const struct jp_envelope_point *P, char *out, size_t n)
 {
     const double v = a->by_pitch ? -P->value / DEG : P->value;

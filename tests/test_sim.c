@@ -498,11 +498,8 @@ static void derivs_compose(void)
         for (int k = 0; k < 400; k++) {
             double x[JP_MAX_NX];
             memcpy(x, x0, sizeof x);
-            for (int i = 0; i < JP_NRIGID; i++) {
-                r ^= r << 13, r ^= r >> 7, r ^= r << 17; /* xorshift64 */
-                const double z = (double)(r >> 11) / 9007199254740992.0 - 0.5;
-                x[i] += (i >= JP_PHI && i <= JP_PSI ? 1.5 : 4.0) * z;
-            }
+            for (int i = 0; i < JP_NRIGID; i++)
+                x[i] += (i >= JP_PHI && i <= JP_PSI ? 1.5 : 4.0) * check_rand(&r, -0.5, 0.5);
             if (k % 4 == 0) /* zero angles exactly: f's shortcut */
                 x[JP_PHI] = x[JP_PSI] = 0.0;
             if (k % 8 == 1)

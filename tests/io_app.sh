@@ -78,7 +78,7 @@ for um in 022 077; do
         && "$lin" --speed 0:2:2 -o "$tmp/there" > /dev/null 2>&1) || bad "jp-lin -o (umask $um)"
     diff -r "$tmp/fresh" "$tmp/there" > /dev/null && ok || bad "fresh DIR and existing DIR differ (umask $um)"
     want=$(printf '%o' $((0666 & ~0$um)))
-    modes=$(cd "$tmp/fresh" && for f in *; do stat -c %a "$f"; done | sort -u)
+    modes=$(cd "$tmp/fresh" && for f in *; do mode "$f"; done | sort -u)
     [ "$modes" = "$want" ] && [ -z "$(ls -A "$tmp/fresh" | grep '\.tmp\.')" ] && [ -s "$tmp/fresh/V2_A.csv" ] \
         && ok || bad "fresh DIR (umask $um): modes $modes, expected $want; $(ls -A "$tmp/fresh" | head -5)"
 done

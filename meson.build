@@ -2,7 +2,11 @@ project('jetpack', 'c',
   version: '0.1.0',
   license: 'MIT',
   meson_version: '>= 1.0.0',
-  default_options: ['c_std=c11', 'warning_level=3', 'buildtype=release'])
+  # b_lto: the apps link the library's objects (apps/meson.build), and
+  # link-time optimisation inlines f's force sources into f: 9 % fewer
+  # instructions per f, fig13's main thread 5 % fewer, the same results bit
+  # for bit (README, Performance)
+  default_options: ['c_std=c11', 'warning_level=3', 'buildtype=release', 'b_lto=true'])
 
 cc = meson.get_compiler('c')
 m_dep = cc.find_library('m', required: false)

@@ -1,6 +1,9 @@
 /* Benchmark: the cost of one evaluation of f, in ns, on one core, at a
  * spread of flight states (hover, forward flight, climb, on the gear),
- * without and with the breakdown.  Run: meson test -C build --benchmark -v */
+ * without and with the breakdown.  Run: meson test -C build --benchmark -v
+ * bench_f AIRCRAFT N: only N evaluations over the same states, untimed,
+ *   for valgrind --tool=callgrind --toggle-collect=jp_f (the instructions
+ *   per evaluation are the total over N) */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -23,6 +26,17 @@ int main(int argc, char **argv)
         x[i][JP_THETA] = -0.01 * i;
         x[i][JP_Q] = 0.01 * (i % 5);
         u[i][JP_ETA] = 0.003 * (i % 11);
+    }
+    if (argc > 2) {
+        const long N = atol(argv[2]);
+        double sink = 0.0;
+        for (long k = 0; k < N; k++) {
+            jp_f(m, x[k % NS], u[k % NS], xd, NULL);
+            sink += xd[JP_W];
+        }
+        printf("%ld evaluations of f over %d states (checksum %.17g)\n", N, (int)NS, sink);
+        jp_model_free(m);
+        return 0;
     }
     for (int pass = 0; pass < 2; pass++) {
         struct jp_breakdown b;

@@ -22,5 +22,13 @@ plot dir.'/flight.csv' using "t_s":"theta_deg" with points pt 7 ps 0.3 lc rgb "#
      dir.'/flight-fitted.csv' using "t_s":"theta_deg" with lines lw 2 lc rgb "#1f4e9c" title "fitted"
 set ylabel "Residual of theta [deg]"
 set key top left box opaque reverse Left width 1
-plot "< paste -d, ".dir."/flight.csv ".dir."/flight-fitted.csv" using 1:(column(9) - column(44)) with lines lw 1 lc rgb "#b2182b" title "measured - fitted"
+# the two files side by side: theta_deg's column found by name in each
+# header (a column added to the history moves it), and the residual
+# fitted - measured, jp-fit's sign (its --plot, its "residuals")
+col(f, name) = int(system("head -n 1 '".f."' | tr , '\\n' | grep -n -x -m 1 '".name."' | cut -d: -f1"))
+tm = col(dir.'/flight.csv', "theta_deg")
+tf = col(dir.'/flight-fitted.csv', "theta_deg")
+nm = int(system("head -n 1 '".dir."/flight.csv' | tr , '\\n' | wc -l"))
+if (tm < 1 || tf < 1) { print "identification.gp: no theta_deg column in the flight files"; exit status 1 }
+plot "< paste -d, ".dir."/flight.csv ".dir."/flight-fitted.csv" using 1:(column(nm + tf) - column(tm)) with lines lw 1 lc rgb "#b2182b" title "fitted - measured"
 unset multiplot

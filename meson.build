@@ -3,9 +3,9 @@ project('jetpack', 'c',
   license: 'MIT',
   meson_version: '>= 1.0.0',
   # b_lto: the apps link the library's objects (apps/meson.build), and
-  # link-time optimisation inlines f's force sources into f: 9 % fewer
-  # instructions per f, fig13's main thread 5 % fewer, the same results bit
-  # for bit (README, Performance)
+  # link-time optimisation works across those files: fig13's main thread
+  # 5 % fewer instructions and about 2 ms of its 27, bench_f's f 4 % fewer,
+  # the same results bit for bit (doc/performance.md)
   default_options: ['c_std=c11', 'warning_level=3', 'buildtype=release', 'b_lto=true'])
 
 cc = meson.get_compiler('c')

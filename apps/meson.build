@@ -3,7 +3,7 @@
 # (jp-lin: modes, coupling; jp-sweep: the handling-quality columns).
 # jp-sim, jp-trim, jp-eval and jp-fit then do not load liblapacke, LAPACK
 # and OpenBLAS, whose mapping and relocation cost every process 7-8 ms on
-# the benchmark machine (README, Performance).
+# the benchmark machine (doc/performance.md).
 cli_lib = static_library('jpcli', 'cli.c', 'trimcli.c', 'numfmt.c',
   include_directories: inc,
   dependencies: [gsl_dep.partial_dependency(compile_args: true, includes: true),

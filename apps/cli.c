@@ -2,6 +2,7 @@
 #include "cli.h"
 #include "numfmt.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <math.h>
 #include <pthread.h>
@@ -1106,13 +1107,12 @@ static int follow_links(const char *path, char *out, size_t n, int *exists, stru
 
 #define OUT_BUFSIZE 65536
 
-/* A new file beside real, real.tmp.XXXXXX with six random letters and
- * digits, opened for writing with O_CREAT | O_EXCL (fopen's "x") and
- * O_CLOEXEC ("e"); another name where one exists; NULL and errno if none
- * can be made.  The letters come from a generator seeded once from the
- * clock, the process id and the address space (the names only need not
- * to collide; O_EXCL makes them safe). */
-static FILE *open_exclusive(char *tmp, size_t n, const char *real)
+/* real.tmp.XXXXXX into tmp (n bytes), six random letters and digits,
+ * new ones each call; -1 (ENAMETOOLONG) where it does not fit.  The
+ * letters come from a generator seeded once from the clock, the process
+ * id and the address space (the names only need not to collide; O_EXCL
+ * and mkdir make them safe). */
+static int tmp_name(char *tmp, size_t n, const char *real)
 {
     static const char az[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
     static uint64_t state;
@@ -1122,25 +1122,98 @@ static FILE *open_exclusive(char *tmp, size_t n, const char *real)
         state = ((uint64_t)ts.tv_sec << 30) ^ (uint64_t)ts.tv_nsec ^ ((uint64_t)getpid() << 20)
             ^ (uint64_t)(uintptr_t)&ts;
     }
+    uint64_t z = (state += 0x9e3779b97f4a7c15ULL); /* splitmix64 */
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    z ^= z >> 31;
+    char sfx[7];
+    for (int k = 0; k < 6; k++, z /= 62)
+        sfx[k] = az[z % 62];
+    sfx[6] = '\0';
+    if ((size_t)cli_join(tmp, n, real, ".tmp.", sfx) >= n) {
+        errno = ENAMETOOLONG;
+        return -1;
+    }
+    return 0;
+}
+
+/* A new file beside real, tmp_name's, opened for writing with O_CREAT |
+ * O_EXCL (fopen's "x") and O_CLOEXEC ("e"); another name where one
+ * exists; NULL and errno if none can be made. */
+static FILE *open_exclusive(char *tmp, size_t n, const char *real)
+{
     for (int attempt = 0; attempt < 100; attempt++) {
-        uint64_t z = (state += 0x9e3779b97f4a7c15ULL); /* splitmix64 */
-        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-        z ^= z >> 31;
-        char sfx[7];
-        for (int k = 0; k < 6; k++, z /= 62)
-            sfx[k] = az[z % 62];
-        sfx[6] = '\0';
-        if ((size_t)cli_join(tmp, n, real, ".tmp.", sfx) >= n) {
-            errno = ENAMETOOLONG;
+        if (tmp_name(tmp, n, real) != 0)
             return NULL;
-        }
         FILE *fp = fopen(tmp, "wxe");
         if (fp || errno != EEXIST)
             return fp;
     }
     errno = EEXIST;
     return NULL;
+}
+
+/* the staged directory (cli_stage_dir) until it is put in place, and its
+ * target; removed at exit if it is still here */
+static char staged_dir[4200], staged_target[4096];
+
+static void unstage(void)
+{
+    if (!staged_dir[0])
+        return;
+    DIR *d = opendir(staged_dir);
+    if (d) {
+        const int fd = dirfd(d);
+        for (struct dirent *e; (e = readdir(d));)
+            if (strcmp(e->d_name, ".") && strcmp(e->d_name, ".."))
+                unlinkat(fd, e->d_name, 0);
+        closedir(d);
+    }
+    rmdir(staged_dir);
+    fprintf(stderr, "%s: -o %s: not written (the files written so far are removed with the "
+            "staging directory)\n", exit_prog, staged_target);
+    staged_dir[0] = '\0';
+}
+
+int cli_stage_dir(const struct cli *c, const char *dir, char *stage, size_t n)
+{
+    struct stat st;
+    if (lstat(dir, &st) == 0 || errno != ENOENT) {
+        cli_mkdir(c, dir); /* there: its checks (a directory, or an error) */
+        return 0;
+    }
+    if (strlen(dir) >= sizeof staged_target)
+        cli_die(c, "-o %s: the path is too long", dir);
+    static int registered;
+    if (!registered && atexit(unstage) != 0)
+        cli_die(c, "-o %s: cannot register the staging directory's removal", dir);
+    registered = 1;
+    char name[sizeof staged_dir];
+    if (tmp_name(name, sizeof name, dir) != 0 || strlen(name) >= n)
+        cli_die(c, "-o %s: the path is too long", dir);
+    /* 0777 less the umask, as mkdir makes DIR */
+    for (int attempt = 1; mkdir(name, 0777) != 0; attempt++)
+        if (errno != EEXIST || attempt == 100 || tmp_name(name, sizeof name, dir) != 0)
+            cli_die(c, "-o %s: cannot create the directory: %s", dir, strerror(errno));
+    memcpy(staged_target, dir, strlen(dir) + 1);
+    memcpy(staged_dir, name, strlen(name) + 1);
+    memcpy(stage, name, strlen(name) + 1);
+    return 1;
+}
+
+int cli_stage_commit(const struct cli *c)
+{
+    if (rename(staged_dir, staged_target) != 0) {
+        const int e = errno;
+        fprintf(stderr, "%s: -o %s: cannot put the written directory in place: %s%s\n", c->prog,
+                staged_target, strerror(e),
+                e == ENOTEMPTY || e == EEXIST || e == ENOTDIR
+                    ? " (it was made by another while this run wrote it)" : "");
+        unstage();
+        return -1;
+    }
+    staged_dir[0] = '\0';
+    return 0;
 }
 
 /* out's file with our own buffer (stdio would fstat the file to size
@@ -1166,6 +1239,7 @@ static void out_reset(struct out *o, const char *target)
     o->direct = 0;
     o->buf = NULL;
     o->locked = 0;
+    o->staged = 0;
 }
 
 /* a new file for o->real: its temporary created exclusively (O_EXCL:
@@ -1223,17 +1297,18 @@ FILE *out_open(struct out *o, const struct cli *c)
     return buffered(o);
 }
 
-FILE *out_open_fresh(struct out *o, const struct cli *c, const char *path)
+FILE *out_open_staged(struct out *o, const struct cli *c, const char *path)
 {
     out_reset(o, path);
-    const size_t n = strlen(path);
-    if (n >= sizeof o->real)
-        cli_die(c, "-o %s: the path is too long", path);
-    memcpy(o->real, path, n + 1);
-    /* nothing to resolve: the directory is this run's own, and the only
-     * file the name can have is one this run wrote (the same name twice:
-     * replaced, as out_open replaces it) */
-    return create_new(o, c, path);
+    o->staged = 1;
+    /* created exclusively (never through a link), 0666 less the umask;
+     * a file of the same name can only be this run's own: replaced */
+    o->fp = fopen(path, "wxe");
+    if (!o->fp && errno == EEXIST && unlink(path) == 0)
+        o->fp = fopen(path, "wxe");
+    if (!o->fp)
+        cli_die(c, "-o %s: cannot create it: %s", path, strerror(errno));
+    return buffered(o);
 }
 
 void out_unlock(struct out *o)
@@ -1253,8 +1328,10 @@ int out_commit(struct out *o, const struct cli *c)
     o->fp = NULL;
     free(o->buf);
     o->buf = NULL;
-    if (o->direct) {
+    if (o->direct || o->staged) {
         if (bad) {
+            if (o->staged)
+                unlink(o->target); /* nothing half-written */
             fprintf(stderr, "%s: -o %s: write error: %s\n", c->prog, o->target, strerror(e0));
             return -1;
         }
@@ -1280,6 +1357,8 @@ void out_abort(struct out *o)
     o->fp = NULL;
     free(o->buf);
     o->buf = NULL;
-    if (!o->direct)
+    if (o->staged)
+        unlink(o->target);
+    else if (!o->direct)
         unlink(o->tmp);
 }

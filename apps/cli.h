@@ -129,14 +129,17 @@ struct out {
     const char *target;
     char *buf;           /* fp's buffer (owned; NULL: stdio's own) */
     int locked;          /* fp's lock held by the thread that opened it */
+    int staged;          /* a file of a staged directory: written under its name */
 };
 FILE *out_open(struct out *o, const struct cli *c);
 /* The same for a named file (the target path must outlive o). */
 FILE *out_open_path(struct out *o, const struct cli *c, const char *path);
-/* out_open_path for a file of a directory that this run created
- * (cli_mkdir's 1): no target to resolve (no link, device or earlier file
- * can be there but this run's own), which saves a system call a file. */
-FILE *out_open_fresh(struct out *o, const struct cli *c, const char *path);
+/* out_open_path for a file of the staging directory (cli_stage_dir):
+ * written under its own name, with no temporary to rename (the directory
+ * is the temporary; nothing but this run's own files can be in it: one
+ * of the same name is replaced), two system calls a file fewer.  A file
+ * that fails is removed. */
+FILE *out_open_staged(struct out *o, const struct cli *c, const char *path);
 /* Releases the lock out_open takes on the file for its thread (a regular
  * file's stdio calls then only count it), before another thread writes
  * the file (stream_async); out_commit and out_abort work either way. */
@@ -147,6 +150,19 @@ void out_abort(struct out *o);
 /* Creates the directory DIR if it is missing (not its parents), or dies
  * naming it; 1 if this call created it, 0 if it was there. */
 int cli_mkdir(const struct cli *c, const char *dir);
+
+/* A directory written whole: where DIR is missing, a staging directory
+ * beside it (DIR.tmp.XXXXXX, made as mkdir would make DIR, into stage)
+ * takes the files, and cli_stage_commit renames it to DIR once all are
+ * written, so that DIR appears complete or not at all; any exit before
+ * that (an error, cli_die) removes the staging directory and its files.
+ * 1 if staged; 0 if DIR is there (cli_mkdir's checks: its files are then
+ * replaced one by one, out_open_path). */
+int cli_stage_dir(const struct cli *c, const char *dir, char *stage, size_t n);
+/* The staged directory put in place: 0, or -1 with a message naming DIR
+ * (say, a DIR made meanwhile by another, not empty) and the staging
+ * directory removed. */
+int cli_stage_commit(const struct cli *c);
 
 /* s as a gnuplot single-quoted string (a quote doubled, line breaks
  * dropped): a path or label in a script can then never run a command. */

@@ -76,7 +76,9 @@ static const char usage_more[] =
     "                      a JSON file (NAME.json: airspeed_mps, pitch_down_deg,\n"
     "                      states, inputs, A, B, C, D, errors, the trim, the modes)\n"
     "                      and an Octave/MATLAB file (NAME.m); plus modes.csv,\n"
-    "                      derivatives.csv and their JSON\n"
+    "                      derivatives.csv and their JSON.  A new DIR appears\n"
+    "                      whole, or not at all on an error (written in DIR.tmp.*\n"
+    "                      beside it, then renamed)\n"
     "\n"
     "%s"
     "\n"
@@ -317,9 +319,12 @@ int main(int argc, char **argv)
     eo.ny = a.ny;
     const int nok = jp_envelope_run(m, &base, values, n, &eo, P);
 
-    /* a directory this run creates holds no file but its own: its files
-     * need no resolving (out_open_fresh) */
-    const int fresh = a.dir ? cli_mkdir(c, a.dir) : 0;
+    /* a DIR this run creates is written whole, in a staging directory put
+     * in place at the end (cli_stage_dir): its files need no temporary
+     * and no resolving (out_open_staged); wdir is where they are written */
+    char stage[4200];
+    const int staged = a.dir ? cli_stage_dir(c, a.dir, stage, sizeof stage) : 0;
+    const char *wdir = staged ? stage : a.dir;
     for (int k = 0; k < n; k++) {
         if (!P[k].ok) {
             fprintf(stderr, "%s: %s %g: no linearisation: %s\n", c->prog,
@@ -340,8 +345,8 @@ int main(int argc, char **argv)
                     c->prog, a.t.have_pitch ? "pitch-down" : "speed", a.t.values[k],
                     P[k].lin.max_residual, jp_state_name(P[k].lin.max_residual_state));
         if (a.dir) {
-            const struct linfiles lf = {c, a.dir, a.outputs, a.ny, a.closed, (int)a.stencil,
-                                        a.t.have_pitch, a.scale, fresh};
+            const struct linfiles lf = {c, wdir, a.outputs, a.ny, a.closed, (int)a.stencil,
+                                        a.t.have_pitch, a.scale, staged};
             linfiles_write_point(&lf, m, &P[k]);
         }
     }
@@ -412,11 +417,11 @@ int main(int argc, char **argv)
         struct cli cc = *c;
         static const char *const ext[2] = {"csv", "json"};
         for (int f = 0; f < 2; f++) {
-            cli_path(c, path, sizeof path, a.dir, "/modes.", ext[f]);
+            cli_path(c, path, sizeof path, wdir, "/modes.", ext[f]);
             table_print(tm, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
             if (out_commit(&o, &cc))
                 return 2;
-            cli_path(c, path, sizeof path, a.dir, "/derivatives.", ext[f]);
+            cli_path(c, path, sizeof path, wdir, "/derivatives.", ext[f]);
             table_print(td, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
             if (out_commit(&o, &cc))
                 return 2;
@@ -457,8 +462,8 @@ int main(int argc, char **argv)
             table_row(th, v, tx);
         }
         if (a.dir) {
-            const struct linfiles lf = {c, a.dir, a.outputs, a.ny, a.closed, (int)a.stencil,
-                                        a.t.have_pitch, a.scale, fresh};
+            const struct linfiles lf = {c, wdir, a.outputs, a.ny, a.closed, (int)a.stencil,
+                                        a.t.have_pitch, a.scale, staged};
             int gp_failed = 0;
             for (int k = 0; k < n && a.closed; k++)
                 if (P[k].ok)
@@ -470,13 +475,17 @@ int main(int argc, char **argv)
             struct out o;
             struct cli cc = *c;
             for (int f = 0; f < 2; f++) {
-                cli_path(c, path, sizeof path, a.dir, "/hq.", f ? "json" : "csv");
+                cli_path(c, path, sizeof path, wdir, "/hq.", f ? "json" : "csv");
                 table_print(th, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
                 if (out_commit(&o, &cc))
                     return 2;
             }
         }
     }
+
+    /* every file written: DIR in place */
+    if (staged && cli_stage_commit(c) != 0)
+        return 2;
 
     FILE *fp = stdout;
     if (th) {

@@ -18,10 +18,11 @@ double linfiles_airspeed(const struct jp_model *m, const struct jp_trim_result *
     return e.airspeed;
 }
 
-/* a point's file: out_open_fresh in a directory this run created */
+/* a point's file: out_open_staged in the staging directory of a DIR this
+ * run creates */
 static FILE *lf_open(const struct linfiles *a, struct out *o, const char *path)
 {
-    return a->fresh ? out_open_fresh(o, a->c, path) : out_open_path(o, a->c, path);
+    return a->staged ? out_open_staged(o, a->c, path) : out_open_path(o, a->c, path);
 }
 
 /* The point's name for its files: V (airspeed, m/s) or pitch (pitch-down,

@@ -6,14 +6,14 @@
 
 struct linfiles {
     const struct cli *c;
-    const char *dir;              /* -o DIR */
+    const char *dir;              /* where the files go: -o DIR, or its staging directory */
     const char *const *outputs;   /* C, D output names */
     int ny;
     int closed;                   /* 0 or the controller mode of a closed loop */
     int stencil;
     int by_pitch;                 /* points named by pitch-down attitude, else by speed */
     int scale;                    /* --scale: Pe in kW in the files (scale_x says so) */
-    int fresh;                    /* dir created by this run (cli_mkdir): out_open_fresh */
+    int staged;                   /* dir is DIR's staging directory (cli_stage_dir): out_open_staged */
 };
 
 /* The airspeed of a trim (m/s). */

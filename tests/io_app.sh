@@ -68,9 +68,10 @@ st=0; "$trim" --pitch 0 -o "$tmp/adir" 2> "$tmp/err" || st=$?
 st=0; "$lin" --speed 0 -o "$tmp/no/such/dir" > /dev/null 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && [ ! -e "$tmp/no" ] && grep -q "cannot create the directory" "$tmp/err" && ok || bad "-o missing parents: $st $(cat "$tmp/err")"
 "$lin" --speed 0 -o "$tmp/lindir" > /dev/null 2>&1 && [ -d "$tmp/lindir" ] && [ -s "$tmp/lindir/modes.csv" ] && ok || bad "-o new DIR"
-# a DIR the run creates takes its files without resolving each name
-# (out_open_fresh): the same files, modes and no temporary left, as in a
-# DIR that was there
+# a DIR the run creates is written in a staging directory beside it and
+# put in place at the end (cli_stage_dir), each file under its own name
+# (out_open_staged): the same files and modes as in a DIR that was
+# there, no temporary file left and no staging directory
 for um in 022 077; do
     rm -rf "$tmp/fresh" "$tmp/there"
     mkdir "$tmp/there"
@@ -81,7 +82,19 @@ for um in 022 077; do
     modes=$(cd "$tmp/fresh" && for f in *; do mode "$f"; done | sort -u)
     [ "$modes" = "$want" ] && [ -z "$(ls -A "$tmp/fresh" | grep '\.tmp\.')" ] && [ -s "$tmp/fresh/V2_A.csv" ] \
         && ok || bad "fresh DIR (umask $um): modes $modes, expected $want; $(ls -A "$tmp/fresh" | head -5)"
+    dmode=$(printf '%o' $((0777 & ~0$um)))
+    [ "$(mode "$tmp/fresh")" = "$dmode" ] && [ -z "$(ls -A "$tmp" | grep '^fresh\.tmp\.')" ] \
+        && ok || bad "fresh DIR (umask $um): mode $(mode "$tmp/fresh"), expected $dmode; left: $(ls -A "$tmp" | grep '\.tmp\.')"
 done
+# ... whole or not at all: a file that cannot be written (a file size
+# limit, its signal ignored: EFBIG) fails the run with the file named,
+# and leaves neither DIR nor its staging directory
+rm -rf "$tmp/whole"
+st=0; (trap '' XFSZ; ulimit -f 8; "$lin" --speed 0:2:2 -o "$tmp/whole" > /dev/null 2> "$tmp/err") || st=$?
+[ "$st" -eq 2 ] && [ ! -e "$tmp/whole" ] && [ -z "$(ls -A "$tmp" | grep '^whole\.tmp\.')" ] \
+    && grep -q "whole\.tmp\.[A-Za-z0-9]*/.*: write error: File too large" "$tmp/err" \
+    && grep -q -- "-o $tmp/whole: not written" "$tmp/err" \
+    && ok || bad "-o DIR with a file that fails: status $st, $(cat "$tmp/err"); left: $(ls -A "$tmp" | grep whole)"
 # a file of the directory that cannot be written: named, nothing half-written left
 rm -rf "$tmp/lindir2"
 mkdir -p "$tmp/lindir2/modes.csv"

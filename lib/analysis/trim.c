@@ -179,12 +179,16 @@ static void build(const struct problem *P, const double *z, double *x, double *u
 }
 
 /* Residuals at unscaled z; returns 0, or -1 if f rejected the point. */
-static int residual(struct problem *P, const double *z, double *r, double *xdot)
+/* f's residuals at z into r, f into xdot (if not NULL), its breakdown
+ * into bd (if not NULL: the same xdot, bit for bit); -1 where f has no
+ * value */
+static int residual_bd(struct problem *P, const double *z, double *r, double *xdot,
+                       struct jp_breakdown *bd)
 {
     double x[JP_MAX_NX], u[JP_MAX_NU], xd[JP_MAX_NX];
     build(P, z, x, u);
     P->fevals++;
-    if (jp_f(P->m, x, u, xd, NULL) != JP_OK) {
+    if (jp_f(P->m, x, u, xd, bd) != JP_OK) {
         P->bad = 1;
         for (int i = 0; i < P->n; i++)
             r[i] = 1e6;
@@ -195,6 +199,11 @@ static int residual(struct problem *P, const double *z, double *r, double *xdot)
     if (xdot)
         memcpy(xdot, xd, sizeof(double) * (size_t)P->nx);
     return 0;
+}
+
+static int residual(struct problem *P, const double *z, double *r, double *xdot)
+{
+    return residual_bd(P, z, r, xdot, NULL);
 }
 
 static double norm_inf(const double *r, int n)
@@ -552,7 +561,8 @@ static void finish(struct problem *P, const double *z, struct jp_trim_result *R)
     build(P, z, x, u);
     memcpy(R->x, x, sizeof x);
     memcpy(R->u, u, sizeof u);
-    const int fok = residual(P, z, r, R->xdot) == 0;
+    struct jp_breakdown b; /* for the vortex-ring check of a converged trim */
+    const int fok = residual_bd(P, z, r, R->xdot, &b) == 0;
     R->n_free = P->n;
     for (int i = 0; i < P->n; i++) {
         R->free_var[i] = P->var[i];
@@ -614,10 +624,7 @@ static void finish(struct problem *P, const double *z, struct jp_trim_result *R)
         R->status = JP_TRIM_CONVERGED;
         snprintf(R->reason, sizeof R->reason, "converged: largest residual %.2g (%s_dot)", worst,
                  jp_model_state_name(P->m, wi));
-        struct jp_breakdown b;
-        double xd[JP_MAX_NX];
-        if (jp_f(P->m, x, u, xd, &b) == JP_OK)
-            jp_vortex_ring(P->m, &b, R->warning, sizeof R->warning);
+        jp_vortex_ring(P->m, &b, R->warning, sizeof R->warning); /* f's own, above */
         return;
     }
     /* a level trim of an aircraft that is not laterally symmetric: its

@@ -178,10 +178,9 @@ static void build(const struct problem *P, const double *z, double *x, double *u
     }
 }
 
-/* Residuals at unscaled z; returns 0, or -1 if f rejected the point. */
-/* f's residuals at z into r, f into xdot (if not NULL), its breakdown
- * into bd (if not NULL: the same xdot, bit for bit); -1 where f has no
- * value */
+/* Residuals at unscaled z into r, f into xdot (if not NULL) and its
+ * breakdown into bd (if not NULL: the same xdot, bit for bit); returns 0,
+ * or -1 if f rejected the point. */
 static int residual_bd(struct problem *P, const double *z, double *r, double *xdot,
                        struct jp_breakdown *bd)
 {

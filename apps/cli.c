@@ -1182,20 +1182,28 @@ int cli_stage_dir(const struct cli *c, const char *dir, char *stage, size_t n)
         cli_mkdir(c, dir); /* there: its checks (a directory, or an error) */
         return 0;
     }
-    if (strlen(dir) >= sizeof staged_target)
+    /* the target without its trailing slashes ("out/" is out, and its
+     * staging directory out.tmp.XXXXXX beside it) */
+    size_t len = strlen(dir);
+    while (len > 1 && dir[len - 1] == '/')
+        len--;
+    char target[sizeof staged_target];
+    if (len >= sizeof target)
         cli_die(c, "-o %s: the path is too long", dir);
+    memcpy(target, dir, len);
+    target[len] = '\0';
     static int registered;
     if (!registered && atexit(unstage) != 0)
         cli_die(c, "-o %s: cannot register the staging directory's removal", dir);
     registered = 1;
     char name[sizeof staged_dir];
-    if (tmp_name(name, sizeof name, dir) != 0 || strlen(name) >= n)
+    if (tmp_name(name, sizeof name, target) != 0 || strlen(name) >= n)
         cli_die(c, "-o %s: the path is too long", dir);
     /* 0777 less the umask, as mkdir makes DIR */
     for (int attempt = 1; mkdir(name, 0777) != 0; attempt++)
-        if (errno != EEXIST || attempt == 100 || tmp_name(name, sizeof name, dir) != 0)
+        if (errno != EEXIST || attempt == 100 || tmp_name(name, sizeof name, target) != 0)
             cli_die(c, "-o %s: cannot create the directory: %s", dir, strerror(errno));
-    memcpy(staged_target, dir, strlen(dir) + 1);
+    memcpy(staged_target, target, len + 1);
     memcpy(staged_dir, name, strlen(name) + 1);
     memcpy(stage, name, strlen(name) + 1);
     return 1;

@@ -86,6 +86,10 @@ for um in 022 077; do
     [ "$(mode "$tmp/fresh")" = "$dmode" ] && [ -z "$(ls -A "$tmp" | grep '^fresh\.tmp\.')" ] \
         && ok || bad "fresh DIR (umask $um): mode $(mode "$tmp/fresh"), expected $dmode; left: $(ls -A "$tmp" | grep '\.tmp\.')"
 done
+# ... named with a trailing slash, as mkdir takes it
+rm -rf "$tmp/slash"
+"$lin" --speed 0 -o "$tmp/slash//" > /dev/null 2> "$tmp/err" && [ -s "$tmp/slash/modes.csv" ] \
+    && [ -z "$(ls -A "$tmp" | grep '^slash\.tmp\.')" ] && ok || bad "-o DIR//: $(cat "$tmp/err"); $(ls -A "$tmp" | grep slash)"
 # ... whole or not at all: a file that cannot be written (a file size
 # limit, its signal ignored: EFBIG) fails the run with the file named,
 # and leaves neither DIR nor its staging directory

@@ -1178,8 +1178,8 @@ static void unstage(void)
 int cli_stage_dir(const struct cli *c, const char *dir, char *stage, size_t n)
 {
     struct stat st;
-    if (lstat(dir, &st) == 0 || errno != ENOENT) {
-        cli_mkdir(c, dir); /* there: its checks (a directory, or an error) */
+    if (!dir[0] || lstat(dir, &st) == 0 || errno != ENOENT) {
+        cli_mkdir(c, dir); /* there (or no name): its checks, or its error */
         return 0;
     }
     /* the target without its trailing slashes ("out/" is out, and its

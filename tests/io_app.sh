@@ -86,6 +86,11 @@ for um in 022 077; do
     [ "$(mode "$tmp/fresh")" = "$dmode" ] && [ -z "$(ls -A "$tmp" | grep '^fresh\.tmp\.')" ] \
         && ok || bad "fresh DIR (umask $um): mode $(mode "$tmp/fresh"), expected $dmode; left: $(ls -A "$tmp" | grep '\.tmp\.')"
 done
+# ... an empty name is no directory
+labs=$(cd "$(dirname "$lin")" && pwd)/$(basename "$lin") # run in $tmp: a wrong DIR lands there
+st=0; (cd "$tmp" && "$labs" --speed 0 -o "" > /dev/null 2> "$tmp/err") || st=$?
+[ "$st" -eq 2 ] && grep -q "cannot create the directory" "$tmp/err" && [ -z "$(ls -A "$tmp" | grep '^\.tmp\.')" ] \
+    && ok || bad "-o '': status $st, $(cat "$tmp/err")"
 # ... named with a trailing slash, as mkdir takes it
 rm -rf "$tmp/slash"
 "$lin" --speed 0 -o "$tmp/slash//" > /dev/null 2> "$tmp/err" && [ -s "$tmp/slash/modes.csv" ] \

@@ -1042,27 +1042,17 @@ void stream_end(struct stream *st)
         fputs(st->nrow ? "\n]\n" : "]\n", st->fp);
 }
 
-int cli_mkdir(const struct cli *c, const char *dir)
+void cli_mkdir(const struct cli *c, const char *dir)
 {
     /* DIR only: a missing parent is an error, not a chain to create */
-    if (mkdir(dir, 0777) == 0)
-        return 1;
-    if (errno != EEXIST)
+    if (mkdir(dir, 0777) != 0 && errno != EEXIST)
         cli_die(c, "-o %s: cannot create the directory: %s", dir, strerror(errno));
     struct stat st;
     if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode))
         cli_die(c, "-o %s: exists and is not a directory", dir);
-    return 0;
 }
 
 /* atomic output ------------------------------------------------------- */
-
-FILE *out_open_path(struct out *o, const struct cli *c, const char *path)
-{
-    struct cli tmp = *c;
-    tmp.output = path;
-    return out_open(o, &tmp);
-}
 
 /* The file a path names after following every symbolic link (the link
  * itself stays a link: we write to what it points to), into out; 0 on
@@ -1175,12 +1165,12 @@ static void unstage(void)
     staged_dir[0] = '\0';
 }
 
-int cli_stage_dir(const struct cli *c, const char *dir, char *stage, size_t n)
+const char *cli_stage_dir(const struct cli *c, const char *dir)
 {
     struct stat st;
     if (!dir[0] || lstat(dir, &st) == 0 || errno != ENOENT) {
         cli_mkdir(c, dir); /* there (or no name): its checks, or its error */
-        return 0;
+        return NULL;
     }
     /* the target without its trailing slashes ("out/" is out, and its
      * staging directory out.tmp.XXXXXX beside it) */
@@ -1197,7 +1187,7 @@ int cli_stage_dir(const struct cli *c, const char *dir, char *stage, size_t n)
         cli_die(c, "-o %s: cannot register the staging directory's removal", dir);
     registered = 1;
     char name[sizeof staged_dir];
-    if (tmp_name(name, sizeof name, target) != 0 || strlen(name) >= n)
+    if (tmp_name(name, sizeof name, target) != 0)
         cli_die(c, "-o %s: the path is too long", dir);
     /* 0777 less the umask, as mkdir makes DIR */
     for (int attempt = 1; mkdir(name, 0777) != 0; attempt++)
@@ -1205,8 +1195,7 @@ int cli_stage_dir(const struct cli *c, const char *dir, char *stage, size_t n)
             cli_die(c, "-o %s: cannot create the directory: %s", dir, strerror(errno));
     memcpy(staged_target, target, len + 1);
     memcpy(staged_dir, name, strlen(name) + 1);
-    memcpy(stage, name, strlen(name) + 1);
-    return 1;
+    return staged_dir;
 }
 
 int cli_stage_commit(const struct cli *c)
@@ -1305,7 +1294,11 @@ FILE *out_open(struct out *o, const struct cli *c)
     return buffered(o);
 }
 
-FILE *out_open_staged(struct out *o, const struct cli *c, const char *path)
+/* a file of the staging directory, under its own name: no temporary to
+ * rename (the directory is the temporary; nothing but this run's own
+ * files can be in it) and no name to resolve, two system calls a file
+ * fewer than out_open's; a file that fails is removed (out_commit) */
+static FILE *out_open_staged(struct out *o, const struct cli *c, const char *path)
 {
     out_reset(o, path);
     o->staged = 1;
@@ -1317,6 +1310,16 @@ FILE *out_open_staged(struct out *o, const struct cli *c, const char *path)
     if (!o->fp)
         cli_die(c, "-o %s: cannot create it: %s", path, strerror(errno));
     return buffered(o);
+}
+
+FILE *out_open_path(struct out *o, const struct cli *c, const char *path)
+{
+    const size_t n = strlen(staged_dir);
+    if (n && !strncmp(path, staged_dir, n) && path[n] == '/')
+        return out_open_staged(o, c, path);
+    struct cli tmp = *c;
+    tmp.output = path;
+    return out_open(o, &tmp);
 }
 
 void out_unlock(struct out *o)

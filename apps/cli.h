@@ -132,14 +132,11 @@ struct out {
     int staged;          /* a file of a staged directory: written under its name */
 };
 FILE *out_open(struct out *o, const struct cli *c);
-/* The same for a named file (the target path must outlive o). */
+/* The same for a named file (the target path must outlive o).  A file of
+ * the staging directory (cli_stage_dir) is written under its own name
+ * instead, with no temporary to rename (one of the same name, this run's
+ * own, is replaced); one that fails is removed. */
 FILE *out_open_path(struct out *o, const struct cli *c, const char *path);
-/* out_open_path for a file of the staging directory (cli_stage_dir):
- * written under its own name, with no temporary to rename (the directory
- * is the temporary; nothing but this run's own files can be in it: one
- * of the same name is replaced), two system calls a file fewer.  A file
- * that fails is removed. */
-FILE *out_open_staged(struct out *o, const struct cli *c, const char *path);
 /* Releases the lock out_open takes on the file for its thread (a regular
  * file's stdio calls then only count it), before another thread writes
  * the file (stream_async); out_commit and out_abort work either way. */
@@ -148,17 +145,17 @@ int out_commit(struct out *o, const struct cli *c);
 void out_abort(struct out *o);
 
 /* Creates the directory DIR if it is missing (not its parents), or dies
- * naming it; 1 if this call created it, 0 if it was there. */
-int cli_mkdir(const struct cli *c, const char *dir);
+ * naming it. */
+void cli_mkdir(const struct cli *c, const char *dir);
 
 /* A directory written whole: where DIR is missing, a staging directory
- * beside it (DIR.tmp.XXXXXX, made as mkdir would make DIR, into stage)
- * takes the files, and cli_stage_commit renames it to DIR once all are
- * written, so that DIR appears complete or not at all; any exit before
- * that (an error, cli_die) removes the staging directory and its files.
- * 1 if staged; 0 if DIR is there (cli_mkdir's checks: its files are then
- * replaced one by one, out_open_path). */
-int cli_stage_dir(const struct cli *c, const char *dir, char *stage, size_t n);
+ * beside it (DIR.tmp.XXXXXX, made as mkdir would make DIR) takes the
+ * files (out_open_path), and cli_stage_commit renames it to DIR once all
+ * are written, so that DIR appears complete or not at all; any exit
+ * before that (an error, cli_die) removes the staging directory and its
+ * files.  Returns the staging directory's path, or NULL if DIR is there
+ * (cli_mkdir's checks: its files are then replaced one by one). */
+const char *cli_stage_dir(const struct cli *c, const char *dir);
 /* The staged directory put in place: 0, or -1 with a message naming DIR
  * (say, a DIR made meanwhile by another, not empty) and the staging
  * directory removed. */

@@ -320,11 +320,9 @@ int main(int argc, char **argv)
     const int nok = jp_envelope_run(m, &base, values, n, &eo, P);
 
     /* a DIR this run creates is written whole, in a staging directory put
-     * in place at the end (cli_stage_dir): its files need no temporary
-     * and no resolving (out_open_staged); wdir is where they are written */
-    char stage[4200];
-    const int staged = a.dir ? cli_stage_dir(c, a.dir, stage, sizeof stage) : 0;
-    const char *wdir = staged ? stage : a.dir;
+     * in place at the end (cli_stage_dir); wdir is where the files go */
+    const char *stage = a.dir ? cli_stage_dir(c, a.dir) : NULL;
+    const char *wdir = stage ? stage : a.dir;
     for (int k = 0; k < n; k++) {
         if (!P[k].ok) {
             fprintf(stderr, "%s: %s %g: no linearisation: %s\n", c->prog,
@@ -346,7 +344,7 @@ int main(int argc, char **argv)
                     P[k].lin.max_residual, jp_state_name(P[k].lin.max_residual_state));
         if (a.dir) {
             const struct linfiles lf = {c, wdir, a.outputs, a.ny, a.closed, (int)a.stencil,
-                                        a.t.have_pitch, a.scale, staged};
+                                        a.t.have_pitch, a.scale};
             linfiles_write_point(&lf, m, &P[k]);
         }
     }
@@ -463,7 +461,7 @@ int main(int argc, char **argv)
         }
         if (a.dir) {
             const struct linfiles lf = {c, wdir, a.outputs, a.ny, a.closed, (int)a.stencil,
-                                        a.t.have_pitch, a.scale, staged};
+                                        a.t.have_pitch, a.scale};
             int gp_failed = 0;
             for (int k = 0; k < n && a.closed; k++)
                 if (P[k].ok)
@@ -484,7 +482,7 @@ int main(int argc, char **argv)
     }
 
     /* every file written: DIR in place */
-    if (staged && cli_stage_commit(c) != 0)
+    if (stage && cli_stage_commit(c) != 0)
         return 2;
 
     FILE *fp = stdout;

@@ -18,13 +18,6 @@ double linfiles_airspeed(const struct jp_model *m, const struct jp_trim_result *
     return e.airspeed;
 }
 
-/* a point's file: out_open_staged in the staging directory of a DIR this
- * run creates */
-static FILE *lf_open(const struct linfiles *a, struct out *o, const char *path)
-{
-    return a->staged ? out_open_staged(o, a->c, path) : out_open_path(o, a->c, path);
-}
-
 /* The point's name for its files: V (airspeed, m/s) or pitch (pitch-down,
  * deg) and the specified value in its shortest exact form, '.' written
  * 'p' and '-' written 'm' ("V10", "V0p001", "pitchm5", "V1em05"): unique
@@ -77,7 +70,7 @@ static void write_matrix_csv(const struct linfiles *a, const char *path, int row
 {
     struct out o;
     struct lbuf wb, *w = &wb;
-    lb_init(w, lf_open(a, &o, path));
+    lb_init(w, out_open_path(&o, a->c, path));
     lb_str(w, "row");
     for (int j = 0; j < cols; j++) {
         lb_put(w, ",", 1);
@@ -332,7 +325,7 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     /* JSON */
     struct out o;
     struct lbuf wb, *w = &wb;
-    lb_init(w, lf_open(a, &o, PATH(".json")));
+    lb_init(w, out_open_path(&o, a->c, PATH(".json")));
     lb_str(w, "{\n  \"aircraft\": ");
     lb_json_string(w, jp_model_params(m)->name);
     lb_str(w, ",\n");
@@ -453,7 +446,7 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
         exit(2);
 
     /* Octave / MATLAB: one run line to a system (MATLAB syntax only) */
-    lb_init(w, lf_open(a, &o, PATH(".m")));
+    lb_init(w, out_open_path(&o, a->c, PATH(".m")));
     lb_printf(w, "%% jp-lin: %s%s linearised at airspeed %.6g m/s, pitch-down %.6g deg\n",
             jp_model_params(m)->name, a->closed ? " (closed loop)" : "",
             linfiles_airspeed(m, &P->trim), -P->trim.x[JP_THETA] / DEG);
@@ -542,11 +535,11 @@ int linfiles_write_bode(const struct linfiles *a, const struct jp_envelope_point
     point_label(a, P, label, sizeof label);
     struct out o;
     point_path(a, csv, sizeof csv, label, "_bode.csv");
-    table_print(t, FMT_CSV, lf_open(a, &o, csv));
+    table_print(t, FMT_CSV, out_open_path(&o, a->c, csv));
     if (out_commit(&o, a->c))
         exit(2);
     point_path(a, path, sizeof path, label, "_bode.json");
-    table_print(t, FMT_JSON, lf_open(a, &o, path));
+    table_print(t, FMT_JSON, out_open_path(&o, a->c, path));
     if (out_commit(&o, a->c))
         exit(2);
     table_free(t);

@@ -13,7 +13,6 @@ struct linfiles {
     int stencil;
     int by_pitch;                 /* points named by pitch-down attitude, else by speed */
     int scale;                    /* --scale: Pe in kW in the files (scale_x says so) */
-    int staged;                   /* dir is DIR's staging directory (cli_stage_dir): out_open_staged */
 };
 
 /* The airspeed of a trim (m/s). */

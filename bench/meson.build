@@ -37,3 +37,9 @@ if get_option('apps')
            meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'],
     suite: 'bench', timeout: 300)
 endif
+# the untimed forms the README's commands use: that they still run
+benchmark('f-count', bench_f, args: ['p11', '6400'], suite: 'bench')
+if get_option('apps')
+  benchmark('compare', find_program('bash'),
+    args: [files('compare.sh'), '2', meson.project_build_root()], suite: 'bench', timeout: 120)
+endif

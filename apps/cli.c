@@ -10,8 +10,11 @@
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdlib.h>
+#include <signal.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/syscall.h>
+#include <fcntl.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -28,7 +31,9 @@ static const char common_help[] =
     "                         (units as in the file: SI, angles in degrees)\n"
     "  --format table|csv|json  output format (default table)\n"
     "  -o, --output FILE      write the output to FILE instead of stdout (a regular\n"
-    "                         file atomically; a device or FIFO in place)\n"
+    "                         file atomically: nothing half-written on an error or\n"
+    "                         when SIGINT, SIGTERM or SIGHUP stops the run; a device\n"
+    "                         or FIFO in place)\n"
     "  -h, --help             this help\n"
     "  --version              the version of the jetpack toolkit\n"
     "\n"
@@ -1143,26 +1148,185 @@ static FILE *open_exclusive(char *tmp, size_t n, const char *real)
     return NULL;
 }
 
-/* the staged directory (cli_stage_dir) until it is put in place, and its
- * target; removed at exit if it is still here */
+/* What an unfinished run leaves behind: the temporaries of the files it
+ * has open (out_open's, until out_commit renames or out_abort removes
+ * them) and the staged directory (cli_stage_dir, until cli_stage_commit
+ * puts it in place).  Both are removed at exit, and on a signal that
+ * would end the process (SIGINT, SIGTERM, SIGHUP, SIGPIPE; one the
+ * parent has set to be ignored stays ignored), which then ends it as
+ * the signal would have.  The handler only uses async-signal-safe calls
+ * (unlink, getdents64, unlinkat, rmdir, write) on names and a directory
+ * descriptor kept ready in static storage; a slot's first byte is set
+ * last and cleared first, so that the handler never reads half a name. */
+#define LIVE_MAX 8
+static struct {
+    char tmp[4200];
+    char target[4096];
+} live[LIVE_MAX];
+/* the staged directory, a descriptor of it, and its target */
 static char staged_dir[4200], staged_target[4096];
+static int staged_fd = -1;
 
-static void unstage(void)
+/* Removes every entry of the directory fd (a flat directory: this run's
+ * files), async-signal-safe on Linux (the getdents64 system call; the
+ * entries are read again until a pass finds none, as removing entries
+ * while reading may skip some). */
+static void clear_dir(int fd)
 {
-    if (!staged_dir[0])
-        return;
-    DIR *d = opendir(staged_dir);
-    if (d) {
-        const int fd = dirfd(d);
-        for (struct dirent *e; (e = readdir(d));)
-            if (strcmp(e->d_name, ".") && strcmp(e->d_name, ".."))
-                unlinkat(fd, e->d_name, 0);
-        closedir(d);
+#if defined(__linux__) && defined(SYS_getdents64)
+    for (int pass = 0; pass < 64; pass++) {
+        if (lseek(fd, 0, SEEK_SET) != 0)
+            return;
+        int found = 0;
+        _Alignas(8) char buf[8192];
+        long n;
+        while ((n = syscall(SYS_getdents64, fd, buf, sizeof buf)) > 0)
+            for (long off = 0; off < n;) {
+                /* struct linux_dirent64: ino (8), off (8), reclen (2), type (1), name */
+                unsigned short reclen;
+                memcpy(&reclen, buf + off + 16, sizeof reclen);
+                const char *name = buf + off + 19;
+                if (strcmp(name, ".") && strcmp(name, "..") && unlinkat(fd, name, 0) == 0)
+                    found = 1;
+                off += reclen;
+            }
+        if (!found)
+            return;
     }
+#else
+    /* elsewhere at exit only (opendir allocates: not in a signal handler) */
+    DIR *d = fdopendir(dup(fd));
+    if (!d)
+        return;
+    for (struct dirent *e; (e = readdir(d));)
+        if (strcmp(e->d_name, ".") && strcmp(e->d_name, ".."))
+            unlinkat(fd, e->d_name, 0);
+    closedir(d);
+#endif
+}
+
+/* s appended to b (n bytes, NUL-terminated) at *at; async-signal-safe */
+static void put(char *b, size_t n, size_t *at, const char *s)
+{
+    while (*s && *at + 1 < n)
+        b[(*at)++] = *s++;
+    b[*at] = '\0';
+}
+
+/* "PROG: -o TARGET: not written (WHY)\n" on stderr; async-signal-safe */
+static void not_written(const char *target, const char *why)
+{
+    char b[4400];
+    size_t at = 0;
+    put(b, sizeof b, &at, exit_prog);
+    put(b, sizeof b, &at, ": -o ");
+    put(b, sizeof b, &at, target);
+    put(b, sizeof b, &at, ": not written (");
+    put(b, sizeof b, &at, why);
+    put(b, sizeof b, &at, ")\n");
+    if (write(STDERR_FILENO, b, at) < 0)
+        return; /* nothing more to say */
+}
+
+/* The staged directory and its files removed, and its target named
+ * with why (n bytes, len of them used); async-signal-safe. */
+static void unstage(char *why, size_t n, size_t len)
+{
+    clear_dir(staged_fd);
     rmdir(staged_dir);
-    fprintf(stderr, "%s: -o %s: not written (the files written so far are removed with the "
-            "staging directory)\n", exit_prog, staged_target);
     staged_dir[0] = '\0';
+    put(why, n, &len, "; the files written so far are removed with the staging directory");
+    not_written(staged_target, why);
+}
+
+/* The leftovers removed, each target named with why (sig: the signal
+ * that stops the run, or 0 at exit). */
+static void remove_leftovers(int sig)
+{
+    const char *name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM"
+                     : sig == SIGHUP ? "SIGHUP" : sig == SIGPIPE ? "SIGPIPE" : NULL;
+    char why[200];
+    size_t at = 0;
+    why[0] = '\0';
+    if (name) {
+        put(why, sizeof why, &at, "stopped by ");
+        put(why, sizeof why, &at, name);
+    } else {
+        put(why, sizeof why, &at, "the run did not finish");
+    }
+    /* a temporary that is gone was renamed into place: its file is written */
+    for (int i = 0; i < LIVE_MAX; i++)
+        if (live[i].tmp[0]) {
+            const int gone = unlink(live[i].tmp) != 0;
+            live[i].tmp[0] = '\0';
+            if (!gone)
+                not_written(live[i].target, why);
+        }
+    /* the same for the staged directory: if its name no longer names
+     * what staged_fd is, it was put in place, and its files are kept */
+    struct stat a, b;
+    if (staged_dir[0] && fstat(staged_fd, &a) == 0 && lstat(staged_dir, &b) == 0
+        && a.st_dev == b.st_dev && a.st_ino == b.st_ino)
+        unstage(why, sizeof why, at);
+}
+
+static void at_exit_leftovers(void) { remove_leftovers(0); }
+
+static void on_stop_signal(int sig)
+{
+    const int e = errno;
+    remove_leftovers(sig);
+    errno = e;
+    raise(sig); /* blocked until this returns; then, reset, the signal's own end */
+}
+
+/* the removal at exit and on the stop signals, registered once */
+static void guard_leftovers(const struct cli *c)
+{
+    static int done;
+    if (done)
+        return;
+    done = 1;
+    if (atexit(at_exit_leftovers) != 0)
+        cli_die(c, "cannot register the removal of unfinished outputs at exit");
+    static const int sigs[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE};
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_stop_signal;
+    sa.sa_flags = SA_RESETHAND; /* the second of a signal ends the run as it would */
+    sigemptyset(&sa.sa_mask);
+    for (size_t k = 0; k < sizeof sigs / sizeof sigs[0]; k++)
+        sigaddset(&sa.sa_mask, sigs[k]); /* one handler at a time */
+    for (size_t k = 0; k < sizeof sigs / sizeof sigs[0]; k++) {
+        struct sigaction old;
+        if (sigaction(sigs[k], NULL, &old) == 0 && old.sa_handler != SIG_IGN)
+            sigaction(sigs[k], &sa, NULL);
+    }
+}
+
+/* o's temporary (o->tmp) recorded for removal, until live_drop */
+static void live_add(struct out *o, const struct cli *c)
+{
+    guard_leftovers(c);
+    for (int i = 0; i < LIVE_MAX; i++)
+        if (!live[i].tmp[0]) {
+            snprintf(live[i].target, sizeof live[i].target, "%s", o->target);
+            const size_t n = strlen(o->tmp);
+            memcpy(live[i].tmp + 1, o->tmp + 1, n); /* with the NUL */
+            atomic_signal_fence(memory_order_seq_cst);
+            live[i].tmp[0] = o->tmp[0];
+            o->live = i;
+            return;
+        }
+    cli_die(c, "-o %s: more than %d output files open at once", o->target, LIVE_MAX);
+}
+
+static void live_drop(struct out *o)
+{
+    if (o->live >= 0)
+        live[o->live].tmp[0] = '\0';
+    atomic_signal_fence(memory_order_seq_cst);
+    o->live = -1;
 }
 
 const char *cli_stage_dir(const struct cli *c, const char *dir)
@@ -1182,10 +1346,7 @@ const char *cli_stage_dir(const struct cli *c, const char *dir)
         cli_die(c, "-o %s: the path is too long", dir);
     memcpy(target, dir, len);
     target[len] = '\0';
-    static int registered;
-    if (!registered && atexit(unstage) != 0)
-        cli_die(c, "-o %s: cannot register the staging directory's removal", dir);
-    registered = 1;
+    guard_leftovers(c);
     char name[sizeof staged_dir];
     if (tmp_name(name, sizeof name, target) != 0)
         cli_die(c, "-o %s: the path is too long", dir);
@@ -1194,7 +1355,16 @@ const char *cli_stage_dir(const struct cli *c, const char *dir)
         if (errno != EEXIST || attempt == 100 || tmp_name(name, sizeof name, target) != 0)
             cli_die(c, "-o %s: cannot create the directory: %s", dir, strerror(errno));
     memcpy(staged_target, target, len + 1);
-    memcpy(staged_dir, name, strlen(name) + 1);
+    staged_fd = open(name, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (staged_fd < 0) {
+        const int e = errno;
+        rmdir(name);
+        cli_die(c, "-o %s: cannot open the staging directory %s: %s", dir, name, strerror(e));
+    }
+    const size_t n = strlen(name);
+    memcpy(staged_dir + 1, name + 1, n);
+    atomic_signal_fence(memory_order_seq_cst);
+    staged_dir[0] = name[0];
     return staged_dir;
 }
 
@@ -1206,10 +1376,16 @@ int cli_stage_commit(const struct cli *c)
                 staged_target, strerror(e),
                 e == ENOTEMPTY || e == EEXIST || e == ENOTDIR
                     ? " (it was made by another while this run wrote it)" : "");
-        unstage();
+        char why[200] = "";
+        size_t at = 0;
+        put(why, sizeof why, &at, "it could not be put in place");
+        unstage(why, sizeof why, at);
         return -1;
     }
     staged_dir[0] = '\0';
+    atomic_signal_fence(memory_order_seq_cst);
+    close(staged_fd);
+    staged_fd = -1;
     return 0;
 }
 
@@ -1237,6 +1413,7 @@ static void out_reset(struct out *o, const char *target)
     o->buf = NULL;
     o->locked = 0;
     o->staged = 0;
+    o->live = -1;
 }
 
 /* a new file for o->real: its temporary created exclusively (O_EXCL:
@@ -1248,6 +1425,7 @@ static FILE *create_new(struct out *o, const struct cli *c, const char *name)
     o->fp = open_exclusive(o->tmp, sizeof o->tmp, o->real);
     if (!o->fp)
         cli_die(c, "-o %s: cannot create a temporary file beside it: %s", name, strerror(errno));
+    live_add(o, c);
     return buffered(o);
 }
 
@@ -1288,6 +1466,7 @@ FILE *out_open(struct out *o, const struct cli *c)
         unlink(o->tmp);
         cli_die(c, "-o %s: cannot set the file mode: %s", c->output, strerror(e));
     }
+    live_add(o, c);
     o->fp = fdopen(fd, "w");
     if (!o->fp)
         cli_die(c, "-o %s: %s", c->output, strerror(errno));
@@ -1351,9 +1530,11 @@ int out_commit(struct out *o, const struct cli *c)
     if (bad || rename(o->tmp, o->real) != 0) {
         const int e = bad ? e0 : errno;
         unlink(o->tmp);
+        live_drop(o);
         fprintf(stderr, "%s: -o %s: cannot write: %s\n", c->prog, o->target, strerror(e));
         return -1;
     }
+    live_drop(o);
     return 0;
 }
 
@@ -1372,4 +1553,5 @@ void out_abort(struct out *o)
         unlink(o->target);
     else if (!o->direct)
         unlink(o->tmp);
+    live_drop(o);
 }

@@ -130,6 +130,8 @@ struct out {
     char *buf;           /* fp's buffer (owned; NULL: stdio's own) */
     int locked;          /* fp's lock held by the thread that opened it */
     int staged;          /* a file of a staged directory: written under its name */
+    int live;            /* the slot of tmp among those removed at exit or on a
+                            stop signal (-1: none) */
 };
 FILE *out_open(struct out *o, const struct cli *c);
 /* The same for a named file (the target path must outlive o).  A file of

@@ -104,6 +104,42 @@ st=0; (trap '' XFSZ; ulimit -f 8; "$lin" --speed 0:2:2 -o "$tmp/whole" > /dev/nu
     && grep -q "whole\.tmp\.[A-Za-z0-9]*/.*: write error: File too large" "$tmp/err" \
     && grep -q -- "-o $tmp/whole: not written" "$tmp/err" \
     && ok || bad "-o DIR with a file that fails: status $st, $(cat "$tmp/err"); left: $(ls -A "$tmp" | grep whole)"
+# ... stopped by a signal while it writes (SIGINT, Ctrl-C's; a shell's
+# background job starts with SIGINT ignored, which env sets back to its
+# default): the staging directory and the files written so far removed,
+# the target named, and the run ended by the signal (status 128 + 2);
+# without the removal the staging directory stays
+rm -rf "$tmp/stopped"
+env --default-signal=INT "$lin" --speed 0:28:0.005 -o "$tmp/stopped" > /dev/null 2> "$tmp/err" & pid=$!
+n=0
+while kill -0 $pid 2> /dev/null; do
+    s=$(ls -d "$tmp"/stopped.tmp.* 2> /dev/null | head -n 1)
+    [ -n "$s" ] && n=$(ls "$s" | wc -l) && [ "$n" -ge 20 ] && break
+    sleep 0.01
+done
+kill -INT $pid 2> /dev/null; st=0; wait $pid || st=$?
+[ "$n" -ge 20 ] && [ "$st" -eq 130 ] && [ ! -e "$tmp/stopped" ] \
+    && [ -z "$(ls -A "$tmp" | grep '^stopped\.tmp\.')" ] \
+    && grep -q -- "-o $tmp/stopped: not written (stopped by SIGINT; the files written so far are removed" "$tmp/err" \
+    && ok || bad "-o DIR stopped by SIGINT after $n files: status $st, $(cat "$tmp/err"); left: $(ls -A "$tmp" | grep stopped)"
+# ... and a file replaced by a run that is stopped: the file as it was,
+# no temporary left (jp-sim's history, written as the flight goes;
+# SIGTERM, as kill, timeout and schedulers send it); under nohup, SIGHUP
+# stays ignored and the run goes on
+printf 'old\n' > "$tmp/hist.csv"
+nohup "$simapp" --duration 1000000 --output-step 100 -o "$tmp/hist.csv" > /dev/null 2> "$tmp/err" & pid=$!
+seen=0
+while kill -0 $pid 2> /dev/null; do
+    [ -n "$(ls -A "$tmp" | grep '^hist\.csv\.tmp\.')" ] && seen=1 && break
+    sleep 0.01
+done
+kill -HUP $pid 2> /dev/null; sleep 0.3
+hup=0; kill -0 $pid 2> /dev/null && hup=1
+kill -TERM $pid 2> /dev/null; st=0; wait $pid || st=$?
+[ "$seen" = 1 ] && [ "$hup" = 1 ] && [ "$st" -eq 143 ] && [ "$(cat "$tmp/hist.csv")" = old ] \
+    && [ -z "$(ls -A "$tmp" | grep '^hist\.csv\.')" ] \
+    && grep -q -- "-o $tmp/hist.csv: not written (stopped by SIGTERM)" "$tmp/err" \
+    && ok || bad "jp-sim -o FILE stopped by SIGTERM (seen $seen, alive after SIGHUP under nohup $hup): status $st, $(cat "$tmp/err"); left: $(ls -A "$tmp" | grep hist)"
 # a file of the directory that cannot be written: named, nothing half-written left
 rm -rf "$tmp/lindir2"
 mkdir -p "$tmp/lindir2/modes.csv"

@@ -140,6 +140,18 @@ kill -TERM $pid 2> /dev/null; st=0; wait $pid || st=$?
     && [ -z "$(ls -A "$tmp" | grep '^hist\.csv\.')" ] \
     && grep -q -- "-o $tmp/hist.csv: not written (stopped by SIGTERM)" "$tmp/err" \
     && ok || bad "jp-sim -o FILE stopped by SIGTERM (seen $seen, alive after SIGHUP under nohup $hup): status $st, $(cat "$tmp/err"); left: $(ls -A "$tmp" | grep hist)"
+# ... a new file, its run stopped by SIGHUP (a closed terminal): no file
+rm -f "$tmp/new-hist.csv"
+"$simapp" --duration 1000000 --output-step 100 -o "$tmp/new-hist.csv" > /dev/null 2> "$tmp/err" & pid=$!
+seen=0
+while kill -0 $pid 2> /dev/null; do
+    [ -n "$(ls -A "$tmp" | grep '^new-hist\.csv\.tmp\.')" ] && seen=1 && break
+    sleep 0.01
+done
+kill -HUP $pid 2> /dev/null; st=0; wait $pid || st=$?
+[ "$seen" = 1 ] && [ "$st" -eq 129 ] && [ -z "$(ls -A "$tmp" | grep '^new-hist')" ] \
+    && grep -q -- "-o $tmp/new-hist.csv: not written (stopped by SIGHUP)" "$tmp/err" \
+    && ok || bad "jp-sim -o NEW stopped by SIGHUP (seen $seen): status $st, $(cat "$tmp/err"); left: $(ls -A "$tmp" | grep new-hist)"
 # a file of the directory that cannot be written: named, nothing half-written left
 rm -rf "$tmp/lindir2"
 mkdir -p "$tmp/lindir2/modes.csv"

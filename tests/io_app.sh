@@ -122,6 +122,24 @@ kill -INT $pid 2> /dev/null; st=0; wait $pid || st=$?
     && [ -z "$(ls -A "$tmp" | grep '^stopped\.tmp\.')" ] \
     && grep -q -- "-o $tmp/stopped: not written (stopped by SIGINT; the files written so far are removed" "$tmp/err" \
     && ok || bad "-o DIR stopped by SIGINT after $n files: status $st, $(cat "$tmp/err"); left: $(ls -A "$tmp" | grep stopped)"
+# ... a DIR that another makes while the run writes (not empty): the
+# written directory cannot be put in place; the run says so, removes its
+# staging directory and exits 2, and the other's DIR is left as it is
+rm -rf "$tmp/raced"
+"$lin" --speed 0:28:0.005 -o "$tmp/raced" > /dev/null 2> "$tmp/err" & pid=$!
+n=0
+while kill -0 $pid 2> /dev/null; do
+    s=$(ls -d "$tmp"/raced.tmp.* 2> /dev/null | head -n 1)
+    [ -n "$s" ] && n=$(ls "$s" | wc -l) && [ "$n" -ge 20 ] && break
+    sleep 0.01
+done
+mkdir "$tmp/raced" && printf 'theirs\n' > "$tmp/raced/theirs.txt"
+st=0; wait $pid || st=$?
+[ "$n" -ge 20 ] && [ "$st" -eq 2 ] && [ "$(ls -A "$tmp/raced")" = theirs.txt ] \
+    && [ -z "$(ls -A "$tmp" | grep '^raced\.tmp\.')" ] \
+    && grep -q -- "-o $tmp/raced: cannot put the written directory in place: Directory not empty (it was made by another while this run wrote it)" "$tmp/err" \
+    && grep -q -- "-o $tmp/raced: not written (it could not be put in place; the files written so far are removed" "$tmp/err" \
+    && ok || bad "-o DIR made by another meanwhile ($n files): status $st, $(cat "$tmp/err"); in it: $(ls -A "$tmp/raced" | head -3); left: $(ls -A "$tmp" | grep raced)"
 # ... and a file replaced by a run that is stopped: the file as it was,
 # no temporary left (jp-sim's history, written as the flight goes;
 # SIGTERM, as kill, timeout and schedulers send it); under nohup, SIGHUP

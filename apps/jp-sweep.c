@@ -41,7 +41,10 @@ static const char usage[] =
     "                      shard 1 alone prints the CSV header, so the shards' CSV\n"
     "                      files give the full result with\n"
     "                      cat shard*.csv | sort -s -t, -k1,1n\n"
-    "  -o DIR              write DIR/summary.{csv,json}, DIR/trims.{csv,json}\n"
+    "  -o DIR              write DIR/summary.{csv,json}, DIR/trims.{csv,json}; a\n"
+    "                      new DIR appears whole, or not at all on an error or when\n"
+    "                      SIGINT, SIGTERM or SIGHUP stops the run (written in\n"
+    "                      DIR.tmp.* beside it, then renamed)\n"
     "  --plot              with -o: draw the plots (gnuplot, PNG and SVG) into DIR:\n"
     "                      trim-curves (the pitch control, eta for the jetpack,\n"
     "                      and airspeed against pitch-down, one curve per\n"
@@ -81,7 +84,8 @@ struct app {
     int n_modes_at;
     int threads, shard_k, shard_n, plot;
     int hq; /* 0 or the controller of --hq */
-    const char *dir;
+    const char *dir;      /* where the files go: DIR, or its staging directory */
+    const char *dir_name; /* DIR as given (plots.gp's default dir) */
     const struct jp_model *model; /* the base aircraft, for names in the plots */
     char pitch[JP_NAME_LEN];      /* the control commanding pitch: "eta" for the jetpack */
     int pitch_angle;              /* 1: an angle (columns in deg), 0: a fraction */
@@ -424,15 +428,34 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
 }
 
 /* Runs gnuplot on a script file, without a shell. */
-static int run_gnuplot(const char *script)
+/* gnuplot on script, with dir set to where the data are (NULL: the
+ * script's own default) */
+static int run_gnuplot(const char *script, const char *dir)
 {
+    char *set = NULL;
+    if (dir) {
+        size_t len;
+        FILE *ms = open_memstream(&set, &len);
+        if (!ms)
+            return -1;
+        fputs("dir = ", ms);
+        cli_gp_string(ms, dir);
+        if (fclose(ms) != 0)
+            return -1;
+    }
     const pid_t pid = fork();
-    if (pid < 0)
+    if (pid < 0) {
+        free(set);
         return -1;
+    }
     if (pid == 0) {
-        execlp("gnuplot", "gnuplot", script, (char *)NULL);
+        if (set)
+            execlp("gnuplot", "gnuplot", "-e", set, script, (char *)NULL);
+        else
+            execlp("gnuplot", "gnuplot", script, (char *)NULL);
         _exit(127);
     }
+    free(set);
     int st;
     if (waitpid(pid, &st, 0) < 0)
         return -1;
@@ -573,7 +596,7 @@ static void write_plots(const struct app *a, const struct jp_sweep_point *pts, i
     FILE *gp = out_open_path(&o, &a->c, path);
     fputs("# jp-sweep plots: gnuplot plots.gp (from this directory or with dir set)\n", gp);
     fputs("if (!exists('dir')) dir = ", gp);
-    cli_gp_string(gp, a->dir);
+    cli_gp_string(gp, a->dir_name);
     fputs("\nset termoption noenhanced\nset grid\n", gp);
     /* a sequential colour map that prints in grey: dark to light */
     fputs("set palette defined (0 '#08306b', 0.35 '#2171b5', 0.7 '#6baed6', 1 '#c6dbef')\n", gp);
@@ -723,9 +746,11 @@ static void write_plots(const struct app *a, const struct jp_sweep_point *pts, i
     fputs("  unset output\n}\n", gp);
     if (out_commit(&o, &a->c))
         exit(2);
-    if (run_gnuplot(path) != 0)
+    if (run_gnuplot(path, a->dir != a->dir_name ? a->dir : NULL) != 0) {
+        cli_path(&a->c, path, sizeof path, a->dir_name, "/plots.gp", "");
         fprintf(stderr, "%s: gnuplot failed or is missing: data written, plots not (gnuplot %s)\n",
                 a->c.prog, path);
+    }
 }
 
 int main(int argc, char **argv)
@@ -770,8 +795,13 @@ int main(int argc, char **argv)
     char err[1024];
     if (jp_sweep_check(m, &s, err, sizeof err) != JP_OK)
         cli_die(c, "%s", err);
-    if (a.dir)
-        cli_mkdir(c, a.dir);
+    /* a DIR this run creates is written whole: the files go to a staging
+     * directory beside it, put in place at the end (cli_stage_dir); made
+     * before the sweep, so that a DIR that cannot be fails at once */
+    const char *stage = NULL;
+    a.dir_name = a.dir;
+    if (a.dir && (stage = cli_stage_dir(c, a.dir)))
+        a.dir = stage;
 
     struct jp_sweep_point *pts;
     int n;
@@ -838,6 +868,8 @@ int main(int argc, char **argv)
         write_table(&a, tt, "trims.json", FMT_JSON);
         if (a.plot)
             write_plots(&a, pts, n, s.n_trim);
+        if (stage && cli_stage_commit(c) != 0)
+            return 2;
     }
     if (c->format == FMT_CSV && s.shard_n > 1 && s.shard_k > 1)
         csv_no_header(ts, stdout);

@@ -44,6 +44,13 @@ grep -qx "pc = 'Pitch control dpitch \[-\]'" "$tmp/quad/plots.gp" && grep -qx "p
     && ok || bad "quad plots: not the pitch control's words: $(grep '^p[cm]' "$tmp/quad/plots.gp")"
 grep -qx "pc = 'Pitch-vane deflection eta \[deg\]'" "$tmp/duct-height/plots.gp" && grep -qx "pmax = 30" "$tmp/duct-height/plots.gp" \
     && ok || bad "p11 plots: not eta's words"
+# the script names the DIR given as its data's default, not the staging
+# directory the run drew from (a new DIR is written whole): gnuplot draws
+# again from it alone
+grep -qx "if (!exists('dir')) dir = '$tmp/quad'" "$tmp/quad/plots.gp" && rm "$tmp/quad/summary.png" \
+    && gnuplot "$tmp/quad/plots.gp" 2> "$tmp/quad.regp" && png "$tmp/quad/summary.png" \
+    && [ -z "$(ls -A "$tmp" | grep '\.tmp\.')" ] \
+    && ok || bad "quad plots.gp: not drawn again from DIR: $(grep "dir = " "$tmp/quad/plots.gp") $(cat "$tmp/quad.regp")"
 sweep_plot heavy --param mass.mass=300:900:300 --pitch 0:10:5
 grep -c "no design point trims" "$tmp/heavy/plots.gp" | grep -qx 2 && ok || bad "heavy: the empty panels do not say so"
 sweep_plot heavy2 --param mass.mass=300:900:300 --param duct.position.z=-0.1,0.1 --pitch 0:10:5

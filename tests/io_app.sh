@@ -140,6 +140,19 @@ st=0; wait $pid || st=$?
     && grep -q -- "-o $tmp/raced: cannot put the written directory in place: Directory not empty (it was made by another while this run wrote it)" "$tmp/err" \
     && grep -q -- "-o $tmp/raced: not written (it could not be put in place; the files written so far are removed" "$tmp/err" \
     && ok || bad "-o DIR made by another meanwhile ($n files): status $st, $(cat "$tmp/err"); in it: $(ls -A "$tmp/raced" | head -3); left: $(ls -A "$tmp" | grep raced)"
+# ... jp-sweep's new DIR the same, stopped by SIGTERM while it sweeps:
+# neither DIR (an empty one was left before) nor its staging directory
+rm -rf "$tmp/swept"
+"$sweep" --param duct.position.z=-0.4:0.4:0.0005 -o "$tmp/swept" > /dev/null 2> "$tmp/err" & pid=$!
+seen=0
+while kill -0 $pid 2> /dev/null; do
+    [ -n "$(ls -A "$tmp" | grep '^swept\.tmp\.')" ] && seen=1 && break
+    sleep 0.01
+done
+kill -TERM $pid 2> /dev/null; st=0; wait $pid || st=$?
+[ "$seen" = 1 ] && [ "$st" -eq 143 ] && [ -z "$(ls -A "$tmp" | grep '^swept')" ] \
+    && grep -q -- "-o $tmp/swept: not written (stopped by SIGTERM" "$tmp/err" \
+    && ok || bad "jp-sweep -o DIR stopped by SIGTERM (seen $seen): status $st, $(cat "$tmp/err"); left: $(ls -A "$tmp" | grep swept)"
 # ... and a file replaced by a run that is stopped: the file as it was,
 # no temporary left (jp-sim's history, written as the flight goes;
 # SIGTERM, as kill, timeout and schedulers send it); under nohup, SIGHUP
@@ -179,8 +192,9 @@ st=0; "$lin" --speed 0 -o "$tmp/lindir2" > /dev/null 2> "$tmp/err" || st=$?
 # a path longer than the system takes (4096 bytes): an error that says
 # so, no file written (it was cut to 4095 bytes, and the error was about
 # the temporary file); and a sweep's DIR whose files' paths would not fit
-# in its buffer: an error naming the file, where summary.csv and the rest
-# were written under a cut name before
+# in its buffer: an error naming the file (where summary.csv and the rest
+# were written under a cut name before), and no DIR left (a new DIR is
+# written whole; an empty one was left before)
 long="$tmp/$(printf '%04200d' 0)"
 st=0; "$trim" --pitch 0 -o "$long" 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && grep -q "cannot resolve the path" "$tmp/err" && [ -z "$(ls "$tmp" | grep '^0000')" ] \
@@ -189,6 +203,7 @@ deep="$tmp"
 for k in 1 2 3 4 5 6; do deep="$deep/$(printf '%0230d' 0)"; done
 mkdir -p "$deep"
 st=0; "$sweep" --param duct.position.z=0,0.1 -o "$deep/out" > /dev/null 2> "$tmp/err" || st=$?
-[ "$st" -eq 2 ] && grep -q "summary.csv: the path is too long" "$tmp/err" && [ -z "$(ls -A "$deep/out" 2>/dev/null)" ] \
-    && [ "$(ls -A "$deep")" = out ] && ok || bad "sweep -o DIR too long: $st $(tail -c 100 "$tmp/err") $(ls -A "$deep")"
+[ "$st" -eq 2 ] && grep -q "summary.csv: the path is too long" "$tmp/err" \
+    && grep -q -- "-o $deep/out: not written" "$tmp/err" \
+    && [ -z "$(ls -A "$deep")" ] && ok || bad "sweep -o DIR too long: $st $(tail -c 100 "$tmp/err") $(ls -A "$deep")"
 finish

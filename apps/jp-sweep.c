@@ -734,9 +734,24 @@ static void write_plots(const struct app *a, const struct jp_sweep_point *pts, i
         for (int i = 0; i < n; i++)
             if (pts[i].value[1] == mid && pts[i].margin >= 0.0 && !(pts[i].value[0] >= zl))
                 zl = pts[i].value[0];
+        /* a middle row on the map's edge (two values of the second
+         * parameter) would put the label on the title: then it goes
+         * halfway up, beside the mean of the two edge rows' lowest
+         * trimmable designs (the contour runs between them) */
+        double ly = mid;
+        if (isfinite(zl) && hi[1] > lo[1] && (mid == lo[1] || mid == hi[1])) {
+            const double other = mid == lo[1] ? hi[1] : lo[1];
+            double zo = NAN;
+            for (int i = 0; i < n; i++)
+                if (pts[i].value[1] == other && pts[i].margin >= 0.0 && !(pts[i].value[0] >= zo))
+                    zo = pts[i].value[0];
+            if (isfinite(zo))
+                zl = 0.5 * (zl + zo);
+            ly = want;
+        }
         if (boundary && isfinite(zl))
             fprintf(gp, "  set label 1 'zero margin: the lowest trimmable design' at %.10g, %.10g "
-                        "left offset 1,0 front tc rgb 'black'\n", zl + 0.02 * (hi[0] - lo[0]), mid);
+                        "left offset 1,0 front tc rgb 'black'\n", zl + 0.02 * (hi[0] - lo[0]), ly);
         fputs("  splot dir.'/margin-grid.dat' using 1:2:3 with pm3d notitle", gp);
         fputs(boundary ? ", \\\n    dir.'/margin-contour.dat' using 1:2:(0) with lines lw 3 lc rgb 'black' notitle\n"
                        : "\n", gp);

@@ -51,6 +51,12 @@ grep -qx "if (!exists('dir')) dir = '$tmp/quad'" "$tmp/quad/plots.gp" && rm "$tm
     && gnuplot "$tmp/quad/plots.gp" 2> "$tmp/quad.regp" && png "$tmp/quad/summary.png" \
     && [ -z "$(ls -A "$tmp" | grep '\.tmp\.')" ] \
     && ok || bad "quad plots.gp: not drawn again from DIR: $(grep "dir = " "$tmp/quad/plots.gp") $(cat "$tmp/quad.regp")"
+# two values of the second parameter: the zero-margin label halfway up
+# the map (0.075 m^2), not on its top edge under the title (where the
+# middle row, an edge row, put it)
+sweep_plot two --param duct.position.z=-0.4:0.4:0.2 --param vane.pitch.area=0.05,0.1 --pitch 0:30:10
+grep -q "^  set label 1 'zero margin: the lowest trimmable design' at [-0-9.e]*, 0.075 " "$tmp/two/plots.gp" \
+    && ok || bad "two: the zero-margin label is not halfway up: $(grep 'set label 1' "$tmp/two/plots.gp")"
 sweep_plot heavy --param mass.mass=300:900:300 --pitch 0:10:5
 grep -c "no design point trims" "$tmp/heavy/plots.gp" | grep -qx 2 && ok || bad "heavy: the empty panels do not say so"
 sweep_plot heavy2 --param mass.mass=300:900:300 --param duct.position.z=-0.1,0.1 --pitch 0:10:5

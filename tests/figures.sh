@@ -21,6 +21,28 @@ for f in fig12/fig12-p11.png fig12/fig12-p11-original.png fig13/fig13.png modes/
          layouts/layouts.png; do
     png "$tmp/$f" && ok || bad "no image $f"
 done
+# identification.png's residual panel plots fitted - measured theta:
+# its curve, as gnuplot draws it (set table), against the two flight
+# files' theta_deg columns found by name and subtracted here (awk)
+id="$tmp/identification"
+gnuplot -e "dir='$id'; set table '$tmp/ident.tab'" "$src/studies/identification/identification.gp" 2> /dev/null
+paste -d, "$id/flight.csv" "$id/flight-fitted.csv" | awk -F, -v tab="$tmp/ident.tab" '
+    function abs(x) { return x < 0 ? -x : x }
+    NR == 1 { for (i = NF; i >= 1; i--) if ($i == "t_s") tcol = i   # the first file: the lowest
+              for (i = 1; i <= NF; i++) if ($i == "theta_deg") { if (!tm) tm = i; else tf = i }
+              next }
+    { n++; t[n] = $tcol; r[n] = $tf - $tm; if (abs(r[n]) > big) big = abs(r[n]) }
+    END {
+        k = 0; on = 0
+        while ((getline line < tab) > 0) {
+            if (line ~ /Curve title: "fitted - measured"/) { on = 1; continue }
+            if (!on || line ~ /^#/ || line !~ /[0-9]/) continue
+            split(line, f, " "); k++
+            if (k > n || abs(f[1] - t[k]) > 1e-9 || abs(f[2] - r[k]) > 1e-5 * (1 + abs(r[k]))) {
+                print "row " k ": plotted " f[1] ", " f[2] "; fitted - measured " t[k] ", " r[k]; exit 1 }
+        }
+        if (k != n || n < 100 || big == 0) { print "plotted " k " of " n " rows, largest residual " big; exit 1 }
+    }' > "$tmp/ident.cmp" && ok || bad "identification.png residual panel is not fitted - measured: $(cat "$tmp/ident.cmp")"
 # jp-sim --plot: one panel per unit group
 "$build/apps/jp-sim" --step pitch:-10:1 --duration 5 -o "$tmp/sim.csv" --plot theta_deg,eta_deg,airspeed_mps,q_radps \
     > /dev/null 2> "$tmp/sim.err" && png "$tmp/sim.png" && [ -s "$tmp/sim.svg" ] && ok || bad "jp-sim --plot: $(cat "$tmp/sim.err")"

@@ -131,4 +131,15 @@ awk -F, 'FNR == 1 { for (i = 1; i <= NF; i++) h[FILENAME, $i] = i; next }
           exit !(n == 4 && nt == 4 && mt == p[n] && d <= 1e-9 * (1 + want) && (ma == 0 || ma == 10 || ma == 20 || ma == 30)) }' \
     "$tmp/zc/trims.csv" "$tmp/zc/summary.csv" \
     && ok || bad "summary curve columns: $(cat "$tmp/zc/summary.csv")"
+# a sweep larger than memory: 1e8 designs of 30,001 trims each (their
+# trims alone beyond the 128 TB address space, whatever the overcommit
+# policy) fails at once, naming the count and the way out (--shard), and
+# leaves no DIR; it printed a stale buffer (the aircraft's path) before.
+# (ASan would report the failed allocation instead of returning NULL.)
+st=0
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}allocator_may_return_null=1" \
+    "$sweep" --param duct.position.z=0:1:0.0001 --param vane.pitch.area=0.03:0.13:0.00001 \
+    --pitch 0:30:0.001 -o "$tmp/huge" > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "^jp-sweep: out of memory for 100020001 design points.*--shard K/N splits the sweep)$" "$tmp/err" \
+    && [ -z "$(ls -A "$tmp" | grep '^huge')" ] && ok || bad "a sweep larger than memory: status $st, $(cat "$tmp/err")"
 finish

@@ -330,6 +330,15 @@ static void *worker(void *arg)
     return NULL;
 }
 
+/* a size for a message: "52 MB", "1636 GB" */
+static void bytes_text(char *b, size_t n, double bytes)
+{
+    if (bytes >= 1e10)
+        snprintf(b, n, "%.0f GB", bytes / 1e9);
+    else
+        snprintf(b, n, "%.0f MB", fmax(bytes / 1e6, 1.0));
+}
+
 int jp_sweep_run(const struct jp_model *m, const struct jp_sweep_spec *spec,
                  struct jp_sweep_point **out, int *n_out, char *err, size_t errlen)
 {
@@ -343,13 +352,21 @@ int jp_sweep_run(const struct jp_model *m, const struct jp_sweep_spec *spec,
     /* the points, and every point's trims in one block after them (on
      * huge pages: 52 MB for the 41 x 41 x 31 sweep, bigmem.c) */
     struct jp_sweep_point *pts = jp_big_calloc((size_t)(n > 0 ? n : 1), sizeof *pts);
-    if (!pts)
+    if (!pts) {
+        char size[32];
+        bytes_text(size, sizeof size, (double)n * (double)sizeof *pts);
+        snprintf(err, errlen, "out of memory for %d design points (%s for their results; "
+                 "--shard K/N splits the sweep)", n, size);
         return JP_ENOMEM;
+    }
     if (n > 0 && spec->n_trim > 0 && !spec->summary_only) {
         struct jp_sweep_trim *all = jp_big_calloc((size_t)n * (size_t)spec->n_trim, sizeof *all);
         if (!all) {
             jp_sweep_free(pts, n);
-            snprintf(err, errlen, "out of memory for %d design points", n);
+            char size[32];
+            bytes_text(size, sizeof size, (double)n * (double)spec->n_trim * (double)sizeof *all);
+            snprintf(err, errlen, "out of memory for %d design points' %d trims each (%s for "
+                     "the trims that -o writes; --shard K/N splits the sweep)", n, spec->n_trim, size);
             return JP_ENOMEM;
         }
         for (int i = 0; i < n; i++)

@@ -562,8 +562,11 @@ int jp_aircraft_load_stream(FILE *fp, const char *path, const char *const *sets,
                             struct jp_params *out, char *err, size_t errlen)
 {
     struct jp_loader *L = calloc(1, sizeof *L);
-    if (!L)
+    if (!L) {
+        if (err && errlen)
+            snprintf(err, errlen, "%s: out of memory reading the file", path ? path : "the aircraft");
         return JP_ENOMEM;
+    }
     L->file = path;
     L->err = err;
     L->errlen = errlen;
@@ -595,6 +598,9 @@ int jp_aircraft_load_stream(FILE *fp, const char *path, const char *const *sets,
             free(L->ent[i].value);
         free(L->ent);
         free(L);
+        if (err && errlen)
+            snprintf(err, errlen, "%s: out of memory for the --set overrides",
+                     path ? path : "the aircraft");
         return JP_ENOMEM;
     }
     for (int i = 0; i < nsets; i++) {

@@ -419,11 +419,11 @@ int main(int argc, char **argv)
             cli_path(c, path, sizeof path, wdir, "/modes.", ext[f]);
             table_print(tm, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
             if (out_commit(&o, &cc))
-                return 2;
+                exit(2);
             cli_path(c, path, sizeof path, wdir, "/derivatives.", ext[f]);
             table_print(td, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
             if (out_commit(&o, &cc))
-                return 2;
+                exit(2);
         }
     }
 
@@ -477,14 +477,14 @@ int main(int argc, char **argv)
                 cli_path(c, path, sizeof path, wdir, "/hq.", f ? "json" : "csv");
                 table_print(th, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
                 if (out_commit(&o, &cc))
-                    return 2;
+                    exit(2);
             }
         }
     }
 
     /* every file written: DIR in place */
     if (stage && cli_stage_commit(c) != 0)
-        return 2;
+        exit(2);
 
     FILE *fp = stdout;
     if (th) {

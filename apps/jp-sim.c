@@ -538,7 +538,7 @@ int main(int argc, char **argv)
 
     if (c.output) {
         if (out_commit(&o, &c))
-            return 2;
+            exit(2);
         if (plot && plot_history(&c, p->name, c.output, plot) != 0)
             fprintf(stderr, "%s: gnuplot failed or is missing: history written, no plot\n",
                     c.prog);

@@ -873,18 +873,18 @@ int main(int argc, char **argv)
             cli_path(c, path, sizeof path, a.dir, "/summary.csv", "");
             csv_no_header(ts, out_open_path(&o, c, path));
             if (out_commit(&o, c))
-                return 2;
+                exit(2);
             cli_path(c, path, sizeof path, a.dir, "/trims.csv", "");
             csv_no_header(tt, out_open_path(&o, c, path));
             if (out_commit(&o, c))
-                return 2;
+                exit(2);
         }
         write_table(&a, ts, "summary.json", FMT_JSON);
         write_table(&a, tt, "trims.json", FMT_JSON);
         if (a.plot)
             write_plots(&a, pts, n, s.n_trim);
         if (stage && cli_stage_commit(c) != 0)
-            return 2;
+            exit(2);
     }
     if (c->format == FMT_CSV && s.shard_n > 1 && s.shard_k > 1)
         csv_no_header(ts, stdout);

@@ -38,7 +38,8 @@ static const char common_help[] =
     "  --version              the version of the jetpack toolkit\n"
     "\n"
     "Exit status: 0 all points done, 1 some point failed, 2 bad usage, bad input\n"
-    "or an I/O error.\n";
+    "or an I/O error.  SIGINT, SIGTERM or SIGHUP ends a run by that signal (130,\n"
+    "143, 129 in a shell), its unfinished outputs removed.\n";
 
 const char *cli_common_help_text(void)
 {

@@ -1258,7 +1258,7 @@ static void remove_leftovers(int sig)
     /* a temporary that is gone was renamed into place: its file is written */
     for (int i = 0; i < LIVE_MAX; i++)
         if (live[i].tmp[0]) {
-            const int gone = unlink(live[i].tmp) != 0;
+            const int gone = unlink(live[i].tmp) != 0 && errno == ENOENT;
             live[i].tmp[0] = '\0';
             if (!gone)
                 not_written(live[i].target, why);

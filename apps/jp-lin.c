@@ -289,6 +289,20 @@ static void engine_only_note(const struct jp_model *m, FILE *fp)
         fputs("no control drives engines only.\n", fp);
 }
 
+/* The points done, on a terminal's stderr: every 16 and the last */
+struct lin_progress {
+    int failed;
+};
+static void lin_progress(void *ctx, const struct jp_envelope_point *P, int done, int total)
+{
+    struct lin_progress *lp = ctx;
+    lp->failed += !P[done - 1].ok;
+    if (done % 16 == 0 || done == total)
+        fprintf(stderr, "\rjp-lin: %d/%d points, %d failed", done, total, lp->failed);
+    if (done == total)
+        fputc('\n', stderr);
+}
+
 int main(int argc, char **argv)
 {
     struct app a;
@@ -318,6 +332,11 @@ int main(int argc, char **argv)
     eo.stencil = a.stencil;
     eo.outputs = a.outputs;
     eo.ny = a.ny;
+    struct lin_progress lp = {0};
+    if (isatty(STDERR_FILENO) && n > 100) { /* as jp-trim's */
+        eo.progress = lin_progress;
+        eo.progress_ctx = &lp;
+    }
     const int nok = jp_envelope_run(m, &base, values, n, &eo, P);
 
     /* a DIR this run creates is written whole, in a staging directory put

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "simcmd.h"
 #include "trimcli.h"
@@ -296,7 +297,7 @@ static int plot_history(const struct cli *c, const char *aircraft, const char *h
 
 /* How the run ended, in the chosen format. */
 static void summary(const struct cli *c, const struct jp_sim_result *R, int mode,
-                    const struct jp_params *p, double wall)
+                    const struct jp_params *p, double wall, int progress)
 {
     static const char *const names[] = {
         "status", "reason", "controller", "t_end_s", "altitude_m", "u_mps", "w_mps", "phi_deg",
@@ -309,10 +310,10 @@ static void summary(const struct cli *c, const struct jp_sim_result *R, int mode
                "%.3f deg, psi %.3f deg\n",
                R->t_end, p->ground - R->x[JP_ZG], R->x[JP_U], R->x[JP_W], R->x[JP_PHI] / DEG,
                R->x[JP_THETA] / DEG, R->x[JP_PSI] / DEG);
-        printf("integrator: %ld steps, %ld evaluations, %.3f ms wall (the run%s; not the "
+        printf("integrator: %ld steps, %ld evaluations, %.3f ms wall (the run%s%s; not the "
                "start or the schedule's trims), %.0f times faster than real time\n", R->steps,
                R->fevals, wall * 1e3, c->output ? ", with the history's rows" : "",
-               wall > 0 ? R->t_end / wall : INFINITY);
+               progress ? ", with its progress line" : "", wall > 0 ? R->t_end / wall : INFINITY);
         return;
     }
     struct table *t = table_new(14, names, text);
@@ -331,6 +332,23 @@ static double now(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* The simulated time reached, on a terminal's stderr: at each whole
+ * per cent of the duration */
+struct sim_progress {
+    int pct;  /* the last printed, -1 before the first */
+    int open; /* a line printed and not ended */
+};
+static void sim_progress(void *ctx, double t, double duration)
+{
+    struct sim_progress *sp = ctx;
+    const int pct = duration > 0.0 ? (int)floor(100.0 * t / duration + 1e-9) : 100;
+    if (pct == sp->pct)
+        return;
+    sp->pct = pct;
+    fprintf(stderr, "\rjp-sim: t = %.2f of %g s (%d%%)", t, duration, pct);
+    sp->open = 1;
 }
 
 int main(int argc, char **argv)
@@ -529,9 +547,16 @@ int main(int argc, char **argv)
         cfg.output_ctx = &oc;
     }
 
+    struct sim_progress sp = {-1, 0};
+    if (isatty(STDERR_FILENO)) {
+        cfg.progress = sim_progress;
+        cfg.progress_ctx = &sp;
+    }
     struct jp_sim_result R;
     const double t0 = now();
     jp_sim_run(m, &cfg, x0, &R);
+    if (sp.open)
+        fputc('\n', stderr); /* the line ends where the run did */
     if (c.output)
         stream_end(&oc.st); /* the last rows written: part of the run's time */
     const double wall = now() - t0;
@@ -543,7 +568,7 @@ int main(int argc, char **argv)
             fprintf(stderr, "%s: gnuplot failed or is missing: history written, no plot\n",
                     c.prog);
     }
-    summary(&c, &R, mode, p, wall);
+    summary(&c, &R, mode, p, wall, cfg.progress != NULL);
     simcmd_free(&cc.s);
     free(t.values);
     jp_model_free(m);

@@ -3,8 +3,10 @@
 # root) meets them: new files get 0666 less the umask, a replaced file
 # keeps its mode, a symbolic link stays a link and its target is written,
 # a FIFO and a character device are written in place, a directory is an
-# error, a write error on standard output is one line and status 2.  Every
-# link, FIFO and device is made here, in the test's own directory.
+# error, a write error on standard output is one line and status 2; a new
+# DIR appears whole or not at all, also when a signal stops the run; a
+# terminal's stderr shows progress.  Every link, FIFO and device is made
+# here, in the test's own directory.
 # Usage: io_app.sh JP_TRIM JP_LIN JP_SWEEP JP_SIM JP_EVAL
 trim=$1
 lin=$2
@@ -183,6 +185,37 @@ kill -HUP $pid 2> /dev/null; st=0; wait $pid || st=$?
 [ "$seen" = 1 ] && [ "$st" -eq 129 ] && [ -z "$(ls -A "$tmp" | grep '^new-hist')" ] \
     && grep -q -- "-o $tmp/new-hist.csv: not written (stopped by SIGHUP)" "$tmp/err" \
     && ok || bad "jp-sim -o NEW stopped by SIGHUP (seen $seen): status $st, $(cat "$tmp/err"); left: $(ls -A "$tmp" | grep new-hist)"
+# progress on a terminal's stderr (script gives the run one): jp-lin's
+# points done and failed, every 16 and the last, its count of failed
+# points the same as the points it then reports; jp-sim's simulated time
+# at each whole per cent, and its wall time says it includes the line.
+# Without a terminal no progress text.
+if command -v script > /dev/null; then
+    script -qec "$lin --speed 30:50:0.1 > /dev/null" /dev/null | tr '\r' '\n' > "$tmp/pty" || true
+    nfail=$(grep -c "no linearisation" "$tmp/pty")
+    grep -qx "jp-lin: 16/201 points, 0 failed" "$tmp/pty" && [ "$nfail" -gt 0 ] \
+        && grep -qx "jp-lin: 201/201 points, $nfail failed" "$tmp/pty" \
+        && ok || bad "jp-lin progress on a terminal ($nfail failed): $(grep 'points,' "$tmp/pty" | tail -n 2)"
+    "$lin" --speed 30:50:0.1 > /dev/null 2> "$tmp/err" || true
+    ! grep -q "points," "$tmp/err" && ok || bad "jp-lin progress without a terminal"
+    script -qec "$simapp --duration 5" /dev/null | tr '\r' '\n' > "$tmp/pty" || true
+    grep -qx "jp-sim: t = 0.00 of 5 s (0%)" "$tmp/pty" && grep -qx "jp-sim: t = 2.50 of 5 s (50%)" "$tmp/pty" \
+        && grep -qx "jp-sim: t = 5.00 of 5 s (100%)" "$tmp/pty" \
+        && grep -q "ms wall (the run, with its progress line; " "$tmp/pty" \
+        && ok || bad "jp-sim progress on a terminal: $(tail -n 3 "$tmp/pty")"
+    "$simapp" --duration 5 > "$tmp/out" 2> "$tmp/err"
+    [ ! -s "$tmp/err" ] && grep -q "ms wall (the run; " "$tmp/out" && ok || bad "jp-sim progress without a terminal: $(cat "$tmp/err")"
+    # jp-trim (over 100 points) and jp-sweep, the same way (one thread: with
+    # more, a count a later one overtook is not printed)
+    script -qec "$trim --pitch 0:30:0.1 > /dev/null" /dev/null | tr '\r' '\n' > "$tmp/pty" || true
+    grep -qx "jp-trim: 51/301 points, 0 failed" "$tmp/pty" && grep -qx "jp-trim: 301/301 points, 0 failed" "$tmp/pty" \
+        && ok || bad "jp-trim progress on a terminal: $(tail -n 2 "$tmp/pty")"
+    script -qec "$sweep --threads 1 --param duct.position.z=-0.4:0.4:0.01 > /dev/null" /dev/null | tr '\r' '\n' > "$tmp/pty" || true
+    grep -qx "jp-sweep: 16/81 design points" "$tmp/pty" && grep -qx "jp-sweep: 81/81 design points" "$tmp/pty" \
+        && ok || bad "jp-sweep progress on a terminal: $(tail -n 2 "$tmp/pty")"
+else
+    bad "script (util-linux's, Debian's bsdutils) is missing: no terminal to test progress on"
+fi
 # a file of the directory that cannot be written: named, nothing half-written left
 rm -rf "$tmp/lindir2"
 mkdir -p "$tmp/lindir2/modes.csv"

@@ -37,6 +37,10 @@ struct jp_envelope_options {
     enum jp_stencil stencil;  /* finite-difference stencil of the linearisation */
     const char *const *outputs; /* ny output names for C and D (linear.h), may be NULL */
     int ny;
+    /* called after each point with the points done and their number (a
+     * user's progress; out[0 .. done-1] are final); NULL: none */
+    void (*progress)(void *ctx, const struct jp_envelope_point *out, int done, int total);
+    void *progress_ctx;
 };
 
 /* n zeroed points for the runs below (55 KB each), NULL if n < 1 or out of

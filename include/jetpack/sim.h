@@ -85,6 +85,11 @@ struct jp_sim_config {
     int (*output_f)(void *ctx, double t, const double *xs, const double u[JP_NU],
                     const struct jp_command *cmd, const double *xsdot,
                     const struct jp_breakdown *b);
+    /* called at each output step's time up to the last the run reaches
+     * (t = 0 first), with the duration: a user's progress, which changes
+     * nothing in the run; NULL: none */
+    void (*progress)(void *ctx, double t, double duration);
+    void *progress_ctx;
 };
 
 /* Defaults: no controller, 10 s, output every 0.01 s, tolerances 1e-7,

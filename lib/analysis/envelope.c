@@ -157,6 +157,8 @@ int jp_envelope_run(const struct jp_model *m, const struct jp_opspec *base, cons
                       sizeof P->reason);
         if (!P->ok) {
             have_prev = 0;
+            if (o->progress)
+                o->progress(o->progress_ctx, out, k + 1, n);
             continue;
         }
         snprintf(P->reason, sizeof P->reason, "ok");
@@ -169,6 +171,8 @@ int jp_envelope_run(const struct jp_model *m, const struct jp_opspec *base, cons
         prev = P->modes;
         have_prev = 1;
         nok++;
+        if (o->progress)
+            o->progress(o->progress_ctx, out, k + 1, n);
     }
     return nok;
 }

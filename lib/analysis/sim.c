@@ -383,6 +383,8 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
             snprintf(R->reason, sizeof R->reason, "touchdown at t = %.3f s", t);
             break;
         }
+        if (c->progress)
+            c->progress(c->progress_ctx, t, c->duration);
         if (k >= nout)
             break;
         const double t1 = (k + 1) * dt;

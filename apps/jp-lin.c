@@ -337,12 +337,13 @@ int main(int argc, char **argv)
         eo.progress = lin_progress;
         eo.progress_ctx = &lp;
     }
-    const int nok = jp_envelope_run(m, &base, values, n, &eo, P);
-
     /* a DIR this run creates is written whole, in a staging directory put
-     * in place at the end (cli_stage_dir); wdir is where the files go */
+     * in place at the end (cli_stage_dir); wdir is where the files go.
+     * Made before the points are computed, so that a DIR that cannot be
+     * fails at once, not after them. */
     const char *stage = a.dir ? cli_stage_dir(c, a.dir) : NULL;
     const char *wdir = stage ? stage : a.dir;
+    const int nok = jp_envelope_run(m, &base, values, n, &eo, P);
     for (int k = 0; k < n; k++) {
         if (!P[k].ok) {
             fprintf(stderr, "%s: %s %g: no linearisation: %s\n", c->prog,

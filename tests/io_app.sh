@@ -205,6 +205,11 @@ if command -v script > /dev/null; then
         && ok || bad "jp-sim progress on a terminal: $(tail -n 3 "$tmp/pty")"
     "$simapp" --duration 5 > "$tmp/out" 2> "$tmp/err"
     [ ! -s "$tmp/err" ] && grep -q "ms wall (the run; " "$tmp/out" && ok || bad "jp-sim progress without a terminal: $(cat "$tmp/err")"
+    # a DIR that cannot be made fails before the points are computed (no
+    # progress shown first; it failed after them before)
+    script -qec "$lin --speed 0:28:0.01 -o $tmp/missing/dir > /dev/null" /dev/null | tr '\r' '\n' > "$tmp/pty" || true
+    grep -q "^jp-lin: -o $tmp/missing/dir: cannot create the directory: No such file or directory" "$tmp/pty" \
+        && ! grep -q "points," "$tmp/pty" && ok || bad "jp-lin -o a DIR that cannot be made: $(head -c 300 "$tmp/pty")"
     # jp-trim (over 100 points) and jp-sweep, the same way (one thread: with
     # more, a count a later one overtook is not printed)
     script -qec "$trim --pitch 0:30:0.1 > /dev/null" /dev/null | tr '\r' '\n' > "$tmp/pty" || true

@@ -131,11 +131,17 @@ static char *unit_suffix(const char *name)
     return strdup(buf);
 }
 
+/* the design points done, on a terminal's stderr: at each multiple of 16
+ * passed (with several threads a count a later one overtook is never
+ * reported, so a multiple itself may not be) and at the last */
 static void progress(void *ctx, int done, int total)
 {
+    static int shown;
     (void)ctx;
-    if (done == total || done % 16 == 0)
+    if (done == total || done / 16 > shown / 16) {
         fprintf(stderr, "\rjp-sweep: %d/%d design points", done, total);
+        shown = done;
+    }
     if (done == total)
         fputc('\n', stderr);
 }

@@ -218,6 +218,11 @@ if command -v script > /dev/null; then
     script -qec "$sweep --threads 1 --param duct.position.z=-0.4:0.4:0.01 > /dev/null" /dev/null | tr '\r' '\n' > "$tmp/pty" || true
     grep -qx "jp-sweep: 16/81 design points" "$tmp/pty" && grep -qx "jp-sweep: 81/81 design points" "$tmp/pty" \
         && ok || bad "jp-sweep progress on a terminal: $(tail -n 2 "$tmp/pty")"
+    # with two threads a count can be overtaken: still one line for each
+    # multiple of 16 passed (16 ... 80) and the last
+    script -qec "$sweep --threads 2 --param duct.position.z=-0.4:0.4:0.01 > /dev/null" /dev/null | tr '\r' '\n' > "$tmp/pty" || true
+    [ "$(grep -c "design points" "$tmp/pty")" -eq 6 ] && grep -qx "jp-sweep: 81/81 design points" "$tmp/pty" \
+        && ok || bad "jp-sweep progress with two threads: $(grep "design points" "$tmp/pty" | tr '\n' ' ')"
 else
     bad "script (util-linux's, Debian's bsdutils) is missing: no terminal to test progress on"
 fi

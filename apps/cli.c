@@ -1305,6 +1305,15 @@ static void guard_leftovers(const struct cli *c)
     }
 }
 
+/* src copied into dst for the handler: its first byte last (NUL-terminated
+ * before the handler can see it) */
+static void publish(char *dst, const char *src)
+{
+    memcpy(dst + 1, src + 1, strlen(src)); /* with the NUL */
+    atomic_signal_fence(memory_order_seq_cst);
+    dst[0] = src[0];
+}
+
 /* o's temporary (o->tmp) recorded for removal, until live_drop */
 static void live_add(struct out *o, const struct cli *c)
 {
@@ -1312,10 +1321,7 @@ static void live_add(struct out *o, const struct cli *c)
     for (int i = 0; i < LIVE_MAX; i++)
         if (!live[i].tmp[0]) {
             snprintf(live[i].target, sizeof live[i].target, "%s", o->target);
-            const size_t n = strlen(o->tmp);
-            memcpy(live[i].tmp + 1, o->tmp + 1, n); /* with the NUL */
-            atomic_signal_fence(memory_order_seq_cst);
-            live[i].tmp[0] = o->tmp[0];
+            publish(live[i].tmp, o->tmp);
             o->live = i;
             return;
         }
@@ -1362,10 +1368,7 @@ const char *cli_stage_dir(const struct cli *c, const char *dir)
         rmdir(name);
         cli_die(c, "-o %s: cannot open the staging directory %s: %s", dir, name, strerror(e));
     }
-    const size_t n = strlen(name);
-    memcpy(staged_dir + 1, name + 1, n);
-    atomic_signal_fence(memory_order_seq_cst);
-    staged_dir[0] = name[0];
+    publish(staged_dir, name);
     return staged_dir;
 }
 

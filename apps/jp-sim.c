@@ -337,8 +337,7 @@ static double now(void)
 /* The simulated time reached, on a terminal's stderr: at each whole
  * per cent of the duration */
 struct sim_progress {
-    int pct;  /* the last printed, -1 before the first */
-    int open; /* a line printed and not ended */
+    int pct; /* the last printed, -1 before the first */
 };
 static void sim_progress(void *ctx, double t, double duration)
 {
@@ -348,7 +347,6 @@ static void sim_progress(void *ctx, double t, double duration)
         return;
     sp->pct = pct;
     fprintf(stderr, "\rjp-sim: t = %.2f of %g s (%d%%)", t, duration, pct);
-    sp->open = 1;
 }
 
 int main(int argc, char **argv)
@@ -547,7 +545,7 @@ int main(int argc, char **argv)
         cfg.output_ctx = &oc;
     }
 
-    struct sim_progress sp = {-1, 0};
+    struct sim_progress sp = {-1};
     if (isatty(STDERR_FILENO)) {
         cfg.progress = sim_progress;
         cfg.progress_ctx = &sp;
@@ -555,7 +553,7 @@ int main(int argc, char **argv)
     struct jp_sim_result R;
     const double t0 = now();
     jp_sim_run(m, &cfg, x0, &R);
-    if (sp.open)
+    if (sp.pct >= 0)
         fputc('\n', stderr); /* the line ends where the run did */
     if (c.output)
         stream_end(&oc.st); /* the last rows written: part of the run's time */

@@ -433,9 +433,8 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
     }
 }
 
-/* Runs gnuplot on a script file, without a shell. */
-/* gnuplot on script, with dir set to where the data are (NULL: the
- * script's own default) */
+/* Runs gnuplot on a script file, without a shell, with dir set to where
+ * the data are (NULL: the script's own default). */
 static int run_gnuplot(const char *script, const char *dir)
 {
     char *set = NULL;

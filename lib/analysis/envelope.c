@@ -155,22 +155,18 @@ int jp_envelope_run(const struct jp_model *m, const struct jp_opspec *base, cons
         P->coupling_shift = P->coupling_re = P->coupling_im = 0.0;
         P->ok = point(m, &s, values[k], o, &last, &have, &P->trim, &P->lin, &P->modes, P, P->reason,
                       sizeof P->reason);
-        if (!P->ok) {
-            have_prev = 0;
-            if (o->progress)
-                o->progress(o->progress_ctx, out, k + 1, n);
-            continue;
+        if (P->ok) {
+            snprintf(P->reason, sizeof P->reason, "ok");
+            if (have_prev) {
+                jp_modes_track(&prev, &P->modes, &next_id);
+            } else {
+                for (int i = 0; i < P->modes.n_modes; i++)
+                    P->modes.mode[i].id = next_id++;
+            }
+            prev = P->modes;
+            nok++;
         }
-        snprintf(P->reason, sizeof P->reason, "ok");
-        if (have_prev) {
-            jp_modes_track(&prev, &P->modes, &next_id);
-        } else {
-            for (int i = 0; i < P->modes.n_modes; i++)
-                P->modes.mode[i].id = next_id++;
-        }
-        prev = P->modes;
-        have_prev = 1;
-        nok++;
+        have_prev = P->ok;
         if (o->progress)
             o->progress(o->progress_ctx, out, k + 1, n);
     }

@@ -106,6 +106,25 @@ st=0; (trap '' XFSZ; ulimit -f 8; "$lin" --speed 0:2:2 -o "$tmp/whole" > /dev/nu
     && grep -q "whole\.tmp\.[A-Za-z0-9]*/.*: write error: File too large" "$tmp/err" \
     && grep -q -- "-o $tmp/whole: not written" "$tmp/err" \
     && ok || bad "-o DIR with a file that fails: status $st, $(cat "$tmp/err"); left: $(ls -A "$tmp" | grep whole)"
+# appeared PID NAME [N]: waits while process PID runs until $tmp holds
+# an entry whose name starts with NAME (with at least N entries in it,
+# if N is given); sets found to how many it holds (1 without N), 0 if
+# the run ended first.  (In this shell, not a $(...): only the run's
+# parent reaps it, and kill -0 finds a run that ended but is not reaped.)
+appeared() {
+    found=0
+    while kill -0 "$1" 2> /dev/null; do
+        for e in $(ls -A "$tmp"); do
+            case $e in
+            "$2"*)
+                [ -z "${3:-}" ] && { found=1; return; }
+                k=$(ls -A "$tmp/$e" | wc -l)
+                [ "$k" -ge "$3" ] && { found=$k; return; } ;;
+            esac
+        done
+        sleep 0.01
+    done
+}
 # ... stopped by a signal while it writes (SIGINT, Ctrl-C's; a shell's
 # background job starts with SIGINT ignored, which env sets back to its
 # default): the staging directory and the files written so far removed,
@@ -113,12 +132,7 @@ st=0; (trap '' XFSZ; ulimit -f 8; "$lin" --speed 0:2:2 -o "$tmp/whole" > /dev/nu
 # without the removal the staging directory stays
 rm -rf "$tmp/stopped"
 env --default-signal=INT "$lin" --speed 0:28:0.005 -o "$tmp/stopped" > /dev/null 2> "$tmp/err" & pid=$!
-n=0
-while kill -0 $pid 2> /dev/null; do
-    s=$(ls -d "$tmp"/stopped.tmp.* 2> /dev/null | head -n 1)
-    [ -n "$s" ] && n=$(ls "$s" | wc -l) && [ "$n" -ge 20 ] && break
-    sleep 0.01
-done
+appeared $pid stopped.tmp. 20; n=$found
 kill -INT $pid 2> /dev/null; st=0; wait $pid || st=$?
 [ "$n" -ge 20 ] && [ "$st" -eq 130 ] && [ ! -e "$tmp/stopped" ] \
     && [ -z "$(ls -A "$tmp" | grep '^stopped\.tmp\.')" ] \
@@ -129,12 +143,7 @@ kill -INT $pid 2> /dev/null; st=0; wait $pid || st=$?
 # staging directory and exits 2, and the other's DIR is left as it is
 rm -rf "$tmp/raced"
 "$lin" --speed 0:28:0.005 -o "$tmp/raced" > /dev/null 2> "$tmp/err" & pid=$!
-n=0
-while kill -0 $pid 2> /dev/null; do
-    s=$(ls -d "$tmp"/raced.tmp.* 2> /dev/null | head -n 1)
-    [ -n "$s" ] && n=$(ls "$s" | wc -l) && [ "$n" -ge 20 ] && break
-    sleep 0.01
-done
+appeared $pid raced.tmp. 20; n=$found
 mkdir "$tmp/raced" && printf 'theirs\n' > "$tmp/raced/theirs.txt"
 st=0; wait $pid || st=$?
 [ "$n" -ge 20 ] && [ "$st" -eq 2 ] && [ "$(ls -A "$tmp/raced")" = theirs.txt ] \
@@ -146,11 +155,7 @@ st=0; wait $pid || st=$?
 # neither DIR (an empty one was left before) nor its staging directory
 rm -rf "$tmp/swept"
 "$sweep" --param duct.position.z=-0.4:0.4:0.0005 -o "$tmp/swept" > /dev/null 2> "$tmp/err" & pid=$!
-seen=0
-while kill -0 $pid 2> /dev/null; do
-    [ -n "$(ls -A "$tmp" | grep '^swept\.tmp\.')" ] && seen=1 && break
-    sleep 0.01
-done
+appeared $pid swept.tmp.; seen=$found
 kill -TERM $pid 2> /dev/null; st=0; wait $pid || st=$?
 [ "$seen" = 1 ] && [ "$st" -eq 143 ] && [ -z "$(ls -A "$tmp" | grep '^swept')" ] \
     && grep -q -- "-o $tmp/swept: not written (stopped by SIGTERM" "$tmp/err" \
@@ -161,11 +166,7 @@ kill -TERM $pid 2> /dev/null; st=0; wait $pid || st=$?
 # stays ignored and the run goes on
 printf 'old\n' > "$tmp/hist.csv"
 nohup "$simapp" --duration 1000000 --output-step 100 -o "$tmp/hist.csv" > /dev/null 2> "$tmp/err" & pid=$!
-seen=0
-while kill -0 $pid 2> /dev/null; do
-    [ -n "$(ls -A "$tmp" | grep '^hist\.csv\.tmp\.')" ] && seen=1 && break
-    sleep 0.01
-done
+appeared $pid hist.csv.tmp.; seen=$found
 kill -HUP $pid 2> /dev/null; sleep 0.3
 hup=0; kill -0 $pid 2> /dev/null && hup=1
 kill -TERM $pid 2> /dev/null; st=0; wait $pid || st=$?
@@ -176,11 +177,7 @@ kill -TERM $pid 2> /dev/null; st=0; wait $pid || st=$?
 # ... a new file, its run stopped by SIGHUP (a closed terminal): no file
 rm -f "$tmp/new-hist.csv"
 "$simapp" --duration 1000000 --output-step 100 -o "$tmp/new-hist.csv" > /dev/null 2> "$tmp/err" & pid=$!
-seen=0
-while kill -0 $pid 2> /dev/null; do
-    [ -n "$(ls -A "$tmp" | grep '^new-hist\.csv\.tmp\.')" ] && seen=1 && break
-    sleep 0.01
-done
+appeared $pid new-hist.csv.tmp.; seen=$found
 kill -HUP $pid 2> /dev/null; st=0; wait $pid || st=$?
 [ "$seen" = 1 ] && [ "$st" -eq 129 ] && [ -z "$(ls -A "$tmp" | grep '^new-hist')" ] \
     && grep -q -- "-o $tmp/new-hist.csv: not written (stopped by SIGHUP)" "$tmp/err" \

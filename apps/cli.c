@@ -535,6 +535,16 @@ void cli_json_string(FILE *out, const char *s)
     lb_flush(&l);
 }
 
+static void json_number(struct lbuf *l, double v);
+
+void cli_json_number(FILE *out, double v)
+{
+    struct lbuf l;
+    lb_init(&l, out);
+    json_number(&l, v);
+    lb_flush(&l);
+}
+
 void lb_init(struct lbuf *l, FILE *out)
 {
     l->out = out;

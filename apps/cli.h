@@ -178,6 +178,9 @@ void cli_g(FILE *out, double v, int prec);
 
 /* Writes s as a JSON string, quoted and escaped. */
 void cli_json_string(FILE *out, const char *s);
+/* A JSON number: the shortest form that reads back exactly; null for NaN
+ * or an infinity (JSON has neither). */
+void cli_json_number(FILE *out, double v);
 
 /* Text gathered 4 KB at a time and written to out in one call: a file of
  * thousands of small pieces (a table's cells, a matrix's numbers) costs

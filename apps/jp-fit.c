@@ -70,14 +70,30 @@ static const char usage[] =
     "flight or both by weighted least squares (GSL's trust-region Levenberg-\n"
     "Marquardt): the model trims at each row's operating point, or flies the\n"
     "recorded commands, and is compared with the measured columns.  Prints\n"
-    "each estimate with its standard error (the Cramer-Rao bound; with the\n"
-    "residual variance where a column's noise is estimated), the correlations,\n"
-    "residual statistics per column (RMS, bias, Theil's inequality coefficient)\n"
-    "and a warning for a combination the data cannot identify.\n"
+    "each estimate with its standard error and status, the correlations,\n"
+    "residual statistics per column (RMS, bias, Theil's inequality coefficient,\n"
+    "the noise it was weighted by), chi^2 with its p-value, and warnings.\n"
     "\n"
+    "The standard error is the Cramer-Rao bound at the estimate (1 sigma; +-1.96\n"
+    "of it is a 95 % interval) and holds only if each column's noise is white,\n"
+    "Gaussian and of the size it is weighted by, the model is right, and the\n"
+    "status is 'identified'.  Without --sigma each column's noise is estimated\n"
+    "from its own residuals (at least 3 degrees of freedom each, else refused):\n"
+    "model error is then taken for noise.  With --sigma, chi^2 is tested: a\n"
+    "p-value below 0.001 warns that the noise is understated or the model wrong\n"
+    "(the standard errors do not hold), above 0.999 that it is overstated.\n"
+    "Status not_identifiable: the parameter has no effect on any fitted column\n"
+    "(standard error Inf); combination: the data cannot separate it from others\n"
+    "(the warning names them); at_lower_bound/at_upper_bound: the optimum lies\n"
+    "beyond the bound and it is held there (no standard error).  doc/outputs.md\n"
+    "says more, and how to choose --controller and --method for a flight.\n"
+    "\n";
+static const char usage_options[] =
     "  --free NAME[=LO:HI]  a free parameter by its aircraft-file name, in the\n"
-    "                      file's units (repeatable, at most 8), optionally bounded;\n"
-    "                      it starts from the aircraft file's value\n"
+    "                      file's units (repeatable, each once, at most 8; not a\n"
+    "                      switch), optionally bounded (LO < HI: an optimum inside\n"
+    "                      is found as if unbounded); it starts from the aircraft\n"
+    "                      file's value (moved just inside its bounds)\n"
     "  --trim-data FILE    CSV with a header: the operating point of each row\n"
     "                      (pitch_down_deg, or airspeed_mps with --operating-point)\n"
     "                      and any of eta_deg, airspeed_mps, throttle, pitch_down_deg\n"
@@ -129,16 +145,18 @@ static const char usage_more[] =
     "                      ee:EQUATION; default: every measured column the data have)\n"
     "  --sigma COL=VALUE   the measurement noise of a column, in its unit (repeatable;\n"
     "                      trim:COL or flight:COL where a name is in both sets);\n"
-    "                      give it for every column used or for none (then one noise\n"
-    "                      scale is estimated from the residuals); both data sets\n"
-    "                      together make one fit, each weighted by its noise\n"
+    "                      give it for every column used or for none (then each\n"
+    "                      column's noise is estimated from its own residuals); both\n"
+    "                      data sets together make one fit, each weighted by its noise\n"
     "  --plot PREFIX       also write the measured columns with the model at the\n"
     "                      start and at the estimate, and the residuals (fitted -\n"
     "                      measured): PREFIX-trims.csv and PREFIX-flight.csv, drawn\n"
     "                      by gnuplot as PREFIX-trims.png/.svg, PREFIX-flight.png/.svg\n"
     "  -o FILE             also write the fitted aircraft file: the input with the\n"
-    "                      fitted values replaced, each with a comment giving its\n"
-    "                      standard error and the data it came from\n"
+    "                      --set overrides and the estimates in place (the digits\n"
+    "                      that read back exactly), each estimate with a comment\n"
+    "                      giving its standard error, status and data; checked by\n"
+    "                      reading it back before it is written\n"
     "\n"
     "%s"
     "\n"
@@ -440,15 +458,55 @@ static void read_flight(const struct cli *c, const char *path, int mode, int sta
         cli_die(c, "--flight-data %s: fewer than 2 samples", path);
 }
 
-/* the input aircraft file with the fitted values replaced */
-static void write_fitted(const struct cli *c, const struct jp_fit_param *p, int np,
-                         const struct jp_fit_result *R, const char *data_path)
+/* whether the parameter name is the key of section sec, key key, or one of
+ * its components or elements ("duct.position" for "duct.position.z") */
+static int names_key(const char *name, const char *sec, const char *key)
+{
+    const size_t ls = strlen(sec), lk = strlen(key);
+    return !strncmp(name, sec, ls) && name[ls] == '.' && !strncmp(name + ls + 1, key, lk)
+           && (name[ls + 1 + lk] == '\0' || name[ls + 1 + lk] == '.');
+}
+
+/* The parameter names of a key's values: "sec.key" for one value, else
+ * "sec.key.x|y|z" for a vector, "sec.key.N" for a list.  Returns 0 if the
+ * n values of the line are not parameters by those names. */
+static int value_name(const struct jp_params *q, const char *sec, const char *key, int n, int i,
+                      char *out, size_t nout)
+{
+    double v;
+    if (n == 1) {
+        snprintf(out, nout, "%s.%s", sec, key);
+        if (jp_params_get(q, out, &v) == JP_OK)
+            return 1;
+    }
+    if (n == 3) {
+        snprintf(out, nout, "%s.%s.%c", sec, key, 'x' + i);
+        if (jp_params_get(q, out, &v) == JP_OK)
+            return 1;
+    }
+    snprintf(out, nout, "%s.%s.%d", sec, key, i);
+    return jp_params_get(q, out, &v) == JP_OK;
+}
+
+/* The fitted aircraft: the input file with every key that a --set or a
+ * --free names rewritten from the fitted parameters q (the overrides and
+ * the estimates, numbers that read back exactly), each estimate under a
+ * comment with its standard error and status.  The text is read back and
+ * compared with q parameter by parameter before it is written: a key the
+ * file does not hold (or any other difference) is an error, never a file
+ * that describes another aircraft. */
+static void write_fitted(const struct cli *c, const struct jp_params *q,
+                         const struct jp_fit_param *p, int np, const struct jp_fit_result *R,
+                         const char *data_path)
 {
     FILE *in = fopen(c->aircraft_path, "r");
     if (!in)
-        cli_die(c, "%s: %s", c->aircraft_path, strerror(errno));
-    struct out o;
-    FILE *fp = out_open(&o, c);
+        cli_die(c, "-o: reading %s: %s", c->aircraft_path, strerror(errno));
+    char *text = NULL;
+    size_t ntext = 0;
+    FILE *fp = open_memstream(&text, &ntext);
+    if (!fp)
+        cli_die(c, "-o: out of memory");
     char *line = NULL, sec[128] = "";
     size_t cap = 0;
     while (getline(&line, &cap, in) > 0) {
@@ -460,62 +518,76 @@ static void write_fitted(const struct cli *c, const struct jp_fit_param *p, int 
             fputs(line, fp);
             continue;
         }
-        int done = 0;
-        for (int k = 0; k < np && !done; k++) {
-            /* name = section.key or section.key.x|y|z */
-            char key[96];
-            const size_t ls = strlen(sec);
-            if (strncmp(p[k].name, sec, ls) || p[k].name[ls] != '.')
-                continue;
-            snprintf(key, sizeof key, "%s", p[k].name + ls + 1);
-            int comp = -1;
-            const size_t kl = strlen(key);
-            if (kl > 2 && key[kl - 2] == '.' && strchr("xyz", key[kl - 1])) {
-                comp = key[kl - 1] - 'x';
-                key[kl - 2] = '\0';
-            }
-            const size_t l = strlen(key);
-            if (strncmp(t, key, l) || (t[l] != ' ' && t[l] != '=' && t[l] != '\t'))
-                continue;
-            char *eq = strchr(t, '=');
-            if (!eq)
-                continue;
-            double v[3] = {0, 0, 0};
-            char *q = eq + 1;
-            int nv = 0;
-            for (; nv < 3; nv++) {
-                char *e;
-                if (cli_strtod(q, &e, &v[nv]) != 0)
-                    break;
-                q = e;
-                while (*q == ' ')
-                    q++;
-                if (*q != ',') {
-                    nv++;
-                    break;
-                }
-                q++;
-            }
-            if (comp >= 0 && comp < nv)
-                v[comp] = R->estimate[k];
-            else
-                v[0] = R->estimate[k];
-            /* the note on a comment line of its own (a comment may be of any
-             * length, a value line may not) */
-            fprintf(fp, "; fitted by jp-fit: %s = %.6g +- %.2g (1 sigma) from %s\n", p[k].name,
-                    R->estimate[k], R->std_error[k], data_path);
-            fprintf(fp, "%s = ", key);
-            const int n = comp >= 0 ? nv : 1;
-            for (int i = 0; i < n; i++)
-                fprintf(fp, "%s%.10g", i ? ", " : "", v[i]);
-            fputc('\n', fp);
-            done = 1;
-        }
-        if (!done)
+        char key[128];
+        const size_t lk = strcspn(t, " \t=");
+        char *eq = strchr(t, '=');
+        if (!sec[0] || !eq || *t == ';' || *t == '#' || lk == 0 || lk >= sizeof key) {
             fputs(line, fp);
+            continue;
+        }
+        snprintf(key, sizeof key, "%.*s", (int)lk, t);
+        int touched = 0;
+        for (int k = 0; k < np; k++)
+            touched |= names_key(p[k].name, sec, key);
+        for (int k = 0; k < c->nsets; k++) {
+            char nm[256];
+            snprintf(nm, sizeof nm, "%.*s", (int)strcspn(c->sets[k], "="), c->sets[k]);
+            touched |= names_key(nm, sec, key);
+        }
+        if (!touched) {
+            fputs(line, fp);
+            continue;
+        }
+        /* the count of values on the line, and its comment (without the
+         * line break) */
+        line[strcspn(line, "\r\n")] = '\0';
+        const char *comment = strchr(eq, ';');
+        int nv = 1;
+        for (const char *s = eq + 1; *s && s != comment; s++)
+            nv += *s == ',';
+        for (int k = 0; k < np; k++)
+            if (names_key(p[k].name, sec, key))
+                fprintf(fp, "; fitted by jp-fit: %s = %.10g +- %.3g (1 sigma, %s) from %s\n",
+                        p[k].name, R->estimate[k], R->std_error[k],
+                        jp_fit_param_status_name(R->param_status[k]), data_path);
+        fprintf(fp, "%s = ", key);
+        for (int i = 0; i < nv; i++) {
+            char nm[256];
+            double v;
+            if (!value_name(q, sec, key, nv, i, nm, sizeof nm) || jp_params_get(q, nm, &v) != JP_OK)
+                cli_die(c, "-o: %s: [%s] %s: its %d values are not parameters jp-fit can write",
+                        c->aircraft_path, sec, key, nv);
+            fputs(i ? ", " : "", fp);
+            cli_csv_number(fp, v);
+        }
+        fprintf(fp, "%s%s\n", comment ? " " : "", comment ? comment : "");
     }
     free(line);
     fclose(in);
+    if (fclose(fp) != 0)
+        cli_die(c, "-o: out of memory");
+    /* read back: the same aircraft, every parameter */
+    FILE *back = fmemopen(text, ntext, "r");
+    struct jp_params r;
+    char err[512];
+    if (!back || jp_aircraft_load_stream(back, c->output, NULL, 0, &r, err, sizeof err) != JP_OK)
+        cli_die(c, "-o: the fitted aircraft file would not load: %s", back ? err : "out of memory");
+    fclose(back);
+    const char *names[2048];
+    static char nbuf[65536];
+    const int nn = jp_params_names(q, names, 2048, nbuf, sizeof nbuf);
+    for (int i = 0; i < nn && i < 2048; i++) {
+        double a, b;
+        if (jp_params_get(q, names[i], &a) != JP_OK || jp_params_get(&r, names[i], &b) != JP_OK
+            || !(a == b || (isnan(a) && isnan(b))))
+            cli_die(c, "-o: the fitted aircraft file would give %s = %.17g instead of %.17g (a "
+                       "key the file %s does not hold cannot be written): not written",
+                    names[i], b, a, c->aircraft_path);
+    }
+    struct out o;
+    FILE *of = out_open(&o, c);
+    fwrite(text, 1, ntext, of);
+    free(text);
     if (out_commit(&o, c))
         exit(2);
 }
@@ -702,6 +774,7 @@ int main(int argc, char **argv)
             continue;
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
             fputs(usage, stdout);
+            fputs(usage_options, stdout);
             printf(usage_more, cli_common_help_text());
             return 0;
         } else if (!strcmp(a, "--free")) {
@@ -839,6 +912,14 @@ int main(int argc, char **argv)
             jp_params_suggest(base, fp[k].name, near, sizeof near);
             cli_die(&c, "--free %s: unknown parameter; closest valid names: %s", fp[k].name, near);
         }
+        const char *unit = jp_params_unit(fp[k].name);
+        if (unit && !unit[0])
+            cli_die(&c, "--free %s: a switch (0 or 1), not a number that can be fitted (set it "
+                        "with --set)", fp[k].name);
+        for (int j = 0; j < k; j++)
+            if (!strcmp(fp[j].name, fp[k].name))
+                cli_die(&c, "--free %s: given twice (each parameter is free once; a bound goes "
+                            "with its one --free NAME=LO:HI)", fp[k].name);
     }
     struct data D;
     memset(&D, 0, sizeof D);
@@ -850,6 +931,30 @@ int main(int argc, char **argv)
         read_flight(&c, flight_path, mode, method != M_OE || mode == JP_CTL_NONE, &F);
         if (mode == JP_CTL_NONE) /* an input of the replay, not an output */
             F.has[JP_FF_ETA] = 0;
+        if (mode != JP_CTL_NONE && method != M_EE) {
+            /* the controller flies the recorded commands: a flight without
+             * any would fly none (the commands it lacks are 0) */
+            static const char *const att[4] = {"roll_deg", "pitch_deg", "yaw_rate_degps",
+                                               "climb_rate_mps"};
+            static const char *const rate[4] = {"roll_rate_degps", "pitch_rate_degps",
+                                                "yaw_rate_degps", "climb_rate_mps"};
+            const char *const *cn = mode == JP_CTL_ATTITUDE ? att : rate;
+            char lacking[200] = "";
+            size_t used = 0;
+            for (int a = 0; a < 4; a++)
+                if (!F.has_cmd[a] && used < sizeof lacking)
+                    used += (size_t)snprintf(lacking + used, sizeof lacking - used, "%s%s",
+                                             used ? ", " : "", cn[a]);
+            if (used && !(F.has_cmd[0] || F.has_cmd[1] || F.has_cmd[2] || F.has_cmd[3]))
+                cli_die(&c, "--flight-data %s: no command column for --controller %s: expected "
+                            "any of %s, %s, %s, %s (or their cmd_ names, as jp-sim's history "
+                            "has them); a recorded flight without its commands is fitted open "
+                            "loop (--controller none, the default)", flight_path,
+                        jp_ctl_mode_name(mode), cn[0], cn[1], cn[2], cn[3]);
+            if (used)
+                fprintf(stderr, "%s: note: --flight-data %s has no %s: %s 0 throughout\n", c.prog,
+                        flight_path, lacking, strchr(lacking, ',') ? "each taken as" : "taken as");
+        }
     }
 
     /* --columns: only these measured columns (trim:COL, flight:COL or COL) */
@@ -984,48 +1089,58 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s: the fit failed: %s\n", c.prog, R.reason);
         return R.status == JP_FIT_EINVAL ? 2 : 1;
     }
-    static const char *const cols[] = {"parameter", "unit", "start", "estimate", "std_error"};
-    static const int text[] = {1, 1, 0, 0, 0};
-    struct table *t = table_new(5, cols, text);
+    static const char *const cols[] = {"parameter", "unit", "start", "estimate", "std_error",
+                                       "status"};
+    static const int text[] = {1, 1, 0, 0, 0, 1};
+    struct table *t = table_new(6, cols, text);
     for (int k = 0; k < np; k++) {
         double v0;
         jp_params_get(base, fp[k].name, &v0);
-        const double v[5] = {0, 0, v0, R.estimate[k], R.std_error[k]};
-        const char *tx[5] = {fp[k].name, jp_params_unit(fp[k].name)};
+        const double v[6] = {0, 0, v0, R.estimate[k], R.std_error[k], 0};
+        const char *tx[6] = {fp[k].name, jp_params_unit(fp[k].name), NULL, NULL, NULL,
+                             jp_fit_param_status_name(R.param_status[k])};
         table_row(t, v, tx);
     }
-    static const char *const rcols[] = {"column", "rows", "rms", "bias", "theil_u", "sigma"};
-    static const int rtext[] = {1, 0, 0, 0, 0, 0};
-    struct table *tr = table_new(6, rcols, rtext);
+    static const char *const rcols[] = {"column", "rows", "rms", "bias", "theil_u", "sigma",
+                                        "sigma_from", "sigma_dof"};
+    static const int rtext[] = {1, 0, 0, 0, 0, 0, 1, 0};
+    struct table *tr = table_new(8, rcols, rtext);
     for (int q = 0; q < JP_FIT_NALL; q++) {
         if (!R.n_used[q])
             continue;
         const int isf = q >= JP_FIT_NCOL && q < JP_FIT_NCOL + JP_FF_NCOL;
         const int ise = q >= JP_FIT_NCOL + JP_FF_NCOL;
-        const double sg = ise ? esigma[q - JP_FIT_NCOL - JP_FF_NCOL]
-                              : (isf ? fsigma[q - JP_FIT_NCOL] : sigma[q]);
-        const double v[6] = {0, R.n_used[q], R.rms[q], R.bias[q], R.theil[q], sg > 0 ? sg : NAN};
+        const double v[8] = {0, R.n_used[q], R.rms[q], R.bias[q], R.theil[q], R.sigma[q], 0,
+                             R.sigma_dof[q]};
         char name[48];
         snprintf(name, sizeof name, "%s:%s", ise ? "ee" : (isf ? "flight" : "trim"),
                  ise ? jp_fit_ee_column_name(q - JP_FIT_NCOL - JP_FF_NCOL)
                      : (isf ? datacol.flight[q - JP_FIT_NCOL] : datacol.trim[q]));
-        const char *tx[6] = {name};
+        const char *tx[8] = {name, NULL, NULL, NULL, NULL, NULL,
+                             R.sigma_estimated[q] ? "estimated" : "given"};
         table_row(tr, v, tx);
     }
     if (c.format == FMT_TABLE) {
         static const char *const mname[] = {"", " (equation error)",
                                             " (output error from the equation-error start)"};
+        char pv[96] = "noise estimated from the residuals: not tested";
+        if (R.gof != JP_FIT_GOF_UNTESTED)
+            snprintf(pv, sizeof pv, "p = %.3g: %s", R.p_value, jp_fit_gof_name(R.gof));
         printf("== %s: %d free parameters from %d trims%s%s and %d flight samples%s%s%s (%s; "
-               "chi^2 %.4g, %d degrees of freedom)\n", base->name, np, D.n,
+               "chi^2 %.4g, %d degrees of freedom, %s)\n", base->name, np, D.n,
                data_path ? " of " : "", data_path ? data_path : "", F.n,
                flight_path ? " of " : "", flight_path ? flight_path : "",
-               flight_path ? mname[method] : "", R.reason, R.chi2, R.dof);
+               flight_path ? mname[method] : "", R.reason, R.chi2, R.dof, pv);
         table_print(t, FMT_TABLE, stdout);
         printf("\n== correlations\n");
         for (int a = 0; a < np; a++) {
             printf("%-28s", fp[a].name);
-            for (int b = 0; b < np; b++)
-                printf(" %7.3f", R.correlation[a][b]);
+            for (int b = 0; b < np; b++) {
+                if (isfinite(R.correlation[a][b]))
+                    printf(" %7.3f", R.correlation[a][b]);
+                else
+                    printf(" %7s", "-");
+            }
             putchar('\n');
         }
         printf("\n== residuals (model - measurement), per column\n");
@@ -1037,21 +1152,34 @@ int main(int argc, char **argv)
         fputs(",\"correlation\": [", stdout);
         for (int a = 0; a < np; a++) {
             fputs(a ? ", [" : "[", stdout);
-            for (int b = 0; b < np; b++)
-                printf("%s%.17g", b ? ", " : "", R.correlation[a][b]);
+            for (int b = 0; b < np; b++) {
+                fputs(b ? ", " : "", stdout);
+                cli_json_number(stdout, R.correlation[a][b]);
+            }
             fputc(']', stdout);
         }
         fputs("],\n\"residuals\":\n", stdout);
         table_print(tr, FMT_JSON, stdout);
-        printf(",\"chi2\": %.17g, \"dof\": %d, \"iterations\": %d, \"unidentifiable\": %s, "
-               "\"warning\": ", R.chi2, R.dof, R.iterations, R.unidentifiable ? "true" : "false");
+        fputs(",\"chi2\": ", stdout);
+        cli_json_number(stdout, R.chi2);
+        printf(", \"dof\": %d, \"p_value\": ", R.dof);
+        cli_json_number(stdout, R.p_value);
+        fputs(", \"goodness_of_fit\": ", stdout);
+        cli_json_string(stdout, jp_fit_gof_name(R.gof));
+        printf(", \"iterations\": %d, \"rejected_steps\": %d, \"unidentifiable\": %s, "
+               "\"warning\": ", R.iterations, R.rejected, R.unidentifiable ? "true" : "false");
         cli_json_string(stdout, R.warning);
-        fputs("}\n", stdout);
+        fputs(", \"warnings\": [", stdout);
+        for (int k = 0; k < R.nwarnings; k++) {
+            fputs(k ? ", " : "", stdout);
+            cli_json_string(stdout, R.warnings[k]);
+        }
+        fputs("]}\n", stdout);
     } else {
         table_print(t, c.format, stdout); /* CSV: one table a stream, the estimates */
     }
-    if (R.unidentifiable)
-        fprintf(stderr, "%s: warning: %s\n", c.prog, R.warning);
+    for (int k = 0; k < R.nwarnings; k++)
+        fprintf(stderr, "%s: warning: %s\n", c.prog, R.warnings[k]);
     if (method == M_EE)
         fprintf(stderr, "%s: note: equation error's standard errors take the residuals for white "
                         "noise; the derivatives from central differences and noise on the "
@@ -1062,7 +1190,13 @@ int main(int argc, char **argv)
         char src[2200];
         snprintf(src, sizeof src, "%s%s%s", data_path ? data_path : "",
                  data_path && flight_path ? " and " : "", flight_path ? flight_path : "");
-        write_fitted(&c, fp, np, &R, src);
+        struct jp_params fitted = *base;
+        for (int k = 0; k < np; k++) {
+            char err[256];
+            if (jp_params_set(&fitted, fp[k].name, R.estimate[k], err, sizeof err) != JP_OK)
+                cli_die(&c, "-o: %s", err);
+        }
+        write_fitted(&c, &fitted, fp, np, &R, src);
     }
     if (plot && plot_fit(&c, base, plot, fp, np, R.estimate, data_path ? &d : NULL,
                          flight_path ? &fd : NULL) != 0)

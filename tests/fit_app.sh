@@ -20,9 +20,15 @@ srcdir=$(cd "$(dirname "$0")/.." && pwd)
 awk -F, 'NR > 1 { t[$1] = $4 } END {
     ok = (t["duct.position.z"] - 0.30) ^ 2 < 1e-12 && (t["vane.pitch.area"] - 0.07) ^ 2 < 1e-12 && (t["duct.cp_height_max"] - 0.8) ^ 2 < 1e-10
     exit !ok }' "$tmp/est.csv" && ok || bad "estimates: $(cat "$tmp/est.csv")"
-head -n 1 "$tmp/est.csv" | grep -qx 'parameter,unit,start,estimate,std_error' && ok || bad "columns: $(head -n 1 "$tmp/est.csv")"
-grep -A1 '^; fitted by jp-fit: vane.pitch.area = 0.07 +- ' "$tmp/fitted.ini" | grep -q '^area = 0.07$' && ok || bad "fitted file: $(grep -A1 fitted "$tmp/fitted.ini")"
-"$trim" --aircraft "$tmp/fitted.ini" --format csv > "$tmp/refit.csv" 2> /dev/null && cmp -s "$tmp/refit.csv" "$data" \
+head -n 1 "$tmp/est.csv" | grep -qx 'parameter,unit,start,estimate,std_error,status' && ok || bad "columns: $(head -n 1 "$tmp/est.csv")"
+# the fitted file carries each estimate as the fit gave it (the digits that
+# read back exactly), under its comment
+area=$(awk -F, '$1 == "vane.pitch.area" { print $4 }' "$tmp/est.csv")
+grep -A1 '^; fitted by jp-fit: vane.pitch.area = 0.07 +- .*(1 sigma, identified)' "$tmp/fitted.ini" | grep -q "^area = $area ; m^2" \
+    && ok || bad "fitted file: $(grep -A1 fitted "$tmp/fitted.ini") (estimate $area)"
+# and reproduces the data: the estimates are the truth to 1e-15, the trims
+# stop at residuals of 1e-9 (testlib's csv_near)
+"$trim" --aircraft "$tmp/fitted.ini" --format csv > "$tmp/refit.csv" 2> /dev/null && csv_near "$tmp/refit.csv" "$data" 1e-9 \
     && ok || bad "the fitted aircraft does not reproduce the data"
 # the same trims given at their airspeeds: the model trims at each airspeed
 # and the pitch attitude is measured; the truth comes back as well
@@ -57,8 +63,12 @@ near() { # CSV of estimates, relative tolerance
 # estimates are biased (what --help says)
 "$fit" $free3 --controller attitude --flight-data "$tmp/step.csv" --commands hold --format csv > "$tmp/e.csv" 2> "$tmp/err" \
     && near "$tmp/e.csv" 1e-5 && ok || bad "step, --commands hold: $(cat "$tmp/e.csv" "$tmp/err")"
+# (the bias: beyond 10 of the standard errors, which take the residuals
+# for noise and so do not cover it)
 "$fit" $free3 --controller attitude --flight-data "$tmp/step.csv" --format csv > "$tmp/e.csv" 2> "$tmp/err" \
-    && ! near "$tmp/e.csv" 0.01 && ok || bad "step, linear: expected a bias over 1 %: $(cat "$tmp/e.csv" "$tmp/err")"
+    && awk -F, 'NR > 1 { t = ($1 == "duct.position.z") ? 0.30 : (($1 == "vane.pitch.area") ? 0.07 : 0.8)
+        d = $4 - t; if (d < 0) d = -d; if (d > 10 * $5) far = 1 } END { exit !far }' "$tmp/e.csv" \
+    && ok || bad "step, linear: expected a bias beyond 10 standard errors: $(cat "$tmp/e.csv" "$tmp/err")"
 # equation error on the smooth flight: within 0.5 %, with its caveat; then
 # output error from it: the truth
 "$fit" $free3 --flight-data "$tmp/f13.csv" --method equation-error --format csv > "$tmp/e.csv" 2> "$tmp/err" \
@@ -119,6 +129,94 @@ bad_data "column 'eta_rad': expected eta_deg" "pitch_down_deg,eta_rad\n0,0\n"
 bad_data "1 measurements for 1 free parameters: expected more data than parameters" "pitch_down_deg,eta_deg\n0,0\n"
 bad_data "unknown parameter" "pitch_down_deg,eta_deg\n0,0\n10,5\n" "--free vane.pitch.nonsense"
 bad_data "expected COL=VALUE" "pitch_down_deg,eta_deg\n0,0\n10,5\n" "--sigma eta=1"
+# --- what the fit is worth (issue 28: each of these was false before) ---
+tsig="--sigma eta_deg=0.5 --sigma airspeed_mps=0.3 --sigma throttle=0.005"
+py=/usr/bin/python3
+# a parameter the trims cannot see: not identifiable, an infinite standard
+# error, said on stderr; never 0
+for unseen in gear.stiffness engine.time_constant gyro.inertia mass.ixx controller.rate_gain_pitch; do
+    "$fit" --free duct.position.z --free $unseen --trim-data "$data" --format csv > "$tmp/u.csv" 2> "$tmp/err" \
+        && awk -F, -v p=$unseen '$1 == p && $5 == "Inf" && $6 == "not_identifiable" { f = 1 } END { exit !f }' "$tmp/u.csv" \
+        && grep -q "warning: $unseen is not identifiable from this data: it has no effect on any fitted column" "$tmp/err" \
+        && ok || bad "$unseen beside the duct height: $(cat "$tmp/u.csv" "$tmp/err")"
+done
+"$fit" --free gear.stiffness --trim-data "$data" $tsig --format csv > "$tmp/u.csv" 2> "$tmp/err" \
+    && grep -q '^gear.stiffness,N/m,40000,40000,Inf,not_identifiable$' "$tmp/u.csv" && ok || bad "one unseen parameter: $(cat "$tmp/u.csv" "$tmp/err")"
+# JSON: no NaN, no -nan: null (a strict parser)
+"$fit" --free duct.position.z --free gear.stiffness --trim-data "$data" --format json > "$tmp/u.json" 2> /dev/null \
+    && $py -c 'import json, sys
+def bad(c): raise ValueError(c)
+d = json.load(open(sys.argv[1]), parse_constant=bad)
+assert d["correlation"][1] == [None, None] and d["correlation"][0][0] == 1, d["correlation"]
+assert d["estimates"][1]["std_error"] is None and d["estimates"][1]["status"] == "not_identifiable"
+assert d["p_value"] is None and d["goodness_of_fit"] == "untested" and len(d["warnings"]) == 1
+assert all(r["sigma_from"] == "estimated" and r["sigma_dof"] > 29 for r in d["residuals"])' "$tmp/u.json" \
+    && ok || bad "JSON of an unidentifiable fit: $(cat "$tmp/u.json")"
+# goodness of fit: the stated noise 10 times too small, an unfitted
+# parameter wrong (body drag +30 %): warned, with chi^2 and p; the right
+# noise: consistent, no warning
+sig10="--sigma eta_deg=0.05 --sigma airspeed_mps=0.03 --sigma throttle=0.0005"
+"$fit" --free duct.position.z --free vane.pitch.area --trim-data "$data" $sig10 > "$tmp/t" 2> "$tmp/err" \
+    && grep -q 'p = .*: residuals_too_large)' "$tmp/t" \
+    && grep -q 'warning: chi^2 .* on 91 degrees of freedom (p = .*): the residuals are larger than the stated noise allows: the noise is understated or the model is wrong' "$tmp/err" \
+    && ok || bad "noise 10 times too small: $(head -n 1 "$tmp/t"; cat "$tmp/err")"
+"$trim" --set body.cda=1.3,1.56,1.04 --set duct.position.z=0.30 --set vane.pitch.area=0.07 --set duct.cp_height_max=0.8 \
+    --format csv > "$tmp/drag.csv" 2> /dev/null
+awk -F, -v OFS=, 'NR == 1 { print; next } { srand(NR); $2 += 0.3 * (rand() - 0.5) * 3.46; $3 += 0.5 * (rand() - 0.5) * 3.46; $4 += 0.005 * (rand() - 0.5) * 3.46; print }' "$tmp/drag.csv" > "$tmp/dragn.csv"
+"$fit" --free duct.position.z --free vane.pitch.area --free duct.cp_height_max --trim-data "$tmp/dragn.csv" $tsig --format json > "$tmp/d.json" 2> "$tmp/err" \
+    && $py -c 'import json, sys; d = json.load(open(sys.argv[1])); assert d["goodness_of_fit"] == "residuals_too_large" and d["p_value"] < 0.001, d' "$tmp/d.json" \
+    && ok || bad "body drag +30 %, unfitted: not flagged: $(cat "$tmp/d.json" "$tmp/err")"
+"$fit" --free duct.position.z --free vane.pitch.area --free duct.cp_height_max --trim-data "$data" $tsig > "$tmp/t" 2> "$tmp/err"
+grep -q 'p = 1: residuals_too_small)' "$tmp/t" && grep -q 'the noise is overstated' "$tmp/err" \
+    && ok || bad "noise-free data with noise stated: $(head -n 1 "$tmp/t"; cat "$tmp/err")"
+# bounds: an optimum inside is found; one beyond is held there and said so
+"$fit" --free duct.position.z --trim-data "$data" $tsig --format csv > "$tmp/b0.csv" 2> /dev/null
+for b in 0.25:0.35 0.2:0.4; do
+    "$fit" --free duct.position.z=$b --trim-data "$data" $tsig --format csv > "$tmp/b.csv" 2> "$tmp/err" \
+        && awk -F, 'FNR == NR { if (FNR == 2) e = $4; next } FNR == 2 { d = ($4 - e) / e; if (d < 0) d = -d; exit !(d < 1e-8 && $6 == "identified") }' "$tmp/b0.csv" "$tmp/b.csv" \
+        && ok || bad "bounds $b around the optimum: $(cat "$tmp/b0.csv" "$tmp/b.csv" "$tmp/err")"
+done
+"$fit" --free duct.position.z=0.2:0.28 --trim-data "$data" $tsig --format csv > "$tmp/b.csv" 2> "$tmp/err" \
+    && grep -q '^duct.position.z,m,0.25,0.28,NaN,at_upper_bound$' "$tmp/b.csv" \
+    && grep -q 'warning: duct.position.z is held at its upper bound 0.28: the optimum lies beyond it' "$tmp/err" \
+    && ok || bad "an optimum beyond the bound: $(cat "$tmp/b.csv" "$tmp/err")"
+# refused: a parameter free twice, a switch
+bad_data "--free vane.pitch.area: given twice" "pitch_down_deg,eta_deg\n0,0\n10,5\n20,7\n" "--free vane.pitch.area"
+bad_data "--free duct.local_velocity: a switch (0 or 1)" "pitch_down_deg,eta_deg\n0,0\n10,5\n20,7\n" "--free duct.local_velocity"
+# too little data for an estimated noise: refused (it gave 2.7e-16)
+head -n 2 "$data" > "$tmp/one.csv"
+st=0; "$fit" --free duct.position.z --free vane.pitch.area --trim-data "$tmp/one.csv" > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q 'cannot be estimated from its residuals: the free parameters leave it .* degrees of freedom (at least 3 needed): give its noise' "$tmp/err" \
+    && ok || bad "one row, noise estimated: $st $(cat "$tmp/err")"
+# -o: the fitted aircraft is the one fitted: the --set overrides and the
+# estimates (it dropped the overrides: trim eta 4.56 against 3.91 deg)
+"$fit" --set body.cda=1.3,1.56,1.04 --set duct.cp_height_max=0.8 --free duct.position.z --free vane.pitch.area \
+    --trim-data "$tmp/dragn.csv" $tsig -o "$tmp/fitted2.ini" > /dev/null 2>&1 \
+    && "$trim" --aircraft "$tmp/fitted2.ini" --pitch 10 --format csv > "$tmp/a.csv" \
+    && est=$("$fit" --set body.cda=1.3,1.56,1.04 --set duct.cp_height_max=0.8 --free duct.position.z --free vane.pitch.area \
+        --trim-data "$tmp/dragn.csv" $tsig --format csv 2> /dev/null | awk -F, 'NR > 1 { printf " --set %s=%s", $1, $4 }') \
+    && "$trim" --set body.cda=1.3,1.56,1.04 --set duct.cp_height_max=0.8 $est --pitch 10 --format csv > "$tmp/b.csv" \
+    && cmp -s "$tmp/a.csv" "$tmp/b.csv" && ok || bad "-o with --set: the file is another aircraft: $(cat "$tmp/a.csv" "$tmp/b.csv")"
+# a flight flown by the attitude controller needs its commands: named
+"$sim" --step pitch:-10:1 --duration 2 --output-step 0.1 -o "$tmp/s2.csv" > /dev/null
+cut -d, -f1,6,9 "$tmp/s2.csv" > "$tmp/nocmd.csv"
+st=0; "$fit" --free vane.pitch.area --controller attitude --flight-data "$tmp/nocmd.csv" > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q 'no command column for --controller attitude: expected any of roll_deg, pitch_deg, yaw_rate_degps, climb_rate_mps' "$tmp/err" \
+    && ok || bad "no command column: $st $(cat "$tmp/err")"
+# a trial step outside the parameters' valid range (an inertia beyond the
+# triangle inequality) is rejected, the fit goes on (it aborted: exit 2)
+"$sim" --set mass.iyy=90 --step pitch:-10:1 --duration 10 --output-step 0.05 -o "$tmp/s90.csv" > /dev/null
+"$fit" --free mass.iyy --free duct.position.z --controller attitude --flight-data "$tmp/s90.csv" --columns theta_deg,q_radps \
+    --sigma theta_deg=0.2 --sigma q_radps=0.01 > "$tmp/t" 2> "$tmp/err" \
+    && grep -q 'trial steps rejected, the last: the candidate parameters are not valid: mass.iyy' "$tmp/t" \
+    && ok || bad "an invalid trial step: $(cat "$tmp/t" "$tmp/err")"
+# open loop from controls recorded at 10 Hz: said to be coarse; at 100 Hz not
+"$sim" --command "$srcdir/studies/fig13/command.csv" --duration 10 --output-step 0.1 -o "$tmp/c10.csv" > /dev/null
+"$fit" --free vane.pitch.area --flight-data "$tmp/c10.csv" --columns theta_deg,q_radps --sigma theta_deg=0.2 --sigma q_radps=0.01 \
+    > /dev/null 2> "$tmp/err" && grep -q "warning: the recorded controls are sampled every 0.1 s, coarse for the model's fastest mode (|lambda| 4 1/s" "$tmp/err" \
+    && ok || bad "coarse controls, 10 Hz: $(cat "$tmp/err")"
+"$fit" --free vane.pitch.area --flight-data "$tmp/f10.csv" --columns theta_deg,q_radps --sigma theta_deg=0.2 --sigma q_radps=0.01 \
+    > /dev/null 2> "$tmp/err" && ! grep -q "coarse" "$tmp/err" && ok || bad "coarse controls, 100 Hz: $(cat "$tmp/err")"
 # flight data: a jp-sim history; clear errors for bad ones
 flight() { printf "%b" "$1" > "$tmp/f.csv"; st=0; "$fit" --free vane.pitch.area --controller attitude --flight-data "$tmp/f.csv" $2 > /dev/null 2> "$tmp/err" || st=$?; }
 flight "time_s,pitch_deg,theta_deg\n0,0,0\n0.2,0,0\n0.1,0,0\n"

@@ -324,6 +324,196 @@ static void open_loop(void)
           "open loop without the initial state: %s", R.reason);
 }
 
+
+/* The 95 % intervals, estimate +- 1.96 standard errors, cover the truth in
+ * 95 % of seeded Monte Carlo runs (200 fits of 16 trims, every other
+ * attitude of Figure 12's, with noise of
+ * the stated size): within the binomial band, 3 standard deviations
+ * (181 to 199 of 200), with the noise given and with each column's noise
+ * estimated from its own residuals (one common scale for the three
+ * columns of different units covered 86 %).  A fit whose stated noise or
+ * model is wrong is flagged by its chi^2. */
+enum { NCOV = 200, NR2 = (NROW + 1) / 2 };
+static void coverage(const double *pd0, const double *eta0, const double *air0,
+                     const double *thr0)
+{
+    double pd[NR2], eta[NR2], air[NR2], thr[NR2];
+    for (int i = 0; i < NR2; i++) {
+        pd[i] = pd0[2 * i];
+        eta[i] = eta0[2 * i];
+        air[i] = air0[2 * i];
+        thr[i] = thr0[2 * i];
+    }
+    struct jp_params p11 = check_params("p11");
+    struct jp_fit_param fp[3];
+    free_three(fp);
+    const double sig[3] = {0.5, 0.3, 0.005};
+    for (int est = 0; est < 2; est++) {
+        int inside[3] = {0, 0, 0}, nok = 0, flagged = 0;
+        unsigned long long seed = 4242;
+        for (int r = 0; r < NCOV; r++) {
+            double e2[NR2], a2[NR2], t2[NR2];
+            for (int i = 0; i < NR2; i++) {
+                e2[i] = eta[i] + sig[0] * gauss(&seed);
+                a2[i] = air[i] + sig[1] * gauss(&seed);
+                t2[i] = thr[i] + sig[2] * gauss(&seed);
+            }
+            struct jp_trim_data dn = {NR2, pd, {e2, a2, t2, NULL},
+                                      {est ? 0 : sig[0], est ? 0 : sig[1], est ? 0 : sig[2], 0},
+                                      JP_FIT_BY_PITCH_DOWN};
+            struct jp_fit_result R;
+            if (jp_fit_trim(&p11, fp, 3, &dn, &R) != JP_FIT_OK) {
+                CHECK(0, "coverage, seed %d: %s", r, R.reason);
+                continue;
+            }
+            nok++;
+            for (int k = 0; k < 3; k++)
+                inside[k] += fabs(R.estimate[k] - truth[k]) <= 1.96 * R.std_error[k];
+            flagged += R.gof == JP_FIT_GOF_TOO_LARGE || R.gof == JP_FIT_GOF_TOO_SMALL;
+            CHECK(R.gof == (est ? JP_FIT_GOF_UNTESTED : R.gof) && (est || isfinite(R.p_value)),
+                  "p-value only where the noise is given");
+        }
+        CHECK(nok == NCOV, "coverage: %d of %d fits", nok, NCOV);
+        for (int k = 0; k < 3; k++) {
+            printf("coverage, noise %s, %s: %d of %d inside the 95 %% interval\n",
+                   est ? "estimated" : "given", names[k], inside[k], nok);
+            CHECK(inside[k] >= 181 && inside[k] <= 199,
+                  "coverage of the 95 %% interval, noise %s, %s: %d of %d", est ? "estimated" : "given",
+                  names[k], inside[k], nok);
+        }
+        /* with the noise given, chi^2 outside [0.001, 0.999] in 0.2 % of
+         * runs: at most 3 of 200 (a binomial tail of 1e-4) */
+        if (!est)
+            CHECK(flagged <= 3, "consistent data flagged in %d of %d fits", flagged, nok);
+    }
+    /* misstated noise: 10 times too small, 10 times too large */
+    unsigned long long seed = 99;
+    double e2[NR2], a2[NR2], t2[NR2];
+    for (int i = 0; i < NR2; i++) {
+        e2[i] = eta[i] + sig[0] * gauss(&seed);
+        a2[i] = air[i] + sig[1] * gauss(&seed);
+        t2[i] = thr[i] + sig[2] * gauss(&seed);
+    }
+    for (int m = 0; m < 2; m++) {
+        const double f = m ? 10.0 : 0.1;
+        struct jp_trim_data dn = {NR2, pd, {e2, a2, t2, NULL},
+                                  {f * sig[0], f * sig[1], f * sig[2], 0}, JP_FIT_BY_PITCH_DOWN};
+        struct jp_fit_result R;
+        CHECK(jp_fit_trim(&p11, fp, 3, &dn, &R) == JP_FIT_OK, "misstated noise: %s", R.reason);
+        CHECK(R.gof == (m ? JP_FIT_GOF_TOO_SMALL : JP_FIT_GOF_TOO_LARGE) && R.nwarnings >= 1
+                  && strstr(R.warnings[R.nwarnings - 1], m ? "noise is overstated" : "noise is understated"),
+              "noise stated %g times its size: chi^2 %g on %d (p %g), gof %s", f, R.chi2, R.dof,
+              R.p_value, jp_fit_gof_name(R.gof));
+    }
+    /* the model wrong: the true body drag 30 % above the model's */
+    struct jp_params tp = check_params("p11");
+    char err[256];
+    for (int k = 0; k < 3; k++)
+        CHECK(jp_params_set(&tp, names[k], truth[k], err, sizeof err) == JP_OK, "%s", err);
+    for (int a = 0; a < 3; a++) {
+        static const char *const cda[3] = {"body.cda.x", "body.cda.y", "body.cda.z"};
+        double v;
+        CHECK(jp_params_get(&tp, cda[a], &v) == JP_OK, "%s", cda[a]);
+        CHECK(jp_params_set(&tp, cda[a], 1.3 * v, err, sizeof err) == JP_OK, "%s", err);
+    }
+    double pe[NR2], pa[NR2], pt[NR2];
+    double *pred[JP_FIT_NCOL] = {pe, pa, pt, NULL};
+    struct jp_trim_data d0 = {NR2, pd, {pe, pa, pt, NULL}, {0, 0, 0, 0}, JP_FIT_BY_PITCH_DOWN};
+    char why[256];
+    CHECK(jp_fit_predict(&tp, fp, 3, truth, &d0, pred, why, sizeof why) == 0, "drag +30 %%: %s", why);
+    for (int i = 0; i < NR2; i++) {
+        pe[i] += sig[0] * gauss(&seed);
+        pa[i] += sig[1] * gauss(&seed);
+        pt[i] += sig[2] * gauss(&seed);
+    }
+    struct jp_trim_data dm = {NR2, pd, {pe, pa, pt, NULL}, {sig[0], sig[1], sig[2], 0},
+                              JP_FIT_BY_PITCH_DOWN};
+    struct jp_fit_result R;
+    CHECK(jp_fit_trim(&p11, fp, 3, &dm, &R) == JP_FIT_OK, "drag +30 %%: %s", R.reason);
+    CHECK(R.gof == JP_FIT_GOF_TOO_LARGE, "body drag 30 %% off, unfitted: chi^2 %g on %d (p %g) "
+          "must be flagged", R.chi2, R.dof, R.p_value);
+}
+
+/* A parameter the data cannot see, a bound, a duplicate, a switch, too
+ * little data. */
+static void honesty(const double *pd, const double *eta, const double *air, const double *thr)
+{
+    struct jp_params p11 = check_params("p11");
+    struct jp_trim_data d = {NROW, pd, {(double *)eta, (double *)air, (double *)thr, NULL},
+                             {0.5, 0.3, 0.005, 0}, JP_FIT_BY_PITCH_DOWN};
+    struct jp_fit_result R;
+    static const char *const unseen[] = {"gear.stiffness", "engine.time_constant", "gyro.inertia",
+                                         "mass.ixx", "controller.rate_gain_pitch"};
+    for (int u = 0; u < 5; u++)
+        for (int two = 0; two < 2; two++) {
+            struct jp_fit_param fp[2];
+            memset(fp, 0, sizeof fp);
+            snprintf(fp[0].name, sizeof fp[0].name, "%s", two ? "duct.position.z" : unseen[u]);
+            snprintf(fp[1].name, sizeof fp[1].name, "%s", unseen[u]);
+            const int k = two;
+            CHECK(jp_fit_trim(&p11, fp, 1 + two, &d, &R) == JP_FIT_OK, "%s: %s", unseen[u], R.reason);
+            CHECK(R.param_status[k] == JP_FIT_NO_EFFECT && isinf(R.std_error[k]) && R.unidentifiable
+                      && R.nwarnings >= 1 && strstr(R.warnings[0], unseen[u])
+                      && strstr(R.warnings[0], "no effect on any fitted column"),
+                  "%s (%d free): status %s, standard error %g, warning '%s'", unseen[u], 1 + two,
+                  jp_fit_param_status_name(R.param_status[k]), R.std_error[k],
+                  R.nwarnings ? R.warnings[0] : "");
+            CHECK(isnan(R.correlation[k][k]) && R.dof == 3 * NROW - two, "%s: correlation %g, dof %d",
+                  unseen[u], R.correlation[k][k], R.dof);
+            if (two)
+                CHECK(R.param_status[0] == JP_FIT_IDENTIFIED && isfinite(R.std_error[0])
+                          && R.std_error[0] > 0,
+                      "duct height beside %s: %s", unseen[u], jp_fit_param_status_name(R.param_status[0]));
+        }
+    /* bounds: the optimum inside is found as if unbounded; one beyond is
+     * held on the bound, said so, no standard error */
+    struct jp_fit_param fz;
+    memset(&fz, 0, sizeof fz);
+    snprintf(fz.name, sizeof fz.name, "duct.position.z");
+    struct jp_trim_data d1 = d;
+    double free_est;
+    CHECK(jp_fit_trim(&p11, &fz, 1, &d1, &R) == JP_FIT_OK, "%s", R.reason);
+    free_est = R.estimate[0];
+    const double se = R.std_error[0];
+    static const double lo[] = {0.25, 0.2, 0.1, 0.29}, hi[] = {0.35, 0.4, 0.29, 0.5};
+    for (int b = 0; b < 4; b++) {
+        fz.bounded = 1;
+        fz.lo = lo[b];
+        fz.hi = hi[b];
+        CHECK(jp_fit_trim(&p11, &fz, 1, &d1, &R) == JP_FIT_OK, "bounds %g:%g: %s", lo[b], hi[b], R.reason);
+        if (free_est > lo[b] && free_est < hi[b]) {
+            CHECK_REL(R.estimate[0], free_est, 1e-8, "an optimum inside the bounds");
+            CHECK_REL(R.std_error[0], se, 1e-5, "its standard error");
+            CHECK(R.param_status[0] == JP_FIT_IDENTIFIED, "inside: %s", jp_fit_param_status_name(R.param_status[0]));
+        } else {
+            const int up = free_est >= hi[b];
+            CHECK(R.estimate[0] == (up ? hi[b] : lo[b]) && isnan(R.std_error[0])
+                      && R.param_status[0] == (up ? JP_FIT_AT_UPPER : JP_FIT_AT_LOWER) && R.nwarnings >= 1
+                      && strstr(R.warnings[0], up ? "upper bound" : "lower bound"),
+                  "optimum %g beyond %g:%g: estimate %g, standard error %g, status %s", free_est,
+                  lo[b], hi[b], R.estimate[0], R.std_error[0], jp_fit_param_status_name(R.param_status[0]));
+        }
+    }
+    /* a parameter free twice, a switch */
+    struct jp_fit_param two[2];
+    memset(two, 0, sizeof two);
+    snprintf(two[0].name, sizeof two[0].name, "duct.position.z");
+    snprintf(two[1].name, sizeof two[1].name, "duct.position.z");
+    CHECK(jp_fit_trim(&p11, two, 2, &d, &R) == JP_FIT_EINVAL && strstr(R.reason, "free twice"),
+          "duplicate: %s", R.reason);
+    snprintf(two[0].name, sizeof two[0].name, "duct.local_velocity");
+    CHECK(jp_fit_trim(&p11, two, 1, &d, &R) == JP_FIT_EINVAL && strstr(R.reason, "switch"),
+          "switch: %s", R.reason);
+    /* one row, its noise estimated: refused, not a standard error of 1e-16 */
+    snprintf(two[0].name, sizeof two[0].name, "duct.position.z");
+    snprintf(two[1].name, sizeof two[1].name, "vane.pitch.area");
+    struct jp_trim_data one = {1, pd + 5, {(double *)eta + 5, (double *)air + 5, (double *)thr + 5, NULL},
+                               {0, 0, 0, 0}, JP_FIT_BY_PITCH_DOWN};
+    CHECK(jp_fit_trim(&p11, two, 2, &one, &R) == JP_FIT_EINVAL && strstr(R.reason, "degrees of freedom"),
+          "one row, noise estimated: %s (status %d, standard error %g)", R.reason, R.status,
+          R.std_error[0]);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
@@ -382,6 +572,8 @@ int main(void)
     snprintf(bad.name, sizeof bad.name, "duct.nonsense");
     CHECK(jp_fit_trim(&p11, &bad, 1, &d, &R) == JP_FIT_EINVAL && strstr(R.reason, "unknown parameter"),
           "unknown parameter: %s", R.reason);
+    coverage(pd, eta, air, thr);
+    honesty(pd, eta, air, thr);
     by_airspeed(pd, eta, air, thr);
     equation_error();
     open_loop();

@@ -55,7 +55,7 @@ struct jp_trim_data {
     const double *meas[JP_FIT_NCOL];/* n values per measured column, or NULL; the
                                      * operating point's own column must be NULL */
     double sigma[JP_FIT_NCOL];      /* the column's noise (its unit); <= 0: estimated from
-                                     * the residuals (one common scale) */
+                                     * the column's own residuals (jp_fit_all) */
     int by;                         /* enum jp_fit_operating_point (0: pitch down) */
 };
 
@@ -89,7 +89,8 @@ struct jp_flight_data {
     const double *x0;                /* JP_CTL_NONE: the initial state (jp_model_nx: 13 for
                                       * the jetpack, SI) */
     const double *meas[JP_FF_NCOL];  /* n values per measured column, or NULL */
-    double sigma[JP_FF_NCOL];        /* noise (the column's unit); <= 0: estimated */
+    double sigma[JP_FF_NCOL];        /* noise (the column's unit); <= 0: estimated from the
+                                      * column's own residuals */
     int hold;                        /* 0: the commands are linear between samples (a
                                       * sampled smooth command); 1: each holds until the
                                       * next sample (a digital command, a step at a sample) */
@@ -121,7 +122,8 @@ struct jp_state_data {
     const double *u;          /* n * nu (its controls: 4) */
     const double *xdot;       /* n * nx measured derivatives, or NULL */
     int use[JP_EE_NEQ];       /* the equations fitted (nonzero) */
-    double sigma[JP_EE_NEQ];  /* their noise (m/s^2, rad/s^2); <= 0: estimated */
+    double sigma[JP_EE_NEQ];  /* their noise (m/s^2, rad/s^2); <= 0: estimated from the
+                               * equation's own residuals */
 };
 
 /* All the residual columns of a fit: the trim columns, the flight's, then
@@ -134,22 +136,79 @@ enum jp_fit_status {
     JP_FIT_EINVAL = 2       /* bad data or parameters: the reason says */
 };
 
+/* What the data say of one free parameter at the estimate. */
+enum jp_fit_param_status {
+    JP_FIT_IDENTIFIED = 0,   /* its standard error holds (as far as the fit's do) */
+    JP_FIT_NO_EFFECT,        /* it moves no fitted column: not identifiable from this data;
+                              * its estimate is its start, its standard error infinite */
+    JP_FIT_COMBINATION,      /* in a combination of parameters the data cannot separate
+                              * (result->warning names it): its standard error is large and
+                              * its correlations near +-1 */
+    JP_FIT_AT_LOWER,         /* held at its lower bound: the optimum lies beyond it; no
+                              * standard error (NaN), the others' are with it held there */
+    JP_FIT_AT_UPPER          /* likewise at its upper bound */
+};
+
+/* "identified", "not_identifiable", "combination", "at_lower_bound",
+ * "at_upper_bound" */
+JP_API const char *jp_fit_param_status_name(int status);
+
+/* How chi^2 compares with the stated noise. */
+enum jp_fit_gof {
+    JP_FIT_GOF_UNTESTED = 0, /* a noise was estimated from the residuals: chi^2 is dof by
+                              * construction and tests nothing */
+    JP_FIT_GOF_CONSISTENT,   /* 0.001 <= p <= 0.999 */
+    JP_FIT_GOF_TOO_LARGE,    /* p < 0.001: the residuals are larger than the stated noise
+                              * allows: the noise is understated or the model is wrong; the
+                              * standard errors do not hold */
+    JP_FIT_GOF_TOO_SMALL     /* p > 0.999: smaller than it allows: the noise is overstated or
+                              * the samples are not independent; the standard errors are too
+                              * large */
+};
+
+/* "untested", "consistent", "residuals_too_large", "residuals_too_small" */
+JP_API const char *jp_fit_gof_name(int gof);
+
+/* The noise of a column estimated from the residuals needs at least this
+ * many degrees of freedom of its own (its rows less their share of the
+ * parameters): fewer is refused (give the noise). */
+#define JP_FIT_MIN_NOISE_DOF 3
+#define JP_FIT_MAXWARN 8
+
 struct jp_fit_result {
     int status;
     char reason[256];
     int np;
     double estimate[JP_FIT_MAXP];
-    double std_error[JP_FIT_MAXP];           /* Cramer-Rao bound, with the residual variance
-                                              * where a sigma was estimated */
-    double correlation[JP_FIT_MAXP][JP_FIT_MAXP];
+    double std_error[JP_FIT_MAXP];           /* 1 sigma, the Cramer-Rao bound at the estimate
+                                              * with the noises given or estimated; INFINITY
+                                              * for a parameter with no effect, NaN for one on
+                                              * a bound */
+    double correlation[JP_FIT_MAXP][JP_FIT_MAXP]; /* NaN where a standard error is not finite */
+    int param_status[JP_FIT_MAXP];           /* enum jp_fit_param_status */
     /* residual statistics per column: JP_FIT_NCOL trim columns, the
      * flight's JP_FF_NCOL, then the JP_EE_NEQ equations */
     double rms[JP_FIT_NALL], bias[JP_FIT_NALL], theil[JP_FIT_NALL];
     int n_used[JP_FIT_NALL];
+    double sigma[JP_FIT_NALL];                /* the noise each column was weighted by */
+    int sigma_estimated[JP_FIT_NALL];         /* 1: estimated from its own residuals */
+    double sigma_dof[JP_FIT_NALL];            /* the degrees of freedom of that estimate (its
+                                              * rows less their leverage) */
     double chi2;                              /* weighted sum of squares at the estimate */
-    int dof;                                  /* residuals less parameters */
-    int unidentifiable;                       /* 1 if the information matrix is near singular */
+    int dof;                                  /* residuals less the parameters that have an
+                                               * effect and are not held on a bound */
+    double p_value;                           /* P(chi^2_dof >= chi2) where every noise was
+                                               * given; NaN where one was estimated */
+    int gof;                                  /* enum jp_fit_gof */
+    int unidentifiable;                       /* 1 if the information matrix is near singular
+                                               * (or a parameter has no effect) */
     char warning[512];                        /* which combination, in words */
+    int nwarnings;                            /* every warning of the fit, in words: */
+    char warnings[JP_FIT_MAXWARN][512];       /* identifiability, bounds, goodness of fit,
+                                               * noise estimated from few residuals, coarse
+                                               * recorded controls */
+    int rejected;                             /* trial steps rejected: parameters out of
+                                               * their valid range, no trim, a diverging run */
     int iterations, fevals;
 };
 
@@ -165,7 +224,27 @@ JP_API int jp_fit(const struct jp_params *base, const struct jp_fit_param *p, in
                   struct jp_fit_result *result);
 
 /* Fits to any of the three kinds of data (NULL: not used): one weighted
- * least-squares problem. */
+ * least-squares problem.
+ *
+ * A bounded parameter is fitted through a logistic transformation, so that
+ * an optimum inside the bounds is found as if unbounded; one whose
+ * optimum lies beyond a bound is held on it (JP_FIT_AT_LOWER/UPPER) and
+ * the others refitted.  A trial step whose parameters are not valid, do
+ * not trim or do not fly is rejected (the trust region shrinks) and
+ * counted in result->rejected; only the start must evaluate.
+ *
+ * Each column whose noise is not given (sigma <= 0) gets its own, from its
+ * residuals: sigma_c^2 = RSS_c / (n_c - h_c), h_c the column's share of
+ * the hat matrix's trace (its leverage), iterated with the fit to a fixed
+ * point; fewer than JP_FIT_MIN_NOISE_DOF degrees of freedom in a column is
+ * refused.  Where every noise is given, chi^2 is tested against its
+ * distribution (result->gof, p_value).
+ *
+ * The standard errors come from the SVD of the weighted Jacobian with
+ * unit-norm columns: a parameter whose column is negligible has no effect
+ * (JP_FIT_NO_EFFECT, infinite standard error); singular values below
+ * 1e-3 of the largest name a combination the data cannot separate.
+ * Every such finding is a warning in result->warnings. */
 JP_API int jp_fit_all(const struct jp_params *base, const struct jp_fit_param *p, int np,
                       const struct jp_trim_data *trims, const struct jp_flight_data *flight,
                       const struct jp_state_data *states, struct jp_fit_result *result);

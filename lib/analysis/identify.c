@@ -5,26 +5,20 @@
  * attitude or airspeed with the candidate parameters (warm-started along
  * the rows); for a flight it is the candidate model flown through the
  * recorded commands or controls (output error); for equation error the
- * model's body accelerations at the recorded states.  GSL's
- * trust-region Levenberg-Marquardt minimises their sum of squares with a
- * central-difference Jacobian; the parameters are scaled by their starting
- * values so that the steps are alike.  At the estimate the covariance is
- * (J^T J)^-1 (gsl_multifit_nlinear_covar), times chi2 / dof where the
- * noise was estimated from the residuals; the smallest eigenvalue of the
- * scaled information matrix tells an unidentifiable combination. */
+ * model's body accelerations at the recorded states.  This file makes the
+ * predictions; identify_fit.c fits them and says what the fit is worth. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_blas.h>
-#include <gsl/gsl_eigen.h>
-#include <gsl/gsl_multifit_nlinear.h>
 
 #include "jetpack/identify.h"
 #include "jetpack/params.h"
 #include "jetpack/sim.h"
 #include "jetpack/trim.h"
+
+#include "identify_fit.h"
 
 #define DEG (M_PI / 180.0)
 
@@ -80,8 +74,8 @@ const char *jp_fit_flight_column_label(const struct jp_model *m, int col, char *
 }
 
 /* The model with the candidate parameters (bounded ones clamped), or NULL
- * with the reason. */
-static struct jp_model *candidate(const struct jp_params *base, const struct jp_fit_param *p,
+ * with the reason (identify_fit.h). */
+struct jp_model *jp_fit_candidate(const struct jp_params *base, const struct jp_fit_param *p,
                                   int np, const double *par, char *why, size_t nwhy)
 {
     struct jp_params q = *base;
@@ -183,7 +177,7 @@ int jp_fit_simulate(const struct jp_params *base, const struct jp_fit_param *p, 
                     const double *par, const struct jp_flight_data *f, double **pred,
                     char *why, size_t nwhy)
 {
-    struct jp_model *m = candidate(base, p, np, par, why, nwhy);
+    struct jp_model *m = jp_fit_candidate(base, p, np, par, why, nwhy);
     if (!m)
         return -1;
     /* the start: the trim at the first pitch command (attitude control), or
@@ -259,7 +253,7 @@ int jp_fit_predict(const struct jp_params *base, const struct jp_fit_param *p, i
                    const double *par, const struct jp_trim_data *d, double **pred, char *why,
                    size_t nwhy)
 {
-    struct jp_model *m = candidate(base, p, np, par, why, nwhy);
+    struct jp_model *m = jp_fit_candidate(base, p, np, par, why, nwhy);
     if (!m)
         return -1;
     const int by_speed = d->by == JP_FIT_BY_AIRSPEED;
@@ -290,343 +284,4 @@ int jp_fit_predict(const struct jp_params *base, const struct jp_fit_param *p, i
     }
     jp_model_free(m);
     return 0;
-}
-
-struct fitctx {
-    const struct jp_params *base;
-    const struct jp_fit_param *p;
-    int np;
-    const struct jp_trim_data *d;     /* may be NULL */
-    const struct jp_flight_data *f;   /* may be NULL */
-    const struct jp_state_data *e;    /* may be NULL */
-    int e0, ne;                       /* the equation-error samples: e0 .. e0 + ne - 1 */
-    double *xd[JP_EE_NEQ];            /* their measured derivatives */
-    double scale[JP_FIT_MAXP];
-    double sigma[JP_FIT_NALL];
-    double *pred[JP_FIT_NALL];        /* trim columns, then the flight's */
-    char why[256];
-    int failed, fevals;
-};
-
-/* the measured column k of all (trims, flight, equations), its length, or NULL */
-static const double *measured(const struct fitctx *c, int k, int *n)
-{
-    if (k < JP_FIT_NCOL) {
-        *n = c->d ? c->d->n : 0;
-        return c->d ? c->d->meas[k] : NULL;
-    }
-    if (k < JP_FIT_NCOL + JP_FF_NCOL) {
-        *n = c->f ? c->f->n : 0;
-        return c->f ? c->f->meas[k - JP_FIT_NCOL] : NULL;
-    }
-    *n = c->e ? c->ne : 0;
-    return c->e ? c->xd[k - JP_FIT_NCOL - JP_FF_NCOL] : NULL;
-}
-
-/* The model's body accelerations at the equation-error samples. */
-static int ee_predict(const struct fitctx *c, const double *par, double **pred, char *why,
-                      size_t nwhy)
-{
-    struct jp_model *m = candidate(c->base, c->p, c->np, par, why, nwhy);
-    if (!m)
-        return -1;
-    const struct jp_state_data *e = c->e;
-    const size_t nx = (size_t)jp_model_nx(m), nu = (size_t)jp_model_nu(m);
-    for (int i = 0; i < c->ne; i++) {
-        const int k = c->e0 + i;
-        double xdot[JP_MAX_NX];
-        const int st = jp_f(m, e->x + (size_t)k * nx, e->u + (size_t)k * nu, xdot, NULL);
-        if (st != JP_OK) {
-            char ex[160];
-            jp_f_explain(m, e->x + (size_t)k * nx, e->u + (size_t)k * nu, NULL, ex, sizeof ex);
-            snprintf(why, nwhy, "sample %d (t = %g s): the model cannot be evaluated: %s", k + 1,
-                     k * e->dt, ex);
-            jp_model_free(m);
-            return -1;
-        }
-        for (int j = 0; j < JP_EE_NEQ; j++)
-            if (pred[j])
-                pred[j][i] = xdot[JP_U + j];
-    }
-    jp_model_free(m);
-    return 0;
-}
-
-static int residuals(const gsl_vector *x, void *params, gsl_vector *f)
-{
-    struct fitctx *c = params;
-    double par[JP_FIT_MAXP];
-    for (int k = 0; k < c->np; k++)
-        par[k] = gsl_vector_get(x, (size_t)k) * c->scale[k];
-    c->fevals++;
-    if ((c->d && jp_fit_predict(c->base, c->p, c->np, par, c->d, c->pred, c->why,
-                                sizeof c->why) != 0)
-        || (c->f && jp_fit_simulate(c->base, c->p, c->np, par, c->f, c->pred + JP_FIT_NCOL,
-                                    c->why, sizeof c->why) != 0)
-        || (c->e && ee_predict(c, par, c->pred + JP_FIT_NCOL + JP_FF_NCOL, c->why,
-                               sizeof c->why) != 0)) {
-        c->failed = 1;
-        return GSL_EDOM;
-    }
-    size_t k = 0;
-    for (int col = 0; col < JP_FIT_NALL; col++) {
-        int n;
-        const double *m = measured(c, col, &n);
-        if (!m)
-            continue;
-        for (int i = 0; i < n; i++)
-            gsl_vector_set(f, k++, (c->pred[col][i] - m[i]) / c->sigma[col]);
-    }
-    return GSL_SUCCESS;
-}
-
-int jp_fit_trim(const struct jp_params *base, const struct jp_fit_param *p, int np,
-                const struct jp_trim_data *d, struct jp_fit_result *R)
-{
-    return jp_fit(base, p, np, d, NULL, R);
-}
-
-int jp_fit(const struct jp_params *base, const struct jp_fit_param *p, int np,
-           const struct jp_trim_data *d, const struct jp_flight_data *fl,
-           struct jp_fit_result *R)
-{
-    return jp_fit_all(base, p, np, d, fl, NULL, R);
-}
-
-/* the noise given for column col of all, or 0 */
-static double given_sigma(const struct jp_trim_data *d, const struct jp_flight_data *fl,
-                          const struct jp_state_data *e, int col)
-{
-    if (col < JP_FIT_NCOL)
-        return d ? d->sigma[col] : 0.0;
-    if (col < JP_FIT_NCOL + JP_FF_NCOL)
-        return fl ? fl->sigma[col - JP_FIT_NCOL] : 0.0;
-    return e ? e->sigma[col - JP_FIT_NCOL - JP_FF_NCOL] : 0.0;
-}
-
-int jp_fit_all(const struct jp_params *base, const struct jp_fit_param *p, int np,
-               const struct jp_trim_data *d, const struct jp_flight_data *fl,
-               const struct jp_state_data *es, struct jp_fit_result *R)
-{
-    memset(R, 0, sizeof *R);
-    R->np = np;
-    if (es && !(es->dt > 0.0 && es->x && es->u && es->n >= (es->xdot ? 1 : 3))) {
-        R->status = JP_FIT_EINVAL;
-        snprintf(R->reason, sizeof R->reason, "the equation-error flight needs its states, "
-                 "controls, a step > 0 and at least 3 samples (1 with measured derivatives)");
-        return R->status;
-    }
-    struct fitctx c;
-    memset(&c, 0, sizeof c);
-    c.d = d;
-    c.f = fl;
-    c.e = es;
-    if (es) {
-        /* the samples' stride: the aircraft's states */
-        char err[256];
-        struct jp_model *m0 = jp_model_new(base, err, sizeof err);
-        if (!m0) {
-            R->status = JP_FIT_EINVAL;
-            snprintf(R->reason, sizeof R->reason, "the parameters are not valid: %.200s", err);
-            return R->status;
-        }
-        const size_t nx = (size_t)jp_model_nx(m0);
-        jp_model_free(m0);
-        c.e0 = es->xdot ? 0 : 1;
-        c.ne = es->xdot ? es->n : es->n - 2;
-        for (int j = 0; j < JP_EE_NEQ; j++) {
-            if (!es->use[j])
-                continue;
-            if (!(c.xd[j] = malloc(sizeof(double) * (size_t)c.ne))) {
-                R->status = JP_FIT_EINVAL;
-                snprintf(R->reason, sizeof R->reason, "out of memory");
-                goto done;
-            }
-            for (int i = 0; i < c.ne; i++) {
-                const int k = c.e0 + i;
-                c.xd[j][i] = es->xdot ? es->xdot[(size_t)k * nx + JP_U + j]
-                                      : (es->x[(size_t)(k + 1) * nx + JP_U + j]
-                                         - es->x[(size_t)(k - 1) * nx + JP_U + j])
-                                            / (2.0 * es->dt);
-            }
-        }
-    }
-    int ncols = 0, estimated = 0, n = 0;
-    for (int col = 0; col < JP_FIT_NALL; col++) {
-        int nn;
-        if (!measured(&c, col, &nn))
-            continue;
-        ncols++;
-        estimated |= !(given_sigma(d, fl, es, col) > 0.0);
-        n += nn;
-    }
-    if (d && (d->by != JP_FIT_BY_PITCH_DOWN && d->by != JP_FIT_BY_AIRSPEED)) {
-        R->status = JP_FIT_EINVAL;
-        snprintf(R->reason, sizeof R->reason, "trim data: unknown operating point %d", d->by);
-        goto done;
-    }
-    if (d && d->meas[d->by == JP_FIT_BY_AIRSPEED ? JP_FIT_AIRSPEED : JP_FIT_PITCH_DOWN]) {
-        R->status = JP_FIT_EINVAL;
-        snprintf(R->reason, sizeof R->reason, "trim data: %s is the operating point of the rows, "
-                 "not a measured column", d->by == JP_FIT_BY_AIRSPEED ? "airspeed_mps"
-                                                                       : "pitch_down_deg");
-        goto done;
-    }
-    if (fl && !(fl->n >= 2 && fl->dt > 0.0)) {
-        R->status = JP_FIT_EINVAL;
-        snprintf(R->reason, sizeof R->reason, "the flight needs at least 2 samples and a step > 0");
-        goto done;
-    }
-    if (np < 1 || np > JP_FIT_MAXP || ncols == 0 || n <= np) {
-        R->status = JP_FIT_EINVAL;
-        snprintf(R->reason, sizeof R->reason,
-                 np < 1 || np > JP_FIT_MAXP ? "expected 1 to %d free parameters"
-                 : (ncols == 0 ? "no measured column%.0d"
-                               : "%d residuals for the free parameters: expected more data "
-                                 "than parameters"),
-                 np < 1 || np > JP_FIT_MAXP ? JP_FIT_MAXP : n);
-        goto done;
-    }
-    c.base = base;
-    c.p = p;
-    c.np = np;
-    for (int col = 0; col < JP_FIT_NALL; col++) {
-        const double sg = given_sigma(d, fl, es, col);
-        c.sigma[col] = sg > 0.0 ? sg : 1.0;
-        int nn;
-        if (measured(&c, col, &nn) && !(c.pred[col] = malloc(sizeof(double) * (size_t)nn))) {
-            R->status = JP_FIT_EINVAL;
-            snprintf(R->reason, sizeof R->reason, "out of memory");
-            goto done;
-        }
-    }
-    gsl_vector *x = gsl_vector_alloc((size_t)np);
-    for (int k = 0; k < np; k++) {
-        double v;
-        if (jp_params_get(base, p[k].name, &v) != JP_OK) {
-            gsl_vector_free(x);
-            R->status = JP_FIT_EINVAL;
-            snprintf(R->reason, sizeof R->reason, "unknown parameter '%s'", p[k].name);
-            goto done;
-        }
-        c.scale[k] = v != 0.0 ? fabs(v) : 1.0;
-        gsl_vector_set(x, (size_t)k, v / c.scale[k]);
-    }
-    gsl_multifit_nlinear_parameters fp = gsl_multifit_nlinear_default_parameters();
-    fp.trs = gsl_multifit_nlinear_trs_lm;
-    /* central differences at 1e-4 of each (scaled) parameter: the residuals
-     * carry noise (a simulation's at its 1e-10 tolerance, a trim's Newton
-     * polish), which forward differences at 1e-6 made 1e-4 of the
-     * Jacobian: the Figure-13 flight's estimates then moved by 2e-4 and
-     * their standard errors by 3 % when every noise was scaled by 1 + 1e-10
-     * (which cannot change the answer); central ones at 1e-4 hold them to
-     * 2e-5 and 3e-4 (tests/test_identify.c, tests/claims.sh) */
-    fp.fdtype = GSL_MULTIFIT_NLINEAR_CTRDIFF;
-    fp.h_df = 1e-4;
-    gsl_multifit_nlinear_workspace *w =
-        gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &fp, (size_t)n, (size_t)np);
-    gsl_multifit_nlinear_fdf fdf = {residuals, NULL, NULL, (size_t)n, (size_t)np, &c, 0, 0, 0};
-    int info = 0, st = gsl_multifit_nlinear_init(x, &fdf, w);
-    if (st == GSL_SUCCESS)
-        st = gsl_multifit_nlinear_driver(200, 1e-12, 1e-12, 1e-14, NULL, NULL, &info, w);
-    R->iterations = (int)gsl_multifit_nlinear_niter(w);
-    R->fevals = c.fevals;
-    if (st != GSL_SUCCESS || c.failed) {
-        R->status = c.failed ? JP_FIT_EINVAL : JP_FIT_NOT_CONVERGED;
-        snprintf(R->reason, sizeof R->reason, "%s", c.failed ? c.why : gsl_strerror(st));
-    } else {
-        const gsl_vector *xs = gsl_multifit_nlinear_position(w);
-        const gsl_vector *fr = gsl_multifit_nlinear_residual(w);
-        for (int k = 0; k < np; k++) {
-            R->estimate[k] = gsl_vector_get(xs, (size_t)k) * c.scale[k];
-            if (p[k].bounded)
-                R->estimate[k] = fmin(fmax(R->estimate[k], p[k].lo), p[k].hi);
-        }
-        double chi2;
-        gsl_blas_ddot(fr, fr, &chi2);
-        R->chi2 = chi2;
-        R->dof = n - np;
-        /* the covariance of the scaled parameters, then of the parameters */
-        gsl_matrix *cov = gsl_matrix_alloc((size_t)np, (size_t)np);
-        gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, cov);
-        const double s2 = estimated ? chi2 / R->dof : 1.0;
-        for (int a = 0; a < np; a++)
-            R->std_error[a] = sqrt(s2 * gsl_matrix_get(cov, (size_t)a, (size_t)a)) * c.scale[a];
-        for (int a = 0; a < np; a++)
-            for (int b = 0; b < np; b++)
-                R->correlation[a][b] = gsl_matrix_get(cov, (size_t)a, (size_t)b)
-                    / sqrt(gsl_matrix_get(cov, (size_t)a, (size_t)a)
-                           * gsl_matrix_get(cov, (size_t)b, (size_t)b));
-        /* identifiability: the information matrix J^T J with unit diagonal */
-        gsl_matrix *F = gsl_matrix_alloc((size_t)np, (size_t)np);
-        gsl_blas_dgemm(CblasTrans, CblasNoTrans, 1.0, gsl_multifit_nlinear_jac(w),
-                       gsl_multifit_nlinear_jac(w), 0.0, F);
-        double dg[JP_FIT_MAXP];
-        for (int a = 0; a < np; a++)
-            dg[a] = sqrt(gsl_matrix_get(F, (size_t)a, (size_t)a));
-        for (int a = 0; a < np; a++)
-            for (int b = 0; b < np; b++)
-                gsl_matrix_set(F, (size_t)a, (size_t)b,
-                               dg[a] > 0 && dg[b] > 0
-                                   ? gsl_matrix_get(F, (size_t)a, (size_t)b) / (dg[a] * dg[b])
-                                   : (a == b));
-        gsl_vector *ev = gsl_vector_alloc((size_t)np);
-        gsl_matrix *evec = gsl_matrix_alloc((size_t)np, (size_t)np);
-        gsl_eigen_symmv_workspace *ew = gsl_eigen_symmv_alloc((size_t)np);
-        gsl_eigen_symmv(F, ev, evec, ew);
-        gsl_eigen_symmv_sort(ev, evec, GSL_EIGEN_SORT_VAL_ASC);
-        const double lmin = gsl_vector_get(ev, 0), lmax = gsl_vector_get(ev, (size_t)np - 1);
-        if (np > 1 && !(lmin > 1e-6 * lmax)) {
-            R->unidentifiable = 1;
-            size_t used = (size_t)snprintf(R->warning, sizeof R->warning,
-                                           "the data cannot identify the combination");
-            for (int a = 0; a < np && used < sizeof R->warning; a++) {
-                const double v = gsl_matrix_get(evec, (size_t)a, 0);
-                if (fabs(v) > 0.1)
-                    used += (size_t)snprintf(R->warning + used, sizeof R->warning - used,
-                                             " %+.2f %s", v, p[a].name);
-            }
-            if (used < sizeof R->warning)
-                snprintf(R->warning + used, sizeof R->warning - used,
-                         " (smallest to largest eigenvalue of the scaled information matrix "
-                         "%.2g): fix one of them or add data that separates them",
-                         lmin / lmax);
-        }
-        gsl_eigen_symmv_free(ew);
-        gsl_matrix_free(evec);
-        gsl_vector_free(ev);
-        gsl_matrix_free(F);
-        gsl_matrix_free(cov);
-        /* residual statistics per column, at the estimate */
-        residuals(xs, &c, (gsl_vector *)fr);
-        for (int col = 0; col < JP_FIT_NALL; col++) {
-            int nn;
-            const double *mc = measured(&c, col, &nn);
-            if (!mc)
-                continue;
-            double sr = 0, sb = 0, sp = 0, sm = 0;
-            for (int i = 0; i < nn; i++) {
-                const double e = c.pred[col][i] - mc[i];
-                sr += e * e;
-                sb += e;
-                sp += c.pred[col][i] * c.pred[col][i];
-                sm += mc[i] * mc[i];
-            }
-            R->n_used[col] = nn;
-            R->rms[col] = sqrt(sr / nn);
-            R->bias[col] = sb / nn;
-            R->theil[col] = sp + sm > 0 ? R->rms[col] / (sqrt(sp / nn) + sqrt(sm / nn)) : 0.0;
-        }
-        R->status = JP_FIT_OK;
-        snprintf(R->reason, sizeof R->reason, "converged in %d iterations (%s)", R->iterations,
-                 info == 1 ? "small step" : (info == 2 ? "small gradient" : "small change"));
-    }
-    gsl_multifit_nlinear_free(w);
-    gsl_vector_free(x);
-done:
-    for (int col = 0; col < JP_FIT_NALL; col++)
-        free(c.pred[col]);
-    for (int j = 0; j < JP_EE_NEQ; j++)
-        free(c.xd[j]);
-    return R->status;
 }

@@ -24,7 +24,8 @@ jetpack_sources = files(
   'analysis/control.c',       # the rate and attitude controllers
   'analysis/sim.c',           # analysis: simulation (GSL odeiv2)
   'analysis/identify.c',      # analysis: parameter identification: the model's predictions of trims and flights
-  'analysis/identify_fit.c',  # analysis: parameter identification: the fit (GSL multifit) and its statistics
+  'analysis/identify_fit.c',  # analysis: parameter identification: the fit (GSL multifit)
+  'analysis/identify_stats.c', # analysis: parameter identification: what a fit is worth
   'analysis/freq.c',          # analysis: frequency responses (Laub's Hessenberg method, GSL)
   'analysis/hq.c',            # analysis: handling-quality metrics (ADS-33E-PRF bandwidth, heave fit)
 )

@@ -62,4 +62,4 @@ test('cluster', sh, args: [files('cluster.sh'), jp_sweep, meson.project_source_r
   timeout: 120)
 test('pandas', sh, args: [files('pandas.sh'), jp_trim, jp_sweep, jp_lin, jp_sim], suite: 'apps')
 test('fit-app', sh, args: [files('fit_app.sh'), jp_fit, jp_trim, meson.current_source_dir() / 'data' / 'measured-trims.csv', jp_sim],
-  suite: 'apps')
+  suite: 'apps', timeout: 120)

@@ -1,5 +1,6 @@
 /* Parameter identification: the weighted least-squares fit of identify.c's
- * predictions to the data, and what the fit is worth (identify.h).
+ * predictions to the data (identify.h; identify_stats.c says what it is
+ * worth).
  *
  * The residual of row i, column c is (prediction - measurement) / sigma_c.
  * GSL's trust-region Levenberg-Marquardt minimises their sum of squares
@@ -10,107 +11,24 @@
  * (clamping inside the residual did: the solver stopped on the bound with
  * a zero gradient).  Around that solve: the noises of the columns that
  * have none given, estimated from their own residuals; the bounds whose
- * optimum lies beyond them, held there; and at the end the statistics,
- * from the SVD of the weighted Jacobian in the parameters' own
- * coordinates. */
+ * optimum lies beyond them, held there; the parameters with no effect,
+ * held at their start. */
 #include <float.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_blas.h>
-#include <gsl/gsl_cdf.h>
-#include <gsl/gsl_complex_math.h>
-#include <gsl/gsl_eigen.h>
-#include <gsl/gsl_linalg.h>
 #include <gsl/gsl_multifit_nlinear.h>
 
 #include "jetpack/identify.h"
-#include "jetpack/control.h"
-#include "jetpack/linear.h"
 #include "jetpack/params.h"
 
 #include "identify_fit.h"
 
-/* A column of the weighted Jacobian (per 100 % of the parameter, in noise
- * standard deviations) shorter than this, or than NO_EFFECT_REL of the
- * longest, is the finite differences' noise: the parameter has no effect
- * on any fitted column.  (The trims and flights are deterministic to
- * about 1e-13 of their values; over the 1e-4 steps that is 1e-9 of a
- * column; a parameter that moves the data by a millionth of its noise for
- * a 100 % change is not identifiable from them either.) */
-#define NO_EFFECT_ABS 1e-6
-#define NO_EFFECT_REL 1e-9
-/* singular values of the equilibrated Jacobian below COMBINATION of the
- * largest name a combination the data cannot separate (an eigenvalue
- * ratio of 1e-6 of the information matrix); below NULL_DIR, a direction
- * the data do not see at all (infinite variance along it) */
-#define COMBINATION 1e-3
-#define NULL_DIR 1e-8
-/* a bounded parameter this close to a bound (of its range) is tested for
- * being held there */
-#define NEAR_BOUND 1e-3
-
-enum { FREE = 0, HELD_BOUND = 1, HELD_NO_EFFECT = 2 };
-
-static const char *const pstatus_names[] = {"identified", "not_identifiable", "combination",
-                                            "at_lower_bound", "at_upper_bound"};
-static const char *const gof_names[] = {"untested", "consistent", "residuals_too_large",
-                                        "residuals_too_small"};
-
-const char *jp_fit_param_status_name(int status)
-{
-    return status >= 0 && status <= JP_FIT_AT_UPPER ? pstatus_names[status] : "?";
-}
-
-const char *jp_fit_gof_name(int gof)
-{
-    return gof >= 0 && gof <= JP_FIT_GOF_TOO_SMALL ? gof_names[gof] : "?";
-}
-
-struct fitctx {
-    const struct jp_params *base;
-    const struct jp_fit_param *p;
-    int np;
-    const struct jp_trim_data *d;     /* may be NULL */
-    const struct jp_flight_data *f;   /* may be NULL */
-    const struct jp_state_data *e;    /* may be NULL */
-    int e0, ne;                       /* the equation-error samples: e0 .. e0 + ne - 1 */
-    double *xd[JP_EE_NEQ];            /* their measured derivatives */
-    int n;                            /* residuals */
-    double sigma[JP_FIT_NALL];        /* each column's noise, given or estimated */
-    int estimated[JP_FIT_NALL];
-    double sigma_dof[JP_FIT_NALL];
-    double *pred[JP_FIT_NALL];        /* trim columns, then the flight's, the equations' */
-    /* the parameters: one held (HELD_BOUND on a bound, HELD_NO_EFFECT at
-     * its start) has its value; the others are moved by the solver through
-     * z, the free ones in idx's order */
-    double scale[JP_FIT_MAXP];
-    int held[JP_FIT_MAXP];
-    double value[JP_FIT_MAXP], z[JP_FIT_MAXP];
-    int nfree, idx[JP_FIT_MAXP];
-    /* the solver's accepted point: residuals, Jacobian in z (n x nfree) */
-    gsl_vector *fres;
-    gsl_matrix *J;
-    double penalty;                   /* a rejected trial's residuals */
-    int started, failed, fevals, rejected, iterations, info;
-    char why[256], why_rejected[256];
-};
-
-static void add_warning(struct jp_fit_result *R, const char *fmt, ...)
-{
-    if (R->nwarnings >= JP_FIT_MAXWARN)
-        return;
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(R->warnings[R->nwarnings++], sizeof R->warnings[0], fmt, ap);
-    va_end(ap);
-}
-
 /* the measured column k of all (trims, flight, equations), its length, or NULL */
-static const double *measured(const struct fitctx *c, int k, int *n)
+const double *jp_fit_measured(const struct fitctx *c, int k, int *n)
 {
     if (k < JP_FIT_NCOL) {
         *n = c->d ? c->d->n : 0;
@@ -129,13 +47,13 @@ static const double *measured(const struct fitctx *c, int k, int *n)
  * bounded one is lo + (hi - lo) (1 + sin z) / 2 (MINUIT's): every z is
  * inside, flat only on the bounds themselves, so that a long step lands on
  * another image of the range instead of in a flat tail */
-static double to_par(const struct fitctx *c, int k, double z)
+double jp_fit_to_par(const struct fitctx *c, int k, double z)
 {
     const struct jp_fit_param *p = &c->p[k];
     return p->bounded ? p->lo + (p->hi - p->lo) * 0.5 * (1.0 + sin(z)) : z * c->scale[k];
 }
 
-static double dq_dz(const struct fitctx *c, int k, double z)
+double jp_fit_dq_dz(const struct fitctx *c, int k, double z)
 {
     const struct jp_fit_param *p = &c->p[k];
     return p->bounded ? (p->hi - p->lo) * 0.5 * cos(z) / c->scale[k] : 1.0;
@@ -165,7 +83,7 @@ static void params_of(const struct fitctx *c, const gsl_vector *x, double *par)
 {
     size_t j = 0;
     for (int k = 0; k < c->np; k++)
-        par[k] = c->held[k] ? c->value[k] : to_par(c, k, x ? gsl_vector_get(x, j++) : c->z[k]);
+        par[k] = c->held[k] ? c->value[k] : jp_fit_to_par(c, k, x ? gsl_vector_get(x, j++) : c->z[k]);
 }
 
 /* The model's body accelerations at the equation-error samples. */
@@ -211,7 +129,7 @@ static int evaluate(struct fitctx *c, const double *par, gsl_vector *f)
     size_t k = 0;
     for (int col = 0; col < JP_FIT_NALL; col++) {
         int n;
-        const double *m = measured(c, col, &n);
+        const double *m = jp_fit_measured(c, col, &n);
         if (!m)
             continue;
         for (int i = 0; i < n; i++)
@@ -386,86 +304,20 @@ static int hold_no_effect(struct fitctx *c, struct jp_fit_result *R)
         double cn[JP_FIT_MAXP], cmax = 0.0;
         for (size_t j = 0; j < nf; j++) {
             gsl_vector_const_view col = gsl_matrix_const_column(J, j);
-            cn[j] = gsl_blas_dnrm2(&col.vector) / fabs(dq_dz(c, c->idx[j], c->z[c->idx[j]]));
+            cn[j] = gsl_blas_dnrm2(&col.vector) / fabs(jp_fit_dq_dz(c, c->idx[j], c->z[c->idx[j]]));
             cmax = fmax(cmax, cn[j]);
         }
         for (size_t j = 0; j < nf; j++)
             if (!(cn[j] > NO_EFFECT_ABS && cn[j] > NO_EFFECT_REL * cmax)) {
                 const int k = c->idx[j];
                 c->held[k] = HELD_NO_EFFECT;
-                c->value[k] = to_par(c, k, c->z[k]);
+                c->value[k] = jp_fit_to_par(c, k, c->z[k]);
             }
         free_list(c);
     }
     gsl_multifit_nlinear_free(w);
     gsl_vector_free(x);
     return rc;
-}
-
-/* The SVD of the solver's Jacobian in the scaled parameters (value /
- * scale) with unit-norm columns: A (n x nf) becomes U, with the column
- * norms cn, singular values S and right vectors V.  A column of no effect
- * (below the NO_EFFECT thresholds) is zeroed and *effect[j] cleared. */
-static void jac_svd(const struct fitctx *c, gsl_matrix *A, gsl_matrix *V, gsl_vector *S,
-                    double *cn, int *effect)
-{
-    const size_t n = (size_t)c->n, nf = (size_t)c->nfree;
-    double cmax = 0.0;
-    for (size_t j = 0; j < nf; j++) {
-        const int k = c->idx[j];
-        const double s = dq_dz(c, k, c->z[k]);
-        gsl_vector_view col = gsl_matrix_column(A, j);
-        gsl_vector_const_view src = gsl_matrix_const_column(c->J, j);
-        gsl_vector_memcpy(&col.vector, &src.vector);
-        gsl_vector_scale(&col.vector, s != 0.0 ? 1.0 / s : 0.0); /* (cos z < 0: another image) */
-        cn[j] = gsl_blas_dnrm2(&col.vector);
-        cmax = fmax(cmax, cn[j]);
-    }
-    for (size_t j = 0; j < nf; j++) {
-        gsl_vector_view col = gsl_matrix_column(A, j);
-        effect[j] = isfinite(cn[j]) && cn[j] > NO_EFFECT_ABS && cn[j] > NO_EFFECT_REL * cmax;
-        gsl_vector_scale(&col.vector, effect[j] ? 1.0 / cn[j] : 0.0);
-    }
-    gsl_vector *work = gsl_vector_alloc(nf);
-    gsl_linalg_SV_decomp(A, V, S, work);
-    gsl_vector_free(work);
-    (void)n;
-}
-
-/* The leverage of each residual, h_i, the diagonal of the hat matrix
- * J (J^T J)^+ J^T: the share of the parameters' degrees of freedom that
- * residual i gives up. */
-static void leverages(const struct fitctx *c, double *h)
-{
-    const size_t n = (size_t)c->n, nf = (size_t)c->nfree;
-    for (size_t i = 0; i < n; i++)
-        h[i] = 0.0;
-    if (nf == 0)
-        return;
-    gsl_matrix *A = gsl_matrix_alloc(n, nf), *V = gsl_matrix_alloc(nf, nf);
-    gsl_vector *S = gsl_vector_alloc(nf);
-    double cn[JP_FIT_MAXP];
-    int effect[JP_FIT_MAXP];
-    jac_svd(c, A, V, S, cn, effect);
-    const double smax = gsl_vector_get(S, 0);
-    for (size_t j = 0; j < nf; j++)
-        if (gsl_vector_get(S, j) > NULL_DIR * smax)
-            for (size_t i = 0; i < n; i++)
-                h[i] += gsl_matrix_get(A, i, j) * gsl_matrix_get(A, i, j);
-    gsl_matrix_free(A);
-    gsl_matrix_free(V);
-    gsl_vector_free(S);
-}
-
-/* the name of column col for messages: jp-trim's and jp-sim's, or the
- * equation's */
-static const char *column_name(int col)
-{
-    if (col < JP_FIT_NCOL)
-        return jp_fit_column_name(col);
-    if (col < JP_FIT_NCOL + JP_FF_NCOL)
-        return jp_fit_flight_column_name(col - JP_FIT_NCOL);
-    return jp_fit_ee_column_name(col - JP_FIT_NCOL - JP_FF_NCOL);
 }
 
 /* The solve with each column's noise, where it is not given, from its
@@ -502,12 +354,12 @@ static int solve_with_noise(struct fitctx *c, struct jp_fit_result *R, int again
             rc = 0;
             goto out;
         }
-        leverages(c, h);
+        jp_fit_leverages(c, h);
         double change = 0.0, next[JP_FIT_NALL];
         size_t k = 0;
         for (int col = 0; col < JP_FIT_NALL; col++) {
             int nn;
-            const double *m = measured(c, col, &nn);
+            const double *m = jp_fit_measured(c, col, &nn);
             if (!m)
                 continue;
             double rss = 0.0, lev = 0.0, mmax = 0.0;
@@ -526,7 +378,7 @@ static int solve_with_noise(struct fitctx *c, struct jp_fit_result *R, int again
                 snprintf(R->reason, sizeof R->reason,
                          "the noise of %s (%d rows) cannot be estimated from its "
                          "residuals: the free parameters leave it %.2g degrees of freedom "
-                         "(at least %d needed): give its noise", column_name(col), nn, dof,
+                         "(at least %d needed): give its noise", jp_fit_column_of(col), nn, dof,
                          JP_FIT_MIN_NOISE_DOF);
                 goto out;
             }
@@ -542,7 +394,7 @@ static int solve_with_noise(struct fitctx *c, struct jp_fit_result *R, int again
         settled = change < 1e-4;
         memcpy(prev, c->sigma, sizeof prev);
         for (int col = 0; col < JP_FIT_NALL; col++)
-            if (c->estimated[col] && measured(c, col, &(int){0}))
+            if (c->estimated[col] && jp_fit_measured(c, col, &(int){0}))
                 c->sigma[col] = next[col];
     }
     R->status = JP_FIT_NOT_CONVERGED;
@@ -594,194 +446,6 @@ static int hold_bounds(struct fitctx *c)
     gsl_vector_free(f2);
     free_list(c);
     return newly;
-}
-
-/* The statistics at the solution: standard errors and correlations from
- * the SVD of the weighted Jacobian in the scaled parameters, what each
- * parameter's status is, chi^2 and its test, and the warnings. */
-static void statistics(struct fitctx *c, struct jp_fit_result *R, int any_estimated)
-{
-    const int np = c->np, nf = c->nfree;
-    for (int a = 0; a < np; a++)
-        for (int b = 0; b < np; b++)
-            R->correlation[a][b] = NAN;
-    int rank = 0;
-    for (int k = 0; k < np; k++) {
-        R->estimate[k] = c->held[k] ? c->value[k] : to_par(c, k, c->z[k]);
-        R->std_error[k] = NAN;
-        R->param_status[k] = c->held[k] == HELD_NO_EFFECT ? JP_FIT_NO_EFFECT
-                             : c->held[k] == HELD_BOUND ? (c->value[k] == c->p[k].lo ? JP_FIT_AT_LOWER
-                                                                                      : JP_FIT_AT_UPPER)
-                                                        : JP_FIT_IDENTIFIED;
-        if (c->held[k] == HELD_NO_EFFECT)
-            R->std_error[k] = INFINITY;
-    }
-    if (nf > 0) {
-        const size_t n = (size_t)c->n;
-        gsl_matrix *A = gsl_matrix_alloc(n, (size_t)nf), *V = gsl_matrix_alloc((size_t)nf, (size_t)nf);
-        gsl_vector *S = gsl_vector_alloc((size_t)nf);
-        double cn[JP_FIT_MAXP];
-        int effect[JP_FIT_MAXP];
-        jac_svd(c, A, V, S, cn, effect);
-        const double smax = gsl_vector_get(S, 0);
-        double cov[JP_FIT_MAXP][JP_FIT_MAXP];
-        int infinite[JP_FIT_MAXP] = {0};
-        for (int a = 0; a < nf; a++)
-            for (int b = 0; b < nf; b++) {
-                double s = 0.0;
-                for (int i = 0; i < nf; i++) {
-                    const double si = gsl_vector_get(S, (size_t)i);
-                    if (si > NULL_DIR * smax)
-                        s += gsl_matrix_get(V, (size_t)a, (size_t)i)
-                             * gsl_matrix_get(V, (size_t)b, (size_t)i) / (si * si);
-                    else if (a == b && fabs(gsl_matrix_get(V, (size_t)a, (size_t)i)) > 1e-6)
-                        infinite[a] = 1;
-                }
-                cov[a][b] = s;
-            }
-        for (int i = 0; i < nf; i++)
-            rank += gsl_vector_get(S, (size_t)i) > NULL_DIR * smax;
-        for (int a = 0; a < nf; a++) {
-            const int k = c->idx[a];
-            if (!effect[a]) {
-                R->param_status[k] = JP_FIT_NO_EFFECT;
-                R->std_error[k] = INFINITY;
-                continue;
-            }
-            R->std_error[k] = infinite[a] ? INFINITY : sqrt(cov[a][a]) / cn[a] * c->scale[k];
-            for (int b = 0; b < nf; b++)
-                if (effect[b] && !infinite[a] && !infinite[b])
-                    R->correlation[k][c->idx[b]] = cov[a][b] / sqrt(cov[a][a] * cov[b][b]);
-        }
-        /* a combination the data cannot separate: the right singular vector
-         * of the smallest singular value among the parameters with an
-         * effect (the eigenvector of the information matrix with unit
-         * diagonal) */
-        int ne = 0;
-        for (int a = 0; a < nf; a++)
-            ne += effect[a];
-        const double smin = ne > 0 ? gsl_vector_get(S, (size_t)ne - 1) : 0.0;
-        if (ne > 1 && !(smin > COMBINATION * smax)) {
-            R->unidentifiable = 1;
-            size_t used = (size_t)snprintf(R->warning, sizeof R->warning,
-                                           "the data cannot identify the combination");
-            for (int a = 0; a < nf && used < sizeof R->warning; a++) {
-                const double v = gsl_matrix_get(V, (size_t)a, (size_t)ne - 1);
-                if (effect[a] && fabs(v) > 0.1) {
-                    used += (size_t)snprintf(R->warning + used, sizeof R->warning - used,
-                                             " %+.2f %s", v, c->p[c->idx[a]].name);
-                    R->param_status[c->idx[a]] = JP_FIT_COMBINATION;
-                }
-            }
-            if (used < sizeof R->warning)
-                snprintf(R->warning + used, sizeof R->warning - used,
-                         " (smallest to largest eigenvalue of the scaled information matrix "
-                         "%.2g): fix one of them or add data that separates them",
-                         (smin / smax) * (smin / smax));
-            add_warning(R, "%s", R->warning);
-        }
-        gsl_matrix_free(A);
-        gsl_matrix_free(V);
-        gsl_vector_free(S);
-    }
-    for (int k = 0; k < np; k++) {
-        const struct jp_fit_param *p = &c->p[k];
-        if (R->param_status[k] == JP_FIT_NO_EFFECT) {
-            R->unidentifiable = 1;
-            add_warning(R, "%s is not identifiable from this data: it has no effect on any "
-                        "fitted column (its estimate is its start, its standard error "
-                        "infinite): fix it, or add data it affects", p->name);
-        } else if (c->held[k] == HELD_BOUND) {
-            add_warning(R, "%s is held at its %s bound %.10g: the optimum lies beyond it; its "
-                        "standard error does not hold there, the others' are with it held "
-                        "(widen the bound, or the model or data are wrong)", p->name,
-                        c->value[k] == p->lo ? "lower" : "upper", c->value[k]);
-        }
-    }
-    double chi2;
-    gsl_blas_ddot(c->fres, c->fres, &chi2);
-    R->chi2 = chi2;
-    R->dof = c->n - rank;
-    R->p_value = NAN;
-    R->gof = JP_FIT_GOF_UNTESTED;
-    if (!any_estimated && R->dof > 0) {
-        R->p_value = gsl_cdf_chisq_Q(chi2, R->dof);
-        R->gof = R->p_value < 0.001 ? JP_FIT_GOF_TOO_LARGE
-                 : (R->p_value > 0.999 ? JP_FIT_GOF_TOO_SMALL : JP_FIT_GOF_CONSISTENT);
-        if (R->gof == JP_FIT_GOF_TOO_LARGE)
-            add_warning(R, "chi^2 %.4g on %d degrees of freedom (p = %.2g): the residuals are "
-                        "larger than the stated noise allows: the noise is understated or the "
-                        "model is wrong (an unfitted parameter, a missing effect); the standard "
-                        "errors do not hold", chi2, R->dof, R->p_value);
-        else if (R->gof == JP_FIT_GOF_TOO_SMALL)
-            add_warning(R, "chi^2 %.4g on %d degrees of freedom (p = %.4g): the residuals are "
-                        "smaller than the stated noise allows: the noise is overstated (or the "
-                        "samples are not independent); the standard errors are too large",
-                        chi2, R->dof, R->p_value);
-    }
-    for (int col = 0; col < JP_FIT_NALL; col++) {
-        int nn;
-        if (!measured(c, col, &nn))
-            continue;
-        R->sigma[col] = c->sigma[col];
-        R->sigma_estimated[col] = c->estimated[col];
-        R->sigma_dof[col] = c->estimated[col] ? c->sigma_dof[col] : NAN;
-        if (c->estimated[col] && c->sigma_dof[col] < 10)
-            add_warning(R, "the noise of %s is estimated from %.3g degrees of freedom: it, and "
-                        "so the standard errors, are uncertain by about %.0f %% (give the "
-                        "noise, or more data)", column_name(col), c->sigma_dof[col],
-                        100.0 / sqrt(2.0 * c->sigma_dof[col]));
-    }
-}
-
-/* An open-loop replay interpolates the recorded controls between samples:
- * sampled every dt, a control varying at the model's fastest mode
- * (|lambda|, from the linearisation at the flight's first sample with the
- * estimates) is misrepresented by about (|lambda| dt)^2 / 8 of its
- * variation, which biases the estimates (6 standard errors from p11's
- * Figure-13 flight recorded at 10 Hz, none at 100 Hz).  Warns above
- * |lambda| dt = COARSE_CONTROLS (0.1 % of the variation). */
-#define COARSE_CONTROLS 0.09
-static void coarse_controls(const struct fitctx *c, const double *par, struct jp_fit_result *R)
-{
-    const struct jp_flight_data *f = c->f;
-    if (!f || f->mode != JP_CTL_NONE || !f->x0)
-        return;
-    char why[256];
-    struct jp_model *m = jp_fit_candidate(c->base, c->p, c->np, par, why, sizeof why);
-    if (!m)
-        return;
-    const int nx = jp_model_nx(m), nu = jp_model_nu(m);
-    double u0[JP_MAX_NU];
-    for (int a = 0; a < nu; a++)
-        u0[a] = f->ctl[a] ? f->ctl[a][0] : 0.0;
-    struct jp_linear *lin = malloc(sizeof *lin);
-    if (lin && jp_linearise(m, f->x0, u0, JP_STENCIL_4, NULL, 0, lin) == JP_OK) {
-        gsl_matrix *A = gsl_matrix_alloc((size_t)nx, (size_t)nx);
-        for (int i = 0; i < nx; i++)
-            for (int j = 0; j < nx; j++)
-                gsl_matrix_set(A, (size_t)i, (size_t)j, lin->A[i][j]);
-        gsl_vector_complex *ev = gsl_vector_complex_alloc((size_t)nx);
-        gsl_eigen_nonsymm_workspace *w = gsl_eigen_nonsymm_alloc((size_t)nx);
-        double wmax = 0.0;
-        if (gsl_eigen_nonsymm(A, ev, w) == GSL_SUCCESS)
-            for (int i = 0; i < nx; i++)
-                wmax = fmax(wmax, gsl_complex_abs(gsl_vector_complex_get(ev, (size_t)i)));
-        if (wmax * f->dt > COARSE_CONTROLS)
-            add_warning(R, "the recorded controls are sampled every %g s, coarse for the model's "
-                        "fastest mode (|lambda| %.3g 1/s at the first sample): replayed open "
-                        "loop, their %s between samples misrepresents a control varying at that "
-                        "rate by about %.2g %% and biases the estimates; record the controls at "
-                        "least every %.2g s, or fly the recorded commands through the "
-                        "controller (--controller), which needs no controls",
-                        f->dt, wmax, f->hold ? "hold" : "linear interpolation",
-                        100.0 * wmax * f->dt * wmax * f->dt / 8.0, COARSE_CONTROLS / wmax);
-        gsl_eigen_nonsymm_free(w);
-        gsl_vector_complex_free(ev);
-        gsl_matrix_free(A);
-    }
-    free(lin);
-    jp_model_free(m);
 }
 
 int jp_fit_trim(const struct jp_params *base, const struct jp_fit_param *p, int np,
@@ -916,7 +580,7 @@ int jp_fit_all(const struct jp_params *base, const struct jp_fit_param *p, int n
     int ncols = 0, estimated = 0, n = 0;
     for (int col = 0; col < JP_FIT_NALL; col++) {
         int nn;
-        if (!measured(&c, col, &nn))
+        if (!jp_fit_measured(&c, col, &nn))
             continue;
         ncols++;
         c.estimated[col] = !(given_sigma(d, fl, es, col) > 0.0);
@@ -933,7 +597,7 @@ int jp_fit_all(const struct jp_params *base, const struct jp_fit_param *p, int n
         const double sg = given_sigma(d, fl, es, col);
         c.sigma[col] = sg > 0.0 ? sg : 1.0;
         int nn;
-        if (measured(&c, col, &nn) && !(c.pred[col] = malloc(sizeof(double) * (size_t)nn))) {
+        if (jp_fit_measured(&c, col, &nn) && !(c.pred[col] = malloc(sizeof(double) * (size_t)nn))) {
             R->status = JP_FIT_EINVAL;
             snprintf(R->reason, sizeof R->reason, "out of memory");
             goto done;
@@ -968,11 +632,11 @@ int jp_fit_all(const struct jp_params *base, const struct jp_fit_param *p, int n
             snprintf(R->reason, sizeof R->reason, "%s", c.why);
             goto done;
         }
-        statistics(&c, R, estimated);
-        coarse_controls(&c, par, R);
+        jp_fit_statistics(&c, R, estimated);
+        jp_fit_coarse_controls(&c, par, R);
         for (int col = 0; col < JP_FIT_NALL; col++) {
             int nn;
-            const double *mc = measured(&c, col, &nn);
+            const double *mc = jp_fit_measured(&c, col, &nn);
             if (!mc)
                 continue;
             double sr = 0, sb = 0, sp = 0, sm = 0;
@@ -989,9 +653,13 @@ int jp_fit_all(const struct jp_params *base, const struct jp_fit_param *p, int n
             R->theil[col] = sp + sm > 0 ? R->rms[col] / (sqrt(sp / nn) + sqrt(sm / nn)) : 0.0;
         }
         R->status = JP_FIT_OK;
-        int used = snprintf(R->reason, sizeof R->reason, "converged in %d iterations (%s)",
-                            R->iterations, c.info == 1 ? "small step"
-                                           : (c.info == 2 ? "small gradient" : "small change"));
+        int used = c.nfree == 0
+                       ? snprintf(R->reason, sizeof R->reason, "nothing to solve: every free "
+                                  "parameter is held (no effect, or on a bound)")
+                       : snprintf(R->reason, sizeof R->reason, "converged in %d iterations (%s)",
+                                  R->iterations, c.info == 1 ? "small step"
+                                                 : (c.info == 2 ? "small gradient"
+                                                                : "small change"));
         if (c.rejected && used > 0 && (size_t)used < sizeof R->reason)
             snprintf(R->reason + used, sizeof R->reason - (size_t)used, "; %d trial steps "
                      "rejected, the last: %.120s", c.rejected, c.why_rejected);

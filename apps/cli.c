@@ -14,6 +14,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/syscall.h>
+#include <sys/wait.h>
 #include <fcntl.h>
 #include <time.h>
 #include <unistd.h>
@@ -1159,11 +1160,14 @@ static FILE *open_exclusive(char *tmp, size_t n, const char *real)
  * (unlink, getdents64, unlinkat, rmdir, write) on names and a directory
  * descriptor kept ready in static storage; a slot's first byte is set
  * last and cleared first, so that the handler never reads half a name. */
-#define LIVE_MAX 8
+#define LIVE_MAX 16
 static struct {
     char tmp[4200];
     char target[4096];
+    const char *opt; /* the option named in the message: "-o", "--plot" */
 } live[LIVE_MAX];
+/* a child writing some of the temporaries (gnuplot), 0: none */
+static volatile pid_t live_child;
 /* the staged directory, a descriptor of it, and its target */
 static char staged_dir[4200], staged_target[4096];
 static int staged_fd = -1;
@@ -1214,13 +1218,16 @@ static void put(char *b, size_t n, size_t *at, const char *s)
     b[*at] = '\0';
 }
 
-/* "PROG: -o TARGET: not written (WHY)\n" on stderr; async-signal-safe */
-static void not_written(const char *target, const char *why)
+/* "PROG: OPT TARGET: not written (WHY)\n" on stderr (OPT: -o, --plot);
+ * async-signal-safe */
+static void not_written(const char *opt, const char *target, const char *why)
 {
     char b[4400];
     size_t at = 0;
     put(b, sizeof b, &at, exit_prog);
-    put(b, sizeof b, &at, ": -o ");
+    put(b, sizeof b, &at, ": ");
+    put(b, sizeof b, &at, opt);
+    put(b, sizeof b, &at, " ");
     put(b, sizeof b, &at, target);
     put(b, sizeof b, &at, ": not written (");
     put(b, sizeof b, &at, why);
@@ -1237,7 +1244,7 @@ static void unstage(char *why, size_t n, size_t len)
     rmdir(staged_dir);
     staged_dir[0] = '\0';
     put(why, n, &len, "; the files written so far are removed with the staging directory");
-    not_written(staged_target, why);
+    not_written("-o", staged_target, why);
 }
 
 /* The leftovers removed, each target named with why (sig: the signal
@@ -1255,13 +1262,21 @@ static void remove_leftovers(int sig)
     } else {
         put(why, sizeof why, &at, "the run did not finish");
     }
+    /* a child that writes temporaries stopped first: it would make them again */
+    const pid_t child = live_child;
+    if (child > 0) {
+        kill(child, SIGKILL);
+        while (waitpid(child, NULL, 0) < 0 && errno == EINTR)
+            continue;
+        live_child = 0;
+    }
     /* a temporary that is gone was renamed into place: its file is written */
     for (int i = 0; i < LIVE_MAX; i++)
         if (live[i].tmp[0]) {
             const int gone = unlink(live[i].tmp) != 0 && errno == ENOENT;
             live[i].tmp[0] = '\0';
             if (!gone)
-                not_written(live[i].target, why);
+                not_written(live[i].opt, live[i].target, why);
         }
     /* the same for the staged directory: if its name no longer names
      * what staged_fd is, it was put in place, and its files are kept */
@@ -1321,11 +1336,12 @@ static void live_add(struct out *o, const struct cli *c)
     for (int i = 0; i < LIVE_MAX; i++)
         if (!live[i].tmp[0]) {
             snprintf(live[i].target, sizeof live[i].target, "%s", o->target);
+            live[i].opt = o->opt;
             publish(live[i].tmp, o->tmp);
             o->live = i;
             return;
         }
-    cli_die(c, "-o %s: more than %d output files open at once", o->target, LIVE_MAX);
+    cli_die(c, "%s %s: more than %d output files open at once", o->opt, o->target, LIVE_MAX);
 }
 
 static void live_drop(struct out *o)
@@ -1334,6 +1350,14 @@ static void live_drop(struct out *o)
         live[o->live].tmp[0] = '\0';
     atomic_signal_fence(memory_order_seq_cst);
     o->live = -1;
+}
+
+void cli_live_child(const struct cli *c, pid_t pid)
+{
+    guard_leftovers(c);
+    atomic_signal_fence(memory_order_seq_cst);
+    live_child = pid;
+    atomic_signal_fence(memory_order_seq_cst);
 }
 
 const char *cli_stage_dir(const struct cli *c, const char *dir)
@@ -1408,10 +1432,11 @@ static FILE *buffered(struct out *o)
     return o->fp;
 }
 
-/* o for target, nothing opened yet */
-static void out_reset(struct out *o, const char *target)
+/* o for target, nothing opened yet; opt names it in messages */
+static void out_reset(struct out *o, const char *target, const char *opt)
 {
     o->target = target;
+    o->opt = opt;
     o->tmp[0] = '\0';
     o->direct = 0;
     o->buf = NULL;
@@ -1428,62 +1453,70 @@ static FILE *create_new(struct out *o, const struct cli *c, const char *name)
 {
     o->fp = open_exclusive(o->tmp, sizeof o->tmp, o->real);
     if (!o->fp)
-        cli_die(c, "-o %s: cannot create a temporary file beside it: %s", name, strerror(errno));
+        cli_die(c, "%s %s: cannot create a temporary file beside it: %s", o->opt, name,
+                strerror(errno));
     live_add(o, c);
     return buffered(o);
 }
 
-FILE *out_open(struct out *o, const struct cli *c)
+/* out_open for path, named opt in messages */
+static FILE *open_target(struct out *o, const struct cli *c, const char *path, const char *opt)
 {
-    out_reset(o, c->output);
-    if (!c->output || !strcmp(c->output, "-")) {
+    out_reset(o, path, opt);
+    if (!path || !strcmp(path, "-")) {
         o->fp = stdout;
         o->target = NULL;
         return o->fp;
     }
     struct stat st;
     int exists;
-    if (follow_links(c->output, o->real, sizeof o->real, &exists, &st) != 0)
-        cli_die(c, "-o %s: cannot resolve the path (following its links): %s", c->output,
+    if (follow_links(path, o->real, sizeof o->real, &exists, &st) != 0)
+        cli_die(c, "%s %s: cannot resolve the path (following its links): %s", opt, path,
                 strerror(errno));
     if (exists && S_ISDIR(st.st_mode))
-        cli_die(c, "-o %s: is a directory (expected a file)", c->output);
+        cli_die(c, "%s %s: is a directory (expected a file)", opt, path);
     if (exists && !S_ISREG(st.st_mode)) {
         /* a device, a FIFO, a socket: write to it as it is, never rename over it */
         o->fp = fopen(o->real, "w");
         if (!o->fp)
-            cli_die(c, "-o %s: cannot open it for writing: %s", c->output, strerror(errno));
+            cli_die(c, "%s %s: cannot open it for writing: %s", opt, path, strerror(errno));
         o->direct = 1;
         return o->fp;
     }
     if (!exists)
-        return create_new(o, c, c->output);
+        return create_new(o, c, path);
     /* a replaced file keeps its mode */
     const int fd = (size_t)cli_join(o->tmp, sizeof o->tmp, o->real, ".tmp.XXXXXX", "")
             < sizeof o->tmp ? mkstemp(o->tmp) : (errno = ENAMETOOLONG, -1);
     if (fd < 0)
-        cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output,
+        cli_die(c, "%s %s: cannot create a temporary file beside it: %s", opt, path,
                 strerror(errno));
     if (fchmod(fd, st.st_mode & 07777) != 0) {
         const int e = errno;
         close(fd);
         unlink(o->tmp);
-        cli_die(c, "-o %s: cannot set the file mode: %s", c->output, strerror(e));
+        cli_die(c, "%s %s: cannot set the file mode: %s", opt, path, strerror(e));
     }
     live_add(o, c);
     o->fp = fdopen(fd, "w");
     if (!o->fp)
-        cli_die(c, "-o %s: %s", c->output, strerror(errno));
+        cli_die(c, "%s %s: %s", opt, path, strerror(errno));
     return buffered(o);
+}
+
+FILE *out_open(struct out *o, const struct cli *c)
+{
+    return open_target(o, c, c->output, "-o");
 }
 
 /* a file of the staging directory, under its own name: no temporary to
  * rename (the directory is the temporary; nothing but this run's own
  * files can be in it) and no name to resolve, two system calls a file
  * fewer than out_open's; a file that fails is removed (out_commit) */
-static FILE *out_open_staged(struct out *o, const struct cli *c, const char *path)
+static FILE *out_open_staged(struct out *o, const struct cli *c, const char *path,
+                             const char *opt)
 {
-    out_reset(o, path);
+    out_reset(o, path, opt);
     o->staged = 1;
     /* created exclusively (never through a link), 0666 less the umask;
      * a file of the same name can only be this run's own: replaced */
@@ -1491,18 +1524,37 @@ static FILE *out_open_staged(struct out *o, const struct cli *c, const char *pat
     if (!o->fp && errno == EEXIST && unlink(path) == 0)
         o->fp = fopen(path, "wxe");
     if (!o->fp)
-        cli_die(c, "-o %s: cannot create it: %s", path, strerror(errno));
+        cli_die(c, "%s %s: cannot create it: %s", opt, path, strerror(errno));
     return buffered(o);
+}
+
+FILE *out_open_as(struct out *o, const struct cli *c, const char *path, const char *opt)
+{
+    const size_t n = strlen(staged_dir);
+    if (n && !strncmp(path, staged_dir, n) && path[n] == '/')
+        return out_open_staged(o, c, path, opt);
+    return open_target(o, c, path, opt);
 }
 
 FILE *out_open_path(struct out *o, const struct cli *c, const char *path)
 {
-    const size_t n = strlen(staged_dir);
-    if (n && !strncmp(path, staged_dir, n) && path[n] == '/')
-        return out_open_staged(o, c, path);
-    struct cli tmp = *c;
-    tmp.output = path;
-    return out_open(o, &tmp);
+    return out_open_as(o, c, path, "-o");
+}
+
+void out_detach(struct out *o)
+{
+    if (!o->target || !o->fp)
+        return;
+    out_unlock(o);
+    fclose(o->fp); /* nothing written: nothing to fail */
+    o->fp = NULL;
+    free(o->buf);
+    o->buf = NULL;
+}
+
+const char *out_name(const struct out *o)
+{
+    return o->direct || o->staged ? o->target : o->tmp;
 }
 
 void out_unlock(struct out *o)
@@ -1517,7 +1569,8 @@ int out_commit(struct out *o, const struct cli *c)
     if (!o->target)
         return fflush(stdout) == 0 && !ferror(stdout) ? 0 : -1;
     out_unlock(o);
-    const int bad = ferror(o->fp) | (fclose(o->fp) != 0);
+    /* a detached file (out_detach) is written by another: nothing to close */
+    const int bad = o->fp ? ferror(o->fp) | (fclose(o->fp) != 0) : 0;
     const int e0 = errno;
     o->fp = NULL;
     free(o->buf);
@@ -1526,7 +1579,8 @@ int out_commit(struct out *o, const struct cli *c)
         if (bad) {
             if (o->staged)
                 unlink(o->target); /* nothing half-written */
-            fprintf(stderr, "%s: -o %s: write error: %s\n", c->prog, o->target, strerror(e0));
+            fprintf(stderr, "%s: %s %s: write error: %s\n", c->prog, o->opt, o->target,
+                    strerror(e0));
             return -1;
         }
         return 0;
@@ -1535,7 +1589,7 @@ int out_commit(struct out *o, const struct cli *c)
         const int e = bad ? e0 : errno;
         unlink(o->tmp);
         live_drop(o);
-        fprintf(stderr, "%s: -o %s: cannot write: %s\n", c->prog, o->target, strerror(e));
+        fprintf(stderr, "%s: %s %s: cannot write: %s\n", c->prog, o->opt, o->target, strerror(e));
         return -1;
     }
     live_drop(o);

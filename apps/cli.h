@@ -6,6 +6,7 @@
 
 #include <stdio.h>
 #include <string.h>
+#include <sys/types.h>
 
 #include "jetpack/jetpack.h"
 
@@ -132,6 +133,7 @@ struct out {
     int staged;          /* a file of a staged directory: written under its name */
     int live;            /* the slot of tmp among those removed at exit or on a
                             stop signal (-1: none) */
+    const char *opt;     /* the option messages name: "-o", or "--plot" ... */
 };
 FILE *out_open(struct out *o, const struct cli *c);
 /* The same for a named file (the target path must outlive o).  A file of
@@ -139,12 +141,28 @@ FILE *out_open(struct out *o, const struct cli *c);
  * instead, with no temporary to rename (one of the same name, this run's
  * own, is replaced); one that fails is removed. */
 FILE *out_open_path(struct out *o, const struct cli *c, const char *path);
+/* The same, its messages naming the option opt (a string constant, e.g.
+ * "--plot") instead of -o. */
+FILE *out_open_as(struct out *o, const struct cli *c, const char *path, const char *opt);
+/* For a file another program writes (gnuplot's images): the file opened
+ * (its temporary, or its own name in a staging directory) is closed
+ * again, empty, for that program to write under out_name(o); out_commit
+ * then puts it in place (out_abort removes it, as does a stop signal or
+ * an exit before). */
+void out_detach(struct out *o);
+const char *out_name(const struct out *o);
 /* Releases the lock out_open takes on the file for its thread (a regular
  * file's stdio calls then only count it), before another thread writes
  * the file (stream_async); out_commit and out_abort work either way. */
 void out_unlock(struct out *o);
 int out_commit(struct out *o, const struct cli *c);
 void out_abort(struct out *o);
+
+/* pid (0: none) the child that writes some of the open outputs'
+ * temporaries (gnuplot, out_detach): a stop signal or an exit before the
+ * outputs are committed kills it (SIGKILL) and reaps it before their
+ * temporaries are removed, so that it cannot make one again. */
+void cli_live_child(const struct cli *c, pid_t pid);
 
 /* Creates the directory DIR if it is missing (not its parents), or dies
  * naming it. */

@@ -637,18 +637,6 @@ const char *cli_path(const struct cli *c, char *out, size_t n, const char *a, co
     return out;
 }
 
-void cli_gp_string(FILE *fp, const char *s)
-{
-    fputc('\'', fp);
-    for (; *s; s++) {
-        if (*s == '\'')
-            fputc('\'', fp);
-        if (*s != '\n' && *s != '\r')
-            fputc(*s, fp);
-    }
-    fputc('\'', fp);
-}
-
 /* cli_number17's and cli_g's text into b (NUMFMT_MAX bytes), its length */
 static int number17_text(char *b, double v)
 {

@@ -181,10 +181,6 @@ const char *cli_stage_dir(const struct cli *c, const char *dir);
  * directory removed. */
 int cli_stage_commit(const struct cli *c);
 
-/* s as a gnuplot single-quoted string (a quote doubled, line breaks
- * dropped): a path or label in a script can then never run a command. */
-void cli_gp_string(FILE *fp, const char *s);
-
 /* A number for CSV: the shortest form that reads back exactly, NaN, Inf. */
 void cli_csv_number(FILE *out, double v);
 /* A finite number as printf's "%.17g" of v + 0.0 writes it (17 digits,

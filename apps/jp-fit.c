@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "plot.h"
 #include "trimcli.h"
 
 enum method { M_OE, M_EE, M_EE_OE };
@@ -136,6 +137,10 @@ static const char usage_more[] =
     "                      start and at the estimate, and the residuals (fitted -\n"
     "                      measured): PREFIX-trims.csv and PREFIX-flight.csv, drawn\n"
     "                      by gnuplot as PREFIX-trims.png/.svg, PREFIX-flight.png/.svg\n"
+    "                      (PREFIX a path and the names' start, e.g. out/fit, not\n"
+    "                      ending in /); each figure is written whole or not at all,\n"
+    "                      and one not written (gnuplot missing or failing, a full\n"
+    "                      disk) makes the exit status 2, the CSV files kept\n"
     "  -o FILE             also write the fitted aircraft file: the input with the\n"
     "                      fitted values replaced, each with a comment giving its\n"
     "                      standard error and the data it came from\n"
@@ -533,11 +538,11 @@ static int plot_set(const struct cli *c, const char *aircraft, const char *prefi
                     const char *set, const char *xcol, const double *x, int n, int ns,
                     const struct series *S)
 {
-    char stem[4200], csv[4200], img[4200];
+    char stem[4200], csv[4200], img[2][4200];
     cli_path(c, stem, sizeof stem, prefix, "-", set);
     cli_path(c, csv, sizeof csv, stem, ".csv", "");
     struct out o;
-    FILE *fp = out_open_path(&o, c, csv);
+    FILE *fp = out_open_as(&o, c, csv, "--plot");
     fputs(xcol, fp);
     for (int k = 0; k < ns; k++)
         fprintf(fp, ",measured_%s,start_%s,fitted_%s,residual_%s", S[k].name, S[k].name,
@@ -557,65 +562,65 @@ static int plot_set(const struct cli *c, const char *aircraft, const char *prefi
     }
     if (out_commit(&o, c))
         exit(2);
-    FILE *pp = popen("gnuplot", "w");
-    if (!pp)
-        return -1;
+    struct plot P;
+    plot_begin(&P, c, "--plot");
+    FILE *pp = P.fp;
     fputs("set datafile separator ','\nset grid\nset key top left font ',9' box opaque\n", pp);
     const int flight = !strcmp(set, "flight");
     for (int f = 0; f < 2; f++) {
-        cli_path(c, img, sizeof img, stem, f ? ".svg" : ".png", "");
+        cli_path(c, img[f], sizeof img[f], stem, f ? ".svg" : ".png", "");
         fprintf(pp, "set terminal %s size 1100,%d font 'Sans,10'\nset termoption noenhanced\n"
                     "set output ", f ? "svg" : "pngcairo", 80 + 240 * ns);
-        cli_gp_string(pp, img);
+        plot_output(&P, img[f]);
         char title[4400];
         snprintf(title, sizeof title, "jp-fit: %s, %s data (%s)", aircraft, flight ? "flight" : "trim", csv);
         fprintf(pp, "\nset multiplot layout %d,2 title ", ns);
-        cli_gp_string(pp, title);
+        plot_string(pp, title);
         fputc('\n', pp);
         for (int k = 0; k < ns; k++) {
             fputs("set xlabel ", pp);
-            cli_gp_string(pp, k + 1 == ns ? xcol : "");
+            plot_string(pp, k + 1 == ns ? xcol : "");
             fputs("\nset ylabel ", pp);
-            cli_gp_string(pp, S[k].name);
+            plot_string(pp, S[k].name);
             fputs("\nplot ", pp);
             char col[160];
             snprintf(col, sizeof col, "measured_%s", S[k].name);
-            cli_gp_string(pp, csv);
+            plot_path(pp, csv);
             fputs(" using ", pp);
-            cli_gp_string(pp, xcol);
+            plot_string(pp, xcol);
             fputc(':', pp);
-            cli_gp_string(pp, col);
+            plot_string(pp, col);
             fprintf(pp, " with points pt 7 ps %s lc rgb '#444444' title 'measured'",
                     flight ? "0.3" : "0.7");
             if (S[k].start) {
                 snprintf(col, sizeof col, "start_%s", S[k].name);
                 fputs(", '' using ", pp);
-                cli_gp_string(pp, xcol);
+                plot_string(pp, xcol);
                 fputc(':', pp);
-                cli_gp_string(pp, col);
+                plot_string(pp, col);
                 fputs(" with lines lw 2 dt 2 lc rgb '#c0392b' title 'start'", pp);
             }
             snprintf(col, sizeof col, "fitted_%s", S[k].name);
             fputs(", '' using ", pp);
-            cli_gp_string(pp, xcol);
+            plot_string(pp, xcol);
             fputc(':', pp);
-            cli_gp_string(pp, col);
+            plot_string(pp, col);
             fputs(" with lines lw 2 lc rgb '#1f4e9c' title 'fitted'\nset ylabel ", pp);
             snprintf(col, sizeof col, "residual %s", S[k].name);
-            cli_gp_string(pp, col);
+            plot_string(pp, col);
             snprintf(col, sizeof col, "residual_%s", S[k].name);
             fputs("\nplot 0 with lines lc rgb '#888888' notitle, ", pp);
-            cli_gp_string(pp, csv);
+            plot_path(pp, csv);
             fputs(" using ", pp);
-            cli_gp_string(pp, xcol);
+            plot_string(pp, xcol);
             fputc(':', pp);
-            cli_gp_string(pp, col);
+            plot_string(pp, col);
             fprintf(pp, " with %s lc rgb '#1f4e9c' title 'fitted - measured'\n",
                     flight ? "lines" : "points pt 7 ps 0.7");
         }
         fputs("unset multiplot\nunset output\n", pp);
     }
-    return pclose(pp) == 0 ? 0 : -1;
+    return plot_run(&P) == 0 ? 0 : -1;
 }
 
 /* The model at the start and at the estimate for every measured column, and
@@ -744,6 +749,10 @@ int main(int argc, char **argv)
             plot = cli_value(&c, argc, argv, &i);
             if (!plot[0])
                 cli_die(&c, "--plot: expected a PREFIX for PREFIX-trims.csv, .png, .svg");
+            if (plot[strlen(plot) - 1] == '/')
+                cli_die(&c, "--plot %s: PREFIX begins the files' names (PREFIX-trims.csv, .png, "
+                            ".svg) and ends in '/', which would name them -trims.csv in that "
+                            "directory: give a name after it, e.g. %sfit", plot, plot);
         } else if (!strcmp(a, "--columns")) {
             columns = cli_value(&c, argc, argv, &i);
         } else if (!strcmp(a, "--flight-data")) {
@@ -1064,10 +1073,13 @@ int main(int argc, char **argv)
                  data_path && flight_path ? " and " : "", flight_path ? flight_path : "");
         write_fitted(&c, fp, np, &R, src);
     }
+    int plot_failed = 0;
     if (plot && plot_fit(&c, base, plot, fp, np, R.estimate, data_path ? &d : NULL,
-                         flight_path ? &fd : NULL) != 0)
-        fprintf(stderr, "%s: gnuplot failed or is missing: the plot data %s-*.csv are written, "
-                        "no figure\n", c.prog, plot);
+                         flight_path ? &fd : NULL) != 0) {
+        fprintf(stderr, "%s: --plot %s: the plot data %s-*.csv are written, not every figure\n",
+                c.prog, plot, plot);
+        plot_failed = 1;
+    }
     table_free(t);
     table_free(tr);
     free(D.pd);
@@ -1083,5 +1095,5 @@ int main(int argc, char **argv)
     for (int q = 0; q < JP_FF_NCOL; q++)
         free(F.col[q]);
     jp_model_free(m);
-    return 0;
+    return plot_failed ? 2 : 0; /* a figure asked for and not made */
 }

@@ -64,7 +64,9 @@ static const char usage[] =
     "                      With -o DIR also hq.csv, hq.json and, for a closed loop,\n"
     "                      per point NAME_bode.csv/.json/.png/.svg (magnitude and\n"
     "                      phase of each response and of the climb rate to its\n"
-    "                      command)\n"
+    "                      command; the plots drawn by gnuplot when it is installed,\n"
+    "                      each written whole or not at all: a plot not written\n"
+    "                      makes the exit status 2, and a new DIR does not appear)\n"
     ;
 static const char usage_more[] =
     "  --print modes|derivatives|both  what goes to stdout (default both as tables;\n"
@@ -484,12 +486,9 @@ int main(int argc, char **argv)
             const struct linfiles lf = {c, wdir, a.outputs, a.ny, a.closed, (int)a.stencil,
                                         a.t.have_pitch, a.scale};
             int gp_failed = 0;
-            for (int k = 0; k < n && a.closed; k++)
+            for (int k = 0; k < n && a.closed && !gp_failed; k++)
                 if (P[k].ok)
-                    gp_failed |= linfiles_write_bode(&lf, &P[k], 200, 0.01, 100.0) != 0;
-            if (gp_failed)
-                fprintf(stderr, "%s: gnuplot failed or is missing: the Bode data are written, no "
-                                "plot\n", c->prog);
+                    gp_failed = linfiles_write_bode(&lf, &P[k], 200, 0.01, 100.0) != 0;
             char path[1400];
             struct out o;
             struct cli cc = *c;
@@ -498,6 +497,13 @@ int main(int argc, char **argv)
                 table_print(th, f ? FMT_JSON : FMT_CSV, out_open_path(&o, &cc, path));
                 if (out_commit(&o, &cc))
                     exit(2);
+            }
+            /* a plot not made is an output not made: status 2, and a new DIR
+             * is not put in place (its staging directory removed at exit) */
+            if (gp_failed) {
+                fprintf(stderr, "%s: --hq: a Bode plot is not written%s\n", c->prog,
+                        stage ? "" : "; the other files are");
+                exit(2);
             }
         }
     }

@@ -8,6 +8,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "plot.h"
 #include "simcmd.h"
 #include "trimcli.h"
 
@@ -52,7 +53,11 @@ static const char usage[] =
     "                      duct, vane forces, the gear's vertical force in all and\n"
     "                      per contact point (gear_N_up_N), the commands)\n"
     "  --plot SIGNALS      with -o: plot these columns against time (gnuplot,\n"
-    "                      FILE.png and FILE.svg), e.g. theta_deg,cmd_pitch_deg\n"
+    "                      FILE.png and FILE.svg), e.g. theta_deg,cmd_pitch_deg;\n"
+    "                      -o must name a file (gnuplot reads it back; not -, a\n"
+    "                      FIFO or a device); each plot is written whole or not at\n"
+    "                      all, and one not written (gnuplot missing or failing, a\n"
+    "                      full disk) makes the exit status 2, the history kept\n"
     "\n"
     "%s"
     "\n"
@@ -230,7 +235,8 @@ static const char *column_unit(const char *col)
 
 /* Draws the columns of sigs (comma-separated, already checked) against
  * time into NAME.png and NAME.svg: one panel per unit, each with its unit
- * on the axis, every path and label quoted. */
+ * on the axis, every path and label passed exactly (plot.h); 0, or -1
+ * when the plots are not written (said on stderr). */
 static int plot_history(const struct cli *c, const char *aircraft, const char *hist,
                         const char *sigs)
 {
@@ -253,46 +259,45 @@ static int plot_history(const struct cli *c, const char *aircraft, const char *h
         if (!seen)
             units[nu++] = u;
     }
-    FILE *pp = popen("gnuplot", "w");
-    if (!pp)
-        return -1;
+    struct plot P;
+    plot_begin(&P, c, "--plot");
+    FILE *pp = P.fp;
     fputs("set datafile separator ','\nset grid\nset key outside right\nset lmargin 12\nset rmargin 24\n", pp);
     char title[4400];
     snprintf(title, sizeof title, "jp-sim: %s, %s", aircraft, hist);
+    char name[2][4200];
     for (int f = 0; f < 2; f++) {
-        char name[4200];
-        plot_name(name, sizeof name, hist, f ? "svg" : "png");
+        plot_name(name[f], sizeof name[f], hist, f ? "svg" : "png");
         fprintf(pp, "set terminal %s size 1000,%d font 'Sans,10'\nset termoption noenhanced\n"
                     "set output ", f ? "svg" : "pngcairo", 120 + 260 * nu);
-        cli_gp_string(pp, name);
+        plot_output(&P, name[f]);
         fputs("\nset multiplot layout ", pp);
         fprintf(pp, "%d,1 title ", nu);
-        cli_gp_string(pp, title);
+        plot_string(pp, title);
         fputc('\n', pp);
         for (int g = 0; g < nu; g++) {
             fprintf(pp, "set xlabel %s\nset ylabel ", g + 1 == nu ? "'Time [s]'" : "''");
             char yl[64];
             snprintf(yl, sizeof yl, "[%s]", units[g]);
-            cli_gp_string(pp, yl);
+            plot_string(pp, yl);
             fputs("\nplot ", pp);
             int first = 1;
             for (int k = 0; k < ns; k++) {
                 if (strcmp(column_unit(list[k]), units[g]))
                     continue;
                 fputs(first ? "" : ", ", pp);
-                cli_gp_string(pp, hist);
+                plot_path(pp, hist);
                 fputs(" using 't_s':", pp);
-                cli_gp_string(pp, list[k]);
+                plot_string(pp, list[k]);
                 fprintf(pp, " with lines lw 2 dt %d title ", 1 + k % 4);
-                cli_gp_string(pp, list[k]);
+                plot_string(pp, list[k]);
                 first = 0;
             }
             fputc('\n', pp);
         }
         fputs("unset multiplot\nunset output\n", pp);
     }
-    (void)c;
-    return pclose(pp) == 0 ? 0 : -1;
+    return plot_run(&P) == 0 ? 0 : -1;
 }
 
 /* How the run ended, in the chosen format. */
@@ -421,6 +426,16 @@ int main(int argc, char **argv)
         cli_die(&c, "--plot needs -o FILE");
     if (plot && c.format == FMT_JSON)
         cli_die(&c, "--plot draws from the CSV history: it cannot go with --format json");
+    if (plot) { /* gnuplot reads the history back: a file, not a FIFO or stdout */
+        plot_source(&c, "--plot", c.output);
+        char img[4200];
+        for (int f = 0; f < 2; f++) {
+            plot_name(img, sizeof img, c.output, f ? "svg" : "png");
+            if (!strcmp(img, c.output))
+                cli_die(&c, "--plot: -o %s would be replaced by its own plot: name the history "
+                            "NAME.csv (the plots are NAME.png and NAME.svg)", c.output);
+        }
+    }
     if (duration / dt > 1e8)
         cli_die(&c, "--duration %g with --output-step %g: %.3g samples, at most 1e8", duration, dt,
                 duration / dt);
@@ -559,16 +574,21 @@ int main(int argc, char **argv)
         stream_end(&oc.st); /* the last rows written: part of the run's time */
     const double wall = now() - t0;
 
+    int plot_failed = 0;
     if (c.output) {
         if (out_commit(&o, &c))
             exit(2);
-        if (plot && plot_history(&c, p->name, c.output, plot) != 0)
-            fprintf(stderr, "%s: gnuplot failed or is missing: history written, no plot\n",
-                    c.prog);
+        if (plot && plot_history(&c, p->name, c.output, plot) != 0) {
+            fprintf(stderr, "%s: --plot: the history %s is written, its plots are not\n", c.prog,
+                    c.output);
+            plot_failed = 1;
+        }
     }
     summary(&c, &R, mode, p, wall, cfg.progress != NULL);
     simcmd_free(&cc.s);
     free(t.values);
     jp_model_free(m);
+    if (plot_failed) /* an output asked for is not made */
+        return 2;
     return R.status == JP_SIM_DIVERGED || R.status == JP_SIM_INVALID || R.status == JP_SIM_ERROR;
 }

@@ -4,11 +4,11 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "plot.h"
 #include "trimcli.h"
 
 #define DEG (M_PI / 180.0)
@@ -51,7 +51,10 @@ static const char usage[] =
     "                      value), summary (figures against the\n"
     "                      parameter), and for two parameters margin-map (the\n"
     "                      control margin with its zero contour); the script is\n"
-    "                      kept as DIR/plots.gp\n"
+    "                      kept as DIR/plots.gp.  The plots are written whole or\n"
+    "                      not at all: one not written (gnuplot missing or failing,\n"
+    "                      a full disk) makes the exit status 2, and a new DIR\n"
+    "                      does not appear\n"
     "  --format table|csv|json  the summary on stdout\n"
     "\n"
     "%s"
@@ -433,40 +436,6 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
     }
 }
 
-/* Runs gnuplot on a script file, without a shell, with dir set to where
- * the data are (NULL: the script's own default). */
-static int run_gnuplot(const char *script, const char *dir)
-{
-    char *set = NULL;
-    if (dir) {
-        size_t len;
-        FILE *ms = open_memstream(&set, &len);
-        if (!ms)
-            return -1;
-        fputs("dir = ", ms);
-        cli_gp_string(ms, dir);
-        if (fclose(ms) != 0)
-            return -1;
-    }
-    const pid_t pid = fork();
-    if (pid < 0) {
-        free(set);
-        return -1;
-    }
-    if (pid == 0) {
-        if (set)
-            execlp("gnuplot", "gnuplot", "-e", set, script, (char *)NULL);
-        else
-            execlp("gnuplot", "gnuplot", script, (char *)NULL);
-        _exit(127);
-    }
-    free(set);
-    int st;
-    if (waitpid(pid, &st, 0) < 0)
-        return -1;
-    return WIFEXITED(st) && WEXITSTATUS(st) == 0 ? 0 : -1;
-}
-
 /* one curve of a summary panel: its column, on the y2 axis or not, its
  * point style and title (NULL: a line per value of the second parameter,
  * coloured by it) */
@@ -535,12 +504,34 @@ static void summary_panel(FILE *gp, const struct app *a, const struct jp_sweep_p
     fputs("  set autoscale xy\n  set autoscale y2\n", gp);
 }
 
-static void write_plots(const struct app *a, const struct jp_sweep_point *pts, int n,
-                        int n_trim)
+/* Where the script draws NAME (trim-curves, summary, margin-map): in the
+ * kept plots.gp DIR/NAME.png and .svg (dir.'/NAME.'.fmt); in the app's
+ * own run (run) the temporaries of DIR/NAME.png and .svg. */
+static void gp_output(FILE *gp, const struct app *a, struct plot *run, const char *name)
 {
-    char path[1200];
-    struct out o;
-    write_plot_data(a, pts, n, n_trim);
+    if (!run) {
+        fprintf(gp, "  set output dir.'/%s.'.fmt\n", name);
+        return;
+    }
+    char stem[1200], img[2][1200];
+    cli_path(&a->c, stem, sizeof stem, a->dir, "/", name);
+    cli_path(&a->c, img[0], sizeof img[0], stem, ".png", "");
+    cli_path(&a->c, img[1], sizeof img[1], stem, ".svg", "");
+    fputs("  set output (fmt eq 'png' ? ", gp);
+    plot_output(run, img[0]);
+    fputs(" : ", gp);
+    plot_output(run, img[1]);
+    fputs(")\n", gp);
+}
+
+/* The plots' script into gp: plots.gp (run NULL: dir the one -o names,
+ * or set by the user), or the same commands for the app's own run (dir
+ * where the files are, the outputs gnuplot writes to their temporaries,
+ * kept in run). */
+static void plot_script(FILE *gp, struct plot *run, const struct app *a,
+                        const struct jp_sweep_point *pts, int n, int n_trim)
+{
+    char contour[1200];
     const char *acname = jp_model_params(a->model)->name;
     char l1[160], l2[160] = "";
     label_of(a->names[0], l1, sizeof l1);
@@ -597,29 +588,32 @@ static void write_plots(const struct app *a, const struct jp_sweep_point *pts, i
              "  set label 2 'no design point trims here' at graph 0.5, 0.5 center front\n",
              any_trim ? pd_lo : 0.0, any_trim && pd_hi > pd_lo ? pd_hi : (any_trim ? pd_lo + 1.0 : 30.0),
              -a->pitch_max, a->pitch_max);
-    cli_path(&a->c, path, sizeof path, a->dir, "/plots.gp", "");
-    FILE *gp = out_open_path(&o, &a->c, path);
-    fputs("# jp-sweep plots: gnuplot plots.gp (from this directory or with dir set)\n", gp);
-    fputs("if (!exists('dir')) dir = ", gp);
-    cli_gp_string(gp, a->dir_name);
+    if (!run) {
+        fputs("# jp-sweep plots: gnuplot plots.gp (from this directory or with dir set)\n", gp);
+        fputs("if (!exists('dir')) dir = ", gp);
+        plot_path(gp, a->dir_name);
+    } else {
+        fputs("dir = ", gp);
+        plot_path(gp, a->dir);
+    }
     fputs("\nset termoption noenhanced\nset grid\n", gp);
     /* a sequential colour map that prints in grey: dark to light */
     fputs("set palette defined (0 '#08306b', 0.35 '#2171b5', 0.7 '#6baed6', 1 '#c6dbef')\n", gp);
     fputs("l1 = ", gp);
-    cli_gp_string(gp, l1);
+    plot_string(gp, l1);
     fputs("\nl2 = ", gp);
-    cli_gp_string(gp, l2);
+    plot_string(gp, l2);
     fputs("\nac = ", gp);
-    cli_gp_string(gp, acname);
+    plot_string(gp, acname);
     /* the pitch control: its name, unit, words and upper limit (the margin's reference) */
     fputs("\npn = ", gp);
-    cli_gp_string(gp, a->pitch);
+    plot_string(gp, a->pitch);
     fputs("\npu = ", gp);
-    cli_gp_string(gp, a->pitch_unit);
+    plot_string(gp, a->pitch_unit);
     fputs("\npc = ", gp);
-    cli_gp_string(gp, a->pitch_label);
+    plot_string(gp, a->pitch_label);
     fputs("\npk = ", gp);
-    cli_gp_string(gp, a->pitch_vanes ? "pitch-vane" : "pitch-control");
+    plot_string(gp, a->pitch_vanes ? "pitch-vane" : "pitch-control");
     fprintf(gp, "\npmax = %.10g\npm = sprintf('%%g%%s', pmax, pu eq '-' ? '' : ' '.pu)", a->pitch_max);
     /* what the trims are: level flight, or a steady climb or turn */
     char kind[96] = "level-flight";
@@ -627,7 +621,7 @@ static void write_plots(const struct app *a, const struct jp_sweep_point *pts, i
         snprintf(kind, sizeof kind, "steady-flight (climb %g m/s, turn %g deg/s)", a->t.climb,
                  a->t.turn_rate);
     fputs("\nkind = ", gp);
-    cli_gp_string(gp, kind);
+    plot_string(gp, kind);
     fprintf(gp, "\nset cbrange [%.10g:%.10g]\n", lo[a->n_axes == 2 ? 1 : 0],
             hi[a->n_axes == 2 ? 1 : 0]);
     fputs("do for [fmt in 'png svg'] {\n"
@@ -635,7 +629,7 @@ static void write_plots(const struct app *a, const struct jp_sweep_point *pts, i
           "else { set terminal svg size 1300,560 font 'Sans,11' }\n"
           "  set termoption noenhanced\n", gp);
     /* trim curves, coloured by the (first) parameter */
-    fputs("  set output dir.'/trim-curves.'.fmt\n", gp);
+    gp_output(gp, a, run, "trim-curves");
     if (a->n_axes == 1) {
         fprintf(gp, "  set cbrange [%.10g:%.10g]\n", lo[0], hi[0]);
         fputs("  set multiplot layout 1,2 margins 0.06,0.91,0.12,0.9 spacing 0.19 title ac.': '.kind.' trim curves, one per '.l1.' (colour)'\n"
@@ -682,7 +676,7 @@ static void write_plots(const struct app *a, const struct jp_sweep_point *pts, i
         fputs("  unset title\n  unset multiplot\n  unset label 2\n  set autoscale xy\n", gp);
     }
     /* the summary against the first parameter; every value of the second as a colour */
-    fputs("  set output dir.'/summary.'.fmt\n", gp);
+    gp_output(gp, a, run, "summary");
     fputs("  set multiplot layout 1,2 title ac.': design summary against '.l1.(l2 eq '' ? '' : ' (colour: '.l2.')')\n"
           "  set xlabel l1\n  set xtics rotate by -30\n  set key below horizontal maxcols 2 width 2\n", gp);
     if (a->n_axes == 1) {
@@ -715,13 +709,23 @@ static void write_plots(const struct app *a, const struct jp_sweep_point *pts, i
             mg_hi = fmax(mg_hi, pts[i].margin);
         }
     const int boundary = mg_lo < 0.0 && mg_hi >= 0.0;
+    /* the zero-margin contour: a table gnuplot writes and reads back */
+    int ci = -1;
     if (a->n_axes == 2 && boundary) {
         fputs("  set contour base\n  set cntrparam levels discrete 0\n  unset surface\n"
-              "  set table dir.'/margin-contour.dat'\n  splot dir.'/margin-grid.dat' using 1:2:3 with lines notitle\n"
+              "  set table ", gp);
+        if (run) {
+            cli_path(&a->c, contour, sizeof contour, a->dir, "/margin-contour.dat", "");
+            ci = plot_output(run, contour);
+        } else {
+            fputs("dir.'/margin-contour.dat'", gp);
+        }
+        fputs("\n  splot dir.'/margin-grid.dat' using 1:2:3 with lines notitle\n"
               "  unset table\n  unset contour\n  set surface\n", gp);
     }
     if (a->n_axes == 2) {
-        fputs("  set output dir.'/margin-map.'.fmt\n  set view map\n  set pm3d map\n", gp);
+        gp_output(gp, a, run, "margin-map");
+        fputs("  set view map\n  set pm3d map\n", gp);
         fputs("  set xlabel l1\n  set ylabel l2\n  set cblabel 'Control margin ['.pu.']'\n", gp);
         fputs("  set title ac.': control margin over '.l1.' and '.l2.\"\\n\"."
               "'('.pm.' less the largest |'.pn.'|; negative: the share of 0-'.pm.' that does not trim)'\n", gp);
@@ -758,18 +762,46 @@ static void write_plots(const struct app *a, const struct jp_sweep_point *pts, i
             fprintf(gp, "  set label 1 'zero margin: the lowest trimmable design' at %.10g, %.10g "
                         "left offset 1,0 front tc rgb 'black'\n", zl + 0.02 * (hi[0] - lo[0]), ly);
         fputs("  splot dir.'/margin-grid.dat' using 1:2:3 with pm3d notitle", gp);
-        fputs(boundary ? ", \\\n    dir.'/margin-contour.dat' using 1:2:(0) with lines lw 3 lc rgb 'black' notitle\n"
-                       : "\n", gp);
+        if (boundary) {
+            fputs(", \\\n    ", gp);
+            if (run)
+                plot_ref(run, ci);
+            else
+                fputs("dir.'/margin-contour.dat'", gp);
+            fputs(" using 1:2:(0) with lines lw 3 lc rgb 'black' notitle\n", gp);
+        } else {
+            fputc('\n', gp);
+        }
         fputs("  unset label 1\n  unset view\n  unset pm3d\n  unset title\n  set autoscale z\n"
               "  set palette defined (0 '#08306b', 0.35 '#2171b5', 0.7 '#6baed6', 1 '#c6dbef')\n", gp);
     }
     fputs("  unset output\n}\n", gp);
+}
+
+/* --plot: the data files, plots.gp (kept, for the user to draw again), and
+ * the plots drawn by gnuplot, each written whole (plot.h); a plot that is
+ * not written is an error: status 2, and a new DIR does not appear. */
+static void write_plots(const struct app *a, const struct jp_sweep_point *pts, int n,
+                        int n_trim)
+{
+    write_plot_data(a, pts, n, n_trim);
+    char path[1200];
+    struct out o;
+    cli_path(&a->c, path, sizeof path, a->dir, "/plots.gp", "");
+    plot_script(out_open_path(&o, &a->c, path), NULL, a, pts, n, n_trim);
     if (out_commit(&o, &a->c))
         exit(2);
-    if (run_gnuplot(path, a->dir != a->dir_name ? a->dir : NULL) != 0) {
-        cli_path(&a->c, path, sizeof path, a->dir_name, "/plots.gp", "");
-        fprintf(stderr, "%s: gnuplot failed or is missing: data written, plots not (gnuplot %s)\n",
-                a->c.prog, path);
+    struct plot P;
+    plot_begin(&P, &a->c, "--plot");
+    plot_script(P.fp, &P, a, pts, n, n_trim);
+    if (plot_run(&P) != 0) {
+        if (a->dir != a->dir_name)
+            fprintf(stderr, "%s: --plot: the plots are not drawn: -o %s is not made\n", a->c.prog,
+                    a->dir_name);
+        else
+            fprintf(stderr, "%s: --plot: the plots are not drawn; the data files in %s are "
+                            "written\n", a->c.prog, a->dir_name);
+        exit(2);
     }
 }
 

@@ -1,6 +1,7 @@
 /* The files jp-lin writes per operating point: A, B, C, D as CSV with
  * names and units, a JSON object and an Octave/MATLAB .m file. */
 #include "linfiles.h"
+#include "plot.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -544,23 +545,25 @@ int linfiles_write_bode(const struct linfiles *a, const struct jp_envelope_point
         exit(2);
     table_free(t);
     free(w);
-    FILE *pp = popen("gnuplot", "w");
-    if (!pp)
-        return -1;
+    struct plot Pl;
+    plot_begin(&Pl, a->c, "--hq");
+    Pl.optional = 1; /* drawn when gnuplot is installed: no option asks for them */
+    FILE *pp = Pl.fp;
     fputs("set datafile separator ','\nset grid\nset logscale x\nset key outside right\n"
           "set lmargin 12\nset rmargin 34\n", pp);
     static const char *const ax[4] = {"pitch", "roll", "yaw", "climb_rate"};
     static const char *const lab[4] = {"theta / pitch command", "phi / roll command",
                                        "psi / yaw-rate command", "climb rate / its command"};
+    char img[2][1400];
     for (int f = 0; f < 2; f++) {
-        point_path(a, path, sizeof path, label, f ? "_bode.svg" : "_bode.png");
+        point_path(a, img[f], sizeof img[f], label, f ? "_bode.svg" : "_bode.png");
         fprintf(pp, "set terminal %s size 1000,700 font 'Sans,10'\nset termoption noenhanced\n"
                     "set output ", f ? "svg" : "pngcairo");
-        cli_gp_string(pp, path);
+        plot_output(&Pl, img[f]);
         char title[1600];
         snprintf(title, sizeof title, "jp-lin --hq: closed loop (%s controller), %s", jp_ctl_mode_name(a->closed), label);
         fputs("\nset multiplot layout 2,1 title ", pp);
-        cli_gp_string(pp, title);
+        plot_string(pp, title);
         for (int panel = 0; panel < 2; panel++) {
             fprintf(pp, "\nset xlabel %s\nset ylabel %s\nplot ", panel ? "'Frequency [rad/s]'" : "''",
                     panel ? "'Phase [deg]'" : "'Magnitude [dB]'");
@@ -568,14 +571,14 @@ int linfiles_write_bode(const struct linfiles *a, const struct jp_envelope_point
                 char col[64];
                 snprintf(col, sizeof col, "%s_%s", ax[q], panel ? "phase_deg" : "mag_dB");
                 fputs(q ? ", " : "", pp);
-                cli_gp_string(pp, csv);
+                plot_path(pp, csv);
                 fputs(" using 'frequency_radps':", pp);
-                cli_gp_string(pp, col);
+                plot_string(pp, col);
                 fprintf(pp, " with lines lw 2 dt %d title ", 1 + q);
-                cli_gp_string(pp, lab[q]);
+                plot_string(pp, lab[q]);
             }
         }
         fputs("\nunset multiplot\nunset output\n", pp);
     }
-    return pclose(pp) == 0 ? 0 : -1;
+    return plot_run(&Pl) < 0 ? -1 : 0;
 }

@@ -27,8 +27,9 @@ void linfiles_write_point(const struct linfiles *f, const struct jp_model *m,
 /* With --hq: DIR/NAME_bode.csv and .json (frequency_radps and, per axis,
  * the magnitude in dB and the unwrapped phase in deg: pitch, roll attitude
  * and heading to their commands, the climb rate to its command), drawn by
- * gnuplot as NAME_bode.png and .svg; returns 0, or -1 if gnuplot failed
- * (the data are written). */
+ * gnuplot as NAME_bode.png and .svg (plot.h; none, with a note once a
+ * run, when gnuplot is not installed); returns 0, or -1 if the plots are
+ * not written (said on stderr; the data are written). */
 int linfiles_write_bode(const struct linfiles *f, const struct jp_envelope_point *P, int nw,
                         double w0, double w1);
 

@@ -61,5 +61,7 @@ test('docs', python3, args: [files('docs.py'), meson.project_build_root(), meson
 test('cluster', sh, args: [files('cluster.sh'), jp_sweep, meson.project_source_root()], suite: 'apps',
   timeout: 120)
 test('pandas', sh, args: [files('pandas.sh'), jp_trim, jp_sweep, jp_lin, jp_sim], suite: 'apps')
+test('plot-app', sh, args: [files('plot_app.sh'), jp_sim, jp_fit, jp_sweep, jp_lin,
+  meson.current_source_dir() / 'data' / 'measured-trims.csv'], suite: 'apps', timeout: 120)
 test('fit-app', sh, args: [files('fit_app.sh'), jp_fit, jp_trim, meson.current_source_dir() / 'data' / 'measured-trims.csv', jp_sim],
   suite: 'apps')

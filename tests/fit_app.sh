@@ -180,6 +180,20 @@ done
     && grep -q '^duct.position.z,m,0.25,0.28,NaN,at_upper_bound$' "$tmp/b.csv" \
     && grep -q 'warning: duct.position.z is held at its upper bound 0.28: the optimum lies beyond it' "$tmp/err" \
     && ok || bad "an optimum beyond the bound: $(cat "$tmp/b.csv" "$tmp/err")"
+# bounds beyond the plausible range are refused (the transformation over
+# 1e300 m made the duct height look like it had no effect); a wide bound
+# within it finds the optimum
+st=0; "$fit" --free duct.position.z=-1e300:1e300 --trim-data "$data" > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q 'the bounds -1e+300:1e+300 reach beyond its plausible range -50:50' "$tmp/err" \
+    && ok || bad "bounds of 1e300: $st $(cat "$tmp/err")"
+# (to 1e-4 of its standard error: the transformation over a range 400
+# times the parameter resolves it to about 1e-7 of itself)
+"$fit" --free duct.position.z=-50:50 --trim-data "$data" $tsig --format csv > "$tmp/b.csv" 2> "$tmp/err" \
+    && awk -F, 'FNR == NR { if (FNR == 2) { e = $4; s = $5 } next } FNR == 2 { d = $4 - e; if (d < 0) d = -d; exit !(d < 1e-4 * s && $6 == "identified") }' "$tmp/b0.csv" "$tmp/b.csv" \
+    && ok || bad "bounds -50:50: $(cat "$tmp/b.csv" "$tmp/err")"
+# a noise so small that chi^2 overflows: said, not 'exceeded max number of iterations'
+st=0; "$fit" --free duct.position.z --trim-data "$data" --sigma eta_deg=1e-300 --sigma airspeed_mps=1e-300 --sigma throttle=1e-300 > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q 'overflows the sum of squares' "$tmp/err" && ok || bad "noise 1e-300: $st $(cat "$tmp/err")"
 # refused: a parameter free twice, a switch
 bad_data "--free vane.pitch.area: given twice" "pitch_down_deg,eta_deg\n0,0\n10,5\n20,7\n" "--free vane.pitch.area"
 bad_data "--free duct.local_velocity: a switch (0 or 1)" "pitch_down_deg,eta_deg\n0,0\n10,5\n20,7\n" "--free duct.local_velocity"

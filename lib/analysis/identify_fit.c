@@ -132,8 +132,18 @@ static int evaluate(struct fitctx *c, const double *par, gsl_vector *f)
         const double *m = jp_fit_measured(c, col, &n);
         if (!m)
             continue;
-        for (int i = 0; i < n; i++)
-            gsl_vector_set(f, k++, (c->pred[col][i] - m[i]) / c->sigma[col]);
+        for (int i = 0; i < n; i++) {
+            const double r = (c->pred[col][i] - m[i]) / c->sigma[col];
+            if (!(fabs(r) <= 1e150)) {
+                /* its square would overflow chi^2 */
+                snprintf(c->why, sizeof c->why, "the residual of %s row %d, %g, over its noise "
+                         "%g overflows the sum of squares (a noise far too small for the "
+                         "column's unit?)", jp_fit_column_of(col), i + 1, c->pred[col][i] - m[i],
+                         c->sigma[col]);
+                return -1;
+            }
+            gsl_vector_set(f, k++, r);
+        }
     }
     return 0;
 }
@@ -181,11 +191,12 @@ static int jacobian(const gsl_vector *x, void *params, gsl_matrix *J)
     gsl_vector_memcpy(xs, x);
     for (size_t j = 0; j < nf && rc == GSL_SUCCESS; j++) {
         /* GSL's own steps (multifit_nlinear/fdjac.c): delta = 1e-4 |x_j| (1e-4
-         * where 0), x_j +- delta / 2 */
+         * where 0), x_j +- delta / 2 (a bounded parameter's z: 1e-4 max(|z|,
+         * 1), as z near 0 is the middle of its range, not a small value) */
         const double xj = gsl_vector_get(x, j);
-        double delta = 1e-4 * fabs(xj);
+        double delta = 1e-4 * (c->p[c->idx[j]].bounded ? fmax(fabs(xj), 1.0) : fabs(xj));
         if (delta == 0.0)
-            delta = 1e-4;
+            delta = 1e-4; /* (a bounded one's z is an angle: 1e-4 of a radian at least) */
         gsl_vector_set(xs, j, xj + 0.5 * delta);
         params_of(c, xs, par);
         c->fevals++;
@@ -522,6 +533,14 @@ static int check_args(const struct jp_params *base, const struct jp_fit_param *p
         if (p[k].bounded && !(isfinite(p[k].lo) && isfinite(p[k].hi) && p[k].lo < p[k].hi)) {
             snprintf(R->reason, sizeof R->reason, "%s: the bounds %g:%g are not finite with "
                      "lo < hi", p[k].name, p[k].lo, p[k].hi);
+            return R->status;
+        }
+        double plo, phi;
+        if (p[k].bounded && jp_params_range(p[k].name, &plo, &phi) == JP_OK
+            && (p[k].lo < plo || p[k].hi > phi)) {
+            snprintf(R->reason, sizeof R->reason, "%s: the bounds %g:%g reach beyond its "
+                     "plausible range %g:%g (doc/aircraft-files.md): bound it within that",
+                     p[k].name, p[k].lo, p[k].hi, plo, phi);
             return R->status;
         }
     }

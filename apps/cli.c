@@ -228,9 +228,12 @@ void cli_numbers(const struct cli *c, const char *opt, const char *s, double *ou
     const char *p = s;
     for (int k = 0; k < n; k++) {
         char *e;
-        if (cli_strtod(p, &e, &out[k]) != 0)
+        if (cli_strtod(p, &e, &out[k]) != 0) {
+            if (n == 1)
+                cli_die(c, "%s '%s': not a number (expected a decimal number)", opt, s);
             cli_die(c, "%s '%s': value %d is not a number (expected %d comma-separated decimal "
                        "numbers)", opt, s, k + 1, n);
+        }
         while (*e == ' ')
             e++;
         if (k < n - 1) {
@@ -238,23 +241,61 @@ void cli_numbers(const struct cli *c, const char *opt, const char *s, double *ou
                 cli_die(c, "%s '%s': expected %d comma-separated numbers, got %d", opt, s, n, k + 1);
             p = e + 1;
         } else if (*e != '\0') {
+            if (n == 1)
+                cli_die(c, "%s '%s': expected one decimal number, got more", opt, s);
             cli_die(c, "%s '%s': expected %d comma-separated numbers, got more", opt, s, n);
         }
     }
 }
 
-/* A decimal literal as M 10^E with an integer M below 2^53; 0 on success. */
-static int decimal(const char *s, long long *M, int *E)
+int cli_parse_seq(const char *s, const char *seps, double *v)
+{
+    const size_t n = strlen(seps) + 1;
+    const char *p = s;
+    for (size_t k = 0; k < n; k++) {
+        char *e;
+        if (cli_strtod(p, &e, &v[k]) != 0)
+            return -1;
+        while (*e == ' ')
+            e++;
+        if (*e != (k + 1 < n ? seps[k] : '\0'))
+            return -1;
+        p = e + 1;
+    }
+    return 0;
+}
+
+double cli_number_in(const struct cli *c, const char *opt, const char *s, double lo, double hi,
+                     const char *unit)
+{
+    double v;
+    cli_numbers(c, opt, s, &v, 1);
+    cli_check_range(c, opt, s, v, lo, hi, unit);
+    return v;
+}
+
+void cli_check_range(const struct cli *c, const char *opt, const char *s, double v, double lo,
+                     double hi, const char *unit)
+{
+    if (!(v >= lo && v <= hi))
+        cli_die(c, "%s '%s': %g is out of range (expected %g to %g%s%s)", opt, s, v, lo, hi,
+                unit[0] ? " " : "", unit);
+}
+
+/* The decimal literal s[0, len) as M 10^E with an integer M below 2^53
+ * (the whole text: a number longer than any buffer is read to its end);
+ * 0 on success. */
+static int decimal(const char *s, size_t len, long long *M, int *E)
 {
     long long m = 0;
     int e = 0, sign = 1, nd = 0;
-    const char *p = s;
-    while (*p == ' ')
+    const char *p = s, *end = s + len;
+    while (p < end && *p == ' ')
         p++;
-    if (*p == '+' || *p == '-')
+    if (p < end && (*p == '+' || *p == '-'))
         sign = *p++ == '-' ? -1 : 1;
     int seen_point = 0;
-    for (;; p++) {
+    for (; p < end; p++) {
         if (*p >= '0' && *p <= '9') {
             if (m > 900719925474099LL) /* 2^53 / 10 */
                 return -1;
@@ -270,17 +311,23 @@ static int decimal(const char *s, long long *M, int *E)
     }
     if (!nd)
         return -1;
-    if (*p == 'e' || *p == 'E') {
-        char *q;
-        const long x = strtol(p + 1, &q, 10);
-        if (q == p + 1 || x > 300 || x < -300)
-            return -1;
-        e += (int)x;
-        p = q;
-    }
-    while (*p == ' ')
+    if (p < end && (*p == 'e' || *p == 'E')) {
         p++;
-    if (*p)
+        int esign = 1;
+        if (p < end && (*p == '+' || *p == '-'))
+            esign = *p++ == '-' ? -1 : 1;
+        long x = 0;
+        int ed = 0;
+        for (; p < end && *p >= '0' && *p <= '9'; p++, ed++)
+            if ((x = x * 10 + (*p - '0')) > 100000)
+                return -1;
+        if (!ed || x > 300)
+            return -1;
+        e += (int)(esign * x);
+    }
+    while (p < end && *p == ' ')
+        p++;
+    if (p != end)
         return -1;
     *M = sign * m;
     *E = e;
@@ -347,14 +394,11 @@ int cli_parse_range(const char *s, double **out, char *err, size_t errlen)
      * integer arithmetic, one rounding at the end (0.4:-0.4:... passes 0
      * exactly, 24 prints as 24); else A + k (B - A) / (n - 1) when STEP
      * divides B - A, or A + k STEP */
-    char sa[64], sb[64], ss[64];
-    snprintf(sa, sizeof sa, "%.*s", (int)(strchr(pa, ':') - pa), pa);
-    snprintf(sb, sizeof sb, "%.*s", (int)(strchr(pb, ':') - pb), pb);
-    snprintf(ss, sizeof ss, "%s", ps);
     long long MA, MB, MS;
     int EA, EB, ES;
-    int exact = decimal(sa, &MA, &EA) == 0 && decimal(sb, &MB, &EB) == 0
-        && decimal(ss, &MS, &ES) == 0;
+    int exact = decimal(pa, (size_t)(strchr(pa, ':') - pa), &MA, &EA) == 0
+        && decimal(pb, (size_t)(strchr(pb, ':') - pb), &MB, &EB) == 0
+        && decimal(ps, strlen(ps), &MS, &ES) == 0;
     int E0 = 0;
     if (exact) {
         E0 = EA < EB ? EA : EB;

@@ -55,6 +55,18 @@ int cli_strtod(const char *s, char **end, double *v);
 /* Parses exactly n comma-separated numbers, or dies naming the option. */
 void cli_numbers(const struct cli *c, const char *opt, const char *s, double *out, int n);
 
+/* strlen(seps) + 1 numbers separated by the characters of seps in turn
+ * ("1,2,3:4:5" with ",,::"), each read whole: 0, or -1 if s is not that. */
+int cli_parse_seq(const char *s, const char *seps, double *v);
+
+/* One number in [lo, hi] (its unit named in the message), or dies naming
+ * the option and the value. */
+double cli_number_in(const struct cli *c, const char *opt, const char *s, double lo, double hi,
+                     const char *unit);
+/* Dies naming the option, its value s and the range unless lo <= v <= hi. */
+void cli_check_range(const struct cli *c, const char *opt, const char *s, double v, double lo,
+                     double hi, const char *unit);
+
 /* Parses A:B:STEP (or a single value A) into a list; returns the count.
  * STEP may be negative to go down; it is an error if it is 0, has the
  * wrong sign or is below the values' resolution.  The values are the

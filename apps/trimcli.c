@@ -9,20 +9,23 @@
 
 const char trimcli_help[] =
     "Operating points (level flight unless a general option is given):\n"
-    "  --pitch A:B:STEP    pitch-down attitudes in deg (nose down positive), one trim\n"
-    "                      each: unknowns airspeed, eta, throttle (Figure 12)\n"
-    "  --speed A:B:STEP    airspeeds in m/s: unknowns pitch, eta, throttle\n"
+    "  --pitch A:B:STEP    pitch-down attitudes in deg (nose down positive; -180 to\n"
+    "                      180), one trim each: unknowns airspeed, eta, throttle\n"
+    "                      (Figure 12)\n"
+    "  --speed A:B:STEP    airspeeds in m/s (0 to 1000): unknowns pitch, eta, throttle\n"
     "General steady flight (6-DOF: unknowns pitch or speed, roll, xi, eta, zeta,\n"
     "throttle; --speed is then the horizontal speed over the ground):\n"
-    "  --climb VZ          climb rate, m/s (positive up)\n"
+    "  --climb VZ          climb rate, m/s (positive up; -100 to 100)\n"
     "  --wind X,Y,Z        wind velocity, earth axes (north, east, down), m/s: the\n"
     "                      way the air moves; a wind from the right of a north-facing\n"
-    "                      aircraft is 0,-5,0\n"
-    "  --turn-rate R       turn rate psi_dot, deg/s (positive to the right)\n"
-    "  --heading H         heading psi, deg (default 0, north)\n"
+    "                      aircraft is 0,-5,0 (each within +-200)\n"
+    "  --turn-rate R       turn rate psi_dot, deg/s (positive to the right; -1000 to\n"
+    "                      1000)\n"
+    "  --heading H         heading psi, deg (default 0, north; -360 to 360)\n"
     "  --sideslip B        direction of the ground velocity relative to the nose, deg\n"
-    "                      (the track is heading + sideslip)\n"
-    "  --altitude H        height above the ground, m (default 100: no gear contact)\n"
+    "                      (the track is heading + sideslip; -180 to 180)\n"
+    "  --altitude H        height above the ground, m (default 100: no gear contact;\n"
+    "                      0 to 1e5)\n"
     "  --cold              trim every point from the fixed cold guess (no warm start)\n"
     "  --keep-going        exit 0 even if some points fail (they are still printed)\n"
     "For an aircraft of another layout (doc/aircraft-files.md) xi, eta, zeta and\n"
@@ -35,11 +38,27 @@ void trimcli_init(struct trimcli *t)
     t->altitude = 100.0;
 }
 
-static double number(const struct cli *c, const char *opt, const char *s)
+/* The meaningful ranges of the options (the help text gives them): an
+ * attitude is an angle of at most a half turn either way, a speed is not
+ * negative (the ground track is --heading + --sideslip, not a sign), a
+ * climb rate and a wind component as jp-sim's commands and the aircraft
+ * file's environment.wind allow, a turn rate as jp-sim's yaw-rate command. */
+#define PITCH_MAX 180.0   /* deg */
+#define SPEED_MAX 1000.0  /* m/s */
+#define CLIMB_MAX 100.0   /* m/s */
+#define TURN_MAX 1000.0   /* deg/s */
+#define HEADING_MAX 360.0 /* deg */
+#define SIDESLIP_MAX 180.0 /* deg */
+#define ALTITUDE_MAX 1e5  /* m */
+#define WIND_MAX 200.0    /* m/s */
+
+static int values(struct cli *c, const char *opt, const char *s, double lo, double hi,
+                  const char *unit, double **out)
 {
-    double v;
-    cli_numbers(c, opt, s, &v, 1);
-    return v;
+    const int n = cli_range(c, opt, s, out);
+    for (int k = 0; k < n; k++)
+        cli_check_range(c, opt, s, (*out)[k], lo, hi, unit);
+    return n;
 }
 
 int trimcli_option(struct trimcli *t, struct cli *c, int argc, char **argv, int *i)
@@ -49,32 +68,36 @@ int trimcli_option(struct trimcli *t, struct cli *c, int argc, char **argv, int 
         if (t->have_pitch || t->have_speed)
             cli_die(c, "give one of --pitch and --speed, once");
         t->have_pitch = 1;
-        t->n = cli_range(c, a, cli_value(c, argc, argv, i), &t->values);
+        t->n = values(c, a, cli_value(c, argc, argv, i), -PITCH_MAX, PITCH_MAX, "deg", &t->values);
     } else if (!strcmp(a, "--speed")) {
         if (t->have_pitch || t->have_speed)
             cli_die(c, "give one of --pitch and --speed, once");
         t->have_speed = 1;
-        t->n = cli_range(c, a, cli_value(c, argc, argv, i), &t->values);
+        t->n = values(c, a, cli_value(c, argc, argv, i), 0.0, SPEED_MAX, "m/s", &t->values);
     } else if (!strcmp(a, "--climb")) {
-        t->climb = number(c, a, cli_value(c, argc, argv, i));
+        t->climb = cli_number_in(c, a, cli_value(c, argc, argv, i), -CLIMB_MAX, CLIMB_MAX, "m/s");
         t->general = 1;
     } else if (!strcmp(a, "--wind")) {
-        cli_numbers(c, a, cli_value(c, argc, argv, i), t->wind, 3);
+        const char *v = cli_value(c, argc, argv, i);
+        cli_numbers(c, a, v, t->wind, 3);
+        for (int k = 0; k < 3; k++)
+            cli_check_range(c, a, v, t->wind[k], -WIND_MAX, WIND_MAX, "m/s");
         t->have_wind = 1;
         t->general = 1;
     } else if (!strcmp(a, "--turn-rate")) {
-        t->turn_rate = number(c, a, cli_value(c, argc, argv, i));
+        t->turn_rate = cli_number_in(c, a, cli_value(c, argc, argv, i), -TURN_MAX, TURN_MAX,
+                                     "deg/s");
         t->general = 1;
     } else if (!strcmp(a, "--heading")) {
-        t->heading = number(c, a, cli_value(c, argc, argv, i));
+        t->heading = cli_number_in(c, a, cli_value(c, argc, argv, i), -HEADING_MAX, HEADING_MAX,
+                                   "deg");
         t->general = 1;
     } else if (!strcmp(a, "--sideslip")) {
-        t->sideslip = number(c, a, cli_value(c, argc, argv, i));
+        t->sideslip = cli_number_in(c, a, cli_value(c, argc, argv, i), -SIDESLIP_MAX,
+                                    SIDESLIP_MAX, "deg");
         t->general = 1;
     } else if (!strcmp(a, "--altitude")) {
-        t->altitude = number(c, a, cli_value(c, argc, argv, i));
-        if (!(t->altitude >= 0.0))
-            cli_die(c, "--altitude %g: expected a height >= 0 m", t->altitude);
+        t->altitude = cli_number_in(c, a, cli_value(c, argc, argv, i), 0.0, ALTITUDE_MAX, "m");
     } else if (!strcmp(a, "--cold")) {
         t->cold = 1;
     } else if (!strcmp(a, "--keep-going")) {

@@ -70,4 +70,30 @@ st=0; "$trim" --pitch 0:30:1 --speed 3 2> "$tmp/err" >/dev/null || st=$?
 [ "$st" -eq 2 ] && ok || bad "--pitch with --speed accepted"
 st=0; "$trim" --wind 1,2 2> "$tmp/err" >/dev/null || st=$?
 [ "$st" -eq 2 ] && grep -q "expected 3 comma-separated numbers" "$tmp/err" && ok || bad "--wind 1,2: $(cat "$tmp/err")"
+# A:B:STEP's numbers are read whole, never cut at 63 characters: 63 zeros
+# and 5 is 5 (it trimmed 0-5), a step of 5e-0...01 (60 zeros) is 0.5 (it took 5)
+z=$(awk 'BEGIN { while (length(s) < 63) s = s "0"; print s }')
+"$trim" --speed "${z}5:10:1" --format csv 2> /dev/null | awk -F, 'NR > 1 { printf "%s ", $2 }' > "$tmp/grid"
+[ "$(cat "$tmp/grid")" = "5 6 7 8 9 10 " ] && ok || bad "63 zeros then 5:10:1: $(cat "$tmp/grid")"
+"$trim" --speed "0:2:5e-0${z%???}1" --format csv 2> /dev/null | awk -F, 'NR > 1 { printf "%s ", $2 }' > "$tmp/grid"
+[ "$(cat "$tmp/grid")" = "0 0.5 1 1.5 2 " ] && ok || bad "a step of 5e-0, 60 zeros, 1: $(cat "$tmp/grid")"
+# every option's value in its meaningful range, or an error naming the option
+for a in "--speed 5 --heading 1e308 --sideslip 1e308:--heading '1e308': 1e+308 is out of range (expected -360 to 360 deg)" \
+         "--speed 5 --sideslip 181:--sideslip '181': 181 is out of range (expected -180 to 180 deg)" \
+         "--speed -5:--speed '-5': -5 is out of range (expected 0 to 1000 m/s)" \
+         "--speed -2:2:1:--speed '-2:2:1': -2 is out of range (expected 0 to 1000 m/s)" \
+         "--speed 1e300:--speed '1e300': 1e+300 is out of range (expected 0 to 1000 m/s)" \
+         "--pitch 0:400:100:--pitch '0:400:100': 200 is out of range (expected -180 to 180 deg)" \
+         "--climb 1e300:--climb '1e300': 1e+300 is out of range (expected -100 to 100 m/s)" \
+         "--turn-rate -1e5:--turn-rate '-1e5': -100000 is out of range (expected -1000 to 1000 deg/s)" \
+         "--wind 0,1e300,0:--wind '0,1e300,0': 1e+300 is out of range (expected -200 to 200 m/s)" \
+         "--altitude 1e300:--altitude '1e300': 1e+300 is out of range (expected 0 to 100000 m)" \
+         "--altitude -1:--altitude '-1': -1 is out of range (expected 0 to 100000 m)" \
+         "--climb x:--climb 'x': not a number (expected a decimal number)" \
+         "--climb 1,2:--climb '1,2': expected one decimal number, got more"; do
+    st=0; "$trim" ${a%%:--*} > "$tmp/o" 2> "$tmp/err" || st=$?
+    want="jp-trim: --${a#*:--}"
+    [ "$st" -eq 2 ] && [ "$(cat "$tmp/err")" = "$want" ] && [ ! -s "$tmp/o" ] && ok || bad "${a%%:--*}: exit $st, '$(cat "$tmp/err")', expected '$want'"
+done
+"$trim" --speed 5 --heading -360 --sideslip 180 --turn-rate 0 --climb 0 > /dev/null 2>&1 && ok || bad "the ends of the ranges"
 finish

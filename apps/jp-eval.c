@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "datafile.h"
 
 static const char usage[] =
     "Usage: jp-eval [OPTIONS] --state X --control U\n"
@@ -26,10 +27,10 @@ static const char usage[] =
     "  --list         print the aircraft's states and controls (name, unit, and for\n"
     "                 a control the axis it commands and its range), its ducts,\n"
     "                 engines and vanes (\"# N ducts\" and a line each), and exit\n"
-    "  --hover [ALT]  the closed-form hover point at ALT m above ground (default 10):\n"
-    "                 at rest, level, throttle for hover, vanes at zero; its\n"
-    "                 derivatives are ~0 for an aircraft symmetric about the CG\n"
-    "                 (a warning names the acceleration left otherwise)\n"
+    "  --hover [ALT]  the closed-form hover point at ALT m above ground (0 to 1e5,\n"
+    "                 default 10): at rest, level, throttle for hover, vanes at\n"
+    "                 zero; its derivatives are ~0 for an aircraft symmetric about\n"
+    "                 the CG (a warning names the acceleration left otherwise)\n"
     "  --breakdown    also print the force and moment of every component\n"
     "                 (body axes, N and N m about the CG); they sum to 'total'.\n"
     "                 With --format csv or json one long table: point, part\n"
@@ -247,11 +248,16 @@ int main(int argc, char **argv)
             list = 1;
         } else if (!strcmp(a, "--hover")) {
             hover = 1;
-            if (i + 1 < argc && (argv[i + 1][0] != '-' || argv[i + 1][1] == '\0')) {
-                char *e;
+            /* the altitude is the next argument unless that is an option: a
+             * number (a negative one too, refused below) is the value */
+            char *e;
+            double v;
+            if (i + 1 < argc && (argv[i + 1][0] != '-' || argv[i + 1][1] == '\0'
+                                 || (cli_strtod(argv[i + 1], &e, &v) == 0 && !*e))) {
                 if (cli_strtod(argv[++i], &e, &alt) != 0 || *e)
                     cli_die(&c, "--hover '%s': expected an altitude in m (a decimal number)",
                             argv[i]);
+                cli_check_range(&c, "--hover", argv[i], alt, 0.0, 1e5, "m above the ground");
             }
         } else if (!strcmp(a, "--breakdown")) {
             breakdown = 1;
@@ -333,15 +339,17 @@ int main(int argc, char **argv)
     } else {
         if (isatty(STDIN_FILENO))
             cli_die(&c, "give --state, --hover, or points on stdin (see --help)");
-        char *line = NULL;
-        size_t cap = 0;
-        long lineno = 0;
-        while (getline(&line, &cap, stdin) > 0) {
-            lineno++;
-            char *s = line;
+        struct df_reader rd;
+        char err[512];
+        if (df_init(&rd, stdin, "stdin", err, sizeof err) != 0)
+            cli_die(&c, "%s", err);
+        int got;
+        while ((got = df_next(&rd, err, sizeof err)) > 0) {
+            const long lineno = rd.lineno;
+            char *s = rd.line; /* without its end of line and a byte-order mark */
             while (*s == ' ' || *s == '\t')
                 s++;
-            if (*s == '\n' || *s == '\r' || *s == '\0' || *s == '#')
+            if (*s == '\0' || *s == '#')
                 continue;
             double v[JP_MAX_NX + JP_MAX_NU];
             int bad = 0;
@@ -366,9 +374,9 @@ int main(int argc, char **argv)
                     add_long(tl, (double)lineno, m, xn, row + 1, &b);
             }
         }
-        free(line);
-        if (ferror(stdin))
-            cli_die(&c, "stdin: read error: %s", strerror(errno));
+        if (got < 0)
+            cli_die(&c, "%s", err);
+        df_free(&rd);
         if (table_rows(tx) == 0)
             cli_die(&c, "stdin: no points (expected lines of %d comma-separated numbers)", nv);
     }

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "datafile.h"
 #include "trimcli.h"
 
 enum method { M_OE, M_EE, M_EE_OE };
@@ -147,11 +148,14 @@ static const char usage_more[] =
     "  jp-fit --free duct.position.z --free vane.pitch.area --trim-data measured.csv \\\n"
     "         --sigma eta_deg=0.5 --sigma airspeed_mps=0.3 -o fitted.ini\n";
 
-/* splits a CSV line into fields (quotes honoured), in place; returns the count */
+/* splits a CSV line into fields (quotes honoured), in place; returns the
+ * count, which is cap + 1 where there are more (f[] holds cap of them) */
 static int split_csv(char *s, char **f, int cap)
 {
     int n = 0;
-    while (n < cap) {
+    for (;;) {
+        if (n == cap)
+            return cap + 1;
         if (*s == '"') {
             char *w = ++s;
             f[n++] = w;
@@ -183,11 +187,75 @@ static int split_csv(char *s, char **f, int cap)
     return n;
 }
 
+/* The rules of the data files' text (datafile.h: the line's length, NUL
+ * bytes, a byte-order mark, CRLF) and of their CSV: at most cap columns,
+ * no two of the same name. */
+static int data_fields(const struct cli *c, const struct df_reader *rd, char **f, int cap,
+                       int header)
+{
+    const int nf = split_csv(rd->line, f, cap);
+    if (nf > cap)
+        cli_die(c, "%s:%ld: more than %d fields (expected at most %d columns)", rd->name,
+                rd->lineno, cap, cap);
+    for (int k = 0; k < nf && header; k++)
+        for (int j = k + 1; j < nf; j++)
+            if (!strcmp(f[k], f[j]))
+                cli_die(c, "%s:%ld: columns %d and %d are both named '%s' (expected each "
+                           "column once)", rd->name, rd->lineno, k + 1, j + 1, f[k]);
+    return nf;
+}
+
+/* A measured value's magnitude at most: beyond any quantity of the model
+ * in the data's units (a power of 1e8 W, a position of 1e6 m), so that a
+ * cell of 1e300 is an error at its row, not an overflow in the fit. */
+#define DATA_MAX 1e9
+
+/* The number of cell text in column col of the data's line: finite, within
+ * [lo, hi], or dies naming the file, the line, the column and the value. */
+static double data_cell(const struct cli *c, const struct df_reader *rd, const char *col,
+                        const char *text, double lo, double hi, const char *what)
+{
+    char *e;
+    double v;
+    const int st = cli_strtod(text, &e, &v);
+    if (st != 0 && e != text && !*e) /* a decimal number that overflows a double */
+        cli_die(c, "%s:%ld: %s is '%s': expected a number from %g to %g", rd->name, rd->lineno,
+                col, text, lo, hi);
+    if (st != 0 || *e)
+        cli_die(c, "%s:%ld: %s is '%s': expected a number%s", rd->name, rd->lineno, col, text,
+                what);
+    if (!(v >= lo && v <= hi))
+        cli_die(c, "%s:%ld: %s is '%s': expected a number from %g to %g", rd->name, rd->lineno,
+                col, text, lo, hi);
+    return v;
+}
+
 struct data {
     int n, cap;
     double *pd, *col[JP_FIT_NCOL]; /* pd: the operating point of each row */
     int has[JP_FIT_NCOL];
 };
+
+static void *grow(const struct cli *c, void *p, size_t n)
+{
+    void *q = realloc(p, n);
+    if (!q)
+        cli_die(c, "out of memory for the data");
+    return q;
+}
+
+/* a row's text and its line, to find repeated rows */
+struct rowtext {
+    char *text;
+    long line;
+};
+
+static int rowtext_cmp(const void *a, const void *b)
+{
+    const struct rowtext *x = a, *y = b;
+    const int d = strcmp(x->text, y->text);
+    return d ? d : (x->line > y->line) - (x->line < y->line);
+}
 
 static void read_data(const struct cli *c, const char *path, int by, struct data *D)
 {
@@ -196,20 +264,33 @@ static void read_data(const struct cli *c, const char *path, int by, struct data
         cli_die(c, "--trim-data %s: %s", path, strerror(errno));
     const int opcol = by == JP_FIT_BY_AIRSPEED ? JP_FIT_AIRSPEED : JP_FIT_PITCH_DOWN;
     const char *opname = datacol.trim[opcol];
-    char *line = NULL;
-    size_t cap = 0;
-    long lineno = 0;
-    int idx_op = -1, idx[JP_FIT_NCOL], nhead = 0;
+    /* the operating point's range: jp-trim's --pitch and --speed */
+    const double oplo = by == JP_FIT_BY_AIRSPEED ? 0.0 : -180.0;
+    const double ophi = by == JP_FIT_BY_AIRSPEED ? 1000.0 : 180.0;
+    struct df_reader rd;
+    char err[512];
+    if (df_init(&rd, fp, path, err, sizeof err) != 0)
+        cli_die(c, "%s", err);
+    int idx_op = -1, idx[JP_FIT_NCOL], nhead = 0, got;
     for (int q = 0; q < JP_FIT_NCOL; q++)
         idx[q] = -1;
     memset(D, 0, sizeof *D);
-    while (getline(&line, &cap, fp) > 0) {
-        lineno++;
-        line[strcspn(line, "\r\n")] = '\0';
+    struct rowtext *rows = NULL;
+    while ((got = df_next(&rd, err, sizeof err)) > 0) {
+        const long lineno = rd.lineno;
+        char *line = rd.line;
         if (!line[0] || line[0] == '#')
             continue;
+        if (nhead > 0) {
+            /* the row's text before split_csv cuts it */
+            if (D->n == D->cap)
+                rows = grow(c, rows, sizeof *rows * (size_t)(D->cap ? 2 * D->cap : 64));
+            if (!(rows[D->n].text = strdup(line)))
+                cli_die(c, "out of memory for the data");
+            rows[D->n].line = lineno;
+        }
         char *f[64];
-        const int nf = split_csv(line, f, 64);
+        const int nf = data_fields(c, &rd, f, 64, nhead == 0);
         if (nhead == 0) {
             nhead = nf;
             for (int k = 0; k < nf; k++) {
@@ -251,20 +332,17 @@ static void read_data(const struct cli *c, const char *path, int by, struct data
             cli_die(c, "%s:%ld: %d fields, the header has %d", path, lineno, nf, nhead);
         if (D->n == D->cap) {
             D->cap = D->cap ? 2 * D->cap : 64;
-            D->pd = realloc(D->pd, sizeof(double) * (size_t)D->cap);
+            D->pd = grow(c, D->pd, sizeof(double) * (size_t)D->cap);
             for (int q = 0; q < JP_FIT_NCOL; q++)
-                D->col[q] = realloc(D->col[q], sizeof(double) * (size_t)D->cap);
+                D->col[q] = grow(c, D->col[q], sizeof(double) * (size_t)D->cap);
         }
         for (int k = -1; k < JP_FIT_NCOL; k++) {
             const int w = k < 0 ? idx_op : idx[k];
             if (w < 0)
                 continue;
-            char *e;
-            double v;
-            if (cli_strtod(f[w], &e, &v) != 0 || *e)
-                cli_die(c, "%s:%ld: %s is '%s': expected a number (a row without a trim cannot "
-                           "be fitted: leave it out)", path, lineno,
-                        k < 0 ? opname : datacol.trim[k], f[w]);
+            const double v = data_cell(c, &rd, k < 0 ? opname : datacol.trim[k], f[w],
+                                       k < 0 ? oplo : -DATA_MAX, k < 0 ? ophi : DATA_MAX,
+                                       " (a row without a trim cannot be fitted: leave it out)");
             if (k < 0)
                 D->pd[D->n] = v;
             else
@@ -272,10 +350,22 @@ static void read_data(const struct cli *c, const char *path, int by, struct data
         }
         D->n++;
     }
-    free(line);
+    if (got < 0)
+        cli_die(c, "%s", err);
+    df_free(&rd);
     fclose(fp);
     if (D->n == 0)
         cli_die(c, "--trim-data %s: no rows", path);
+    /* a row given twice is a copy error, and would count one measurement
+     * twice (its standard errors falsely small) */
+    qsort(rows, (size_t)D->n, sizeof *rows, rowtext_cmp);
+    for (int i = 1; i < D->n; i++)
+        if (!strcmp(rows[i].text, rows[i - 1].text))
+            cli_die(c, "%s:%ld: the same row as line %ld (a repeated row counts one measurement "
+                       "twice: leave it out)", path, rows[i].line, rows[i - 1].line);
+    for (int i = 0; i < D->n; i++)
+        free(rows[i].text);
+    free(rows);
 }
 
 struct fdata {
@@ -301,21 +391,36 @@ static void read_flight(const struct cli *c, const char *path, int mode, int sta
     static const char *const rate[4] = {"roll_rate_degps", "pitch_rate_degps", "yaw_rate_degps",
                                         "climb_rate_mps"};
     const char *const *cn = mode == JP_CTL_ATTITUDE ? att : rate;
-    char *line = NULL;
-    size_t cap = 0;
-    long lineno = 0;
-    int it = -1, ic[4] = {-1, -1, -1, -1}, im[JP_FF_NCOL], nhead = 0;
+    struct df_reader rd;
+    char err[512];
+    if (df_init(&rd, fp, path, err, sizeof err) != 0)
+        cli_die(c, "%s", err);
+    int it = -1, ic[4] = {-1, -1, -1, -1}, im[JP_FF_NCOL], nhead = 0, got;
     for (int q = 0; q < JP_FF_NCOL; q++)
         im[q] = -1;
     memset(F, 0, sizeof *F);
-    while (getline(&line, &cap, fp) > 0) {
-        lineno++;
-        line[strcspn(line, "\r\n")] = '\0';
+    char *f[128];
+    const char *fname[128]; /* the header's names, for the messages */
+    char *head = NULL;
+    while ((got = df_next(&rd, err, sizeof err)) > 0) {
+        const long lineno = rd.lineno;
+        char *line = rd.line;
         if (!line[0] || line[0] == '#')
             continue;
-        char *f[128];
-        const int nf = split_csv(line, f, 128);
+        const int nf = data_fields(c, &rd, f, 128, nhead == 0);
         if (nhead == 0) {
+            /* the names outlive the line (split_csv cut it in place) */
+            size_t hl = 0;
+            for (int k = 0; k < nf; k++)
+                hl += strlen(f[k]) + 1;
+            if (!(head = malloc(hl)))
+                cli_die(c, "out of memory for the data");
+            for (int k = 0, at = 0; k < nf; k++) {
+                const size_t l = strlen(f[k]) + 1;
+                memcpy(head + at, f[k], l);
+                fname[k] = head + at;
+                at += (int)l;
+            }
             nhead = nf;
             /* a command is named as in a jp-sim command file (pitch_deg) or as
              * in its history (cmd_pitch_deg, preferred when both are there) */
@@ -352,6 +457,11 @@ static void read_flight(const struct cli *c, const char *path, int mode, int sta
                 for (int q = 0; q < nk; q++)
                     is_known |= !strcmp(h, known[q]);
                 const char *us = strrchr(h, '_');
+                /* the time by either of its names (t_ms, time_ms) */
+                if (!is_known && us && h == f[k]
+                    && ((us - h == 1 && h[0] == 't') || (us - h == 4 && !strncmp(h, "time", 4))))
+                    cli_die(c, "%s:%ld: column '%s': expected time_s or t_s (the unit jp-sim "
+                               "writes)", path, lineno, f[k]);
                 for (int q = 0; q < nk && !is_known && us; q++) {
                     const char *uk = strrchr(known[q], '_');
                     if (uk - known[q] == us - h && !strncmp(h, known[q], (size_t)(us - h)))
@@ -360,7 +470,7 @@ static void read_flight(const struct cli *c, const char *path, int mode, int sta
                 }
             }
             if (it < 0)
-                cli_die(c, "%s:%ld: no time_s column", path, lineno);
+                cli_die(c, "%s:%ld: no time_s column (or t_s)", path, lineno);
             int any = 0;
             for (int q = 0; q < JP_FF_NCOL; q++)
                 any |= (F->has[q] = im[q] >= 0);
@@ -385,22 +495,19 @@ static void read_flight(const struct cli *c, const char *path, int mode, int sta
             cli_die(c, "%s:%ld: %d fields, the header has %d", path, lineno, nf, nhead);
         if (F->n == F->cap) {
             F->cap = F->cap ? 2 * F->cap : 1024;
-            F->t = realloc(F->t, sizeof(double) * (size_t)F->cap);
+            F->t = grow(c, F->t, sizeof(double) * (size_t)F->cap);
             for (int a = 0; a < 4; a++)
-                F->cmd[a] = realloc(F->cmd[a], sizeof(double) * (size_t)F->cap);
+                F->cmd[a] = grow(c, F->cmd[a], sizeof(double) * (size_t)F->cap);
             for (int q = 0; q < JP_FF_NCOL; q++)
-                F->col[q] = realloc(F->col[q], sizeof(double) * (size_t)F->cap);
+                F->col[q] = grow(c, F->col[q], sizeof(double) * (size_t)F->cap);
             if (states) {
-                F->xs = realloc(F->xs, sizeof(double) * (size_t)datacol.nx * (size_t)F->cap);
-                F->us = realloc(F->us, sizeof(double) * (size_t)datacol.nu * (size_t)F->cap);
+                F->xs = grow(c, F->xs, sizeof(double) * (size_t)datacol.nx * (size_t)F->cap);
+                F->us = grow(c, F->us, sizeof(double) * (size_t)datacol.nu * (size_t)F->cap);
             }
         }
         for (int q = 0; q < datacol.nstate && states; q++) {
-            double v = 0.0;
-            char *e;
-            if (isx[q] >= 0 && (cli_strtod(f[isx[q]], &e, &v) != 0 || *e))
-                cli_die(c, "%s:%ld: %s is '%s': expected a number", path, lineno,
-                        datacol.state[q].name, f[isx[q]]);
+            const double v = isx[q] < 0 ? 0.0
+                : data_cell(c, &rd, datacol.state[q].name, f[isx[q]], -DATA_MAX, DATA_MAX, "");
             double *dst = datacol.state[q].control ? F->us + (size_t)F->n * (size_t)datacol.nu
                                                 : F->xs + (size_t)F->n * (size_t)datacol.nx;
             dst[datacol.state[q].index] = v * datacol.state[q].to_si;
@@ -409,11 +516,9 @@ static void read_flight(const struct cli *c, const char *path, int mode, int sta
             const int idx = k < 0 ? it : (k < 4 ? ic[k] : im[k - 4]);
             if (idx < 0)
                 continue;
-            char *e;
-            double v;
-            if (cli_strtod(f[idx], &e, &v) != 0 || *e)
-                cli_die(c, "%s:%ld: field %d is '%s': expected a number", path, lineno, idx + 1,
-                        f[idx]);
+            /* a time as a command file's, at most 1e6 s */
+            const double lim = k < 0 ? 1e6 : DATA_MAX;
+            const double v = data_cell(c, &rd, fname[idx], f[idx], -lim, lim, "");
             if (k < 0)
                 F->t[F->n] = v;
             else if (k < 4)
@@ -434,7 +539,10 @@ static void read_flight(const struct cli *c, const char *path, int mode, int sta
         }
         F->n++;
     }
-    free(line);
+    if (got < 0)
+        cli_die(c, "%s", err);
+    df_free(&rd);
+    free(head);
     fclose(fp);
     if (F->n < 2)
         cli_die(c, "--flight-data %s: fewer than 2 samples", path);

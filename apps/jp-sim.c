@@ -385,13 +385,16 @@ int main(int argc, char **argv)
             shape_args[nsh++] = cli_value(&c, argc, argv, &i);
         } else if (!strcmp(a, "--gust")) {
             const char *v = cli_value(&c, argc, argv, &i);
-            char tail;
-            if (sscanf(v, "%lf,%lf,%lf:%lf:%lf%c", &g.peak[0], &g.peak[1], &g.peak[2], &g.t0,
-                       &g.dur, &tail) != 5 || !(g.dur > 0) || !isfinite(g.dur)
-                || !isfinite(g.t0) || !(fabs(g.peak[0]) <= 200.0 && fabs(g.peak[1]) <= 200.0
-                                        && fabs(g.peak[2]) <= 200.0))
-                cli_die(&c, "--gust %s: expected X,Y,Z:T0:DURATION (m/s within +-200, s, s > 0, "
-                            "all finite)", v);
+            double gv[5];
+            if (cli_parse_seq(v, ",,::", gv) != 0 || !(gv[4] > 0 && gv[4] <= 1e6)
+                || !(fabs(gv[3]) <= 1e6) || !(fabs(gv[0]) <= 200.0 && fabs(gv[1]) <= 200.0
+                                               && fabs(gv[2]) <= 200.0))
+                cli_die(&c, "--gust %s: expected X,Y,Z:T0:DURATION (decimal numbers: m/s within "
+                            "+-200, T0 within +-1e6 s, 0 < DURATION <= 1e6 s)", v);
+            for (int k = 0; k < 3; k++)
+                g.peak[k] = gv[k];
+            g.t0 = gv[3];
+            g.dur = gv[4];
             g.on = 1;
         } else if (!strcmp(a, "--on-ground")) {
             on_ground = 1;
@@ -405,8 +408,8 @@ int main(int argc, char **argv)
                 cli_die(&c, "--duration %g: expected a time in (0, 1e6] s", duration);
         } else if (!strcmp(a, "--output-step")) {
             cli_numbers(&c, a, cli_value(&c, argc, argv, &i), &dt, 1);
-            if (!(dt > 0))
-                cli_die(&c, "--output-step %g: expected a step > 0 s", dt);
+            if (!(dt > 0 && dt <= 1e6))
+                cli_die(&c, "--output-step %g: expected a step in (0, 1e6] s", dt);
         } else if (!strcmp(a, "--tolerance")) {
             cli_numbers(&c, a, cli_value(&c, argc, argv, &i), &tol, 1);
             if (!(tol > 0 && tol < 1))

@@ -1,5 +1,6 @@
 /* Pilot commands for jp-sim; see simcmd.h. */
 #include "simcmd.h"
+#include "datafile.h"
 
 #include <errno.h>
 #include <math.h>
@@ -68,33 +69,27 @@ static double axis_limit(int ax, double scale)
 int simcmd_parse(FILE *fp, const char *path, int mode, struct series *s, char *err,
                  size_t errlen)
 {
+    struct df_reader rd;
 #define FAIL(...)                                   \
     do {                                            \
         snprintf(err, errlen, __VA_ARGS__);         \
-        free(line);                                 \
+        df_free(&rd);                               \
         return -1;                                  \
     } while (0)
-    char *line = NULL;
-    size_t cap = 0;
-    long lineno = 0;
     int col_axis[16], ncol = 0;
     double col_scale[16];
     int cap_rows = 0;
     memset(s, 0, sizeof *s);
-    ssize_t got;
-    while ((got = getline(&line, &cap, fp)) > 0) {
-        lineno++;
-        if (memchr(line, '\0', (size_t)got))
-            FAIL("%s:%ld: the line contains a NUL byte", path, lineno);
-        char *p = line;
-        if (lineno == 1 && (unsigned char)p[0] == 0xEF && (unsigned char)p[1] == 0xBB
-            && (unsigned char)p[2] == 0xBF)
-            p += 3; /* a UTF-8 byte-order mark, as the aircraft reader takes it */
+    if (df_init(&rd, fp, path, err, errlen) != 0)
+        return -1;
+    int got;
+    while ((got = df_next(&rd, err, errlen)) > 0) {
+        const long lineno = rd.lineno;
+        char *p = rd.line; /* without its end of line and a byte-order mark */
         while (*p == ' ' || *p == '\t')
             p++;
-        if (*p == '#' || *p == '\n' || *p == '\r' || *p == '\0')
+        if (*p == '#' || *p == '\0')
             continue;
-        line[strcspn(line, "\r\n")] = '\0';
         if (ncol == 0) {
             /* the header (split at every comma: an empty name is an error) */
             for (char *tok = p, *next; tok; tok = next) {
@@ -197,11 +192,13 @@ int simcmd_parse(FILE *fp, const char *path, int mode, struct series *s, char *e
                     s->t[s->n], s->t[s->n - 1]);
         s->n++;
     }
-    if (ferror(fp))
-        FAIL("%s: read error: %s", path, strerror(errno));
+    if (got < 0) {
+        df_free(&rd);
+        return -1;
+    }
     if (ncol == 0 || s->n == 0)
         FAIL("--command %s: no commands (expected a header and rows)", path);
-    free(line);
+    df_free(&rd);
     return 0;
 #undef FAIL
 }
@@ -220,23 +217,30 @@ void simcmd_read(const struct cli *c, const char *path, int mode, struct series 
     fclose(fp);
     if (st2 != 0)
         cli_die(c, "%s", err);
+    /* before its first row a file commands what that row does (the times
+     * are interpolated, and held beyond the ends): said, not silent */
+    if (s->t[0] > 0.0)
+        fprintf(stderr, "%s: note: --command %s starts at t = %g s: its first row's commands are "
+                        "held from t = 0\n", c->prog, path, s->t[0]);
 }
 
 void simcmd_shape(const struct cli *c, const char *opt, const char *v, int kind,
                   struct shape *sh)
 {
     char ax[32];
-    double a, t0, t1 = 0.0;
-    char tail;
-    const int need = kind == 0 ? 3 : 4;
-    int got;
-    if (kind == 0)
-        got = sscanf(v, "%31[a-z_]:%lf:%lf%c", ax, &a, &t0, &tail);
-    else
-        got = sscanf(v, "%31[a-z_]:%lf:%lf:%lf%c", ax, &a, &t0, &t1, &tail);
-    if (got != need)
-        cli_die(c, "%s %s: expected %s", opt, v,
+    double a, t0, t1 = 0.0, num[3];
+    const char *colon = strchr(v, ':');
+    const size_t al = colon ? (size_t)(colon - v) : 0;
+    if (!colon || al == 0 || al >= sizeof ax || strspn(v, "abcdefghijklmnopqrstuvwxyz_") != al
+        || cli_parse_seq(colon + 1, kind == 0 ? ":" : "::", num) != 0)
+        cli_die(c, "%s %s: expected %s (decimal numbers)", opt, v,
                 kind == 0 ? "AXIS:AMP:T0" : (kind == 1 ? "AXIS:AMP:T0:WIDTH" : "AXIS:AMP:T0:T1"));
+    memcpy(ax, v, al);
+    ax[al] = '\0';
+    a = num[0];
+    t0 = num[1];
+    if (kind != 0)
+        t1 = num[2];
     sh->kind = kind;
     sh->axis = -1;
     for (int k = 0; k < AX_N; k++)

@@ -63,4 +63,27 @@ st=0; "$eval_bin" --aircraft "$ac" -o "$tmp/x.csv" < "$tmp/short.csv" 2>/dev/nul
     && grep -q '^duct lh  *engine engine position 0,-0.55,0.25 m' "$tmp/list" \
     && grep -q '^vane yaw_lh  *duct lh area 0.06 m^2 lift -1,0,0$' "$tmp/list" \
     && ok || bad "--list: $(cat "$tmp/list" "$tmp/err")"
+# stdin's line rules (apps/datafile.h): /dev/zero ends at line 1 at once,
+# in bounded memory and time (it ran for ever); a NUL byte after the 17
+# numbers is an error, not junk ignored; a byte-order mark and CRLF are text
+st=0; (ulimit -v 1000000; timeout 20 "$eval_bin" --aircraft "$ac" < /dev/zero) > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -qx "jp-eval: stdin:1: the line contains a NUL byte (expected text)" "$tmp/err" \
+    && ok || bad "stdin /dev/zero: exit $st, $(head -c 300 "$tmp/err")"
+printf '0,0,0,0,0,0,0,0,0,0,0,-10,100000,0,0,0,0.7\n0,0,0,0,0,0,0,0,0,0,0,-10,100000,0,0,0,0.7\0junk\n' > "$tmp/nul.csv"
+st=0; "$eval_bin" --aircraft "$ac" < "$tmp/nul.csv" > "$tmp/o" 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "stdin:2: the line contains a NUL byte" "$tmp/err" && [ ! -s "$tmp/o" ] && ok || bad "NUL after 17 numbers: exit $st, $(cat "$tmp/err")"
+awk 'BEGIN { s = "0"; while (length(s) < 70000) s = s ",0"; print s }' > "$tmp/long.csv"
+st=0; "$eval_bin" --aircraft "$ac" < "$tmp/long.csv" > "$tmp/o" 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "stdin:1: the line is longer than 65536 bytes" "$tmp/err" && ok || bad "long line: exit $st, $(head -c 300 "$tmp/err")"
+printf '0,0,0,0,0,0,0,0,0,0,0,-10,100000,0,0,0,0.7\n' > "$tmp/one.csv"
+printf '\357\273\2770,0,0,0,0,0,0,0,0,0,0,-10,100000,0,0,0,0.7\r\n' > "$tmp/bom.csv"
+"$eval_bin" --aircraft "$ac" --format csv < "$tmp/one.csv" > "$tmp/o1" 2>&1
+"$eval_bin" --aircraft "$ac" --format csv < "$tmp/bom.csv" > "$tmp/o2" 2> "$tmp/err" && cmp -s "$tmp/o1" "$tmp/o2" \
+    && ok || bad "BOM and CRLF on stdin: $(cat "$tmp/err")"
+# --hover's value may be negative: taken as its value, and refused as one
+st=0; "$eval_bin" --aircraft "$ac" --hover -5 > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q -- "--hover '-5': -5 is out of range (expected 0 to 100000 m above the ground)" "$tmp/err" \
+    && ok || bad "--hover -5: $st $(cat "$tmp/err")"
+"$eval_bin" --aircraft "$ac" --hover 0 > /dev/null 2>&1 && ok || bad "--hover 0 refused"
+"$eval_bin" --aircraft "$ac" --hover --format csv > /dev/null 2>&1 && ok || bad "--hover before an option"
 finish

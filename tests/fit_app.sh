@@ -137,4 +137,39 @@ flight "time_s,pitch_deg,theta_deg,q_radps\n0,0,0,0\n0.1,0,0,0\n0.2,0,0,0\n" "--
 [ "$st" -eq 2 ] && grep -q "give the noise of every measured column, or of none" "$tmp/err" && ok || bad "mixed sigma: $(cat "$tmp/err")"
 flight "time_s,pitch_deg,theta_deg\n0,0,0\n0.1,0,0\n0.2,0,0\n" "--columns u_mps"
 [ "$st" -eq 2 ] && grep -q "'u_mps' is not a measured column" "$tmp/err" && ok || bad "--columns: $(cat "$tmp/err")"
+# the data files' line rules (apps/datafile.h): an endless line (/dev/zero:
+# NUL bytes) is an error at line 1 found in bounded memory and time, as is
+# a line over 65536 bytes; a byte-order mark and CRLF are read as text
+for opt in --trim-data --flight-data; do
+    st=0; (ulimit -v 1000000; timeout 20 "$fit" --free vane.pitch.area --controller attitude $opt /dev/zero) \
+        > /dev/null 2> "$tmp/err" || st=$?
+    [ "$st" -eq 2 ] && grep -qx "jp-fit: /dev/zero:1: the line contains a NUL byte (expected text)" "$tmp/err" \
+        && ok || bad "$opt /dev/zero: exit $st, $(head -c 300 "$tmp/err")"
+done
+awk 'BEGIN { s = "pitch_down_deg,eta_deg,"; while (length(s) < 70000) s = s "x"; print s }' > "$tmp/long.csv"
+st=0; "$fit" --free vane.pitch.area --trim-data "$tmp/long.csv" > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "long.csv:1: the line is longer than 65536 bytes" "$tmp/err" && ok || bad "long line: $st $(head -c 300 "$tmp/err")"
+"$fit" --free vane.pitch.area --trim-data "$data" --format csv > "$tmp/plain.csv" 2> /dev/null
+printf '\357\273\277' | cat - "$data" | sed 's/$/\r/' > "$tmp/bom.csv"
+"$fit" --free vane.pitch.area --trim-data "$tmp/bom.csv" --format csv > "$tmp/bom.out" 2> "$tmp/err" \
+    && cmp -s "$tmp/plain.csv" "$tmp/bom.out" && ok || bad "BOM and CRLF in trim data: $(cat "$tmp/err")"
+printf '\357\273\277' | cat - "$tmp/step.csv" > "$tmp/stepbom.csv"
+"$fit" $free3 --controller attitude --flight-data "$tmp/step.csv" --commands hold --format csv > "$tmp/e1.csv" 2> /dev/null
+"$fit" $free3 --controller attitude --flight-data "$tmp/stepbom.csv" --commands hold --format csv > "$tmp/e2.csv" 2> "$tmp/err" \
+    && cmp -s "$tmp/e1.csv" "$tmp/e2.csv" && ok || bad "BOM in flight data: $(cat "$tmp/err")"
+# two columns of one name; a row given twice; a cell that overflows the fit
+bad_data "d.csv:1: columns 2 and 3 are both named 'eta_deg'" "pitch_down_deg,eta_deg,eta_deg\n0,0,0\n10,5,5\n"
+bad_data "d.csv:5: the same row as line 3" "pitch_down_deg,eta_deg\n0,0\n10,5\n20,6\n10,5\n"
+bad_data "d.csv:3: eta_deg is '1e300': expected a number from -1e+09 to 1e+09" "pitch_down_deg,eta_deg\n0,0\n10,1e300\n"
+bad_data "d.csv:3: eta_deg is '1e999': expected a number from -1e+09 to 1e+09" "pitch_down_deg,eta_deg\n0,0\n10,1e999\n"
+bad_data "d.csv:2: pitch_down_deg is '1e300': expected a number from -180 to 180" "pitch_down_deg,eta_deg\n1e300,0\n10,5\n"
+bad_data "d.csv:2: the line contains a NUL byte" "pitch_down_deg,eta_deg\n0,0\0junk\n10,5\n"
+flight "time_s,pitch_deg,theta_deg,theta_deg\n0,0,0,0\n0.1,0,0,0\n"
+[ "$st" -eq 2 ] && grep -q "f.csv:1: columns 3 and 4 are both named 'theta_deg'" "$tmp/err" && ok || bad "twin flight columns: $(cat "$tmp/err")"
+flight "t_ms,pitch_deg,theta_deg\n0,0,0\n100,0,0\n"
+[ "$st" -eq 2 ] && grep -q "f.csv:1: column 't_ms': expected time_s or t_s (the unit jp-sim writes)" "$tmp/err" && ok || bad "t_ms: $(cat "$tmp/err")"
+flight "time_s,pitch_deg,theta_deg\n0,0,0\n0.1,0,1e300\n"
+[ "$st" -eq 2 ] && grep -q "f.csv:3: theta_deg is '1e300': expected a number from" "$tmp/err" && ok || bad "1e300 in a flight: $(cat "$tmp/err")"
+flight "time_s,pitch_deg,theta_deg\n0,0,0\n0.1,x,0\n"
+[ "$st" -eq 2 ] && grep -q "f.csv:3: pitch_deg is 'x': expected a number" "$tmp/err" && ok || bad "a bad command names its column: $(cat "$tmp/err")"
 finish

@@ -80,4 +80,25 @@ fi
 # a gust is felt: lateral motion appears
 "$sim" --gust 0,-5,0:1:2 --duration 4 -o "$tmp/gust.csv" > /dev/null 2>&1 && \
     awk -F, 'NR > 1 && ($8 > 0.5 || $8 < -0.5) { f = 1 } END { exit !f }' "$tmp/gust.csv" && ok || bad "no roll response to a side gust"
+# the command file's line rules (apps/datafile.h): /dev/zero fails at line 1
+# at once, in bounded memory; a line over 65536 bytes is an error at its line
+st=0; (ulimit -v 1000000; timeout 20 "$sim" --command /dev/zero --duration 1) > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -qx "jp-sim: /dev/zero:1: the line contains a NUL byte (expected text)" "$tmp/err" \
+    && ok || bad "--command /dev/zero: exit $st, $(head -c 300 "$tmp/err")"
+awk 'BEGIN { print "time_s,pitch_deg"; s = "0,0"; while (length(s) < 70000) s = s " "; print s }' > "$tmp/long.csv"
+st=0; "$sim" --command "$tmp/long.csv" --duration 1 > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "long.csv:2: the line is longer than 65536 bytes" "$tmp/err" && ok || bad "long line: $st $(head -c 300 "$tmp/err")"
+# a file starting after t = 0: its first row is held from 0, and a note says so
+printf 'time_s,pitch_deg\n2,-5\n3,0\n' > "$tmp/late.csv"
+"$sim" --command "$tmp/late.csv" --duration 1 > /dev/null 2> "$tmp/err" \
+    && grep -q "note: --command .*late.csv starts at t = 2 s: its first row's commands are held from t = 0" "$tmp/err" \
+    && ok || bad "late start: $(cat "$tmp/err")"
+"$sim" --command "$fig13" --duration 1 > /dev/null 2> "$tmp/err" && ! grep -q "note" "$tmp/err" && ok || bad "note for a file from 0: $(cat "$tmp/err")"
+# a shape's and a gust's numbers are read whole: hexadecimal is no number
+for a in "--step pitch:0x5:1" "--ramp pitch:5:0:0x2" "--gust 0x5,0,0:1:1" "--gust 5,0,0:1e300:1"; do
+    st=0; "$sim" $a --duration 1 > /dev/null 2> "$tmp/err" || st=$?
+    [ "$st" -eq 2 ] && grep -q "expected" "$tmp/err" && ok || bad "$a: exit $st $(cat "$tmp/err")"
+done
+st=0; "$sim" --output-step 1e300 --duration 1 > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q -- "--output-step 1e+300: expected a step in (0, 1e6\] s" "$tmp/err" && ok || bad "--output-step 1e300: $st $(cat "$tmp/err")"
 finish

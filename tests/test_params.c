@@ -279,10 +279,60 @@ static void documented_names(struct jp_params p, char docs[][64], int n)
     }
 }
 
+/* jp_params_names with a buffer too small for every name: each names[i]
+ * below cap is written, the name itself or NULL from the first that does
+ * not fit on (they were skipped and left unwritten, a later shorter name
+ * written where a longer one failed), and the count is all of them */
+static void names_small_buffer(void)
+{
+    struct jp_model *m = check_model("p11");
+    const struct jp_params *p = jp_model_params(m);
+    const char *full[512];
+    char big[16384];
+    const int n = jp_params_names(p, full, 512, big, sizeof big);
+    size_t total = 0;
+    for (int i = 0; i < n; i++)
+        total += strlen(full[i]) + 1;
+    static const char unwritten[] = "unwritten";
+    int bad = 0;
+    for (size_t len = 0; len <= total && !bad; len++) {
+        const char *names[512];
+        char buf[16384];
+        for (int i = 0; i < 512; i++)
+            names[i] = unwritten;
+        const int k = jp_params_names(p, names, n, buf, len);
+        int nulls = 0;
+        size_t fitted = 0;
+        for (int i = 0; i < n && !bad; i++) {
+            if (names[i] == NULL) {
+                nulls = 1;
+            } else if (names[i] == unwritten || nulls || strcmp(names[i], full[i]) != 0) {
+                CHECK(0, "buffer of %zu bytes: names[%d] is %s (expected %s or NULL, NULL after "
+                         "a NULL)", len, i, names[i] == unwritten ? "unwritten" : names[i],
+                      full[i]);
+                bad = 1;
+            } else {
+                fitted += strlen(names[i]) + 1;
+            }
+        }
+        CHECK(k == n, "buffer of %zu bytes: count %d, expected %d", len, k, n);
+        /* as many as fit: the next name would not have */
+        for (int i = 0; i < n && !bad; i++)
+            if (names[i] == NULL) {
+                CHECK(fitted + strlen(full[i]) + 1 > len, "buffer of %zu bytes: %s fits", len,
+                      full[i]);
+                break;
+            }
+    }
+    CHECK(!bad, "names with small buffers");
+    jp_model_free(m);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
     named();
+    names_small_buffer();
     derived();
     vane_table();
     documented_ranges();

@@ -56,8 +56,9 @@ JP_API int jp_params_validate(const struct jp_params *p, const char **key,
 
 /* The scalar parameter names of p (lists and gear points expanded to
  * their current lengths), for listings and suggestions.  Returns the
- * count; writes names[i] for i < cap (pointers into buf, which holds
- * buflen bytes). */
+ * count (all of them, whatever cap and buflen); writes names[i] for every
+ * i < cap below the count: a pointer into buf (which holds buflen bytes),
+ * or NULL from the first name that does not fit in buf on. */
 JP_API int jp_params_names(const struct jp_params *p, const char **names, int cap,
                            char *buf, size_t buflen);
 

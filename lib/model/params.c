@@ -281,16 +281,24 @@ struct names_out {
     int cap, n;
     char *buf;
     size_t buflen, used;
+    int full;
 };
 
 static void names_emit(void *ctx, const char *name)
 {
     struct names_out *o = ctx;
     const size_t len = strlen(name) + 1;
-    if (o->n < o->cap && o->used + len <= o->buflen) {
-        memcpy(o->buf + o->used, name, len);
-        o->names[o->n] = o->buf + o->used;
-        o->used += len;
+    if (o->n < o->cap) {
+        /* once buf is full every later name is NULL: never a slot left
+         * unwritten, nor a shorter later name where a longer one failed */
+        if (!o->full && o->used + len <= o->buflen) {
+            memcpy(o->buf + o->used, name, len);
+            o->names[o->n] = o->buf + o->used;
+            o->used += len;
+        } else {
+            o->full = 1;
+            o->names[o->n] = NULL;
+        }
     }
     o->n++;
 }
@@ -299,7 +307,7 @@ int jp_params_names(const struct jp_params *p, const char **names, int cap, char
                     size_t buflen)
 {
     static const char xyz[] = "xyz";
-    struct names_out o = {names, cap, 0, buf, buflen, 0};
+    struct names_out o = {names, cap, 0, buf, buflen, 0, 0};
     char tmp[128];
     for (int i = 0; i < jp_ptable_n; i++) {
         const struct jp_pdesc *d = &jp_ptable[i];

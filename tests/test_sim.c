@@ -532,11 +532,51 @@ static void derivs_compose(void)
           bad, n);
 }
 
+/* a duration or output step the run cannot count is refused with a
+ * status and a reason, never cast to the sample count (UBSan reported
+ * 1e20 s through the API; NaN and inf ran) */
+static void bad_duration(void)
+{
+    struct jp_model *m = check_model("p11");
+    struct jp_trim_result r;
+    trim_at(m, 10.0, &r);
+    static const double durations[] = {1e20, INFINITY, NAN, -1.0, 1e11};
+    static const double steps[] = {0.01, 0.01, 0.01, 0.01, 1e-3};
+    for (int k = 0; k < 5; k++) {
+        struct jp_sim_config c;
+        jp_sim_config_init(&c);
+        c.mode = JP_CTL_NONE;
+        memcpy(c.u_trim, r.u, sizeof c.u_trim);
+        c.duration = durations[k];
+        c.output_step = steps[k];
+        struct jp_sim_result R;
+        CHECK(jp_sim_run(m, &c, r.x, &R) == JP_SIM_INVALID && strstr(R.reason, "the duration")
+                  && R.t_end == 0.0,
+              "duration %g s, step %g s: status %d, %s", durations[k], steps[k], R.status,
+              R.reason);
+    }
+    struct jp_sim_config c;
+    jp_sim_config_init(&c);
+    c.mode = JP_CTL_NONE;
+    memcpy(c.u_trim, r.u, sizeof c.u_trim);
+    c.output_step = NAN;
+    struct jp_sim_result R;
+    CHECK(jp_sim_run(m, &c, r.x, &R) == JP_SIM_INVALID && strstr(R.reason, "output step"),
+          "output step NaN: status %d, %s", R.status, R.reason);
+    /* a duration of 0 is the initial sample alone */
+    c.output_step = 0.01;
+    c.duration = 0.0;
+    CHECK(jp_sim_run(m, &c, r.x, &R) == JP_SIM_DONE && R.t_end == 0.0, "duration 0: %s",
+          R.reason);
+    jp_model_free(m);
+}
+
 int main(void)
 {
     gsl_set_error_handler_off();
     trim_hold();
     open_loop_linear();
+    bad_duration();
     /* from forward-flight trims; from hover the step crosses the strongly
      * nonlinear region near zero airspeed (Mu falls from 0.46 to 0.07
      * rad/(m s) by 10 m/s) and the linear prediction is optimistic */

@@ -18,6 +18,7 @@ extern "C" {
 #endif
 
 #define JP_SIM_MAXN (JP_MAX_NX + 3) /* the model's states and 3 vane actuators */
+#define JP_SIM_MAX_SAMPLES 1e12     /* output steps of a run at most (duration / output_step) */
 
 /* Number of simulated states for the model (13 or 16). */
 JP_API int jp_sim_nstates(const struct jp_model *m);
@@ -35,7 +36,10 @@ enum jp_sim_status {
     JP_SIM_DONE = 0,       /* ran to the end */
     JP_SIM_TOUCHDOWN = 1,  /* ground contact after flight (if asked to stop there) */
     JP_SIM_DIVERGED = 2,   /* a rate, attitude or speed beyond its limit */
-    JP_SIM_INVALID = 3,    /* the model rejected a state (e.g. theta at 90 deg) */
+    JP_SIM_INVALID = 3,    /* the model rejected a state (e.g. theta at 90 deg), or the
+                              configuration (a duration that is not a number >= 0 of at
+                              most JP_SIM_MAX_SAMPLES output steps, an output step that
+                              is not finite, a layout without a control per axis) */
     JP_SIM_ERROR = 4       /* the integrator failed */
 };
 
@@ -62,8 +66,8 @@ struct jp_sim_config {
      * loop); NULL: u_trim or the schedule */
     void (*controls)(void *ctx, double t, double u[JP_NU]);
     void *controls_ctx;
-    double duration;                  /* s */
-    double output_step;               /* s */
+    double duration;                  /* s, >= 0 (JP_SIM_INVALID otherwise) */
+    double output_step;               /* s; <= 0: 0.01 s */
     double eps_abs, eps_rel;          /* error control (defaults 1e-7, 1e-7; the absolute
                                          error is scaled per state by its size) */
     int stop_on_touchdown;

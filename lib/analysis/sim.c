@@ -292,6 +292,24 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
         R->status = JP_SIM_INVALID;
         return R->status;
     }
+    /* the samples are counted in a long: a duration and step whose count
+     * is no number, or beyond JP_SIM_MAX_SAMPLES, are refused, not cast */
+    if (!isfinite(c->output_step)) {
+        R->status = JP_SIM_INVALID;
+        snprintf(R->reason, sizeof R->reason, "the output step %g s is not a finite number",
+                 c->output_step);
+        return R->status;
+    }
+    {
+        const double step = c->output_step > 0.0 ? c->output_step : 0.01;
+        if (!(c->duration >= 0.0 && c->duration / step <= JP_SIM_MAX_SAMPLES)) {
+            R->status = JP_SIM_INVALID;
+            snprintf(R->reason, sizeof R->reason, "the duration %g s with the output step %g s: "
+                     "expected a duration >= 0 of at most %g samples", c->duration, step,
+                     JP_SIM_MAX_SAMPLES);
+            return R->status;
+        }
+    }
     const int n = jp_sim_nstates(m), nx = jp_model_nx(m);
     R->nx = n;
     double y[JP_SIM_MAXN];

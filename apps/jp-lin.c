@@ -40,7 +40,7 @@ static const char usage[] =
     "  --duct-local-velocity  use the airspeed at each duct (omega x l), which adds\n"
     "                      the rate damping the paper's CG formulation lacks\n"
     "  --track-step S      largest step between tracking points (m/s or deg,\n"
-    "                      default 0.1; 0 = only the given points)\n"
+    "                      default 0.1; 0 = only the given points; else 1e-4 to 1000)\n"
     "  --closed-loop rate|attitude  linearise the aircraft with its controller\n"
     "                      ([controller] gains, trim feed-forward): the modes of\n"
     "                      the closed loop; B is then over the commands (roll,\n"
@@ -161,8 +161,10 @@ static void parse(struct app *a, int argc, char **argv)
             a->local_velocity = 1;
         } else if (!strcmp(s, "--track-step")) {
             cli_numbers(&a->c, s, cli_value(&a->c, argc, argv, &i), &a->track_step, 1);
-            if (a->track_step < 0)
-                cli_die(&a->c, "--track-step %g: expected a step >= 0", a->track_step);
+            /* a step of 0 (none) or one that makes a bounded number of points */
+            if (!(a->track_step == 0 || (a->track_step >= 1e-4 && a->track_step <= 1e3)))
+                cli_die(&a->c, "--track-step %g: expected 0 or a step from 1e-4 to 1000",
+                        a->track_step);
         } else if (!strcmp(s, "--closed-loop")) {
             const char *v = cli_value(&a->c, argc, argv, &i);
             a->closed = jp_ctl_mode_parse(v);

@@ -170,7 +170,10 @@ static void parse(struct app *a, int argc, char **argv)
             a->nvals[a->n_axes] = cli_list(&a->c, opt, eq + 1, &a->vals[a->n_axes]);
             a->n_axes++;
         } else if (!strcmp(s, "--modes-at")) {
-            a->n_modes_at = cli_list(&a->c, s, cli_value(&a->c, argc, argv, &i), &a->modes_at);
+            const char *v = cli_value(&a->c, argc, argv, &i);
+            a->n_modes_at = cli_list(&a->c, s, v, &a->modes_at);
+            for (int k = 0; k < a->n_modes_at; k++) /* speeds, as --speed's */
+                cli_check_range(&a->c, s, v, a->modes_at[k], 0.0, 1000.0, "m/s");
         } else if (!strcmp(s, "--hq")) {
             const char *v = cli_value(&a->c, argc, argv, &i);
             a->hq = jp_ctl_mode_parse(v);
@@ -185,10 +188,18 @@ static void parse(struct app *a, int argc, char **argv)
             a->threads = (int)v;
         } else if (!strcmp(s, "--shard")) {
             const char *v = cli_value(&a->c, argc, argv, &i);
-            char tail;
-            if (sscanf(v, "%d/%d%c", &a->shard_k, &a->shard_n, &tail) != 2 || a->shard_n < 1
-                || a->shard_k < 1 || a->shard_k > a->shard_n)
-                cli_die(&a->c, "--shard %s: expected K/N with 1 <= K <= N, e.g. 2/3", v);
+            /* K and N read whole: digits only (sscanf took " 1/2" and refused
+             * "1/2 "), at most 9 of them */
+            const size_t lk = strspn(v, "0123456789");
+            const size_t ln = v[lk] == '/' ? strspn(v + lk + 1, "0123456789") : 0;
+            a->shard_k = a->shard_n = 0;
+            if (lk >= 1 && lk <= 9 && ln >= 1 && ln <= 9 && v[lk + 1 + ln] == '\0') {
+                a->shard_k = atoi(v);
+                a->shard_n = atoi(v + lk + 1);
+            }
+            if (a->shard_n < 1 || a->shard_k < 1 || a->shard_k > a->shard_n)
+                cli_die(&a->c, "--shard '%s': expected K/N with 1 <= K <= N (whole numbers, "
+                               "no spaces), e.g. 2/3", v);
         } else if (!strcmp(s, "--plot")) {
             a->plot = 1;
         } else {

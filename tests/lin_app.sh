@@ -124,6 +124,10 @@ cmp -s "$tmp/s2/V10_A.csv" "$tmp/s4/V10_A.csv" && bad "--stencil 2 gives the sam
 st=0; "$lin" --pitch 90 > /dev/null 2> "$tmp/err" || st=$?
 [ "$st" -eq 1 ] && grep -q "no linearisation: invalid: f cannot be evaluated" "$tmp/err" && ! grep -q "converged" "$tmp/err" \
     && ok || bad "--pitch 90: $st $(cat "$tmp/err")"
+# --track-step: 0 or a step of bounded points (1e-300 made 1e300 of them,
+# an int overflow in the envelope)
+st=0; "$lin" --speed 0:10:10 --track-step 1e-300 > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q -- "--track-step 1e-300: expected 0 or a step from 1e-4 to 1000" "$tmp/err" && ok || bad "--track-step 1e-300: $st $(cat "$tmp/err")"
 # reserved and bad options
 # the attitude controller stabilises the envelope: every closed-loop root in the left half plane
 "$lin" --closed-loop attitude --speed 0:28:4 --print modes --format csv > "$tmp/cl.csv" 2> "$tmp/err" && ok || bad "--closed-loop attitude: $(cat "$tmp/err")"

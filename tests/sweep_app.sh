@@ -102,6 +102,12 @@ check_err "value 2 is not a number" --param duct.position.z=0.1,x
 check_err "value 2 is not a number" --param "duct.position.z=0.1,  ,0.2"
 check_err "value 1 is not a number" --param "duct.position.z= ,0.2"
 check_err "expected K/N with 1 <= K <= N" --param duct.position.z=0 --shard 4/3
+# K/N read whole, the same either side: " 1/2" was taken, "1/2 " refused
+check_err "--shard ' 1/2': expected K/N with 1 <= K <= N" --param duct.position.z=0 --shard " 1/2"
+check_err "--shard '1/2 ': expected K/N with 1 <= K <= N" --param duct.position.z=0 --shard "1/2 "
+check_err "--shard '+1/2': expected K/N" --param duct.position.z=0 --shard "+1/2"
+check_err "--shard '1/99999999999': expected K/N" --param duct.position.z=0 --shard "1/99999999999"
+check_err "--modes-at '0,-10': -10 is out of range (expected 0 to 1000 m/s)" --param duct.position.z=0 --modes-at 0,-10
 check_err "give at least one --param" --pitch 0:10:5
 check_err "--hq needs --modes-at LIST" --param controller.attitude_gain_pitch=3 --hq attitude
 check_err "--hq hover: expected rate or attitude" --param controller.attitude_gain_pitch=3 --hq hover --modes-at 0

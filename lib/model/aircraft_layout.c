@@ -156,7 +156,14 @@ static void layout_key(struct jp_loader *L, const char *src, int line, int owner
         memcpy(f, v, 3 * sizeof v[0]);
         break;
     case JP_K_TILT: {
-        /* the thrust (-axis) tilted forward by v[0], then to the right by v[1] */
+        /* the thrust (-axis) tilted forward by v[0], then to the right by v[1]:
+         * forward within a half turn, right within a quarter (they reach
+         * every direction; a larger angle is a typing error, not a tilt) */
+        if (!(fabs(v[0]) <= 180.0 && fabs(v[1]) <= 90.0)) {
+            jp_loader_report(L, src, line, "%s: expected forward within -180 to 180 deg and "
+                             "right within -90 to 90 deg, got %g, %g", label, v[0], v[1]);
+            return;
+        }
         const double fw = v[0] * DEG, rt = v[1] * DEG;
         f[0] = -sin(fw) * cos(rt);
         f[1] = -sin(rt);

@@ -360,6 +360,18 @@ int jp_layout_validate(const struct jp_layout *L, const char **key, char *err,
                 LMSG("duplicate control name %s", L->control[c].name);
                 LFAIL("controls.%s", L->control[c].name);
             }
+    /* a control's range: an angle within a half turn either way, a
+     * fraction (a throttle, a differential) within +-10 */
+    for (int c = 0; c < L->n_controls; c++) {
+        const struct jp_control_def *C = &L->control[c];
+        const double k = C->is_angle ? 180.0 / M_PI : 1.0, lim = C->is_angle ? 180.0 : 10.0;
+        const double lo = C->lo * k, hi = C->hi * k;
+        if (!(lo < hi && lo >= -lim * (1 + 1e-12) && hi <= lim * (1 + 1e-12))) {
+            LMSG("expected LO < HI within -%g to %g%s, got %.10g, %.10g", lim, lim,
+                 C->is_angle ? " deg" : " (a fraction)", lo, hi);
+            LFAIL("controls.%s", C->name);
+        }
+    }
     int drives[JP_MAX_ENGINES] = {0};
     for (int d = 0; d < L->n_ducts; d++) {
         const struct jp_duct_def *D = &L->duct[d];
@@ -371,8 +383,9 @@ int jp_layout_validate(const struct jp_layout *L, const char **key, char *err,
         if (layout_range("duct", "position", D->position, 3, err, errlen))
             LFAIL("duct.%s.position", D->name);
         if (!unit_vector(D->axis)) {
+            /* the length to enough digits to show why (1.0000001 was "1") */
             LMSG("expected a unit vector (the direction the air leaves the duct), got [%g, %g, "
-                 "%g] of length %g", D->axis[0], D->axis[1], D->axis[2],
+                 "%g] of length %.12g", D->axis[0], D->axis[1], D->axis[2],
                  sqrt(D->axis[0] * D->axis[0] + D->axis[1] * D->axis[1] + D->axis[2] * D->axis[2]));
             LFAIL("duct.%s.axis", D->name);
         }

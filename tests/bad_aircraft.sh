@@ -18,7 +18,7 @@ check() { # name, status, stderr file, expected text
     fi
 }
 tmp=$(mktemp)
-trap 'rm -f "$tmp"' EXIT
+trap 'rm -rf "$tmp" "$tmp.d"' EXIT
 for f in "$dir"/bad-*.ini; do
     expect=$(sed -n 's/^; expect: //p' "$f")
     line=$(sed -n 's/^; line: //p' "$f")
@@ -54,6 +54,15 @@ rm -f "$tmp.ini"
 # a directory is not an aircraft file
 st=0; "$eval_bin" --aircraft "$dir" --hover >/dev/null 2>"$tmp" || st=$?
 check "directory" "$st" "$tmp" "is a directory"
+# a FIFO or a device is named as what it is, not "no such aircraft file"
+mkdir "$tmp.d" && mkfifo "$tmp.d/ac.ini"
+st=0; "$eval_bin" --aircraft "$tmp.d/ac.ini" --hover >/dev/null 2>"$tmp" || st=$?
+check "FIFO" "$st" "$tmp" "$tmp.d/ac.ini: is a FIFO, not a regular file (expected an aircraft file)"
+st=0; "$eval_bin" --aircraft /dev/null --hover >/dev/null 2>"$tmp" || st=$?
+check "device" "$st" "$tmp" "/dev/null: is a character device, not a regular file (expected an aircraft file)"
+st=0; "$eval_bin" --aircraft "$tmp.d/none.ini" --hover >/dev/null 2>"$tmp" || st=$?
+check "missing" "$st" "$tmp" "$tmp.d/none.ini: no such aircraft file"
+rm -rf "$tmp.d"
 # a list element by its name, and more than 64 overrides, all applied
 st=0; "$eval_bin" --aircraft "$p11" --set vanes.cl.3=0.7 --hover >/dev/null 2>"$tmp" || st=$?
 if [ "$st" -eq 0 ]; then pass=$((pass + 1)); else fail=$((fail + 1)); echo "FAIL: --set vanes.cl.3: $(cat "$tmp")" >&2; fi

@@ -724,12 +724,21 @@ int jp_aircraft_find(const char *spec, char *out, size_t outlen, char *err, size
             snprintf(out, outlen, "%s", spec);
             return JP_OK;
         }
+        /* what is there instead: nothing, a directory, a pipe or device
+         * (read once, it could not be read again for -o's fitted copy) */
         struct stat st;
+        const int there = stat(spec, &st) == 0, e = errno;
+        const char *what = !there ? (e == ENOENT ? "no such aircraft file" : strerror(e))
+            : S_ISDIR(st.st_mode) ? "is a directory (expected an aircraft file)"
+            : S_ISFIFO(st.st_mode) ? "is a FIFO, not a regular file (expected an aircraft file)"
+            : S_ISCHR(st.st_mode) ? "is a character device, not a regular file (expected an "
+                                    "aircraft file)"
+            : S_ISBLK(st.st_mode) ? "is a block device, not a regular file (expected an "
+                                    "aircraft file)"
+            : S_ISSOCK(st.st_mode) ? "is a socket, not a regular file (expected an aircraft file)"
+                                   : "is not a regular file (expected an aircraft file)";
         if (err)
-            snprintf(err, errlen, "%s: %s", spec,
-                     stat(spec, &st) == 0 && S_ISDIR(st.st_mode)
-                         ? "is a directory (expected an aircraft file)"
-                         : "no such aircraft file");
+            snprintf(err, errlen, "%s: %s", spec, what);
         return JP_ENOTFOUND;
     }
     char tried[4096] = "";

@@ -64,6 +64,9 @@ const char *const cli_xdot_names[JP_NX] = {
 
 static const char *exit_prog = "jetpack";
 const char **sets_held; /* the --set list lives as long as the process (reachable) */
+/* the model too, until the app frees it: reachable at a cli_die however
+ * the compiler keeps the app's own pointer (LeakSanitizer) */
+struct jp_model *model_held;
 
 /* At exit: the standard output was written in full, or one line says why
  * and the status is 2 (a full disk, a closed pipe). */
@@ -176,6 +179,7 @@ struct jp_model *cli_model(struct cli *c)
     struct jp_model *m = jp_model_new(&p, err, sizeof err);
     if (!m)
         cli_die(c, "%s: %s", c->aircraft_path, err);
+    model_held = m;
     return m;
 }
 

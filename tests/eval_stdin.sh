@@ -66,7 +66,7 @@ st=0; "$eval_bin" --aircraft "$ac" -o "$tmp/x.csv" < "$tmp/short.csv" 2>/dev/nul
 # stdin's line rules (apps/datafile.h): /dev/zero ends at line 1 at once,
 # in bounded memory and time (it ran for ever); a NUL byte after the 17
 # numbers is an error, not junk ignored; a byte-order mark and CRLF are text
-st=0; (ulimit -v 1000000; timeout 20 "$eval_bin" --aircraft "$ac" < /dev/zero) > /dev/null 2> "$tmp/err" || st=$?
+st=0; bounded "$eval_bin" --aircraft "$ac" < /dev/zero > /dev/null 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && grep -qx "jp-eval: stdin:1: the line contains a NUL byte (expected text)" "$tmp/err" \
     && ok || bad "stdin /dev/zero: exit $st, $(head -c 300 "$tmp/err")"
 printf '0,0,0,0,0,0,0,0,0,0,0,-10,100000,0,0,0,0.7\n0,0,0,0,0,0,0,0,0,0,0,-10,100000,0,0,0,0.7\0junk\n' > "$tmp/nul.csv"

@@ -141,7 +141,7 @@ flight "time_s,pitch_deg,theta_deg\n0,0,0\n0.1,0,0\n0.2,0,0\n" "--columns u_mps"
 # NUL bytes) is an error at line 1 found in bounded memory and time, as is
 # a line over 65536 bytes; a byte-order mark and CRLF are read as text
 for opt in --trim-data --flight-data; do
-    st=0; (ulimit -v 1000000; timeout 20 "$fit" --free vane.pitch.area --controller attitude $opt /dev/zero) \
+    st=0; bounded "$fit" --free vane.pitch.area --controller attitude $opt /dev/zero \
         > /dev/null 2> "$tmp/err" || st=$?
     [ "$st" -eq 2 ] && grep -qx "jp-fit: /dev/zero:1: the line contains a NUL byte (expected text)" "$tmp/err" \
         && ok || bad "$opt /dev/zero: exit $st, $(head -c 300 "$tmp/err")"

@@ -82,7 +82,7 @@ fi
     awk -F, 'NR > 1 && ($8 > 0.5 || $8 < -0.5) { f = 1 } END { exit !f }' "$tmp/gust.csv" && ok || bad "no roll response to a side gust"
 # the command file's line rules (apps/datafile.h): /dev/zero fails at line 1
 # at once, in bounded memory; a line over 65536 bytes is an error at its line
-st=0; (ulimit -v 1000000; timeout 20 "$sim" --command /dev/zero --duration 1) > /dev/null 2> "$tmp/err" || st=$?
+st=0; bounded "$sim" --command /dev/zero --duration 1 > /dev/null 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && grep -qx "jp-sim: /dev/zero:1: the line contains a NUL byte (expected text)" "$tmp/err" \
     && ok || bad "--command /dev/zero: exit $st, $(head -c 300 "$tmp/err")"
 awk 'BEGIN { print "time_s,pitch_deg"; s = "0,0"; while (length(s) < 70000) s = s " "; print s }' > "$tmp/long.csv"

@@ -6,6 +6,19 @@ ok() { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*" >&2; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# bounded BIN ARGS...: BIN run in at most 1 GB of memory and 20 s, for the
+# endless inputs (/dev/zero): by ulimit -v, or for a build with
+# AddressSanitizer (whose terabytes of reserved address space ulimit -v
+# would stop at its start) by its own limits on the resident size and on
+# one allocation
+bounded() {
+    if grep -q __asan_init "$1" 2> /dev/null; then
+        ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}hard_rss_limit_mb=1000:malloc_limit_mb=1000" \
+            timeout 20 "$@"
+    else
+        (ulimit -v 1000000; exec timeout 20 "$@")
+    fi
+}
 finish() {
     echo "$pass passed, $fail failed"
     [ "$fail" -eq 0 ]

@@ -1189,7 +1189,7 @@ int main(int argc, char **argv)
         jp_fit_all(base, fp, np, NULL, NULL, &es, &R);
         if (R.status != JP_FIT_OK) {
             fprintf(stderr, "%s: the equation-error start failed: %s\n", c.prog, R.reason);
-            return R.status == JP_FIT_EINVAL ? 2 : 1;
+            exit(R.status == JP_FIT_EINVAL ? 2 : 1); /* (exit: the data stay reachable, no leak) */
         }
         fprintf(stderr, "%s: equation-error start (%d iterations):", c.prog, R.iterations);
         for (int k = 0; k < np; k++) {
@@ -1204,7 +1204,7 @@ int main(int argc, char **argv)
                oe ? NULL : &es, &R);
     if (R.status != JP_FIT_OK) {
         fprintf(stderr, "%s: the fit failed: %s\n", c.prog, R.reason);
-        return R.status == JP_FIT_EINVAL ? 2 : 1;
+        exit(R.status == JP_FIT_EINVAL ? 2 : 1); /* (exit: the data stay reachable, no leak) */
     }
     static const char *const cols[] = {"parameter", "unit", "start", "estimate", "std_error",
                                        "status"};

@@ -64,16 +64,84 @@ const char *const cli_xdot_names[JP_NX] = {
 
 static const char *exit_prog = "jetpack";
 const char **sets_held; /* the --set list lives as long as the process (reachable) */
+/* The errno of each file's first failed write, taken right after the
+ * fwrite that failed (lb_put_slow, lb_flush: most of what the apps write
+ * goes through them), in the thread that made it: by the time the file is
+ * closed errno may say something else (an isatty's ENOTTY; errno is per
+ * thread, and jp-sim's history is written by a writer thread), and stdio
+ * drops the buffer that failed, so the close itself may succeed.  A slot
+ * is freed when its file is closed (forget_write_error). */
+#define WERR_MAX 16
+static struct {
+    FILE *fp;
+    int err;
+} werr[WERR_MAX];
+static pthread_mutex_t werr_mu = PTHREAD_MUTEX_INITIALIZER;
+
+static void note_write_error(FILE *fp, int e)
+{
+    if (!e)
+        e = EIO;
+    pthread_mutex_lock(&werr_mu);
+    int slot = -1;
+    for (int i = 0; i < WERR_MAX; i++) {
+        if (werr[i].fp == fp) {
+            slot = -2; /* the first error stays */
+            break;
+        }
+        if (!werr[i].fp && slot == -1)
+            slot = i;
+    }
+    if (slot >= 0) {
+        werr[slot].fp = fp;
+        werr[slot].err = e;
+    }
+    pthread_mutex_unlock(&werr_mu);
+}
+
+/* fp's recorded error (0: none), its slot freed: before fp is closed */
+static int forget_write_error(FILE *fp)
+{
+    int e = 0;
+    pthread_mutex_lock(&werr_mu);
+    for (int i = 0; i < WERR_MAX; i++)
+        if (werr[i].fp == fp) {
+            e = werr[i].err;
+            werr[i].fp = NULL;
+        }
+    pthread_mutex_unlock(&werr_mu);
+    return e;
+}
+
+/* The errno to report for a file that failed: the close's (or flush's)
+ * own if that call failed and set one (e_call, errno right after it),
+ * else the one recorded at the failed write, else errno as it was before
+ * the close (e_before: a failed flush of this thread's, a fputs's, left
+ * it), else EIO. */
+static int write_errno(int call_failed, int e_call, int recorded, int e_before)
+{
+    if (call_failed && e_call)
+        return e_call;
+    return recorded ? recorded : e_before ? e_before : EIO;
+}
 
 /* At exit: the standard output was written in full, or one line says why
  * and the status is 2 (a full disk, a closed pipe). */
 static void close_stdout(void)
 {
-    const int bad = fflush(stdout) != 0 || ferror(stdout);
+    const int e_before = errno;
+    errno = 0;
+    const int flush_bad = fflush(stdout) != 0;
     const int e = errno;
-    if (fclose(stdout) != 0 || bad) {
+    const int bad = flush_bad || ferror(stdout);
+    const int recorded = forget_write_error(stdout);
+    errno = 0;
+    const int close_bad = fclose(stdout) != 0;
+    const int e_close = errno;
+    if (close_bad || bad) {
         fprintf(stderr, "%s: write error on standard output: %s\n", exit_prog,
-                strerror(bad ? e : errno));
+                strerror(bad ? write_errno(flush_bad, e, recorded, e_before)
+                             : write_errno(1, e_close, 0, 0)));
         fflush(stderr);
         _exit(2);
     }
@@ -541,12 +609,19 @@ void lb_init(struct lbuf *l, FILE *out)
     l->n = 0;
 }
 
+/* n bytes of b to out, a failure's errno recorded for out */
+static void lb_write(FILE *out, const char *b, size_t n)
+{
+    if (n && fwrite(b, 1, n, out) != n)
+        note_write_error(out, errno);
+}
+
 void lb_put_slow(struct lbuf *l, const char *s, size_t len)
 {
-    fwrite(l->b, 1, l->n, l->out);
+    lb_write(l->out, l->b, l->n);
     l->n = 0;
     if (len > sizeof l->b) {
-        fwrite(s, 1, len, l->out);
+        lb_write(l->out, s, len);
         return;
     }
     memcpy(l->b, s, len);
@@ -555,7 +630,7 @@ void lb_put_slow(struct lbuf *l, const char *s, size_t len)
 
 void lb_flush(struct lbuf *l)
 {
-    fwrite(l->b, 1, l->n, l->out);
+    lb_write(l->out, l->b, l->n);
     l->n = 0;
 }
 
@@ -1514,11 +1589,19 @@ void out_unlock(struct out *o)
 
 int out_commit(struct out *o, const struct cli *c)
 {
-    if (!o->target)
-        return fflush(stdout) == 0 && !ferror(stdout) ? 0 : -1;
+    if (!o->target) { /* reported at exit (close_stdout) */
+        if (fflush(stdout) != 0)
+            note_write_error(stdout, errno);
+        return ferror(stdout) ? -1 : 0;
+    }
     out_unlock(o);
-    const int bad = ferror(o->fp) | (fclose(o->fp) != 0);
-    const int e0 = errno;
+    const int e_before = errno;
+    const int had = ferror(o->fp) != 0;
+    const int recorded = forget_write_error(o->fp);
+    errno = 0;
+    const int close_bad = fclose(o->fp) != 0;
+    const int bad = had || close_bad;
+    const int e0 = write_errno(close_bad, errno, recorded, e_before);
     o->fp = NULL;
     free(o->buf);
     o->buf = NULL;
@@ -1548,6 +1631,7 @@ void out_abort(struct out *o)
         return;
     if (o->fp) {
         out_unlock(o);
+        forget_write_error(o->fp);
         fclose(o->fp);
     }
     o->fp = NULL;

@@ -58,6 +58,39 @@ if mknod "$tmp/null" c 1 3 2>/dev/null && mknod "$tmp/full" c 1 7 2>/dev/null; t
         [ "$st" -eq 2 ] && grep -q "write error on standard output: No space left on device" "$tmp/err" \
             && ok || bad "$app > full: status $st, $(cat "$tmp/err")"
     done
+    # the write's own error for every -o, never an errno that came after
+    # it: jp-sim's history is written by a writer thread, whose errno the
+    # main thread's close never saw, and stdio drops the block that failed
+    # (it said "Inappropriate ioctl for device", the isatty of its
+    # progress line); jp-lin's and jp-sweep's files through links to the
+    # device in a DIR that is there
+    # (where the run stops after the error depends on the two threads:
+    # the old build said ENOTTY in about 1 of 4 runs of 30 s, so 40 runs)
+    for app in "$simapp --duration 1 --format json -o $tmp/full" "$evalapp --hover -o $tmp/full" \
+               "$trim --pitch 0:30:1 -o $tmp/full"; do
+        st=0; $app > /dev/null 2> "$tmp/err" || st=$?
+        [ "$st" -eq 2 ] && grep -q -- "-o $tmp/full: write error: No space left on device" "$tmp/err" \
+            && ok || bad "$app: status $st, $(cat "$tmp/err")"
+    done
+    nbad=0; nbado=0
+    for k in $(seq 40); do
+        st=0; "$simapp" --duration 30 -o "$tmp/full" > /dev/null 2> "$tmp/err" || st=$?
+        [ "$st" -eq 2 ] && grep -qx "jp-sim: -o $tmp/full: write error: No space left on device" "$tmp/err" \
+            || { nbad=$((nbad + 1)); cp "$tmp/err" "$tmp/err-sim"; }
+        st=0; "$simapp" --duration 30 -o - > "$tmp/full" 2> "$tmp/err" || st=$?
+        [ "$st" -eq 2 ] && grep -qx "jp-sim: write error on standard output: No space left on device" "$tmp/err" \
+            || { nbado=$((nbado + 1)); cp "$tmp/err" "$tmp/err-simo"; }
+    done
+    [ "$nbad" -eq 0 ] && ok || bad "jp-sim -o full: $nbad of 40 runs another message: $(cat "$tmp/err-sim")"
+    [ "$nbado" -eq 0 ] && ok || bad "jp-sim -o - > full: $nbado of 40 runs another message: $(cat "$tmp/err-simo")"
+    rm -rf "$tmp/fulldir" && mkdir "$tmp/fulldir" && ln -s ../full "$tmp/fulldir/V10.json"
+    st=0; "$lin" --speed 10 -o "$tmp/fulldir" > /dev/null 2> "$tmp/err" || st=$?
+    [ "$st" -eq 2 ] && grep -q -- "-o $tmp/fulldir/V10.json: write error: No space left on device" "$tmp/err" \
+        && ok || bad "jp-lin -o DIR with a full file: status $st, $(cat "$tmp/err")"
+    rm -rf "$tmp/fulldir" && mkdir "$tmp/fulldir" && ln -s ../full "$tmp/fulldir/trims.csv"
+    st=0; "$sweep" --param vane.pitch.area=0.06 --pitch 0:30:10 -o "$tmp/fulldir" > /dev/null 2> "$tmp/err" || st=$?
+    [ "$st" -eq 2 ] && grep -q -- "-o $tmp/fulldir/trims.csv: write error: No space left on device" "$tmp/err" \
+        && ok || bad "jp-sweep -o DIR with a full file: status $st, $(cat "$tmp/err")"
 else
     echo "io_app: not root: mknod unavailable, device checks not run" >&2
     bad "cannot create character devices (the suite runs as root in CI)"

@@ -270,11 +270,11 @@ static void summary_row(const struct app *a, const struct jp_sweep_point *p, dou
     const double cs = a->pitch_angle ? DEG : 1.0; /* the pitch control in the file's units */
     v[n++] = p->eta_max_abs / cs;
     /* the attitudes of trim-set points as given (exact), when by attitude */
-    v[n++] = a->t.have_pitch && p->eta_max_index >= 0 ? a->t.values[p->eta_max_index]
-                                                      : p->eta_max_at / DEG;
+    v[n++] = a->t.have_pitch && p->eta_max_index >= 0 && !isnan(p->eta_max_at)
+        ? a->t.values[p->eta_max_index] : p->eta_max_at / DEG;
     v[n++] = p->eta_zero_cross / DEG;
-    v[n++] = a->t.have_pitch && p->max_trimmable_index >= 0 ? a->t.values[p->max_trimmable_index]
-                                                            : p->max_trimmable / DEG;
+    v[n++] = a->t.have_pitch && p->max_trimmable_index >= 0 && !isnan(p->max_trimmable)
+        ? a->t.values[p->max_trimmable_index] : p->max_trimmable / DEG;
     v[n++] = p->margin / cs;
     v[n++] = p->airspeed_at_max;
     for (int k = 0; k < a->n_modes_at; k++) {

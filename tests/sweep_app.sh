@@ -38,6 +38,24 @@ awk -F, -v OFS=, 'NR == 3 { $3 = $3 * (1 + 1e-7) } { print }' "$tmp/trim-orig.cs
 "$sweep" --param duct.position.z=-0.4:0.4:0.02 --pitch 0 --format csv 2>/dev/null | awk -F, 'NR > 1 { print $2 }' > "$tmp/grid"
 grep -qx 0 "$tmp/grid" && grep -qx -- -0.36 "$tmp/grid" && [ "$(wc -l < "$tmp/grid")" -eq 41 ] && ok || bad "sweep grid: $(tr '\n' ' ' < "$tmp/grid")"
 
+# a design that is no physical aircraft has no summary numbers but its
+# parameters and n_trimmed: NaN in CSV, null in JSON, - in the table (the
+# attitudes of the largest eta and of the largest trimmable pitch-down
+# were 0: the grid's first value, their trim indices never set); and a
+# design that trims nowhere the same (its margin is -limit, by its rule)
+"$sweep" --threads 1 --param vane.pitch.area=0.06,-1 --pitch 0:30:10 --format csv > "$tmp/inv.csv" 2>/dev/null
+[ "$(awk -F, '$3 == "invalid" { print $4 "," $5 "," $6 "," $7 "," $8 "," $9 "," $10 "," $11 }' "$tmp/inv.csv")" \
+    = "0,NaN,NaN,NaN,NaN,NaN,NaN,NaN" ] && ok || bad "invalid design's summary (CSV): $(grep invalid "$tmp/inv.csv")"
+"$sweep" --threads 1 --param vane.pitch.area=0.06,-1 --pitch 0:30:10 --format json > "$tmp/inv.json" 2>/dev/null
+grep '"status": "invalid"' "$tmp/inv.json" | grep -q '"eta_max_at_pitch_down_deg": null, "eta_zero_cross_pitch_down_deg": null, "max_trimmable_pitch_down_deg": null,' \
+    && ok || bad "invalid design's summary (JSON): $(grep invalid "$tmp/inv.json")"
+"$sweep" --threads 1 --param vane.pitch.area=0.06,-1 --pitch 0:30:10 > "$tmp/inv.txt" 2>/dev/null
+[ "$(awk '$3 == "invalid" { print $4, $5, $6, $7, $8, $9, $10, $11 }' "$tmp/inv.txt")" = "0 - - - - - - -" ] \
+    && ok || bad "invalid design's summary (table): $(grep invalid "$tmp/inv.txt")"
+"$sweep" --param vane.pitch.area=0.06 --pitch 60:80:10 --format csv > "$tmp/none.csv" 2>/dev/null
+[ "$(awk -F, 'NR == 2 { print $4 "," $6 "," $7 "," $8 "," $9 "," $11 }' "$tmp/none.csv")" = "0,NaN,NaN,NaN,NaN,NaN" ] \
+    && ok || bad "design that trims nowhere: $(sed -n 2p "$tmp/none.csv")"
+
 # a trim where f cannot be evaluated is invalid in the sweep's trims too
 "$sweep" --param vane.pitch.area=0.06 --pitch 85:95:5 -o "$tmp/p90" > /dev/null 2>&1
 grep -q '^1,0.06,90,NaN,.*,invalid,"invalid: f cannot be evaluated' "$tmp/p90/trims.csv" && ! grep -q ',converged,' "$tmp/p90/trims.csv" \

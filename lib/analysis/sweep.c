@@ -303,6 +303,7 @@ static void *worker(void *arg)
             p->n_trimmed = 0;
             p->hover_throttle = p->eta_max_abs = p->eta_max_at = p->eta_zero_cross = NAN;
             p->max_trimmable = p->margin = p->airspeed_at_max = NAN;
+            p->eta_max_index = p->max_trimmable_index = -1; /* no trim: none */
             for (int k = 0; k < s->n_modes_at; k++) {
                 p->max_real[k] = p->t_double[k] = NAN;
                 p->unstable[k][0] = '\0';

@@ -370,6 +370,21 @@ int main(int argc, char **argv)
         }
     }
 
+    /* trims outside the model's validity (their warning: the vortex-ring
+     * range of a descent): one line for the run, naming the first */
+    int nwarn = 0, kwarn = -1;
+    for (int k = 0; k < n; k++)
+        if (P[k].ok && P[k].trim.warning[0]) {
+            nwarn++;
+            if (kwarn < 0)
+                kwarn = k;
+        }
+    if (nwarn)
+        fprintf(stderr, "%s: warning: %d of %d points are trims outside the model's validity%s; "
+                        "the first, %s %g: %s\n", c->prog, nwarn, n,
+                a.dir ? " (each one's V*.json says so in trim.warning)" : "",
+                a.t.have_pitch ? "pitch-down" : "speed", a.t.values[kwarn], P[kwarn].trim.warning);
+
     /* the modal table */
     struct table *tm = table_new(NMODE_COLS, mode_cols, mode_text);
     for (int k = 0; k < n; k++)
@@ -541,6 +556,8 @@ int main(int argc, char **argv)
                         jp_model_params(m)->name, a.closed ? ", closed loop, controller " : "",
                         a.closed ? jp_ctl_mode_name(a.closed) : "", linfiles_airspeed(m, &P[k].trim),
                         -P[k].trim.x[JP_THETA] / DEG, P[k].trim.value[JP_TV_THR], coupling);
+                if (P[k].trim.warning[0])
+                    fprintf(fp, "   warning: %s\n", P[k].trim.warning);
                 struct table *one = table_new(NMODE_COLS, mode_cols, mode_text);
                 mode_rows(one, &a, m, &P[k], a.t.values[k]);
                 table_print(one, FMT_TABLE, fp);

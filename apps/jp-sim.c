@@ -97,6 +97,12 @@ struct outctx {
     const struct jp_model *m;
     struct stream st; /* the history, written as it is integrated */
     int jetpack;      /* the jetpack's columns (hist_cols), else the layout's */
+    /* samples outside the model's validity (jp_vortex_ring): how many, the
+     * first's time, and the deepest descent's (the least V1) time and
+     * message */
+    long n_samples, n_vortex;
+    double t_vortex, t_deepest, v1_deepest;
+    char vortex[256];
 };
 
 /* The history columns of an aircraft of another layout: t, the states (an
@@ -147,6 +153,19 @@ static int output(void *vctx, double t, const double *x, const double u[JP_NU],
                   const struct jp_command *cmd, const double *xd, const struct jp_breakdown *b)
 {
     struct outctx *o = vctx;
+    o->n_samples++;
+    if (jp_vortex_ring(o->m, b, NULL, 0) > 0) {
+        double v1 = INFINITY;
+        for (int d = 0; d < b->n_ducts; d++)
+            v1 = fmin(v1, b->duct[d].flow.V1);
+        if (o->n_vortex++ == 0)
+            o->t_vortex = t;
+        if (o->n_vortex == 1 || v1 < o->v1_deepest) {
+            o->v1_deepest = v1;
+            o->t_deepest = t;
+            jp_vortex_ring(o->m, b, o->vortex, sizeof o->vortex);
+        }
+    }
     /* each contact point's earth-vertical force (positive up), and their
      * sum; in flight every contact force is zero, and so are these (the
      * writers print either zero as 0), without the attitude's matrix */
@@ -448,6 +467,9 @@ int main(int argc, char **argv)
     struct jp_trim_result tr;
     if (jp_trim(m, &spec, NULL, &tr) != JP_TRIM_CONVERGED)
         cli_die(&c, "no trim at the start point: %s", tr.reason);
+    if (tr.warning[0] && !on_ground)
+        fprintf(stderr, "%s: warning: the start trim is outside the model's validity: %s\n",
+                c.prog, tr.warning);
     double x0[JP_MAX_NX];
     memcpy(x0, tr.x, sizeof x0);
     struct jp_sim_config cfg;
@@ -565,6 +587,28 @@ int main(int argc, char **argv)
         if (plot && plot_history(&c, p->name, c.output, plot) != 0)
             fprintf(stderr, "%s: gnuplot failed or is missing: history written, no plot\n",
                     c.prog);
+    }
+    /* the flight outside the model's validity: every sample of the
+     * history checked, or without one (whose samples are not evaluated)
+     * the final state */
+    if (c.output && oc.n_vortex) {
+        fprintf(stderr, "%s: warning: the flight is outside the model's validity at %ld of its "
+                        "%ld samples, from t = %.3f s; the deepest, at t = %.3f s: %s\n", c.prog,
+                oc.n_vortex, oc.n_samples, oc.t_vortex, oc.t_deepest, oc.vortex);
+    } else if (!c.output) {
+        struct jp_command cmd;
+        double uff[JP_NU], w[3], dy[JP_SIM_MAXN];
+        struct jp_breakdown b;
+        char msg[256];
+        simcmd_command(&cc, R.t_end, &cmd);
+        jp_sim_feedforward(&cfg, cmd.pitch, uff);
+        if (cfg.wind)
+            cfg.wind(cfg.wind_ctx, R.t_end, w);
+        if (jp_sim_derivs(m, mode, R.x, &cmd, uff, cfg.wind ? w : NULL, dy, NULL, &b) == JP_OK
+            && jp_vortex_ring(m, &b, msg, sizeof msg) > 0)
+            fprintf(stderr, "%s: warning: the final state (t = %.3f s) is outside the model's "
+                            "validity: %s (-o FILE checks every sample)\n", c.prog, R.t_end,
+                    msg);
     }
     summary(&c, &R, mode, p, wall, cfg.progress != NULL);
     simcmd_free(&cc.s);

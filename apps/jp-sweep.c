@@ -834,13 +834,18 @@ int main(int argc, char **argv)
     struct table *ts = table_new(nsc, (const char *const *)snames, stext);
     double v[64];
     const char *tx[64];
-    int invalid = 0, lateral = 0;
+    int invalid = 0, lateral = 0, warned = 0;
+    long warned_trims = 0;
     for (int i = 0; i < n; i++) {
         memset(tx, 0, sizeof tx);
         summary_row(&a, &pts[i], v, tx);
         table_row(ts, v, tx);
         invalid += !pts[i].valid;
-        lateral += pts[i].valid && pts[i].reason[0];
+        /* the reason of a valid design: a lateral residual (sweep.c's
+         * words), trims with a warning (n_warned), or both */
+        lateral += pts[i].valid && strstr(pts[i].reason, "leave a lateral residual") != NULL;
+        warned += pts[i].valid && pts[i].n_warned > 0;
+        warned_trims += pts[i].valid ? pts[i].n_warned : 0;
     }
     /* per-trim rows */
     struct table *tt = NULL;
@@ -902,6 +907,12 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s: warning: at %d of %d design points level trims leave a lateral "
                         "residual (the aircraft is not laterally symmetric; see the reason "
                         "column): sweep its 6-DOF trims with --climb 0\n", c->prog, lateral, n);
+    if (warned)
+        fprintf(stderr, "%s: warning: at %d of %d design points trims are outside the model's "
+                        "validity (%ld trims in all): axial descent in the vortex-ring range "
+                        "-2 <= V1/v_h < 0, where momentum theory is not valid (the reason "
+                        "column; with -o DIR, trims.csv's warning column)\n",
+                c->prog, warned, n, warned_trims);
     table_free(ts);
     table_free(tt);
     for (int k = 0; k < nsc; k++)

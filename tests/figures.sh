@@ -11,7 +11,9 @@ png() { # a PNG of some size
 }
 for s in fig12 fig13 modes takeoff duct-height vane-area duct-height-vane-area identification hq layouts; do
     sh "$src/studies/$s/run.sh" "$build" "$tmp/$s" > "$tmp/$s.out" 2> "$tmp/$s.err" && ok || bad "study $s failed: $(tail -n 3 "$tmp/$s.err")"
-    grep -i "warning" "$tmp/$s.err" && bad "gnuplot warned while drawing $s" || ok
+    # (gnuplot's warnings; not the apps' of a flight or trim outside the
+    # model's validity, the vortex-ring range of a descent)
+    grep -i "warning" "$tmp/$s.err" | grep -v "outside the model's validity" && bad "gnuplot warned while drawing $s" || ok
 done
 for f in fig12/fig12-p11.png fig12/fig12-p11-original.png fig13/fig13.png modes/root-locus.png \
          modes/derivatives.png takeoff/takeoff.png duct-height/trim-curves.png duct-height/summary.png \
@@ -46,7 +48,7 @@ paste -d, "$id/flight.csv" "$id/flight-fitted.csv" | awk -F, -v tab="$tmp/ident.
 # jp-sim --plot: one panel per unit group
 "$build/apps/jp-sim" --step pitch:-10:1 --duration 5 -o "$tmp/sim.csv" --plot theta_deg,eta_deg,airspeed_mps,q_radps \
     > /dev/null 2> "$tmp/sim.err" && png "$tmp/sim.png" && [ -s "$tmp/sim.svg" ] && ok || bad "jp-sim --plot: $(cat "$tmp/sim.err")"
-grep -i warning "$tmp/sim.err" && bad "gnuplot warned for jp-sim --plot" || ok
+grep -i warning "$tmp/sim.err" | grep -v "outside the model's validity" && bad "gnuplot warned for jp-sim --plot" || ok
 # jp-sweep --plot for other layouts and edge cases, each drawn without a
 # gnuplot warning or failure: the quad's pitch control is a fraction
 # (dpitch [-], margin against its limit 1); a sweep where nothing trims

@@ -176,4 +176,17 @@ st=0; "$lin" --hq --closed-loop rate --print modes 2> "$tmp/err" > /dev/null || 
 [ "$st" -eq 2 ] && grep -q "cannot go with --print" "$tmp/err" && ok || bad "--hq --print: $st $(cat "$tmp/err")"
 st=0; "$lin" --outputs bogus 2> "$tmp/err" > /dev/null || st=$?
 [ "$st" -eq 2 ] && grep -q "unknown output 'bogus'" "$tmp/err" && ok || bad "--outputs bogus"
+# a trim outside the model's validity (axial descent in the vortex-ring
+# range, jp-trim's warning column) is said: one stderr line for the run,
+# naming the first point, and in the table under each point's header; a
+# level curve says nothing of it (it said nothing at all before)
+"$lin" --climb -2 --speed 0:2:2 > "$tmp/desc.txt" 2> "$tmp/desc.err"
+grep -q "^jp-lin: warning: 2 of 2 points are trims outside the model's validity; the first, speed 0: rh duct V1/v_h = .*vortex-ring range -2 <= V1/v_h < 0" "$tmp/desc.err" \
+    && [ "$(grep -c '^   warning: rh duct V1/v_h = .*vortex-ring range' "$tmp/desc.txt")" -eq 2 ] \
+    && ok || bad "jp-lin in descent: $(cat "$tmp/desc.err"); $(grep -c warning "$tmp/desc.txt") table lines"
+"$lin" --climb -2 --speed 0 --format csv -o "$tmp/descdir" > /dev/null 2> "$tmp/desc.err"
+grep -q "^jp-lin: warning: 1 of 1 points are trims outside the model's validity (each one's V\*.json says so in trim.warning); the first, speed 0: " "$tmp/desc.err" \
+    && grep -q '"warning": "rh duct V1/v_h' "$tmp/descdir/V0.json" && ok || bad "jp-lin -o in descent: $(cat "$tmp/desc.err")"
+"$lin" --speed 0:10:5 > "$tmp/level.txt" 2> "$tmp/level.err"
+! grep -q "warning" "$tmp/level.err" && ! grep -q "warning" "$tmp/level.txt" && ok || bad "jp-lin level: $(cat "$tmp/level.err")"
 finish

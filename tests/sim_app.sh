@@ -80,4 +80,19 @@ fi
 # a gust is felt: lateral motion appears
 "$sim" --gust 0,-5,0:1:2 --duration 4 -o "$tmp/gust.csv" > /dev/null 2>&1 && \
     awk -F, 'NR > 1 && ($8 > 0.5 || $8 < -0.5) { f = 1 } END { exit !f }' "$tmp/gust.csv" && ok || bad "no roll response to a side gust"
+# a flight outside the model's validity (the vortex-ring range of a
+# descent) is said on stderr: a start trim in descent; with -o every
+# sample is checked (the count, the first, the deepest), without it the
+# final state; a hover says nothing (its V1 of rounding, -1e-14 m/s, is no
+# descent)
+"$sim" --climb -1 --duration 1 > /dev/null 2> "$tmp/desc.err"
+grep -q "^jp-sim: warning: the start trim is outside the model's validity: rh duct V1/v_h = .*vortex-ring range" "$tmp/desc.err" \
+    && grep -q "^jp-sim: warning: the final state (t = 1.000 s) is outside the model's validity: rh duct" "$tmp/desc.err" \
+    && ok || bad "jp-sim start in descent: $(cat "$tmp/desc.err")"
+"$sim" --step climb_rate:-1:1 --duration 3 -o "$tmp/desc.csv" > /dev/null 2> "$tmp/desc.err"
+grep -q "^jp-sim: warning: the flight is outside the model's validity at [0-9]* of its 301 samples, from t = 1.0[0-9]* s; the deepest, at t = .* s: rh duct V1/v_h = " "$tmp/desc.err" \
+    && ! grep -q "start trim" "$tmp/desc.err" && ok || bad "jp-sim flying in descent: $(cat "$tmp/desc.err")"
+"$sim" --duration 3 -o "$tmp/hover.csv" > /dev/null 2> "$tmp/hover.err"
+"$sim" --duration 3 > /dev/null 2>> "$tmp/hover.err"
+[ ! -s "$tmp/hover.err" ] && ok || bad "jp-sim hover: $(cat "$tmp/hover.err")"
 finish

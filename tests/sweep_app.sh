@@ -160,4 +160,14 @@ ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}allocator_may_return_null=1" \
     --pitch 0:30:0.001 -o "$tmp/huge" > /dev/null 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && grep -q "^jp-sweep: out of memory for 100020001 design points.*--shard K/N splits the sweep)$" "$tmp/err" \
     && [ -z "$(ls -A "$tmp" | grep '^huge')" ] && ok || bad "a sweep larger than memory: status $st, $(cat "$tmp/err")"
+# trims outside the model's validity (the vortex-ring range of a descent):
+# each design's reason says how many, and one stderr line for the sweep;
+# a level sweep says nothing of it (nothing did before but trims.csv)
+"$sweep" --param vane.pitch.area=0.06,0.07 --speed 0:10:5 --climb -1 --format csv > "$tmp/desc.csv" 2> "$tmp/desc.err"
+[ "$(grep -c ',"2 of 3 trims in the vortex-ring range -2 <= V1/v_h < 0, where momentum theory is not valid (the trims'"'"' warning)"$' "$tmp/desc.csv")" -eq 2 ] \
+    && grep -q "^jp-sweep: warning: at 2 of 2 design points trims are outside the model's validity (4 trims in all): axial descent in the vortex-ring range" "$tmp/desc.err" \
+    && ! grep -q "lateral" "$tmp/desc.err" \
+    && ok || bad "sweep in descent: $(cat "$tmp/desc.csv" "$tmp/desc.err")"
+"$sweep" --param vane.pitch.area=0.06,0.07 --speed 0:10:5 --format csv > "$tmp/lev.csv" 2> "$tmp/lev.err"
+[ ! -s "$tmp/lev.err" ] && ! grep -q vortex "$tmp/lev.csv" && ok || bad "level sweep: $(cat "$tmp/lev.err")"
 finish

@@ -45,7 +45,8 @@ JP_API double jp_duct_hover_induced(double rho, double Ar, double eps, double Td
  * hover induced velocity.  Applied per duct to its axial inflow, with
  * V_c = V1 and v_h of jp_duct_hover_induced at the duct's thrust, whatever
  * the edgewise speed (conservative).  Returns the number of ducts of the
- * breakdown b in that range (V1 < 0 and V1 >= -2 v_h) and, if there are
+ * breakdown b in that range (V1 < 0 and V1 >= -2 v_h; V1 within 1e-9 v_h
+ * of 0, a rounding's, as a simulated hover's, is no descent) and, if there are
  * any, writes one line into msg (if not NULL) naming them with V1 / v_h. */
 JP_API int jp_vortex_ring(const struct jp_model *m, const struct jp_breakdown *b, char *msg,
                           size_t msglen);

@@ -64,7 +64,8 @@ struct jp_sweep_point {
     double value[JP_SWEEP_MAXAXES];
     int valid;                    /* 0: the parameters are not physical (reason says why) */
     char reason[256];             /* why not valid, or for a valid design why its level
-                                   * trims failed where that is known (a lateral residual) */
+                                   * trims failed where that is known (a lateral residual),
+                                   * and how many trims carry a warning (n_warned) */
     /* trim summary (NaN where it does not exist) */
     int n_trimmed;
     double hover_throttle;        /* the climb control of a level trim at theta = 0 (a
@@ -85,6 +86,8 @@ struct jp_sweep_point {
     char unstable[JP_SWEEP_MAXMODES][160]; /* names of unstable modes, "; "-separated */
     struct jp_hq_point hq[JP_SWEEP_MAXMODES]; /* with hq_mode; hq_ok says where computed */
     int hq_ok[JP_SWEEP_MAXMODES];
+    int n_warned;                 /* trims of the curve that converged with a warning
+                                   * (jp_trim_result.warning: the vortex-ring range) */
     struct jp_sweep_trim *trims;  /* n_trim (all points' in one block, jp_sweep_free
                                    * frees it); NULL with spec.summary_only */
 };

@@ -187,10 +187,21 @@ static void one_design(struct jp_model *m, const struct jp_sweep_spec *s, const 
     int lateral = 0;
     for (int k = 0; k < s->n_trim; k++)
         lateral += trims[k].r.lateral;
+    size_t used = 0;
     if (lateral)
-        snprintf(p->reason, sizeof p->reason,
-                 "%d of %d level trims leave a lateral residual: the aircraft is not laterally "
-                 "symmetric; sweep its 6-DOF trims (--climb 0)", lateral, s->n_trim);
+        used = (size_t)snprintf(p->reason, sizeof p->reason,
+                                "%d of %d level trims leave a lateral residual: the aircraft is "
+                                "not laterally symmetric; sweep its 6-DOF trims (--climb 0)",
+                                lateral, s->n_trim);
+    /* converged trims outside the model's validity (their warning) */
+    p->n_warned = 0;
+    for (int k = 0; k < s->n_trim; k++)
+        p->n_warned += trims[k].r.status == JP_TRIM_CONVERGED && trims[k].r.warning[0];
+    if (p->n_warned && used < sizeof p->reason)
+        snprintf(p->reason + used, sizeof p->reason - used,
+                 "%s%d of %d trims in the vortex-ring range -2 <= V1/v_h < 0, where momentum "
+                 "theory is not valid (the trims' warning)", used ? "; " : "", p->n_warned,
+                 s->n_trim);
     /* hover, and below the stability at the chosen speeds: level trims,
      * or 6-DOF ones (with the sweep's climb, wind and turn) when the
      * sweep's trims are (an aircraft that is not laterally symmetric) */
@@ -304,6 +315,7 @@ static void *worker(void *arg)
             p->hover_throttle = p->eta_max_abs = p->eta_max_at = p->eta_zero_cross = NAN;
             p->max_trimmable = p->margin = p->airspeed_at_max = NAN;
             p->eta_max_index = p->max_trimmable_index = -1; /* no trim: none */
+            p->n_warned = 0;
             for (int k = 0; k < s->n_modes_at; k++) {
                 p->max_real[k] = p->t_double[k] = NAN;
                 p->unstable[k][0] = '\0';

@@ -220,7 +220,9 @@ int jp_vortex_ring(const struct jp_model *m, const struct jp_breakdown *b, char 
         const struct jp_duct_flow *f = &b->duct[d].flow;
         const double vh = jp_duct_hover_induced(m->p.density, m->duct[d].area, m->duct[d].eps,
                                                 f->Td);
-        if (!(f->V1 < 0.0 && vh > 0.0 && f->V1 >= -2.0 * vh))
+        /* below -1e-9 v_h: a V1 of rounding (a simulated hover drifts to
+         * -1e-14 m/s) is no descent */
+        if (!(f->V1 < -1e-9 * vh && vh > 0.0 && f->V1 >= -2.0 * vh))
             continue;
         n++;
         if (msg && used < msglen)

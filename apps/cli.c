@@ -635,26 +635,91 @@ void lb_flush(struct lbuf *l)
 }
 
 
+/* The length of the valid UTF-8 sequence at s (1 to 4 bytes: no overlong
+ * form, no surrogate, nothing above U+10FFFF), 0 if it is not one. */
+static int utf8_len(const unsigned char *s)
+{
+    const unsigned c = s[0];
+    if (c < 0x80)
+        return 1;
+    int n;
+    unsigned lo = 0x80, hi = 0xBF; /* the second byte's range */
+    if (c >= 0xC2 && c <= 0xDF)
+        n = 2;
+    else if (c >= 0xE0 && c <= 0xEF) {
+        n = 3;
+        lo = c == 0xE0 ? 0xA0 : 0x80;
+        hi = c == 0xED ? 0x9F : 0xBF;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+        n = 4;
+        lo = c == 0xF0 ? 0x90 : 0x80;
+        hi = c == 0xF4 ? 0x8F : 0xBF;
+    } else {
+        return 0;
+    }
+    if (s[1] < lo || s[1] > hi)
+        return 0;
+    for (int k = 2; k < n; k++)
+        if (s[k] < 0x80 || s[k] > 0xBF)
+            return 0;
+    return n;
+}
+
 void lb_json_string(struct lbuf *l, const char *s)
 {
     lb_put(l, "\"", 1);
     for (;;) {
         /* a run that needs no escape at once (a JSON table's keys, once a
-         * row) */
+         * row): printable ASCII but the quote and the backslash */
         const char *p = s;
-        while (*p && *p != '"' && *p != '\\' && (unsigned char)*p >= 0x20)
+        while (*p && *p != '"' && *p != '\\' && (unsigned char)*p >= 0x20
+               && (unsigned char)*p < 0x7f)
             p++;
         lb_put(l, s, (size_t)(p - s));
         if (!*p)
             break;
+        const unsigned char c = (unsigned char)*p;
+        int len = 1;
         char e[8];
-        const int n = *p == '"' || *p == '\\'
-            ? snprintf(e, sizeof e, "\\%c", *p)
-            : snprintf(e, sizeof e, "\\u%04x", (unsigned)(unsigned char)*p);
-        lb_put(l, e, (size_t)n);
-        s = p + 1;
+        if (c == '"' || c == '\\') {
+            e[0] = '\\';
+            e[1] = (char)c;
+            lb_put(l, e, 2);
+        } else if (c < 0x20 || c == 0x7f) { /* a control byte, escaped */
+            lb_put(l, e, (size_t)snprintf(e, sizeof e, "\\u%04x", (unsigned)c));
+        } else if ((len = utf8_len((const unsigned char *)p)) > 0) {
+            lb_put(l, p, (size_t)len); /* UTF-8 as it is */
+        } else { /* a byte of no UTF-8 character: the replacement character */
+            lb_put(l, "\\ufffd", 6);
+            len = 1;
+        }
+        s = p + len;
     }
     lb_put(l, "\"", 1);
+}
+
+void lb_octave_text(struct lbuf *l, const char *s, int quoted)
+{
+    for (;;) {
+        const char *p = s;
+        while (*p && !(quoted && *p == '\'') && (unsigned char)*p >= 0x20
+               && (unsigned char)*p < 0x7f)
+            p++;
+        lb_put(l, s, (size_t)(p - s));
+        if (!*p)
+            break;
+        const unsigned char c = (unsigned char)*p;
+        int len = 1;
+        if (c == '\'')
+            lb_put(l, "''", 2); /* doubled in a single-quoted string */
+        else if (c >= 0x80 && (len = utf8_len((const unsigned char *)p)) > 0)
+            lb_put(l, p, (size_t)len);
+        else { /* a control byte (a CR would end a comment), no UTF-8: U+FFFD */
+            lb_put(l, "\xef\xbf\xbd", 3);
+            len = 1;
+        }
+        s = p + len;
+    }
 }
 
 static void lb_spaces(struct lbuf *l, int k)

@@ -206,7 +206,15 @@ void lb_printf(struct lbuf *l, const char *fmt, ...) __attribute__((format(print
 void lb_csv_number(struct lbuf *l, double v);
 void lb_number17(struct lbuf *l, double v);
 void lb_g(struct lbuf *l, double v, int prec);
+/* s as a JSON string: quoted, a quote, a backslash and every control byte
+ * (and DEL) escaped, valid UTF-8 as it is, and each byte that is no UTF-8
+ * character \ufffd (the replacement character): always valid JSON */
 void lb_json_string(struct lbuf *l, const char *s);
+/* s as Octave/MATLAB text: in a % comment (quoted 0) or a single-quoted
+ * string (quoted 1: a quote doubled); a control byte (a CR would end the
+ * comment and start code) or a byte of no UTF-8 character written as
+ * U+FFFD in UTF-8 */
+void lb_octave_text(struct lbuf *l, const char *s, int quoted);
 /* a JSON object's key, quoted and escaped, with its separators: ", \"key\": "
  * (no comma before the first) */
 void lb_json_key(struct lbuf *l, int not_first, const char *key);

@@ -217,10 +217,12 @@ static void m_names(struct lbuf *w, const char *var, const char *const *names,
     lb_str(w, " = {");
     for (int i = 0; i < n; i++) {
         lb_str(w, i ? ", '" : "'");
-        if (units)
-            name_unit(w, names[i], units[i]);
-        else
-            lb_str(w, names[i]);
+        lb_octave_text(w, names[i], 1); /* names from the file: safe as text */
+        if (units) {
+            lb_str(w, " [");
+            lb_octave_text(w, units[i], 1);
+            lb_put(w, "]", 1);
+        }
         lb_put(w, "'", 1);
     }
     lb_str(w, "};\n");
@@ -447,9 +449,11 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
 
     /* Octave / MATLAB: one run line to a system (MATLAB syntax only) */
     lb_init(w, out_open_path(&o, a->c, PATH(".m")));
-    lb_printf(w, "%% jp-lin: %s%s linearised at airspeed %.6g m/s, pitch-down %.6g deg\n",
-            jp_model_params(m)->name, a->closed ? " (closed loop)" : "",
-            linfiles_airspeed(m, &P->trim), -P->trim.x[JP_THETA] / DEG);
+    lb_str(w, "% jp-lin: ");
+    lb_octave_text(w, jp_model_params(m)->name, 0); /* no control byte ends the comment */
+    lb_printf(w, "%s linearised at airspeed %.6g m/s, pitch-down %.6g deg\n",
+              a->closed ? " (closed loop)" : "", linfiles_airspeed(m, &P->trim),
+              -P->trim.x[JP_THETA] / DEG);
     lb_str(w, "% d/dt dx = A dx + B du, dy = C dx + D du: dx, du, dy are perturbations from the\n"
           "% trim xtrim, utrim.  SI units and radians");
     lb_str(w, a->scale ? ", Pe in kW (scale_x: SI per unit of each state).\n" : ".\n");

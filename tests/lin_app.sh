@@ -189,4 +189,30 @@ grep -q "^jp-lin: warning: 1 of 1 points are trims outside the model's validity 
     && grep -q '"warning": "rh duct V1/v_h' "$tmp/descdir/V0.json" && ok || bad "jp-lin -o in descent: $(cat "$tmp/desc.err")"
 "$lin" --speed 0:10:5 > "$tmp/level.txt" 2> "$tmp/level.err"
 ! grep -q "warning" "$tmp/level.err" && ! grep -q "warning" "$tmp/level.txt" && ok || bad "jp-lin level: $(cat "$tmp/level.err")"
+# an aircraft name with control bytes (a CR, an ESC), quotes, a backslash,
+# DEL and bytes that are no UTF-8 (the loader takes any text for it; the
+# layout's duct, engine, vane and control names are identifiers): every
+# JSON file of -o DIR parses (the name's control bytes escaped, each bad
+# byte U+FFFD), and V0.m holds no control byte, valid UTF-8 (its CR ended
+# the comment and started code before: octave.sh runs it)
+wname=$(printf 'a\001\033[31m q\047\042 \\ \377\376 \303\251 \177\rdisp(\047INJECTED\047);%%')
+"$lin" --set "aircraft.name=$wname" --speed 0 -o "$tmp/wname" > /dev/null 2> "$tmp/err" || bad "jp-lin weird name: $(cat "$tmp/err")"
+/usr/bin/python3 - "$tmp/wname" <<'PY' && ok || bad "weird name in the JSON and .m files"
+import json, os, sys
+d = sys.argv[1]
+want = "a\x01\x1b[31m q'\" \\ \ufffd\ufffd \u00e9 \x7f\rdisp('INJECTED');%"
+for f in sorted(os.listdir(d)):
+    if f.endswith(".json"):
+        with open(os.path.join(d, f), "rb") as fp:
+            v = json.loads(fp.read().decode("utf-8"))  # strict: valid UTF-8 and JSON
+        if f == "V0.json" and v["aircraft"] != want:
+            sys.exit("V0.json aircraft: %r" % v["aircraft"])
+m = open(os.path.join(d, "V0.m"), "rb").read()
+text = m.decode("utf-8")  # valid UTF-8
+bad = [c for c in text if (ord(c) < 0x20 and c != "\n") or ord(c) == 0x7f]
+if bad:
+    sys.exit("V0.m control characters: %r" % bad)
+if not text.split("\n")[0].startswith("% jp-lin: a\ufffd\ufffd[31m q'\" \\ \ufffd\ufffd \u00e9 \ufffd\ufffddisp("):
+    sys.exit("V0.m first line: %r" % text.split("\n")[0])
+PY
 finish

@@ -24,4 +24,12 @@ awk -F, 'NR > 1 { print $6 "," $7 "," $8 "," $9 }' "$tmp/quad/modes.csv" > "$tmp
 st=$?
 grep -q '^octave: [0-9]* passed, 0 failed$' "$tmp/out" && [ "$st" -eq 0 ] && ok \
     || bad "octave (exit $st): $(cat "$tmp/out") $(grep -v 'X11\|GUI\|execution_exception' "$tmp/err")"
+# an aircraft name with a CR, control bytes, quotes and bytes that are no
+# UTF-8: V0.m runs and is only data (its CR ended the comment line and the
+# rest of the name ran as code: "INJECTED"; Octave warned of the bytes)
+wname=$(printf 'a\001\033[31m q\047\042 \\ \377\376 \303\251 \177\rdisp(\047INJECTED\047);%%')
+"$lin" --set "aircraft.name=$wname" --speed 0 -o "$tmp/wname" > /dev/null 2>&1 && ok || bad "jp-lin weird name -o"
+(cd "$tmp/wname" && octave --no-gui --quiet --norc --eval "V0; printf('size %d %d, %s\\n', size(A), states{1})") > "$tmp/wout" 2> "$tmp/werr"
+[ "$(cat "$tmp/wout")" = "size 13 13, u [m/s]" ] && ! grep -qi "invalid\|warning\|error: parse" "$tmp/werr" \
+    && ok || bad "V0.m with a weird aircraft name: $(cat "$tmp/wout" "$tmp/werr")"
 finish

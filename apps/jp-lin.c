@@ -365,7 +365,8 @@ int main(int argc, char **argv)
                     P[k].lin.max_residual, jp_state_name(P[k].lin.max_residual_state));
         if (a.dir) {
             const struct linfiles lf = {c, wdir, a.outputs, a.ny, a.closed, (int)a.stencil,
-                                        a.t.have_pitch, a.scale};
+                                        a.t.have_pitch, a.scale,
+                                        a.t.have_speed && !a.t.general, a.t.values[k]};
             linfiles_write_point(&lf, m, &P[k]);
         }
     }
@@ -497,7 +498,7 @@ int main(int argc, char **argv)
         }
         if (a.dir) {
             const struct linfiles lf = {c, wdir, a.outputs, a.ny, a.closed, (int)a.stencil,
-                                        a.t.have_pitch, a.scale};
+                                        a.t.have_pitch, a.scale, 0, 0.0};
             int gp_failed = 0;
             for (int k = 0; k < n && a.closed; k++)
                 if (P[k].ok)

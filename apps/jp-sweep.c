@@ -276,7 +276,11 @@ static void summary_row(const struct app *a, const struct jp_sweep_point *p, dou
     v[n++] = a->t.have_pitch && p->max_trimmable_index >= 0 && !isnan(p->max_trimmable)
         ? a->t.values[p->max_trimmable_index] : p->max_trimmable / DEG;
     v[n++] = p->margin / cs;
-    v[n++] = p->airspeed_at_max;
+    /* a level trim at a grid airspeed flies it exactly: the value as given
+     * (|V0b| differs by a rounding: 27.999999999999996 for 28) */
+    v[n++] = a->t.have_speed && !a->t.general && p->max_trimmable_index >= 0
+            && !isnan(p->airspeed_at_max)
+        ? a->t.values[p->max_trimmable_index] : p->airspeed_at_max;
     for (int k = 0; k < a->n_modes_at; k++) {
         v[n++] = p->max_real[k];
         tx[n++] = p->unstable[k];

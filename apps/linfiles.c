@@ -18,6 +18,19 @@ double linfiles_airspeed(const struct jp_model *m, const struct jp_trim_result *
     return e.airspeed;
 }
 
+/* The point's airspeed and pitch-down for its files: the grid value as
+ * given where the point is one (linfiles.h), else the trim's */
+static double point_airspeed(const struct linfiles *a, const struct jp_model *m,
+                             const struct jp_envelope_point *P)
+{
+    return a->by_airspeed ? a->given : linfiles_airspeed(m, &P->trim);
+}
+
+static double point_pitch_down(const struct linfiles *a, const struct jp_envelope_point *P)
+{
+    return a->by_pitch ? a->given : -P->trim.x[JP_THETA] / DEG + 0.0;
+}
+
 /* The point's name for its files: V (airspeed, m/s) or pitch (pitch-down,
  * deg) and the specified value in its shortest exact form, '.' written
  * 'p' and '-' written 'm' ("V10", "V0p001", "pitchm5", "V1em05"): unique
@@ -331,10 +344,18 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     lb_str(w, "{\n  \"aircraft\": ");
     lb_json_string(w, jp_model_params(m)->name);
     lb_str(w, ",\n");
+    /* a grid value as given: its shortest exact form (0.1, not the 17
+     * digits' 0.10000000000000001); the trim's own with 17 digits */
     lb_str(w, "  \"airspeed_mps\": ");
-    lb_g(w, linfiles_airspeed(m, &P->trim), 17);
+    if (a->by_airspeed)
+        lb_csv_number(w, a->given + 0.0);
+    else
+        lb_g(w, linfiles_airspeed(m, &P->trim), 17);
     lb_str(w, ",\n  \"pitch_down_deg\": ");
-    lb_g(w, -P->trim.x[JP_THETA] / DEG + 0.0, 17);
+    if (a->by_pitch)
+        lb_csv_number(w, a->given + 0.0);
+    else
+        lb_g(w, -P->trim.x[JP_THETA] / DEG + 0.0, 17);
     lb_str(w, ",\n");
     json_names(w, "states", sn, nx);
     json_names(w, "state_units", su, nx);
@@ -452,8 +473,8 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     lb_str(w, "% jp-lin: ");
     lb_octave_text(w, jp_model_params(m)->name, 0); /* no control byte ends the comment */
     lb_printf(w, "%s linearised at airspeed %.6g m/s, pitch-down %.6g deg\n",
-              a->closed ? " (closed loop)" : "", linfiles_airspeed(m, &P->trim),
-              -P->trim.x[JP_THETA] / DEG);
+              a->closed ? " (closed loop)" : "", point_airspeed(a, m, P),
+              point_pitch_down(a, P));
     lb_str(w, "% d/dt dx = A dx + B du, dy = C dx + D du: dx, du, dy are perturbations from the\n"
           "% trim xtrim, utrim.  SI units and radians");
     lb_str(w, a->scale ? ", Pe in kW (scale_x: SI per unit of each state).\n" : ".\n");

@@ -13,6 +13,12 @@ struct linfiles {
     int stencil;
     int by_pitch;                 /* points named by pitch-down attitude, else by speed */
     int scale;                    /* --scale: Pe in kW in the files (scale_x says so) */
+    /* the point's grid value as given (--speed or --pitch), printed for
+     * its airspeed (by_airspeed: a level trim, which flies the given
+     * airspeed exactly) or its pitch-down (by_pitch) instead of the
+     * trim's, which differs by a rounding (23.999999999999996 for 24) */
+    int by_airspeed;
+    double given;
 };
 
 /* The airspeed of a trim (m/s). */

@@ -170,4 +170,9 @@ ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}allocator_may_return_null=1" \
     && ok || bad "sweep in descent: $(cat "$tmp/desc.csv" "$tmp/desc.err")"
 "$sweep" --param vane.pitch.area=0.06,0.07 --speed 0:10:5 --format csv > "$tmp/lev.csv" 2> "$tmp/lev.err"
 [ ! -s "$tmp/lev.err" ] && ! grep -q vortex "$tmp/lev.csv" && ok || bad "level sweep: $(cat "$tmp/lev.err")"
+# the airspeed at the largest trimmable attitude of a sweep by airspeed
+# is the grid's value as given: 28 (|V0b| of the trim was
+# 27.999999999999996, issue 29)
+"$sweep" --param vane.pitch.area=0.06,0.09 --speed 0:28:2 --format csv 2> /dev/null | cut -d, -f11 > "$tmp/vmax"
+[ "$(tr '\n' ' ' < "$tmp/vmax")" = "airspeed_at_max_trimmable_mps 28 28 " ] && ok || bad "airspeed at max trimmable: $(tr '\n' ' ' < "$tmp/vmax")"
 finish

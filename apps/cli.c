@@ -1304,6 +1304,14 @@ static struct {
     char tmp[4200];
     char target[4096];
 } live[LIVE_MAX];
+/* The outputs the run will write and has not finished (cli_pending):
+ * named on a stop signal, each once (one whose temporary is in live says
+ * so with it); in use while target[0] is set, published as live's are */
+#define PENDING_MAX 4
+static struct {
+    char target[4096];
+    char note[200]; /* after the signal's name, or "" */
+} pending[PENDING_MAX];
 /* the staged directory, a descriptor of it, and its target */
 static char staged_dir[4200], staged_target[4096];
 static int staged_fd = -1;
@@ -1395,6 +1403,23 @@ static void remove_leftovers(int sig)
     } else {
         put(why, sizeof why, &at, "the run did not finish");
     }
+    /* an output not yet begun (or written in place) that the signal stops:
+     * named, unless its temporary below names it */
+    for (int i = 0; i < PENDING_MAX && name; i++) {
+        if (!pending[i].target[0])
+            continue;
+        int has_tmp = 0;
+        for (int k = 0; k < LIVE_MAX; k++)
+            has_tmp |= live[k].tmp[0] && !strcmp(live[k].target, pending[i].target);
+        if (!has_tmp) {
+            char w[sizeof why + sizeof pending[i].note];
+            size_t n = 0;
+            put(w, sizeof w, &n, why);
+            put(w, sizeof w, &n, pending[i].note);
+            not_written(pending[i].target, w);
+        }
+        pending[i].target[0] = '\0';
+    }
     /* a temporary that is gone was renamed into place: its file is written */
     for (int i = 0; i < LIVE_MAX; i++)
         if (live[i].tmp[0]) {
@@ -1454,6 +1479,32 @@ static void publish(char *dst, const char *src)
     dst[0] = src[0];
 }
 
+void cli_pending(const struct cli *c, const char *target, const char *note)
+{
+    if (!target || !target[0] || !strcmp(target, "-"))
+        return;
+    guard_leftovers(c);
+    for (int i = 0; i < PENDING_MAX; i++)
+        if (!pending[i].target[0]) {
+            snprintf(pending[i].note, sizeof pending[i].note, "%s", note ? note : "");
+            char t[sizeof pending[i].target];
+            snprintf(t, sizeof t, "%s", target);
+            publish(pending[i].target, t);
+            return;
+        }
+}
+
+/* target's pending entry (cli_pending) dropped: its output is finished */
+static void pending_drop(const char *target)
+{
+    if (!target)
+        return;
+    for (int i = 0; i < PENDING_MAX; i++)
+        if (pending[i].target[0] && !strcmp(pending[i].target, target))
+            pending[i].target[0] = '\0';
+    atomic_signal_fence(memory_order_seq_cst);
+}
+
 /* o's temporary (o->tmp) recorded for removal, until live_drop */
 static void live_add(struct out *o, const struct cli *c)
 {
@@ -1481,6 +1532,10 @@ const char *cli_stage_dir(const struct cli *c, const char *dir)
     struct stat st;
     if (!dir[0] || lstat(dir, &st) == 0 || errno != ENOENT) {
         cli_mkdir(c, dir); /* there (or no name): its checks, or its error */
+        /* its files are replaced one by one: a stop names it, until
+         * cli_stage_commit */
+        cli_pending(c, dir, "; the files written so far are in it, the others as they were");
+        snprintf(staged_target, sizeof staged_target, "%s", dir); /* for cli_stage_commit */
         return NULL;
     }
     /* the target without its trailing slashes ("out/" is out, and its
@@ -1514,6 +1569,10 @@ const char *cli_stage_dir(const struct cli *c, const char *dir)
 
 int cli_stage_commit(const struct cli *c)
 {
+    if (!staged_dir[0]) { /* a DIR that was there: written in place */
+        pending_drop(staged_target);
+        return 0;
+    }
     if (rename(staged_dir, staged_target) != 0) {
         const int e = errno;
         fprintf(stderr, "%s: -o %s: cannot put the written directory in place: %s%s\n", c->prog,
@@ -1654,6 +1713,7 @@ void out_unlock(struct out *o)
 
 int out_commit(struct out *o, const struct cli *c)
 {
+    pending_drop(o->target);
     if (!o->target) { /* reported at exit (close_stdout) */
         if (fflush(stdout) != 0)
             note_write_error(stdout, errno);
@@ -1694,6 +1754,7 @@ void out_abort(struct out *o)
 {
     if (!o->target)
         return;
+    pending_drop(o->target);
     if (o->fp) {
         out_unlock(o);
         forget_write_error(o->fp);

@@ -158,9 +158,18 @@ void cli_mkdir(const struct cli *c, const char *dir);
  * files.  Returns the staging directory's path, or NULL if DIR is there
  * (cli_mkdir's checks: its files are then replaced one by one). */
 const char *cli_stage_dir(const struct cli *c, const char *dir);
+/* target (-o FILE; NULL or "-", stdout, is none) as an output this run
+ * will write: a stop signal (SIGINT, SIGTERM, SIGHUP) before it is written
+ * says "-o TARGET: not written (stopped by SIG...NOTE)" (NOTE may be NULL),
+ * also where no temporary of it exists yet (the points are being
+ * computed) or it is written in place (a device, a FIFO, a DIR that is
+ * there: cli_stage_dir registers that one).  out_commit and out_abort of
+ * target, or cli_stage_commit of the DIR, end it. */
+void cli_pending(const struct cli *c, const char *target, const char *note);
 /* The staged directory put in place: 0, or -1 with a message naming DIR
  * (say, a DIR made meanwhile by another, not empty) and the staging
- * directory removed. */
+ * directory removed.  For a DIR that was there (cli_stage_dir returned
+ * NULL), its end: 0. */
 int cli_stage_commit(const struct cli *c);
 
 /* s as a gnuplot single-quoted string (a quote doubled, line breaks

@@ -264,6 +264,7 @@ int main(int argc, char **argv)
                     "--control");
     if (have_control && !have_state)
         cli_die(&c, "--control needs --state");
+    cli_pending(&c, c.output, NULL); /* a stop before it is written names it */
     struct jp_model *m = cli_model(&c);
     const int nx = jp_model_nx(m), nu = jp_model_nu(m), nv = nx + nu;
     if (list) {

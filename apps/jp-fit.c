@@ -780,6 +780,7 @@ int main(int argc, char **argv)
     int use_e[JP_EE_NEQ] = {0};
     if (method != M_OE)
         use_e[JP_EE_UDOT] = use_e[JP_EE_WDOT] = use_e[JP_EE_QDOT] = 1;
+    cli_pending(&c, c.output, NULL); /* a stop before it is written names it */
     struct jp_model *m = cli_model(&c);
     {
         char why[256];

@@ -519,7 +519,7 @@ int main(int argc, char **argv)
     }
 
     /* every file written: DIR in place */
-    if (stage && cli_stage_commit(c) != 0)
+    if (a.dir && cli_stage_commit(c) != 0)
         exit(2);
 
     FILE *fp = stdout;

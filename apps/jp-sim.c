@@ -452,6 +452,7 @@ int main(int argc, char **argv)
         trimcli_finish(&t, &c, "0", "0");
     if (t.n != 1)
         cli_die(&c, "the start is one operating point: give one value to --pitch or --speed");
+    cli_pending(&c, c.output, NULL); /* a stop before it is written names it */
     struct jp_model *m = cli_model(&c);
     char why[256];
     int axes[4];

@@ -822,9 +822,9 @@ int main(int argc, char **argv)
     /* a DIR this run creates is written whole: the files go to a staging
      * directory beside it, put in place at the end (cli_stage_dir); made
      * before the sweep, so that a DIR that cannot be fails at once */
-    const char *stage = NULL;
     a.dir_name = a.dir;
-    if (a.dir && (stage = cli_stage_dir(c, a.dir)))
+    const char *stage = a.dir ? cli_stage_dir(c, a.dir) : NULL;
+    if (stage)
         a.dir = stage;
 
     struct jp_sweep_point *pts;
@@ -897,7 +897,7 @@ int main(int argc, char **argv)
         write_table(&a, tt, "trims.json", FMT_JSON);
         if (a.plot)
             write_plots(&a, pts, n, s.n_trim);
-        if (stage && cli_stage_commit(c) != 0)
+        if (cli_stage_commit(c) != 0) /* also a DIR that was there: its end */
             exit(2);
     }
     if (c->format == FMT_CSV && s.shard_n > 1 && s.shard_k > 1)

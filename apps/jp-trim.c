@@ -55,6 +55,7 @@ int main(int argc, char **argv)
         cli_die(&c, "unknown option '%s' (see --help)", a);
     }
     trimcli_finish(&t, &c, "0:30:1", "0:28:2");
+    cli_pending(&c, c.output, NULL); /* a stop before it is written names it */
     struct jp_model *m = cli_model(&c);
     trimcli_apply(&t, &c, m);
 

@@ -7,12 +7,13 @@
 # DIR appears whole or not at all, also when a signal stops the run; a
 # terminal's stderr shows progress.  Every link, FIFO and device is made
 # here, in the test's own directory.
-# Usage: io_app.sh JP_TRIM JP_LIN JP_SWEEP JP_SIM JP_EVAL
+# Usage: io_app.sh JP_TRIM JP_LIN JP_SWEEP JP_SIM JP_EVAL JP_FIT
 trim=$1
 lin=$2
 sweep=$3
 simapp=$4
 evalapp=$5
+fitapp=$6
 . "$(dirname "$0")/testlib.sh"
 
 mode() { stat -c %a "$1"; }
@@ -215,6 +216,69 @@ kill -HUP $pid 2> /dev/null; st=0; wait $pid || st=$?
 [ "$seen" = 1 ] && [ "$st" -eq 129 ] && [ -z "$(ls -A "$tmp" | grep '^new-hist')" ] \
     && grep -q -- "-o $tmp/new-hist.csv: not written (stopped by SIGHUP)" "$tmp/err" \
     && ok || bad "jp-sim -o NEW stopped by SIGHUP (seen $seen): status $st, $(cat "$tmp/err"); left: $(ls -A "$tmp" | grep new-hist)"
+# caught PID SIG: waits while process PID runs until it catches signal
+# number SIG (its handler installed: /proc's SigCgt mask); found 1, or 0
+# if the run ended first
+caught() {
+    found=0
+    while kill -0 "$1" 2> /dev/null; do
+        mask=$(awk '$1 == "SigCgt:" { print $2 }' "/proc/$1/status" 2> /dev/null)
+        [ -n "$mask" ] && [ $(( (0x$mask >> ($2 - 1)) & 1 )) -eq 1 ] && { found=1; return; }
+        sleep 0.01
+    done
+}
+# ... every app names each output a stop leaves unwritten, also before any
+# of it is begun (the points still computed: no temporary yet), and a DIR
+# that was there, whose files are replaced one by one (the old build said
+# nothing for these): jp-trim -o NEW and -o FILE (kept as it was), jp-lin
+# -o DIR that is there (its files so far in it), jp-sweep the same, jp-eval
+# and jp-fit -o FILE
+for what in new old; do
+    rm -f "$tmp/stop.csv"; [ $what = old ] && printf 'old\n' > "$tmp/stop.csv"
+    env --default-signal=INT "$trim" --pitch 0:80:0.0005 -o "$tmp/stop.csv" 2> "$tmp/err" & pid=$!
+    caught $pid 2; c=$found
+    # (stopped while it computes: no temporary yet, which the old build's
+    # handler waited for)
+    [ -z "$(ls -A "$tmp" | grep '^stop\.csv\.')" ] || c="$c, with a temporary"
+    kill -INT $pid 2> /dev/null; st=0; wait $pid || st=$?
+    { [ $what = new ] && [ ! -e "$tmp/stop.csv" ] || [ "$(cat "$tmp/stop.csv" 2> /dev/null)" = old ]; } \
+        && [ "$c" = 1 ] && [ "$st" -eq 130 ] && [ -z "$(ls -A "$tmp" | grep '^stop\.csv\.')" ] \
+        && grep -qx "jp-trim: -o $tmp/stop.csv: not written (stopped by SIGINT)" "$tmp/err" \
+        && ok || bad "jp-trim -o $what FILE stopped by SIGINT (caught $c): status $st, $(cat "$tmp/err")"
+done
+rm -rf "$tmp/thered" && mkdir "$tmp/thered"
+env --default-signal=INT "$lin" --speed 0:28:0.005 -o "$tmp/thered" > /dev/null 2> "$tmp/err" & pid=$!
+appeared $pid thered 20; n=$found
+kill -INT $pid 2> /dev/null; st=0; wait $pid || st=$?
+[ "$n" -ge 20 ] && [ "$st" -eq 130 ] && [ -z "$(ls -A "$tmp/thered" | grep '\.tmp\.')" ] \
+    && grep -q -- "^jp-lin: -o $tmp/thered: not written (stopped by SIGINT; the files written so far are in it, the others as they were)$" "$tmp/err" \
+    && ok || bad "jp-lin -o DIR that is there stopped by SIGINT ($n files): status $st, $(cat "$tmp/err")"
+rm -rf "$tmp/theres" && mkdir "$tmp/theres"
+"$sweep" --param duct.position.z=-0.4:0.4:0.0005 -o "$tmp/theres" > /dev/null 2> "$tmp/err" & pid=$!
+caught $pid 15; c=$found
+[ -z "$(ls -A "$tmp/theres")" ] || c="$c, with files"
+kill -TERM $pid 2> /dev/null; st=0; wait $pid || st=$?
+[ "$c" = 1 ] && [ "$st" -eq 143 ] && [ -z "$(ls -A "$tmp/theres")" ] \
+    && grep -q -- "^jp-sweep: -o $tmp/theres: not written (stopped by SIGTERM; the files written so far are in it" "$tmp/err" \
+    && ok || bad "jp-sweep -o DIR that is there stopped by SIGTERM (caught $c): status $st, $(cat "$tmp/err")"
+yes 0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0 | head -n 1000000 > "$tmp/pts.csv"
+rm -f "$tmp/ev.csv"
+env --default-signal=INT "$evalapp" -o "$tmp/ev.csv" < "$tmp/pts.csv" 2> "$tmp/err" & pid=$!
+caught $pid 2; c=$found
+[ -z "$(ls -A "$tmp" | grep '^ev\.csv')" ] || c="$c, with a temporary"
+kill -INT $pid 2> /dev/null; st=0; wait $pid || st=$?
+[ "$c" = 1 ] && [ "$st" -eq 130 ] && [ -z "$(ls -A "$tmp" | grep '^ev\.csv')" ] \
+    && grep -qx "jp-eval: -o $tmp/ev.csv: not written (stopped by SIGINT)" "$tmp/err" \
+    && ok || bad "jp-eval -o FILE stopped by SIGINT (caught $c): status $st, $(cat "$tmp/err")"
+"$simapp" --step pitch:-10:1 --duration 20 --output-step 0.01 -o "$tmp/fl.csv" > /dev/null 2>&1
+rm -f "$tmp/fitted.ini"
+env --default-signal=INT "$fitapp" --free duct.position.z --free vane.pitch.area --free duct.cp_height_max \
+    --controller attitude --flight-data "$tmp/fl.csv" -o "$tmp/fitted.ini" > /dev/null 2> "$tmp/err" & pid=$!
+caught $pid 2; c=$found
+kill -INT $pid 2> /dev/null; st=0; wait $pid || st=$?
+[ "$c" = 1 ] && [ "$st" -eq 130 ] && [ -z "$(ls -A "$tmp" | grep '^fitted')" ] \
+    && grep -qx "jp-fit: -o $tmp/fitted.ini: not written (stopped by SIGINT)" "$tmp/err" \
+    && ok || bad "jp-fit -o FILE stopped by SIGINT (caught $c): status $st, $(cat "$tmp/err")"
 # progress on a terminal's stderr (script gives the run one): jp-lin's
 # points done and failed, every 16 and the last, its count of failed
 # points the same as the points it then reports; jp-sim's simulated time

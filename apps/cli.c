@@ -1273,15 +1273,18 @@ static int tmp_name(char *tmp, size_t n, const char *real)
     return 0;
 }
 
-/* A new file beside real, tmp_name's, opened for writing with O_CREAT |
- * O_EXCL (fopen's "x") and O_CLOEXEC ("e"); another name where one
+/* A new file beside o->real, tmp_name's, opened for writing with O_CREAT
+ * | O_EXCL (fopen's "x") and O_CLOEXEC ("e"), each name published in o's
+ * live slot (live_reserve) before it is created; another name where one
  * exists; NULL and errno if none can be made. */
-static FILE *open_exclusive(char *tmp, size_t n, const char *real)
+static void live_publish(struct out *o);
+static FILE *open_exclusive(struct out *o)
 {
     for (int attempt = 0; attempt < 100; attempt++) {
-        if (tmp_name(tmp, n, real) != 0)
+        if (tmp_name(o->tmp, sizeof o->tmp, o->real) != 0)
             return NULL;
-        FILE *fp = fopen(tmp, "wxe");
+        live_publish(o);
+        FILE *fp = fopen(o->tmp, "wxe");
         if (fp || errno != EEXIST)
             return fp;
     }
@@ -1403,31 +1406,30 @@ static void remove_leftovers(int sig)
     } else {
         put(why, sizeof why, &at, "the run did not finish");
     }
-    /* an output not yet begun (or written in place) that the signal stops:
-     * named, unless its temporary below names it */
-    for (int i = 0; i < PENDING_MAX && name; i++) {
-        if (!pending[i].target[0])
-            continue;
-        int has_tmp = 0;
-        for (int k = 0; k < LIVE_MAX; k++)
-            has_tmp |= live[k].tmp[0] && !strcmp(live[k].target, pending[i].target);
-        if (!has_tmp) {
-            char w[sizeof why + sizeof pending[i].note];
-            size_t n = 0;
-            put(w, sizeof w, &n, why);
-            put(w, sizeof w, &n, pending[i].note);
-            not_written(pending[i].target, w);
-        }
-        pending[i].target[0] = '\0';
-    }
-    /* a temporary that is gone was renamed into place: its file is written */
+    /* a temporary that is gone was renamed into place (or not created
+     * yet): its file is written, or its pending entry below names it */
     for (int i = 0; i < LIVE_MAX; i++)
         if (live[i].tmp[0]) {
             const int gone = unlink(live[i].tmp) != 0 && errno == ENOENT;
             live[i].tmp[0] = '\0';
-            if (!gone)
+            int named = 0; /* by its pending entry, below */
+            for (int k = 0; k < PENDING_MAX && name; k++)
+                named |= pending[k].target[0] && !strcmp(pending[k].target, live[i].target);
+            if (!gone && !named)
                 not_written(live[i].target, why);
         }
+    /* an output the signal stops before it is written (its temporary
+     * removed above, not begun yet, or written in place) */
+    for (int i = 0; i < PENDING_MAX && name; i++) {
+        if (!pending[i].target[0])
+            continue;
+        char w[sizeof why + sizeof pending[i].note];
+        size_t n = 0;
+        put(w, sizeof w, &n, why);
+        put(w, sizeof w, &n, pending[i].note);
+        not_written(pending[i].target, w);
+        pending[i].target[0] = '\0';
+    }
     /* the same for the staged directory: if its name no longer names
      * what staged_fd is, it was put in place, and its files are kept */
     struct stat a, b;
@@ -1505,24 +1507,38 @@ static void pending_drop(const char *target)
     atomic_signal_fence(memory_order_seq_cst);
 }
 
-/* o's temporary (o->tmp) recorded for removal, until live_drop */
-static void live_add(struct out *o, const struct cli *c)
+/* A slot of live for o's temporary, taken before the temporary exists
+ * (o->live; its tmp published by live_publish before each attempt to
+ * create it), so that a stop signal between the creation and its record
+ * cannot leave it behind; until live_drop */
+static void live_reserve(struct out *o, const struct cli *c)
 {
     guard_leftovers(c);
     for (int i = 0; i < LIVE_MAX; i++)
-        if (!live[i].tmp[0]) {
+        if (!live[i].tmp[0] && !live[i].target[0]) {
             snprintf(live[i].target, sizeof live[i].target, "%s", o->target);
-            publish(live[i].tmp, o->tmp);
             o->live = i;
             return;
         }
     cli_die(c, "-o %s: more than %d output files open at once", o->target, LIVE_MAX);
 }
 
+/* the name about to be created, o->tmp, in o's slot (the handler may
+ * find it not created yet: nothing to remove then) */
+static void live_publish(struct out *o)
+{
+    live[o->live].tmp[0] = '\0';
+    atomic_signal_fence(memory_order_seq_cst);
+    publish(live[o->live].tmp, o->tmp);
+}
+
 static void live_drop(struct out *o)
 {
-    if (o->live >= 0)
+    if (o->live >= 0) {
         live[o->live].tmp[0] = '\0';
+        atomic_signal_fence(memory_order_seq_cst);
+        live[o->live].target[0] = '\0';
+    }
     atomic_signal_fence(memory_order_seq_cst);
     o->live = -1;
 }
@@ -1625,10 +1641,13 @@ static void out_reset(struct out *o, const char *target)
  * fdopen's fcntl were three system calls a file) */
 static FILE *create_new(struct out *o, const struct cli *c, const char *name)
 {
-    o->fp = open_exclusive(o->tmp, sizeof o->tmp, o->real);
-    if (!o->fp)
-        cli_die(c, "-o %s: cannot create a temporary file beside it: %s", name, strerror(errno));
-    live_add(o, c);
+    live_reserve(o, c);
+    o->fp = open_exclusive(o);
+    if (!o->fp) {
+        const int e = errno;
+        live_drop(o);
+        cli_die(c, "-o %s: cannot create a temporary file beside it: %s", name, strerror(e));
+    }
     return buffered(o);
 }
 
@@ -1658,21 +1677,20 @@ FILE *out_open(struct out *o, const struct cli *c)
     if (!exists)
         return create_new(o, c, c->output);
     /* a replaced file keeps its mode */
-    const int fd = (size_t)cli_join(o->tmp, sizeof o->tmp, o->real, ".tmp.XXXXXX", "")
-            < sizeof o->tmp ? mkstemp(o->tmp) : (errno = ENAMETOOLONG, -1);
-    if (fd < 0)
-        cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output,
-                strerror(errno));
-    if (fchmod(fd, st.st_mode & 07777) != 0) {
+    live_reserve(o, c);
+    o->fp = open_exclusive(o);
+    if (!o->fp) {
         const int e = errno;
-        close(fd);
+        live_drop(o);
+        cli_die(c, "-o %s: cannot create a temporary file beside it: %s", c->output, strerror(e));
+    }
+    if (fchmod(fileno(o->fp), st.st_mode & 07777) != 0) { /* before anything is written */
+        const int e = errno;
+        fclose(o->fp);
         unlink(o->tmp);
+        live_drop(o);
         cli_die(c, "-o %s: cannot set the file mode: %s", c->output, strerror(e));
     }
-    live_add(o, c);
-    o->fp = fdopen(fd, "w");
-    if (!o->fp)
-        cli_die(c, "-o %s: %s", c->output, strerror(errno));
     return buffered(o);
 }
 
@@ -1711,6 +1729,106 @@ void out_unlock(struct out *o)
     o->locked = 0;
 }
 
+/* The files this run wrote into a directory (cli_track_dir): the part of
+ * each committed target after "WDIR/", and those noted (cli_track_note) */
+static char track_prefix[4200];
+static size_t track_len;
+static char **track_names;
+static size_t track_n, track_cap;
+
+void cli_track_dir(const char *wdir)
+{
+    track_len = (size_t)cli_join(track_prefix, sizeof track_prefix, wdir, "/", "");
+    if (track_len >= sizeof track_prefix)
+        track_len = 0; /* cli_path refuses such paths anyway */
+}
+
+void cli_track_note(const char *name)
+{
+    if (track_n == track_cap) {
+        track_cap = track_cap ? 2 * track_cap : 256;
+        char **t = realloc(track_names, track_cap * sizeof *t);
+        if (!t) {
+            fprintf(stderr, "%s: out of memory\n", exit_prog);
+            exit(2);
+        }
+        track_names = t;
+    }
+    if (!(track_names[track_n++] = strdup(name))) {
+        fprintf(stderr, "%s: out of memory\n", exit_prog);
+        exit(2);
+    }
+}
+
+static void track_target(const char *target)
+{
+    if (track_len && target && !strncmp(target, track_prefix, track_len)
+        && !strchr(target + track_len, '/'))
+        cli_track_note(target + track_len);
+}
+
+static int cmp_str(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+int cli_track_finish(const struct cli *c, const char *wdir, const char *manifest, int existed)
+{
+    qsort(track_names, track_n, sizeof *track_names, cmp_str);
+    char path[4400];
+    cli_path(c, path, sizeof path, wdir, "/", manifest);
+    int rc = 0;
+    FILE *in = existed ? fopen(path, "re") : NULL;
+    if (in) {
+        char line[4200];
+        while (fgets(line, sizeof line, in)) {
+            const size_t len = strcspn(line, "\n");
+            if (line[len] != '\n' && !feof(in)) { /* longer than any name of ours */
+                int ch;
+                while ((ch = fgetc(in)) != EOF && ch != '\n')
+                    ;
+                continue;
+            }
+            line[len] = '\0';
+            const char *key = line;
+            /* only a plain name of this directory, never the list itself */
+            if (!line[0] || line[0] == '#' || strchr(line, '/') || !strcmp(line, ".")
+                || !strcmp(line, "..") || !strcmp(line, manifest)
+                || (track_n && bsearch(&key, track_names, track_n, sizeof *track_names, cmp_str)))
+                continue;
+            char old[4400];
+            struct stat st;
+            if ((size_t)cli_join(old, sizeof old, wdir, "/", line) >= sizeof old
+                || lstat(old, &st) != 0 || !S_ISREG(st.st_mode))
+                continue; /* gone already, or no file of ours (a directory, a link) */
+            if (unlink(old) != 0) {
+                fprintf(stderr, "%s: -o %s: cannot remove %s, a file of an earlier run that "
+                                "this one does not write: %s\n", c->prog, wdir, line,
+                        strerror(errno));
+                rc = -1;
+            }
+        }
+        fclose(in);
+    }
+    /* the new list: this run's files */
+    struct out o;
+    FILE *fp = out_open_path(&o, c, path);
+    fprintf(fp, "# the files %s wrote here; a later %s -o into this directory removes those "
+                "of them it does not write (and never another file)\n", c->prog, c->prog);
+    for (size_t i = 0; i < track_n; i++)
+        if (!i || strcmp(track_names[i], track_names[i - 1]))
+            fprintf(fp, "%s\n", track_names[i]);
+    if (out_commit(&o, c) != 0)
+        rc = -1;
+    for (size_t i = 0; i < track_n; i++)
+        free(track_names[i]);
+    free(track_names);
+    track_names = NULL;
+    track_n = track_cap = 0;
+    track_len = 0;
+    return rc;
+}
+
 int out_commit(struct out *o, const struct cli *c)
 {
     pending_drop(o->target);
@@ -1737,6 +1855,7 @@ int out_commit(struct out *o, const struct cli *c)
             fprintf(stderr, "%s: -o %s: write error: %s\n", c->prog, o->target, strerror(e0));
             return -1;
         }
+        track_target(o->target);
         return 0;
     }
     if (bad || rename(o->tmp, o->real) != 0) {
@@ -1747,6 +1866,7 @@ int out_commit(struct out *o, const struct cli *c)
         return -1;
     }
     live_drop(o);
+    track_target(o->target);
     return 0;
 }
 

@@ -172,6 +172,19 @@ void cli_pending(const struct cli *c, const char *target, const char *note);
  * NULL), its end: 0. */
 int cli_stage_commit(const struct cli *c);
 
+/* The files of a directory output, for the next run into it: from
+ * cli_track_dir(WDIR) on, each file out_commit puts in WDIR (and each name
+ * given to cli_track_note, as a file gnuplot draws) is listed;
+ * cli_track_finish writes the list to WDIR/MANIFEST and, where the
+ * directory was there before the run (existed), first removes the
+ * regular files the previous list names that this run did not write:
+ * files of an earlier run of the app that no longer belong, never a file
+ * it did not make (nor a name with a '/', a link or a directory).  0, or
+ * -1 with a message. */
+void cli_track_dir(const char *wdir);
+void cli_track_note(const char *name);
+int cli_track_finish(const struct cli *c, const char *wdir, const char *manifest, int existed);
+
 /* s as a gnuplot single-quoted string (a quote doubled, line breaks
  * dropped): a path or label in a script can then never run a command. */
 void cli_gp_string(FILE *fp, const char *s);

@@ -79,7 +79,9 @@ static const char usage_more[] =
     "                      derivatives.csv and their JSON.  A new DIR appears\n"
     "                      whole, or not at all on an error or when SIGINT, SIGTERM\n"
     "                      or SIGHUP stops the run (written in DIR.tmp.* beside it,\n"
-    "                      then renamed)\n"
+    "                      then renamed); jp-lin-files.txt lists its files, and a\n"
+    "                      later run into DIR removes those of them it does not\n"
+    "                      write (other points), never a file jp-lin did not make\n"
     "\n"
     "%s"
     "\n"
@@ -343,6 +345,8 @@ int main(int argc, char **argv)
      * fails at once, not after them. */
     const char *stage = a.dir ? cli_stage_dir(c, a.dir) : NULL;
     const char *wdir = stage ? stage : a.dir;
+    if (a.dir)
+        cli_track_dir(wdir); /* its files listed, for the next run into it */
     const int nok = jp_envelope_run(m, &base, values, n, &eo, P);
     for (int k = 0; k < n; k++) {
         if (!P[k].ok) {
@@ -501,8 +505,13 @@ int main(int argc, char **argv)
                                         a.t.have_pitch, a.scale, 0, 0.0};
             int gp_failed = 0;
             for (int k = 0; k < n && a.closed; k++)
-                if (P[k].ok)
+                if (P[k].ok) {
                     gp_failed |= linfiles_write_bode(&lf, &P[k], 200, 0.01, 100.0) != 0;
+                    char label[64], name[80];
+                    linfiles_label(&lf, &P[k], label, sizeof label);
+                    cli_track_note(cli_path(c, name, sizeof name, label, "_bode.png", ""));
+                    cli_track_note(cli_path(c, name, sizeof name, label, "_bode.svg", ""));
+                }
             if (gp_failed)
                 fprintf(stderr, "%s: gnuplot failed or is missing: the Bode data are written, no "
                                 "plot\n", c->prog);
@@ -519,6 +528,11 @@ int main(int argc, char **argv)
     }
 
     /* every file written: DIR in place */
+    /* the list of its files, and where DIR was there the files of an
+     * earlier run's list that this one does not write removed (points of
+     * another grid, an earlier --hq's) */
+    if (a.dir && cli_track_finish(c, wdir, "jp-lin-files.txt", stage == NULL) != 0)
+        exit(2);
     if (a.dir && cli_stage_commit(c) != 0)
         exit(2);
 

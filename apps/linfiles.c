@@ -36,6 +36,13 @@ static double point_pitch_down(const struct linfiles *a, const struct jp_envelop
  * 'p' and '-' written 'm' ("V10", "V0p001", "pitchm5", "V1em05"): unique
  * for every point of a run and a valid MATLAB/Octave identifier, so
  * NAME.m runs as a script. */
+static void point_label(const struct linfiles *a, const struct jp_envelope_point *P, char *out, size_t n);
+
+void linfiles_label(const struct linfiles *a, const struct jp_envelope_point *P, char *out, size_t n)
+{
+    point_label(a, P, out, n);
+}
+
 static void point_label(const struct linfiles *a, const struct jp_envelope_point *P, char *out, size_t n)
 {
     const double v = a->by_pitch ? -P->value / DEG : P->value;

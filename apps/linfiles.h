@@ -21,6 +21,10 @@ struct linfiles {
     double given;
 };
 
+/* The point's name for its files ("V10", "pitchm5"), into out (n bytes). */
+void linfiles_label(const struct linfiles *a, const struct jp_envelope_point *P, char *out,
+                    size_t n);
+
 /* The airspeed of a trim (m/s). */
 double linfiles_airspeed(const struct jp_model *m, const struct jp_trim_result *r);
 

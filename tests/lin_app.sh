@@ -225,4 +225,23 @@ grep -qx '  "airspeed_mps": 24,' "$tmp/grid/V24.json" && grep -qx '  "pitch_down
     && grep -q '^% jp-lin: p11 linearised at airspeed 24 m/s, pitch-down 27.9611 deg$' "$tmp/grid/V24.m" \
     && grep -qx '  "pitch_down_deg": 27.961120126586039,' "$tmp/grid/V24.json" \
     && ok || bad "grid values in the point files: $(grep -h '_mps\|_deg' "$tmp/grid/V24.json" "$tmp/gridp/pitch0p1.json" | head -4)"
+# a DIR used again: the files of the earlier run's list (jp-lin-files.txt)
+# that this run does not write are removed (other points, an earlier
+# --hq's), never a file jp-lin did not make (one the list does not name,
+# one it names outside DIR or that is no regular file); the old build left
+# V0* and V4* beside the new points
+rm -rf "$tmp/again" "$tmp/outside" && mkdir "$tmp/outside"
+"$lin" --speed 0:4:2 -o "$tmp/again" > /dev/null 2>&1
+printf 'mine\n' > "$tmp/again/notes.txt"; printf 'mine\n' > "$tmp/again/V9.json"; printf 'mine\n' > "$tmp/outside/x"
+mkdir "$tmp/again/V5.json"; ln -s ../outside/x "$tmp/again/V6.json"
+printf '../outside/x\nV5.json\nV6.json\n\n.\n' >> "$tmp/again/jp-lin-files.txt"
+"$lin" --speed 1:3:2 --closed-loop attitude --hq -o "$tmp/again" > /dev/null 2>&1
+l1=$(ls "$tmp/again" | tr '\n' ' ')
+"$lin" --speed 1 -o "$tmp/again" > /dev/null 2>&1
+l2=$(ls "$tmp/again" | tr '\n' ' ')
+[ "$l1" = "V1.json V1.m V1_A.csv V1_B.csv V1_bode.csv V1_bode.json V1_bode.png V1_bode.svg V3.json V3.m V3_A.csv V3_B.csv V3_bode.csv V3_bode.json V3_bode.png V3_bode.svg V5.json V6.json V9.json derivatives.csv derivatives.json hq.csv hq.json jp-lin-files.txt modes.csv modes.json notes.txt " ] \
+    && [ "$l2" = "V1.json V1.m V1_A.csv V1_B.csv V5.json V6.json V9.json derivatives.csv derivatives.json jp-lin-files.txt modes.csv modes.json notes.txt " ] \
+    && [ -f "$tmp/outside/x" ] && [ -L "$tmp/again/V6.json" ] && [ -d "$tmp/again/V5.json" ] \
+    && [ "$(grep -v '^#' "$tmp/again/jp-lin-files.txt" | tr '\n' ' ')" = "V1.json V1.m V1_A.csv V1_B.csv derivatives.csv derivatives.json modes.csv modes.json " ] \
+    && ok || bad "DIR used again: after --hq $l1; after one point $l2"
 finish

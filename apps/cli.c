@@ -68,16 +68,84 @@ const char **sets_held; /* the --set list lives as long as the process (reachabl
 /* the model too, until the app frees it: reachable at a cli_die however
  * the compiler keeps the app's own pointer (LeakSanitizer) */
 struct jp_model *model_held;
+/* The errno of each file's first failed write, taken right after the
+ * fwrite that failed (lb_put_slow, lb_flush: most of what the apps write
+ * goes through them), in the thread that made it: by the time the file is
+ * closed errno may say something else (an isatty's ENOTTY; errno is per
+ * thread, and jp-sim's history is written by a writer thread), and stdio
+ * drops the buffer that failed, so the close itself may succeed.  A slot
+ * is freed when its file is closed (forget_write_error). */
+#define WERR_MAX 16
+static struct {
+    FILE *fp;
+    int err;
+} werr[WERR_MAX];
+static pthread_mutex_t werr_mu = PTHREAD_MUTEX_INITIALIZER;
+
+static void note_write_error(FILE *fp, int e)
+{
+    if (!e)
+        e = EIO;
+    pthread_mutex_lock(&werr_mu);
+    int slot = -1;
+    for (int i = 0; i < WERR_MAX; i++) {
+        if (werr[i].fp == fp) {
+            slot = -2; /* the first error stays */
+            break;
+        }
+        if (!werr[i].fp && slot == -1)
+            slot = i;
+    }
+    if (slot >= 0) {
+        werr[slot].fp = fp;
+        werr[slot].err = e;
+    }
+    pthread_mutex_unlock(&werr_mu);
+}
+
+/* fp's recorded error (0: none), its slot freed: before fp is closed */
+static int forget_write_error(FILE *fp)
+{
+    int e = 0;
+    pthread_mutex_lock(&werr_mu);
+    for (int i = 0; i < WERR_MAX; i++)
+        if (werr[i].fp == fp) {
+            e = werr[i].err;
+            werr[i].fp = NULL;
+        }
+    pthread_mutex_unlock(&werr_mu);
+    return e;
+}
+
+/* The errno to report for a file that failed: the close's (or flush's)
+ * own if that call failed and set one (e_call, errno right after it),
+ * else the one recorded at the failed write, else errno as it was before
+ * the close (e_before: a failed flush of this thread's, a fputs's, left
+ * it), else EIO. */
+static int write_errno(int call_failed, int e_call, int recorded, int e_before)
+{
+    if (call_failed && e_call)
+        return e_call;
+    return recorded ? recorded : e_before ? e_before : EIO;
+}
 
 /* At exit: the standard output was written in full, or one line says why
  * and the status is 2 (a full disk, a closed pipe). */
 static void close_stdout(void)
 {
-    const int bad = fflush(stdout) != 0 || ferror(stdout);
+    const int e_before = errno;
+    errno = 0;
+    const int flush_bad = fflush(stdout) != 0;
     const int e = errno;
-    if (fclose(stdout) != 0 || bad) {
+    const int bad = flush_bad || ferror(stdout);
+    const int recorded = forget_write_error(stdout);
+    errno = 0;
+    const int close_bad = fclose(stdout) != 0;
+    const int e_close = errno;
+    if (close_bad || bad) {
         fprintf(stderr, "%s: write error on standard output: %s\n", exit_prog,
-                strerror(bad ? e : errno));
+                strerror(bad ? write_errno(flush_bad, e, recorded, e_before)
+                             : write_errno(1, e_close, 0, 0)));
         fflush(stderr);
         _exit(2);
     }
@@ -600,12 +668,19 @@ void lb_init(struct lbuf *l, FILE *out)
     l->n = 0;
 }
 
+/* n bytes of b to out, a failure's errno recorded for out */
+static void lb_write(FILE *out, const char *b, size_t n)
+{
+    if (n && fwrite(b, 1, n, out) != n)
+        note_write_error(out, errno);
+}
+
 void lb_put_slow(struct lbuf *l, const char *s, size_t len)
 {
-    fwrite(l->b, 1, l->n, l->out);
+    lb_write(l->out, l->b, l->n);
     l->n = 0;
     if (len > sizeof l->b) {
-        fwrite(s, 1, len, l->out);
+        lb_write(l->out, s, len);
         return;
     }
     memcpy(l->b, s, len);
@@ -614,31 +689,96 @@ void lb_put_slow(struct lbuf *l, const char *s, size_t len)
 
 void lb_flush(struct lbuf *l)
 {
-    fwrite(l->b, 1, l->n, l->out);
+    lb_write(l->out, l->b, l->n);
     l->n = 0;
 }
 
+
+/* The length of the valid UTF-8 sequence at s (1 to 4 bytes: no overlong
+ * form, no surrogate, nothing above U+10FFFF), 0 if it is not one. */
+static int utf8_len(const unsigned char *s)
+{
+    const unsigned c = s[0];
+    if (c < 0x80)
+        return 1;
+    int n;
+    unsigned lo = 0x80, hi = 0xBF; /* the second byte's range */
+    if (c >= 0xC2 && c <= 0xDF)
+        n = 2;
+    else if (c >= 0xE0 && c <= 0xEF) {
+        n = 3;
+        lo = c == 0xE0 ? 0xA0 : 0x80;
+        hi = c == 0xED ? 0x9F : 0xBF;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+        n = 4;
+        lo = c == 0xF0 ? 0x90 : 0x80;
+        hi = c == 0xF4 ? 0x8F : 0xBF;
+    } else {
+        return 0;
+    }
+    if (s[1] < lo || s[1] > hi)
+        return 0;
+    for (int k = 2; k < n; k++)
+        if (s[k] < 0x80 || s[k] > 0xBF)
+            return 0;
+    return n;
+}
 
 void lb_json_string(struct lbuf *l, const char *s)
 {
     lb_put(l, "\"", 1);
     for (;;) {
         /* a run that needs no escape at once (a JSON table's keys, once a
-         * row) */
+         * row): printable ASCII but the quote and the backslash */
         const char *p = s;
-        while (*p && *p != '"' && *p != '\\' && (unsigned char)*p >= 0x20)
+        while (*p && *p != '"' && *p != '\\' && (unsigned char)*p >= 0x20
+               && (unsigned char)*p < 0x7f)
             p++;
         lb_put(l, s, (size_t)(p - s));
         if (!*p)
             break;
+        const unsigned char c = (unsigned char)*p;
+        int len = 1;
         char e[8];
-        const int n = *p == '"' || *p == '\\'
-            ? snprintf(e, sizeof e, "\\%c", *p)
-            : snprintf(e, sizeof e, "\\u%04x", (unsigned)(unsigned char)*p);
-        lb_put(l, e, (size_t)n);
-        s = p + 1;
+        if (c == '"' || c == '\\') {
+            e[0] = '\\';
+            e[1] = (char)c;
+            lb_put(l, e, 2);
+        } else if (c < 0x20 || c == 0x7f) { /* a control byte, escaped */
+            lb_put(l, e, (size_t)snprintf(e, sizeof e, "\\u%04x", (unsigned)c));
+        } else if ((len = utf8_len((const unsigned char *)p)) > 0) {
+            lb_put(l, p, (size_t)len); /* UTF-8 as it is */
+        } else { /* a byte of no UTF-8 character: the replacement character */
+            lb_put(l, "\\ufffd", 6);
+            len = 1;
+        }
+        s = p + len;
     }
     lb_put(l, "\"", 1);
+}
+
+void lb_octave_text(struct lbuf *l, const char *s, int quoted)
+{
+    for (;;) {
+        const char *p = s;
+        while (*p && !(quoted && *p == '\'') && (unsigned char)*p >= 0x20
+               && (unsigned char)*p < 0x7f)
+            p++;
+        lb_put(l, s, (size_t)(p - s));
+        if (!*p)
+            break;
+        const unsigned char c = (unsigned char)*p;
+        int len = 1;
+        if (c == '\'')
+            lb_put(l, "''", 2); /* doubled in a single-quoted string */
+        else if (c >= 0x80 && (len = utf8_len((const unsigned char *)p)) > 0)
+            lb_put(l, p, (size_t)len);
+        else { /* a control byte (a CR would end a comment), no UTF-8: U+FFFD */
+            lb_put(l, "\xef\xbf\xbd", 3);
+            len = 1;
+        }
+        s = p + len;
+    }
 }
 
 static void lb_spaces(struct lbuf *l, int k)
@@ -1180,15 +1320,18 @@ static int tmp_name(char *tmp, size_t n, const char *real)
     return 0;
 }
 
-/* A new file beside real, tmp_name's, opened for writing with O_CREAT |
- * O_EXCL (fopen's "x") and O_CLOEXEC ("e"); another name where one
+/* A new file beside o->real, tmp_name's, opened for writing with O_CREAT
+ * | O_EXCL (fopen's "x") and O_CLOEXEC ("e"), each name published in o's
+ * live slot (live_reserve) before it is created; another name where one
  * exists; NULL and errno if none can be made. */
-static FILE *open_exclusive(char *tmp, size_t n, const char *real)
+static void live_publish(struct out *o);
+static FILE *open_exclusive(struct out *o)
 {
     for (int attempt = 0; attempt < 100; attempt++) {
-        if (tmp_name(tmp, n, real) != 0)
+        if (tmp_name(o->tmp, sizeof o->tmp, o->real) != 0)
             return NULL;
-        FILE *fp = fopen(tmp, "wxe");
+        live_publish(o);
+        FILE *fp = fopen(o->tmp, "wxe");
         if (fp || errno != EEXIST)
             return fp;
     }
@@ -1214,6 +1357,14 @@ static struct {
 } live[LIVE_MAX];
 /* a child writing some of the temporaries (gnuplot), 0: none */
 static volatile pid_t live_child;
+/* The outputs the run will write and has not finished (cli_pending):
+ * named on a stop signal, each once (one whose temporary is in live says
+ * so with it); in use while target[0] is set, published as live's are */
+#define PENDING_MAX 4
+static struct {
+    char target[4096];
+    char note[200]; /* after the signal's name, or "" */
+} pending[PENDING_MAX];
 /* the staged directory, a descriptor of it, and its target */
 static char staged_dir[4200], staged_target[4096];
 static int staged_fd = -1;
@@ -1316,14 +1467,30 @@ static void remove_leftovers(int sig)
             continue;
         live_child = 0;
     }
-    /* a temporary that is gone was renamed into place: its file is written */
+    /* a temporary that is gone was renamed into place (or not created
+     * yet): its file is written, or its pending entry below names it */
     for (int i = 0; i < LIVE_MAX; i++)
         if (live[i].tmp[0]) {
             const int gone = unlink(live[i].tmp) != 0 && errno == ENOENT;
             live[i].tmp[0] = '\0';
-            if (!gone)
+            int named = 0; /* by its pending entry, below */
+            for (int k = 0; k < PENDING_MAX && name; k++)
+                named |= pending[k].target[0] && !strcmp(pending[k].target, live[i].target);
+            if (!gone && !named)
                 not_written(live[i].opt, live[i].target, why);
         }
+    /* an output the signal stops before it is written (its temporary
+     * removed above, not begun yet, or written in place) */
+    for (int i = 0; i < PENDING_MAX && name; i++) {
+        if (!pending[i].target[0])
+            continue;
+        char w[sizeof why + sizeof pending[i].note];
+        size_t n = 0;
+        put(w, sizeof w, &n, why);
+        put(w, sizeof w, &n, pending[i].note);
+        not_written("-o", pending[i].target, w);
+        pending[i].target[0] = '\0';
+    }
     /* the same for the staged directory: if its name no longer names
      * what staged_fd is, it was put in place, and its files are kept */
     struct stat a, b;
@@ -1375,25 +1542,65 @@ static void publish(char *dst, const char *src)
     dst[0] = src[0];
 }
 
-/* o's temporary (o->tmp) recorded for removal, until live_drop */
-static void live_add(struct out *o, const struct cli *c)
+void cli_pending(const struct cli *c, const char *target, const char *note)
+{
+    if (!target || !target[0] || !strcmp(target, "-"))
+        return;
+    guard_leftovers(c);
+    for (int i = 0; i < PENDING_MAX; i++)
+        if (!pending[i].target[0]) {
+            snprintf(pending[i].note, sizeof pending[i].note, "%s", note ? note : "");
+            char t[sizeof pending[i].target];
+            snprintf(t, sizeof t, "%s", target);
+            publish(pending[i].target, t);
+            return;
+        }
+}
+
+/* target's pending entry (cli_pending) dropped: its output is finished */
+static void pending_drop(const char *target)
+{
+    if (!target)
+        return;
+    for (int i = 0; i < PENDING_MAX; i++)
+        if (pending[i].target[0] && !strcmp(pending[i].target, target))
+            pending[i].target[0] = '\0';
+    atomic_signal_fence(memory_order_seq_cst);
+}
+
+/* A slot of live for o's temporary, taken before the temporary exists
+ * (o->live; its tmp published by live_publish before each attempt to
+ * create it), so that a stop signal between the creation and its record
+ * cannot leave it behind; until live_drop */
+static void live_reserve(struct out *o, const struct cli *c)
 {
     guard_leftovers(c);
     for (int i = 0; i < LIVE_MAX; i++)
-        if (!live[i].tmp[0]) {
+        if (!live[i].tmp[0] && !live[i].target[0]) {
             snprintf(live[i].target, sizeof live[i].target, "%s", o->target);
             live[i].opt = o->opt;
-            publish(live[i].tmp, o->tmp);
             o->live = i;
             return;
         }
     cli_die(c, "%s %s: more than %d output files open at once", o->opt, o->target, LIVE_MAX);
 }
 
+/* the name about to be created, o->tmp, in o's slot (the handler may
+ * find it not created yet: nothing to remove then) */
+static void live_publish(struct out *o)
+{
+    live[o->live].tmp[0] = '\0';
+    atomic_signal_fence(memory_order_seq_cst);
+    publish(live[o->live].tmp, o->tmp);
+}
+
 static void live_drop(struct out *o)
 {
-    if (o->live >= 0)
+    if (o->live >= 0) {
         live[o->live].tmp[0] = '\0';
+        atomic_signal_fence(memory_order_seq_cst);
+        live[o->live].target[0] = '\0';
+    }
     atomic_signal_fence(memory_order_seq_cst);
     o->live = -1;
 }
@@ -1411,6 +1618,10 @@ const char *cli_stage_dir(const struct cli *c, const char *dir)
     struct stat st;
     if (!dir[0] || lstat(dir, &st) == 0 || errno != ENOENT) {
         cli_mkdir(c, dir); /* there (or no name): its checks, or its error */
+        /* its files are replaced one by one: a stop names it, until
+         * cli_stage_commit */
+        cli_pending(c, dir, "; the files written so far are in it, the others as they were");
+        snprintf(staged_target, sizeof staged_target, "%s", dir); /* for cli_stage_commit */
         return NULL;
     }
     /* the target without its trailing slashes ("out/" is out, and its
@@ -1444,6 +1655,10 @@ const char *cli_stage_dir(const struct cli *c, const char *dir)
 
 int cli_stage_commit(const struct cli *c)
 {
+    if (!staged_dir[0]) { /* a DIR that was there: written in place */
+        pending_drop(staged_target);
+        return 0;
+    }
     if (rename(staged_dir, staged_target) != 0) {
         const int e = errno;
         fprintf(stderr, "%s: -o %s: cannot put the written directory in place: %s%s\n", c->prog,
@@ -1497,11 +1712,14 @@ static void out_reset(struct out *o, const char *target, const char *opt)
  * fdopen's fcntl were three system calls a file) */
 static FILE *create_new(struct out *o, const struct cli *c, const char *name)
 {
-    o->fp = open_exclusive(o->tmp, sizeof o->tmp, o->real);
-    if (!o->fp)
+    live_reserve(o, c);
+    o->fp = open_exclusive(o);
+    if (!o->fp) {
+        const int e = errno;
+        live_drop(o);
         cli_die(c, "%s %s: cannot create a temporary file beside it: %s", o->opt, name,
-                strerror(errno));
-    live_add(o, c);
+                strerror(e));
+    }
     return buffered(o);
 }
 
@@ -1532,21 +1750,20 @@ static FILE *open_target(struct out *o, const struct cli *c, const char *path, c
     if (!exists)
         return create_new(o, c, path);
     /* a replaced file keeps its mode */
-    const int fd = (size_t)cli_join(o->tmp, sizeof o->tmp, o->real, ".tmp.XXXXXX", "")
-            < sizeof o->tmp ? mkstemp(o->tmp) : (errno = ENAMETOOLONG, -1);
-    if (fd < 0)
-        cli_die(c, "%s %s: cannot create a temporary file beside it: %s", opt, path,
-                strerror(errno));
-    if (fchmod(fd, st.st_mode & 07777) != 0) {
+    live_reserve(o, c);
+    o->fp = open_exclusive(o);
+    if (!o->fp) {
         const int e = errno;
-        close(fd);
+        live_drop(o);
+        cli_die(c, "%s %s: cannot create a temporary file beside it: %s", opt, path, strerror(e));
+    }
+    if (fchmod(fileno(o->fp), st.st_mode & 07777) != 0) { /* before anything is written */
+        const int e = errno;
+        fclose(o->fp);
         unlink(o->tmp);
+        live_drop(o);
         cli_die(c, "%s %s: cannot set the file mode: %s", opt, path, strerror(e));
     }
-    live_add(o, c);
-    o->fp = fdopen(fd, "w");
-    if (!o->fp)
-        cli_die(c, "%s %s: %s", opt, path, strerror(errno));
     return buffered(o);
 }
 
@@ -1610,14 +1827,126 @@ void out_unlock(struct out *o)
     o->locked = 0;
 }
 
+/* The files this run wrote into a directory (cli_track_dir): the part of
+ * each committed target after "WDIR/", and those noted (cli_track_note) */
+static char track_prefix[4200];
+static size_t track_len;
+static char **track_names;
+static size_t track_n, track_cap;
+
+void cli_track_dir(const char *wdir)
+{
+    track_len = (size_t)cli_join(track_prefix, sizeof track_prefix, wdir, "/", "");
+    if (track_len >= sizeof track_prefix)
+        track_len = 0; /* cli_path refuses such paths anyway */
+}
+
+void cli_track_note(const char *name)
+{
+    if (track_n == track_cap) {
+        track_cap = track_cap ? 2 * track_cap : 256;
+        char **t = realloc(track_names, track_cap * sizeof *t);
+        if (!t) {
+            fprintf(stderr, "%s: out of memory\n", exit_prog);
+            exit(2);
+        }
+        track_names = t;
+    }
+    if (!(track_names[track_n++] = strdup(name))) {
+        fprintf(stderr, "%s: out of memory\n", exit_prog);
+        exit(2);
+    }
+}
+
+static void track_target(const char *target)
+{
+    if (track_len && target && !strncmp(target, track_prefix, track_len)
+        && !strchr(target + track_len, '/'))
+        cli_track_note(target + track_len);
+}
+
+static int cmp_str(const void *a, const void *b)
+{
+    return strcmp(*(char *const *)a, *(char *const *)b);
+}
+
+int cli_track_finish(const struct cli *c, const char *wdir, const char *manifest, int existed)
+{
+    qsort(track_names, track_n, sizeof *track_names, cmp_str);
+    char path[4400];
+    cli_path(c, path, sizeof path, wdir, "/", manifest);
+    int rc = 0;
+    FILE *in = existed ? fopen(path, "re") : NULL;
+    if (in) {
+        char line[4200];
+        while (fgets(line, sizeof line, in)) {
+            const size_t len = strcspn(line, "\n");
+            if (line[len] != '\n' && !feof(in)) { /* longer than any name of ours */
+                int ch;
+                while ((ch = fgetc(in)) != EOF && ch != '\n')
+                    ;
+                continue;
+            }
+            line[len] = '\0';
+            const char *key = line;
+            /* only a plain name of this directory, never the list itself */
+            if (!line[0] || line[0] == '#' || strchr(line, '/') || !strcmp(line, ".")
+                || !strcmp(line, "..") || !strcmp(line, manifest)
+                || (track_n && bsearch(&key, track_names, track_n, sizeof *track_names, cmp_str)))
+                continue;
+            char old[4400];
+            struct stat st;
+            if ((size_t)cli_join(old, sizeof old, wdir, "/", line) >= sizeof old
+                || lstat(old, &st) != 0 || !S_ISREG(st.st_mode))
+                continue; /* gone already, or no file of ours (a directory, a link) */
+            if (unlink(old) != 0) {
+                fprintf(stderr, "%s: -o %s: cannot remove %s, a file of an earlier run that "
+                                "this one does not write: %s\n", c->prog, wdir, line,
+                        strerror(errno));
+                rc = -1;
+            }
+        }
+        fclose(in);
+    }
+    /* the new list: this run's files */
+    struct out o;
+    FILE *fp = out_open_path(&o, c, path);
+    fprintf(fp, "# the files %s wrote here; a later %s -o into this directory removes those "
+                "of them it does not write (and never another file)\n", c->prog, c->prog);
+    for (size_t i = 0; i < track_n; i++)
+        if (!i || strcmp(track_names[i], track_names[i - 1]))
+            fprintf(fp, "%s\n", track_names[i]);
+    if (out_commit(&o, c) != 0)
+        rc = -1;
+    for (size_t i = 0; i < track_n; i++)
+        free(track_names[i]);
+    free(track_names);
+    track_names = NULL;
+    track_n = track_cap = 0;
+    track_len = 0;
+    return rc;
+}
+
 int out_commit(struct out *o, const struct cli *c)
 {
-    if (!o->target)
-        return fflush(stdout) == 0 && !ferror(stdout) ? 0 : -1;
+    pending_drop(o->target);
+    if (!o->target) { /* reported at exit (close_stdout) */
+        if (fflush(stdout) != 0)
+            note_write_error(stdout, errno);
+        return ferror(stdout) ? -1 : 0;
+    }
     out_unlock(o);
     /* a detached file (out_detach) is written by another: nothing to close */
-    const int bad = o->fp ? ferror(o->fp) | (fclose(o->fp) != 0) : 0;
-    const int e0 = errno;
+    const int e_before = errno;
+    int bad = 0, e0 = e_before;
+    if (o->fp) {
+        const int had = ferror(o->fp) != 0;
+        const int recorded = forget_write_error(o->fp);
+        errno = 0;
+        const int close_bad = fclose(o->fp) != 0;
+        bad = had || close_bad;
+        e0 = write_errno(close_bad, errno, recorded, e_before);
+    }
     o->fp = NULL;
     free(o->buf);
     o->buf = NULL;
@@ -1629,6 +1958,7 @@ int out_commit(struct out *o, const struct cli *c)
                     strerror(e0));
             return -1;
         }
+        track_target(o->target);
         return 0;
     }
     if (bad || rename(o->tmp, o->real) != 0) {
@@ -1639,6 +1969,7 @@ int out_commit(struct out *o, const struct cli *c)
         return -1;
     }
     live_drop(o);
+    track_target(o->target);
     return 0;
 }
 
@@ -1646,8 +1977,10 @@ void out_abort(struct out *o)
 {
     if (!o->target)
         return;
+    pending_drop(o->target);
     if (o->fp) {
         out_unlock(o);
+        forget_write_error(o->fp);
         fclose(o->fp);
     }
     o->fp = NULL;

@@ -188,10 +188,32 @@ void cli_mkdir(const struct cli *c, const char *dir);
  * files.  Returns the staging directory's path, or NULL if DIR is there
  * (cli_mkdir's checks: its files are then replaced one by one). */
 const char *cli_stage_dir(const struct cli *c, const char *dir);
+/* target (-o FILE; NULL or "-", stdout, is none) as an output this run
+ * will write: a stop signal (SIGINT, SIGTERM, SIGHUP) before it is written
+ * says "-o TARGET: not written (stopped by SIG...NOTE)" (NOTE may be NULL),
+ * also where no temporary of it exists yet (the points are being
+ * computed) or it is written in place (a device, a FIFO, a DIR that is
+ * there: cli_stage_dir registers that one).  out_commit and out_abort of
+ * target, or cli_stage_commit of the DIR, end it. */
+void cli_pending(const struct cli *c, const char *target, const char *note);
 /* The staged directory put in place: 0, or -1 with a message naming DIR
  * (say, a DIR made meanwhile by another, not empty) and the staging
- * directory removed. */
+ * directory removed.  For a DIR that was there (cli_stage_dir returned
+ * NULL), its end: 0. */
 int cli_stage_commit(const struct cli *c);
+
+/* The files of a directory output, for the next run into it: from
+ * cli_track_dir(WDIR) on, each file out_commit puts in WDIR (and each name
+ * given to cli_track_note, as a file gnuplot draws) is listed;
+ * cli_track_finish writes the list to WDIR/MANIFEST and, where the
+ * directory was there before the run (existed), first removes the
+ * regular files the previous list names that this run did not write:
+ * files of an earlier run of the app that no longer belong, never a file
+ * it did not make (nor a name with a '/', a link or a directory).  0, or
+ * -1 with a message. */
+void cli_track_dir(const char *wdir);
+void cli_track_note(const char *name);
+int cli_track_finish(const struct cli *c, const char *wdir, const char *manifest, int existed);
 
 /* A number for CSV: the shortest form that reads back exactly, NaN, Inf. */
 void cli_csv_number(FILE *out, double v);
@@ -235,7 +257,15 @@ void lb_printf(struct lbuf *l, const char *fmt, ...) __attribute__((format(print
 void lb_csv_number(struct lbuf *l, double v);
 void lb_number17(struct lbuf *l, double v);
 void lb_g(struct lbuf *l, double v, int prec);
+/* s as a JSON string: quoted, a quote, a backslash and every control byte
+ * (and DEL) escaped, valid UTF-8 as it is, and each byte that is no UTF-8
+ * character \ufffd (the replacement character): always valid JSON */
 void lb_json_string(struct lbuf *l, const char *s);
+/* s as Octave/MATLAB text: in a % comment (quoted 0) or a single-quoted
+ * string (quoted 1: a quote doubled); a control byte (a CR would end the
+ * comment and start code) or a byte of no UTF-8 character written as
+ * U+FFFD in UTF-8 */
+void lb_octave_text(struct lbuf *l, const char *s, int quoted);
 /* a JSON object's key, quoted and escaped, with its separators: ", \"key\": "
  * (no comma before the first) */
 void lb_json_key(struct lbuf *l, int not_first, const char *key);

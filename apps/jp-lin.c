@@ -81,7 +81,9 @@ static const char usage_more[] =
     "                      derivatives.csv and their JSON.  A new DIR appears\n"
     "                      whole, or not at all on an error or when SIGINT, SIGTERM\n"
     "                      or SIGHUP stops the run (written in DIR.tmp.* beside it,\n"
-    "                      then renamed)\n"
+    "                      then renamed); jp-lin-files.txt lists its files, and a\n"
+    "                      later run into DIR removes those of them it does not\n"
+    "                      write (other points), never a file jp-lin did not make\n"
     "\n"
     "%s"
     "\n"
@@ -347,6 +349,8 @@ int main(int argc, char **argv)
      * fails at once, not after them. */
     const char *stage = a.dir ? cli_stage_dir(c, a.dir) : NULL;
     const char *wdir = stage ? stage : a.dir;
+    if (a.dir)
+        cli_track_dir(wdir); /* its files listed, for the next run into it */
     const int nok = jp_envelope_run(m, &base, values, n, &eo, P);
     for (int k = 0; k < n; k++) {
         if (!P[k].ok) {
@@ -369,10 +373,26 @@ int main(int argc, char **argv)
                     P[k].lin.max_residual, jp_state_name(P[k].lin.max_residual_state));
         if (a.dir) {
             const struct linfiles lf = {c, wdir, a.outputs, a.ny, a.closed, (int)a.stencil,
-                                        a.t.have_pitch, a.scale};
+                                        a.t.have_pitch, a.scale,
+                                        a.t.have_speed && !a.t.general, a.t.values[k]};
             linfiles_write_point(&lf, m, &P[k]);
         }
     }
+
+    /* trims outside the model's validity (their warning: the vortex-ring
+     * range of a descent): one line for the run, naming the first */
+    int nwarn = 0, kwarn = -1;
+    for (int k = 0; k < n; k++)
+        if (P[k].ok && P[k].trim.warning[0]) {
+            nwarn++;
+            if (kwarn < 0)
+                kwarn = k;
+        }
+    if (nwarn)
+        fprintf(stderr, "%s: warning: %d of %d points are trims outside the model's validity%s; "
+                        "the first, %s %g: %s\n", c->prog, nwarn, n,
+                a.dir ? " (each one's V*.json says so in trim.warning)" : "",
+                a.t.have_pitch ? "pitch-down" : "speed", a.t.values[kwarn], P[kwarn].trim.warning);
 
     /* the modal table */
     struct table *tm = table_new(NMODE_COLS, mode_cols, mode_text);
@@ -486,11 +506,16 @@ int main(int argc, char **argv)
         }
         if (a.dir) {
             const struct linfiles lf = {c, wdir, a.outputs, a.ny, a.closed, (int)a.stencil,
-                                        a.t.have_pitch, a.scale};
+                                        a.t.have_pitch, a.scale, 0, 0.0};
             int gp_failed = 0;
             for (int k = 0; k < n && a.closed && !gp_failed; k++)
-                if (P[k].ok)
+                if (P[k].ok) {
                     gp_failed = linfiles_write_bode(&lf, &P[k], 200, 0.01, 100.0) != 0;
+                    char label[64], name[80];
+                    linfiles_label(&lf, &P[k], label, sizeof label);
+                    cli_track_note(cli_path(c, name, sizeof name, label, "_bode.png", ""));
+                    cli_track_note(cli_path(c, name, sizeof name, label, "_bode.svg", ""));
+                }
             char path[1400];
             struct out o;
             struct cli cc = *c;
@@ -511,7 +536,12 @@ int main(int argc, char **argv)
     }
 
     /* every file written: DIR in place */
-    if (stage && cli_stage_commit(c) != 0)
+    /* the list of its files, and where DIR was there the files of an
+     * earlier run's list that this one does not write removed (points of
+     * another grid, an earlier --hq's) */
+    if (a.dir && cli_track_finish(c, wdir, "jp-lin-files.txt", stage == NULL) != 0)
+        exit(2);
+    if (a.dir && cli_stage_commit(c) != 0)
         exit(2);
 
     FILE *fp = stdout;
@@ -549,6 +579,8 @@ int main(int argc, char **argv)
                         jp_model_params(m)->name, a.closed ? ", closed loop, controller " : "",
                         a.closed ? jp_ctl_mode_name(a.closed) : "", linfiles_airspeed(m, &P[k].trim),
                         -P[k].trim.x[JP_THETA] / DEG, P[k].trim.value[JP_TV_THR], coupling);
+                if (P[k].trim.warning[0])
+                    fprintf(fp, "   warning: %s\n", P[k].trim.warning);
                 struct table *one = table_new(NMODE_COLS, mode_cols, mode_text);
                 mode_rows(one, &a, m, &P[k], a.t.values[k]);
                 table_print(one, FMT_TABLE, fp);

@@ -284,13 +284,17 @@ static void summary_row(const struct app *a, const struct jp_sweep_point *p, dou
     const double cs = a->pitch_angle ? DEG : 1.0; /* the pitch control in the file's units */
     v[n++] = p->eta_max_abs / cs;
     /* the attitudes of trim-set points as given (exact), when by attitude */
-    v[n++] = a->t.have_pitch && p->eta_max_index >= 0 ? a->t.values[p->eta_max_index]
-                                                      : p->eta_max_at / DEG;
+    v[n++] = a->t.have_pitch && p->eta_max_index >= 0 && !isnan(p->eta_max_at)
+        ? a->t.values[p->eta_max_index] : p->eta_max_at / DEG;
     v[n++] = p->eta_zero_cross / DEG;
-    v[n++] = a->t.have_pitch && p->max_trimmable_index >= 0 ? a->t.values[p->max_trimmable_index]
-                                                            : p->max_trimmable / DEG;
+    v[n++] = a->t.have_pitch && p->max_trimmable_index >= 0 && !isnan(p->max_trimmable)
+        ? a->t.values[p->max_trimmable_index] : p->max_trimmable / DEG;
     v[n++] = p->margin / cs;
-    v[n++] = p->airspeed_at_max;
+    /* a level trim at a grid airspeed flies it exactly: the value as given
+     * (|V0b| differs by a rounding: 27.999999999999996 for 28) */
+    v[n++] = a->t.have_speed && !a->t.general && p->max_trimmable_index >= 0
+            && !isnan(p->airspeed_at_max)
+        ? a->t.values[p->max_trimmable_index] : p->airspeed_at_max;
     for (int k = 0; k < a->n_modes_at; k++) {
         v[n++] = p->max_real[k];
         tx[n++] = p->unstable[k];
@@ -861,9 +865,9 @@ int main(int argc, char **argv)
     /* a DIR this run creates is written whole: the files go to a staging
      * directory beside it, put in place at the end (cli_stage_dir); made
      * before the sweep, so that a DIR that cannot be fails at once */
-    const char *stage = NULL;
     a.dir_name = a.dir;
-    if (a.dir && (stage = cli_stage_dir(c, a.dir)))
+    const char *stage = a.dir ? cli_stage_dir(c, a.dir) : NULL;
+    if (stage)
         a.dir = stage;
 
     struct jp_sweep_point *pts;
@@ -877,13 +881,18 @@ int main(int argc, char **argv)
     struct table *ts = table_new(nsc, (const char *const *)snames, stext);
     double v[64];
     const char *tx[64];
-    int invalid = 0, lateral = 0;
+    int invalid = 0, lateral = 0, warned = 0;
+    long warned_trims = 0;
     for (int i = 0; i < n; i++) {
         memset(tx, 0, sizeof tx);
         summary_row(&a, &pts[i], v, tx);
         table_row(ts, v, tx);
         invalid += !pts[i].valid;
-        lateral += pts[i].valid && pts[i].reason[0];
+        /* the reason of a valid design: a lateral residual (sweep.c's
+         * words), trims with a warning (n_warned), or both */
+        lateral += pts[i].valid && strstr(pts[i].reason, "leave a lateral residual") != NULL;
+        warned += pts[i].valid && pts[i].n_warned > 0;
+        warned_trims += pts[i].valid ? pts[i].n_warned : 0;
     }
     /* per-trim rows */
     struct table *tt = NULL;
@@ -931,7 +940,7 @@ int main(int argc, char **argv)
         write_table(&a, tt, "trims.json", FMT_JSON);
         if (a.plot)
             write_plots(&a, pts, n, s.n_trim);
-        if (stage && cli_stage_commit(c) != 0)
+        if (cli_stage_commit(c) != 0) /* also a DIR that was there: its end */
             exit(2);
     }
     if (c->format == FMT_CSV && s.shard_n > 1 && s.shard_k > 1)
@@ -945,6 +954,12 @@ int main(int argc, char **argv)
         fprintf(stderr, "%s: warning: at %d of %d design points level trims leave a lateral "
                         "residual (the aircraft is not laterally symmetric; see the reason "
                         "column): sweep its 6-DOF trims with --climb 0\n", c->prog, lateral, n);
+    if (warned)
+        fprintf(stderr, "%s: warning: at %d of %d design points trims are outside the model's "
+                        "validity (%ld trims in all): axial descent in the vortex-ring range "
+                        "-2 <= V1/v_h < 0, where momentum theory is not valid (the reason "
+                        "column; with -o DIR, trims.csv's warning column)\n",
+                c->prog, warned, n, warned_trims);
     table_free(ts);
     table_free(tt);
     for (int k = 0; k < nsc; k++)

@@ -180,4 +180,72 @@ st=0; "$lin" --hq --closed-loop rate --print modes 2> "$tmp/err" > /dev/null || 
 [ "$st" -eq 2 ] && grep -q "cannot go with --print" "$tmp/err" && ok || bad "--hq --print: $st $(cat "$tmp/err")"
 st=0; "$lin" --outputs bogus 2> "$tmp/err" > /dev/null || st=$?
 [ "$st" -eq 2 ] && grep -q "unknown output 'bogus'" "$tmp/err" && ok || bad "--outputs bogus"
+# a trim outside the model's validity (axial descent in the vortex-ring
+# range, jp-trim's warning column) is said: one stderr line for the run,
+# naming the first point, and in the table under each point's header; a
+# level curve says nothing of it (it said nothing at all before)
+"$lin" --climb -2 --speed 0:2:2 > "$tmp/desc.txt" 2> "$tmp/desc.err"
+grep -q "^jp-lin: warning: 2 of 2 points are trims outside the model's validity; the first, speed 0: rh duct V1/v_h = .*vortex-ring range -2 <= V1/v_h < 0" "$tmp/desc.err" \
+    && [ "$(grep -c '^   warning: rh duct V1/v_h = .*vortex-ring range' "$tmp/desc.txt")" -eq 2 ] \
+    && ok || bad "jp-lin in descent: $(cat "$tmp/desc.err"); $(grep -c warning "$tmp/desc.txt") table lines"
+"$lin" --climb -2 --speed 0 --format csv -o "$tmp/descdir" > /dev/null 2> "$tmp/desc.err"
+grep -q "^jp-lin: warning: 1 of 1 points are trims outside the model's validity (each one's V\*.json says so in trim.warning); the first, speed 0: " "$tmp/desc.err" \
+    && grep -q '"warning": "rh duct V1/v_h' "$tmp/descdir/V0.json" && ok || bad "jp-lin -o in descent: $(cat "$tmp/desc.err")"
+"$lin" --speed 0:10:5 > "$tmp/level.txt" 2> "$tmp/level.err"
+! grep -q "warning" "$tmp/level.err" && ! grep -q "warning" "$tmp/level.txt" && ok || bad "jp-lin level: $(cat "$tmp/level.err")"
+# an aircraft name with control bytes (a CR, an ESC), quotes, a backslash,
+# DEL and bytes that are no UTF-8 (the loader takes any text for it; the
+# layout's duct, engine, vane and control names are identifiers): every
+# JSON file of -o DIR parses (the name's control bytes escaped, each bad
+# byte U+FFFD), and V0.m holds no control byte, valid UTF-8 (its CR ended
+# the comment and started code before: octave.sh runs it)
+wname=$(printf 'a\001\033[31m q\047\042 \\ \377\376 \303\251 \177\rdisp(\047INJECTED\047);%%')
+"$lin" --set "aircraft.name=$wname" --speed 0 -o "$tmp/wname" > /dev/null 2> "$tmp/err" || bad "jp-lin weird name: $(cat "$tmp/err")"
+/usr/bin/python3 - "$tmp/wname" <<'PY' && ok || bad "weird name in the JSON and .m files"
+import json, os, sys
+d = sys.argv[1]
+want = "a\x01\x1b[31m q'\" \\ \ufffd\ufffd \u00e9 \x7f\rdisp('INJECTED');%"
+for f in sorted(os.listdir(d)):
+    if f.endswith(".json"):
+        with open(os.path.join(d, f), "rb") as fp:
+            v = json.loads(fp.read().decode("utf-8"))  # strict: valid UTF-8 and JSON
+        if f == "V0.json" and v["aircraft"] != want:
+            sys.exit("V0.json aircraft: %r" % v["aircraft"])
+m = open(os.path.join(d, "V0.m"), "rb").read()
+text = m.decode("utf-8")  # valid UTF-8
+bad = [c for c in text if (ord(c) < 0x20 and c != "\n") or ord(c) == 0x7f]
+if bad:
+    sys.exit("V0.m control characters: %r" % bad)
+if not text.split("\n")[0].startswith("% jp-lin: a\ufffd\ufffd[31m q'\" \\ \ufffd\ufffd \u00e9 \ufffd\ufffddisp("):
+    sys.exit("V0.m first line: %r" % text.split("\n")[0])
+PY
+# a point's grid value as given in its files: V24.json's airspeed is 24
+# (the trim's |V0b| was 23.999999999999996), pitch0p1.json's pitch-down
+# 0.1 (17 digits gave 0.10000000000000001); the trim's own where the
+# point is not one (a --climb trim's airspeed, a --speed trim's attitude)
+"$lin" --speed 0:28:4 -o "$tmp/grid" > /dev/null 2>&1
+"$lin" --pitch 0:0.3:0.1 -o "$tmp/gridp" > /dev/null 2>&1
+grep -qx '  "airspeed_mps": 24,' "$tmp/grid/V24.json" && grep -qx '  "pitch_down_deg": 0.1,' "$tmp/gridp/pitch0p1.json" \
+    && grep -q '^% jp-lin: p11 linearised at airspeed 24 m/s, pitch-down 27.9611 deg$' "$tmp/grid/V24.m" \
+    && grep -qx '  "pitch_down_deg": 27.961120126586039,' "$tmp/grid/V24.json" \
+    && ok || bad "grid values in the point files: $(grep -h '_mps\|_deg' "$tmp/grid/V24.json" "$tmp/gridp/pitch0p1.json" | head -4)"
+# a DIR used again: the files of the earlier run's list (jp-lin-files.txt)
+# that this run does not write are removed (other points, an earlier
+# --hq's), never a file jp-lin did not make (one the list does not name,
+# one it names outside DIR or that is no regular file); the old build left
+# V0* and V4* beside the new points
+rm -rf "$tmp/again" "$tmp/outside" && mkdir "$tmp/outside"
+"$lin" --speed 0:4:2 -o "$tmp/again" > /dev/null 2>&1
+printf 'mine\n' > "$tmp/again/notes.txt"; printf 'mine\n' > "$tmp/again/V9.json"; printf 'mine\n' > "$tmp/outside/x"
+mkdir "$tmp/again/V5.json"; ln -s ../outside/x "$tmp/again/V6.json"
+printf '../outside/x\nV5.json\nV6.json\n\n.\n' >> "$tmp/again/jp-lin-files.txt"
+"$lin" --speed 1:3:2 --closed-loop attitude --hq -o "$tmp/again" > /dev/null 2>&1
+l1=$(ls "$tmp/again" | tr '\n' ' ')
+"$lin" --speed 1 -o "$tmp/again" > /dev/null 2>&1
+l2=$(ls "$tmp/again" | tr '\n' ' ')
+[ "$l1" = "V1.json V1.m V1_A.csv V1_B.csv V1_bode.csv V1_bode.json V1_bode.png V1_bode.svg V3.json V3.m V3_A.csv V3_B.csv V3_bode.csv V3_bode.json V3_bode.png V3_bode.svg V5.json V6.json V9.json derivatives.csv derivatives.json hq.csv hq.json jp-lin-files.txt modes.csv modes.json notes.txt " ] \
+    && [ "$l2" = "V1.json V1.m V1_A.csv V1_B.csv V5.json V6.json V9.json derivatives.csv derivatives.json jp-lin-files.txt modes.csv modes.json notes.txt " ] \
+    && [ -f "$tmp/outside/x" ] && [ -L "$tmp/again/V6.json" ] && [ -d "$tmp/again/V5.json" ] \
+    && [ "$(grep -v '^#' "$tmp/again/jp-lin-files.txt" | tr '\n' ' ')" = "V1.json V1.m V1_A.csv V1_B.csv derivatives.csv derivatives.json modes.csv modes.json " ] \
+    && ok || bad "DIR used again: after --hq $l1; after one point $l2"
 finish

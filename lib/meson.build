@@ -13,7 +13,8 @@ jetpack_sources = files(
   'model/layout_params.c', # an explicit layout's keys: names, ranges, validation
   'model/aircraft.c',      # INI aircraft files
   'model/aircraft_layout.c', # INI aircraft files: an explicit layout's sections
-  'analysis/trim.c',          # analysis: steady-flight trim (NLopt + Newton)
+  'analysis/trim.c',          # analysis: steady-flight trim: the problem and its result
+  'analysis/trim_solve.c',    # analysis: steady-flight trim: Newton and the NLopt search
   'analysis/linear.c',        # analysis: finite-difference linearisation
   'analysis/coupling.c',      # analysis: longitudinal-lateral coupling, reduced models' crossings (LAPACKE)
   'analysis/modes.c',         # analysis: eigenvalues, modes, names (LAPACKE)

@@ -38,6 +38,7 @@ if get_option('apps')
   subdir('doc')
 endif
 subdir('studies')
+subdir('python')
 if get_option('tests')
   subdir('tests')
 endif

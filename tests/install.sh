@@ -3,9 +3,13 @@
 # the apps run without LD_LIBRARY_PATH (they carry the library's code),
 # find the installed aircraft files (not the source tree's), say so in
 # --help and in the message for an unknown name, and tell their version.
-# Usage: install.sh BUILD_DIR VERSION
+# The Python package (when built: PYTHON is its interpreter, else empty)
+# imports from the installed site-packages in a clean environment and
+# finds the installed aircraft files.
+# Usage: install.sh BUILD_DIR VERSION [PYTHON]
 build=$1
 version=$2
+python=${3:-}
 . "$(dirname "$0")/testlib.sh"
 
 DESTDIR="$tmp/root" meson install -C "$build" --no-rebuild --quiet > "$tmp/log" 2>&1 \
@@ -48,6 +52,35 @@ for app in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit; do
     [ -n "$page" ] && man -l "$page" > "$tmp/man" 2>&1 && grep -q "$app" "$tmp/man" && ! grep -q "studies/aircraft" "$tmp/man" \
         && ok || bad "man page of $app: $page"
 done
+# the Python package, installed beside the apps, in a clean environment
+# (no PYTHONPATH of the build, no JETPACK_AIRCRAFT_PATH, another directory)
+if [ -n "$python" ]; then
+    init=$(find "$tmp/root" -path '*/jetpack/__init__.py' | head -n 1)
+    [ -f "$init" ] && ok || bad "no installed Python package jetpack"
+    ext=$(find "$tmp/root" -path '*/jetpack/_jetpack*.so' | head -n 1)
+    [ -f "$ext" ] && ok || bad "no installed extension module _jetpack"
+    case $init in */site-packages/jetpack/__init__.py|*/dist-packages/jetpack/__init__.py) ok ;;
+    *) bad "the package is not in a site-packages directory: $init" ;; esac
+    site=$(dirname "$(dirname "$init")")
+    mkdir "$tmp/elsewhere"
+    (cd "$tmp/elsewhere" && env -i PATH=/usr/bin:/bin PYTHONPATH="$site" PYTHONDONTWRITEBYTECODE=1 "$python" -c '
+import jetpack, numpy as np
+ac = jetpack.load("p11")
+print(ac.path)
+print(jetpack.__file__)
+t = ac.trim_level(pitch_down_deg=[10])
+print(t.status[0], repr(t.airspeed_mps[0]))
+try:
+    jetpack.load("no-such")
+except FileNotFoundError as e:
+    print(e)
+') > "$tmp/py.out" 2>&1 && ok || bad "installed package: $(cat "$tmp/py.out")"
+    sed -n 1p "$tmp/py.out" | grep -qxF "$real/p11.ini" && ok || bad "installed package's p11: $(cat "$tmp/py.out")"
+    sed -n 2p "$tmp/py.out" | grep -qF "$site/jetpack/" && ok || bad "imported from: $(sed -n 2p "$tmp/py.out")"
+    sed -n 3p "$tmp/py.out" | grep -q '^converged ' && ok || bad "installed trim: $(cat "$tmp/py.out")"
+    grep -qF "$real/no-such.ini" "$tmp/py.out" && ! grep -q "studies/aircraft" "$tmp/py.out" && ok \
+        || bad "installed package, unknown name: $(cat "$tmp/py.out")"
+fi
 # the build tree's apps search the source tree
 "$build/apps/jp-trim" --help | grep -q "studies/aircraft" && ok || bad "the build's jp-trim does not search the source tree"
 finish

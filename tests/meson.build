@@ -46,7 +46,8 @@ test('sim-app', sh, args: [files('sim_app.sh'), jp_sim, meson.project_source_roo
 test('claims', sh, args: [files('claims.sh'), meson.project_build_root(), meson.project_source_root()],
   suite: 'apps', timeout: 300)
 test('io-app', sh, args: [files('io_app.sh'), jp_trim, jp_lin, jp_sweep, jp_sim, jp_eval], suite: 'apps')
-test('install', sh, args: [files('install.sh'), meson.project_build_root(), meson.project_version()],
+test('install', sh, args: [files('install.sh'), meson.project_build_root(), meson.project_version(),
+  py_ok ? py.full_path() : ''],
   suite: 'apps', is_parallel: false)
 if get_option('fuzz')
   subdir('fuzz')
@@ -65,3 +66,15 @@ test('plot-app', sh, args: [files('plot_app.sh'), jp_sim, jp_fit, jp_sweep, jp_l
   meson.current_source_dir() / 'data' / 'measured-trims.csv'], suite: 'apps', timeout: 120)
 test('fit-app', sh, args: [files('fit_app.sh'), jp_fit, jp_trim, meson.current_source_dir() / 'data' / 'measured-trims.csv', jp_sim],
   suite: 'apps', timeout: 120)
+# the Python package (python/, doc/python.md) under pytest, with the
+# interpreter it is built for; skipped (77) with the reason when it is not
+# built (no interpreter with numpy and Python's headers)
+if py_ok
+  test('python', sh, args: [files('python.sh'), py.full_path(), meson.project_build_root(),
+    meson.project_source_root()],
+    depends: [jetpack_ext, jp_eval, jp_trim, jp_lin, jp_sim, jp_sweep, jp_fit],
+    suite: 'python', timeout: 900)
+else
+  test('python', sh, args: ['-c', 'echo "python: the package is not built: $1" >&2; exit 77',
+    'python', py_why], suite: 'python')
+endif

@@ -1,0 +1,336 @@
+"""jetpack: the Jetpack flight-dynamics library on numpy arrays.
+
+The model, trims, linear models, modes, sweeps, simulations and fits of the
+library, with the apps' numbers bit for bit (the same calls with the same
+options) and the library's messages as exceptions.  See doc/python.md.
+
+    >>> import jetpack, numpy as np
+    >>> ac = jetpack.load("p11")
+    >>> t = ac.trim_level(pitch_down_deg=np.arange(31))
+    >>> t.airspeed_mps[10], t.eta_deg[10]
+"""
+import os as _os
+from collections.abc import Mapping as _Mapping
+
+import numpy as _np
+
+from . import _jetpack
+from . import _paths
+from ._jetpack import ModelError, param_range, param_unit
+from ._results import (FitResult, Linear, SimResult, SweepResult, TrimResult,
+                       _as_values)
+
+__all__ = ["load", "Aircraft", "ModelError", "param_unit", "param_range",
+           "find_aircraft", "aircraft_dirs", "fit", "TrimResult", "Linear",
+           "SimResult", "SweepResult", "FitResult", "version"]
+
+version = _jetpack.version
+__version__ = version
+
+
+def aircraft_dirs():
+    """The directories an aircraft name is looked up in, in order:
+    $JETPACK_AIRCRAFT_PATH (colon-separated), then the source tree's
+    studies/aircraft (package in a build tree) or the installed data
+    directory (installed package)."""
+    env = _os.environ.get("JETPACK_AIRCRAFT_PATH")
+    dirs = [d for d in env.split(":") if d] if env else []
+    return dirs + _paths.aircraft_dirs()
+
+
+def find_aircraft(spec):
+    """The path of the aircraft file spec: a path if it has a '/' or ends in
+    .ini, else NAME.ini in aircraft_dirs(); FileNotFoundError says where it
+    looked (the apps' rule and message)."""
+    spec = _os.fsdecode(spec) if isinstance(spec, (bytes, _os.PathLike)) else spec
+    if not isinstance(spec, str):
+        raise TypeError("aircraft: expected a name or a path (str), got %s"
+                        % type(spec).__name__)
+    if not spec:
+        raise ValueError("aircraft: expected a name or a path, got ''")
+    if "/" in spec or (len(spec) > 4 and spec.endswith(".ini")):
+        if _os.path.isfile(spec):
+            return spec
+        if _os.path.isdir(spec):
+            raise FileNotFoundError("%s: is a directory (expected an aircraft file)" % spec)
+        raise FileNotFoundError("%s: no such aircraft file" % spec)
+    tried = []
+    for d in aircraft_dirs():
+        cand = _os.path.join(d, spec + ".ini")
+        if _os.path.isfile(cand):
+            return cand
+        tried.append(cand)
+    raise FileNotFoundError(
+        "aircraft '%s' not found (looked for %s); give a path to an .ini file or set "
+        "JETPACK_AIRCRAFT_PATH" % (spec, ", ".join(tried)))
+
+
+def _set_value(key, v):
+    if isinstance(v, str):
+        return v
+    if isinstance(v, (bool, _np.bool_)):
+        return "1" if v else "0"
+    if isinstance(v, (int, _np.integer)):
+        return str(int(v))
+    if isinstance(v, (float, _np.floating)):
+        return repr(float(v))
+    if isinstance(v, (list, tuple, _np.ndarray)):
+        return ",".join(_set_value(key, x) for x in _np.asarray(v, dtype=float).ravel())
+    raise TypeError("set: the value of '%s': expected a number, a list of numbers or a string, "
+                    "got %s" % (key, type(v).__name__))
+
+
+def _sets(d, what="set"):
+    if d is None:
+        return []
+    if not isinstance(d, _Mapping):
+        raise TypeError("%s: expected a dict of parameter names to values, got %s"
+                        % (what, type(d).__name__))
+    out = []
+    for k, v in d.items():
+        if not isinstance(k, str):
+            raise TypeError("%s: parameter names are strings, got %r" % (what, k))
+        if "=" in k or "\n" in k or "\0" in k:
+            raise ValueError("%s: '%s' is not a parameter name" % (what, k))
+        out.append("%s=%s" % (k, _set_value(k, v)))
+    return out
+
+
+def load(aircraft="p11", set=None):
+    """The Aircraft of an aircraft file: a name (p11, p11-original,
+    single-duct, tandem, quad: studies/aircraft) or a path; set a dict of
+    overrides as --set takes them ({"duct.position.z": 0.1,
+    "duct.position": [0, 0.55, 0.1]}).  FileNotFoundError for a missing
+    file, ValueError with the file's problems (FILE:LINE: ...)."""
+    path = find_aircraft(aircraft)
+    return Aircraft(path, _sets(set))
+
+
+class _Params(_Mapping):
+    """The aircraft's parameters by their aircraft-file names (params.h):
+    SI units, angles in degrees; read only (Aircraft.with_params)."""
+
+    def __init__(self, ac):
+        self._ac = ac
+        self._names = None
+
+    def __getitem__(self, name):
+        if not isinstance(name, str):
+            raise KeyError(name)
+        return self._ac._param(name)
+
+    def _keys(self):
+        if self._names is None:
+            self._names = self._ac._param_names()
+        return self._names
+
+    def __iter__(self):
+        return iter(self._keys())
+
+    def __len__(self):
+        return len(self._keys())
+
+    def __contains__(self, name):
+        try:
+            self[name]
+            return True
+        except KeyError:
+            return False
+
+    def __repr__(self):
+        return "<parameters of %s: %d>" % (self._ac.name, len(self))
+
+
+def _opt_float(name, v):
+    if isinstance(v, (bool, _np.bool_)) or not isinstance(v, (int, float, _np.integer, _np.floating)):
+        raise TypeError("%s: expected a number, got %s" % (name, type(v).__name__))
+    return float(v)
+
+
+class Aircraft(_jetpack.Model):
+    """One aircraft (jetpack.load): the model and every analysis of it.
+    Immutable (with_params makes a changed copy), and safe to share between
+    threads."""
+
+    def __init__(self, path, sets=()):
+        sets = list(sets)
+        super().__init__(path, sets)
+        self.path = path
+        self._sets = sets
+        (self.states, self.state_units, self.controls, self.control_units,
+         self.control_columns, self.name) = self._names()
+        self.params = _Params(self)
+
+    def __repr__(self):
+        return "<jetpack.Aircraft %s (%s): %d states, %d controls>" % (
+            self.name, self.path, self.nx, self.nu)
+
+    def __reduce__(self):
+        return (Aircraft, (self.path, self._sets))
+
+    def param_unit(self, name):
+        """The unit of a parameter in aircraft files ("m", "deg", ...)."""
+        return param_unit(name)
+
+    def param_range(self, name):
+        """The range (lo, hi) the library accepts for a parameter, or None."""
+        return param_range(name)
+
+    def control_info(self):
+        """Per control: (lo, hi) in u's units (rad, -), the axis it commands
+        and whether it is an angle."""
+        return [dict(name=n, lo=lo, hi=hi, axis=ax, angle=bool(a))
+                for n, (lo, hi, ax, a) in zip(self.controls, self._control_info())]
+
+    def with_params(self, params):
+        """A copy with parameters changed ({name: value}, as set in load)."""
+        return Aircraft(self.path, self._sets + _sets(params, "params"))
+
+    def hover_point(self, altitude=10.0):
+        """The closed-form hover point (x, u) at altitude m above ground
+        (jp-eval --hover)."""
+        x, u, _ok = self._hover_point(_opt_float("altitude", altitude))
+        return x, u
+
+    def breakdown(self, x, u, wind=None):
+        """Every component's force and moment at the points (x, u): a dict of
+        arrays of the points' shape, keyed "part.quantity" as jp-eval
+        --breakdown --format csv names them ("total.Fz_N",
+        "duct_RH_thrust.Fx_N", "duct_RH.V1_mps"), plus "xdot.NAME" and
+        airspeed, vane deflections and engine throttles."""
+        names, vals, xd, shape = self._breakdown(x, u, wind)
+        shape = tuple(shape)
+        out = {}
+        xn = ["%s_dot" % s for s in self.states]
+        for i, n in enumerate(xn):
+            out["xdot." + n] = xd[:, i].reshape(shape)
+        for i, n in enumerate(names):
+            out[n] = vals[:, i].reshape(shape)
+        return out
+
+    # ------------------------------------------------------------ trims
+    def _trim_run(self, values, name, by_pitch, general, **kw):
+        d = self._trim(values, by_pitch=by_pitch, general=general, name=name, **kw)
+        spec = dict(by_pitch=by_pitch, general=general, values=_as_values(values), **kw)
+        return TrimResult(self, d, spec)
+
+    def trim_level(self, pitch_down_deg=None, speed=None, altitude=100.0, cold=False):
+        """Level trims along pitch-down attitudes (deg; Figure 12: unknowns
+        airspeed, eta, throttle) or airspeeds (m/s: unknowns pitch, eta,
+        throttle), each warm-started from the last, as jp-trim --pitch or
+        --speed.  Default: pitch_down_deg 0..30 by 1.  Returns a TrimResult
+        with jp-trim's columns; a point that does not trim is data (status,
+        reason)."""
+        if pitch_down_deg is not None and speed is not None:
+            raise ValueError("trim_level: give one of pitch_down_deg and speed")
+        if speed is None:
+            v = _np.arange(31.0) if pitch_down_deg is None else pitch_down_deg
+            return self._trim_run(v, "pitch_down_deg", True, False,
+                                  altitude=_opt_float("altitude", altitude), cold=bool(cold))
+        return self._trim_run(speed, "speed", False, False,
+                              altitude=_opt_float("altitude", altitude), cold=bool(cold))
+
+    def trim(self, speed=None, climb=0.0, turn_rate=0.0, sideslip=0.0, wind=None, heading=0.0,
+             altitude=100.0, pitch_down_deg=None, cold=False):
+        """General steady flight (6-DOF), as jp-trim with --climb, --wind,
+        --turn-rate, --heading, --sideslip: speed the horizontal speed over
+        the ground (m/s, default 0) or pitch_down_deg given (deg), climb
+        (m/s, up), turn_rate (deg/s, right), sideslip (deg, track relative
+        to the nose), heading (deg), wind (north, east, down, m/s; the way
+        the air moves), altitude (m above ground).  Returns a TrimResult
+        with the general columns (phi_deg, xi_deg, zeta_deg too)."""
+        kw = dict(climb=_opt_float("climb", climb), turn_rate=_opt_float("turn_rate", turn_rate),
+                  heading=_opt_float("heading", heading),
+                  sideslip=_opt_float("sideslip", sideslip),
+                  altitude=_opt_float("altitude", altitude), wind=wind, cold=bool(cold))
+        if pitch_down_deg is not None and speed is not None:
+            raise ValueError("trim: give one of speed and pitch_down_deg")
+        if pitch_down_deg is not None:
+            return self._trim_run(pitch_down_deg, "pitch_down_deg", True, True, **kw)
+        return self._trim_run(0.0 if speed is None else speed, "speed", False, True, **kw)
+
+    # --------------------------------------------------- linearisation
+    def linearise(self, point=None, outputs=None, stencil=4, model="rigid", closed_loop=None,
+                  pitch_down_deg=None, track_step=0.1, local_velocity=False, keep_going=False,
+                  **trim_options):
+        """The linear model at an operating point, as jp-lin: the point
+        trimmed (point: an airspeed in m/s for a level trim, or a
+        TrimResult whose operating points are used; pitch_down_deg instead:
+        level trims at those attitudes; trim_options: climb, turn_rate,
+        sideslip, heading, wind, altitude make them general as in trim),
+        then A = df/dx, B = df/du by central differences (stencil 2 or 4)
+        with error bounds, C and D of the outputs (linear.h's names), the
+        modes of the reduced model (rigid, long, lat), closed_loop None,
+        "rate" or "attitude".  A number gives one Linear, an array a list
+        (modes tracked along it as jp-lin tracks them, every track_step m/s
+        or deg).  A point that does not trim or linearise raises
+        ModelError (with keep_going, it is None in the list)."""
+        if isinstance(point, TrimResult):
+            spec = dict(point.spec)
+            if pitch_down_deg is not None or trim_options:
+                raise ValueError("linearise: a TrimResult carries its operating points; give "
+                                 "no pitch_down_deg or trim options with it")
+            values = spec.pop("values")
+            by_pitch = spec.pop("by_pitch")
+            general = spec.pop("general")
+            name = "pitch_down_deg" if by_pitch else "speed"
+            scalar = False
+        else:
+            if point is not None and pitch_down_deg is not None:
+                raise ValueError("linearise: give one of point (a speed) and pitch_down_deg")
+            by_pitch = pitch_down_deg is not None
+            values = pitch_down_deg if by_pitch else (0.0 if point is None else point)
+            name = "pitch_down_deg" if by_pitch else "speed"
+            scalar = _np.ndim(values) == 0
+            unknown = set(trim_options) - {"climb", "turn_rate", "sideslip", "heading", "wind",
+                                           "altitude", "cold"}
+            if unknown:
+                raise TypeError("linearise: unknown option %s" % ", ".join(sorted(unknown)))
+            general = any(k in trim_options for k in ("climb", "turn_rate", "sideslip",
+                                                      "heading", "wind"))
+            spec = {}
+            for k in ("climb", "turn_rate", "sideslip", "heading", "altitude"):
+                if k in trim_options:
+                    spec[k] = _opt_float(k, trim_options[k])
+            if "wind" in trim_options:
+                spec["wind"] = trim_options["wind"]
+            if "cold" in trim_options:
+                spec["cold"] = bool(trim_options["cold"])
+        if closed_loop is None:
+            closed_loop = "none"
+        if not isinstance(closed_loop, str):
+            raise TypeError("closed_loop: expected None, 'rate' or 'attitude'")
+        if not isinstance(model, str):
+            raise TypeError("model: expected 'rigid', 'long' or 'lat'")
+        if isinstance(stencil, bool) or not isinstance(stencil, (int, _np.integer)):
+            raise TypeError("stencil: expected 2 or 4")
+        if isinstance(outputs, str):
+            outputs = [s for s in outputs.split(",") if s]
+        pts = self._linearise(values, by_pitch=by_pitch, general=general, name=name,
+                              model=model, closed_loop=closed_loop, stencil=int(stencil),
+                              outputs=outputs, track_step=_opt_float("track_step", track_step),
+                              local_velocity=bool(local_velocity), **spec)
+        out = []
+        for d in pts:
+            if not d["ok"]:
+                if not keep_going:
+                    raise ModelError("%s %s: no linearisation: %s"
+                                     % (name, _num(d["value"]), d["reason"]))
+                out.append(None)
+            else:
+                out.append(Linear(self, d, model))
+        return out[0] if scalar else out
+
+    def linearize(self, *a, **kw):
+        """The same as linearise."""
+        return self.linearise(*a, **kw)
+
+
+def _num(v):
+    return ("%.15g" % v) if v != int(v) else str(int(v))
+
+
+def fit(*args, **kwargs):
+    """See jetpack._fit.fit."""
+    from ._fit import fit as _f
+    return _f(*args, **kwargs)

@@ -9,7 +9,11 @@
 #include <Python.h>
 #include <numpy/arrayobject.h>
 
+#include <gsl/gsl_errno.h>
+
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -28,6 +32,17 @@ typedef struct {
 } ModelObject;
 
 /* ---------------------------------------------------------------- helpers */
+
+/* PyErr_Format with printf's conversions (%g), which Python's lacks */
+__attribute__((format(printf, 2, 3))) static void err_printf(PyObject *exc, const char *fmt, ...)
+{
+    char buf[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    PyErr_SetString(exc, buf);
+}
 
 static PyObject *str_list(const char *const *s, int n)
 {
@@ -938,7 +953,7 @@ static int trim_args_init(struct trim_args *a, ModelObject *self, PyObject *valu
             goto fail;
         }
     if (!(altitude >= 0.0)) {
-        PyErr_Format(PyExc_ValueError, "altitude %g: expected a height >= 0 m", altitude);
+        err_printf(PyExc_ValueError, "altitude %g: expected a height >= 0 m", altitude);
         goto fail;
     }
     char why[256];
@@ -1046,7 +1061,7 @@ static PyObject *trim_table(const struct trim_args *a, const struct jp_trim_resu
         ((npy_int64 *)PyArray_DATA(IT))[k] = r[k].iterations;
         ((npy_int64 *)PyArray_DATA(FE))[k] = r[k].fevals;
         ((npy_bool *)PyArray_DATA(LA))[k] = (npy_bool)(r[k].lateral != 0);
-        PyObject *sv = r[k].saturated_var >= 0
+        PyObject *sv = r[k].saturated_var >= 0 && r[k].saturated_var < JP_TV_N
             ? Py_BuildValue("(si)", jp_trim_var_name(r[k].saturated_var), r[k].saturated_side)
             : (Py_INCREF(Py_None), Py_None);
         PyList_SET_ITEM(SAT, k, sv);
@@ -1348,7 +1363,7 @@ static PyObject *Model_linearise(ModelObject *self, PyObject *args, PyObject *kw
         return NULL;
     }
     if (!(track_step >= 0) || !isfinite(track_step)) {
-        PyErr_Format(PyExc_ValueError, "track_step %g: expected a step >= 0", track_step);
+        err_printf(PyExc_ValueError, "track_step %g: expected a step >= 0", track_step);
         return NULL;
     }
     const char *outputs[JP_LIN_MAXY];
@@ -1439,7 +1454,7 @@ static PyObject *Model_linearise(ModelObject *self, PyObject *args, PyObject *kw
     Py_END_ALLOW_THREADS
     PyObject *list = NULL;
     if (open_bad >= 0) {
-        PyErr_Format(ModelError, "%s %g: the open-loop linearisation failed: %s", vname,
+        err_printf(ModelError, "%s %g: the open-loop linearisation failed: %s", vname,
                      a.t.values[open_bad], open[open_bad].fail_reason);
         goto done;
     }
@@ -1539,6 +1554,9 @@ static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "_jetpack",
 PyMODINIT_FUNC PyInit__jetpack(void)
 {
     import_array();
+    /* GSL's default handler aborts the process; the library checks every
+     * return code (as the apps, cli_init) */
+    gsl_set_error_handler_off();
     if (PyType_Ready(&ModelType) < 0)
         return NULL;
     PyObject *m = PyModule_Create(&module);

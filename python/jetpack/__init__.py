@@ -321,9 +321,95 @@ class Aircraft(_jetpack.Model):
                 out.append(Linear(self, d, model))
         return out[0] if scalar else out
 
+    # ------------------------------------------------------ simulation
+    def simulate(self, controller="attitude", command=None, duration=60.0, output_step=0.01,
+                 speed=None, pitch_down_deg=None, step=(), doublet=(), ramp=(), gust=None,
+                 on_ground=False, schedule=True, stop_on_touchdown=False, tolerance=1e-7,
+                 **trim_options):
+        """A simulation as jp-sim runs it: from the trim at speed (m/s)
+        or pitch_down_deg (default: the level trim at pitch 0, hover) (trim_options: climb, turn_rate,
+        sideslip, heading, wind, altitude as in trim), or at rest on the
+        gear (on_ground), flown by controller ("none", "rate",
+        "attitude"), with pilot commands (command: a CSV file's path, or
+        columns as jp-sim's file has them: {"time_s": t, "pitch_deg": ...}
+        or a pandas DataFrame; step, doublet, ramp: "AXIS:AMP:T0[:T1]"
+        strings or lists of them as jp-sim's options), a 1-cosine gust
+        (x, y, z, t0, duration), for duration s (default 60, jp-sim's is
+        10), a row every output_step s.  Returns a SimResult: the history
+        as jp-sim -o writes it, by its column names (units in the names),
+        and status, reason, t_end, steps, evaluations, wall_s."""
+        if not isinstance(controller, str):
+            raise TypeError("controller: expected 'none', 'rate' or 'attitude'")
+        if speed is not None and pitch_down_deg is not None:
+            raise ValueError("simulate: give one of speed and pitch_down_deg")
+        unknown = set(trim_options) - {"climb", "turn_rate", "sideslip", "heading", "wind",
+                                       "altitude"}
+        if unknown:
+            raise TypeError("simulate: unknown option %s" % ", ".join(sorted(unknown)))
+        general = any(k in trim_options for k in ("climb", "turn_rate", "sideslip", "heading",
+                                                  "wind"))
+        kw = {k: (_opt_float(k, v) if k != "wind" else v) for k, v in trim_options.items()}
+        # jp-sim's default start: the level trim at pitch 0 (the general
+        # trim at speed 0 with a general option), trimcli_finish
+        if speed is None and pitch_down_deg is None:
+            if general:
+                speed = 0.0
+            else:
+                pitch_down_deg = 0.0
+        by_pitch = pitch_down_deg is not None
+        value = pitch_down_deg if by_pitch else speed
+        if _np.ndim(value) != 0:
+            raise ValueError("the start is one operating point: give one value of speed or "
+                             "pitch_down_deg")
+        shapes = []
+        for kind, arg, opt in ((0, step, "step"), (1, doublet, "doublet"), (2, ramp, "ramp")):
+            for s in ([arg] if isinstance(arg, str) else list(arg)):
+                if not isinstance(s, str):
+                    raise TypeError("%s: expected 'AXIS:AMP:T0...' strings" % opt)
+                shapes.append((kind, s))
+        cpath = ctext = None
+        if command is not None:
+            if isinstance(command, (str, bytes, _os.PathLike)):
+                cpath = command
+            elif hasattr(command, "items"):
+                ctext = _command_csv(command)
+            else:
+                raise TypeError("command: expected a path or columns (a dict or a DataFrame of "
+                                "time_s and the axes' columns), got %s" % type(command).__name__)
+        if gust is not None:
+            gust = _np.asarray(gust, dtype=float).reshape(-1) if not isinstance(gust, str) else gust
+        cols, data, info = self._simulate(
+            value, by_pitch=by_pitch, general=general, name="pitch_down_deg" if by_pitch
+            else "speed", controller=controller, command_path=cpath, command_text=ctext,
+            shapes=shapes, gust=gust, on_ground=bool(on_ground), schedule=bool(schedule),
+            stop_on_touchdown=bool(stop_on_touchdown),
+            duration=_opt_float("duration", duration),
+            output_step=_opt_float("output_step", output_step),
+            tolerance=_opt_float("tolerance", tolerance), **kw)
+        if info.get("schedule_warning"):
+            import warnings
+            warnings.warn(info["schedule_warning"], RuntimeWarning, stacklevel=2)
+        return SimResult(cols, data, info)
+
     def linearize(self, *a, **kw):
         """The same as linearise."""
         return self.linearise(*a, **kw)
+
+
+def _command_csv(cols):
+    """Columns of a command file (time_s, pitch_deg, ...) as the CSV text
+    jp-sim reads (numbers in their shortest round-trip form)."""
+    names = list(cols.keys())
+    for n in names:
+        if not isinstance(n, str) or not n or any(c in n for c in ",\n\r\"\0"):
+            raise ValueError("command: %r is not a column name" % (n,))
+    arrs = [_np.asarray(cols[n], dtype=float).reshape(-1) for n in names]
+    if not arrs or len({len(a) for a in arrs}) != 1:
+        raise ValueError("command: expected columns of one length")
+    lines = [",".join(names)]
+    for row in zip(*arrs):
+        lines.append(",".join(repr(float(v)) for v in row))
+    return ("\n".join(lines) + "\n").encode()
 
 
 def _num(v):

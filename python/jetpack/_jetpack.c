@@ -15,10 +15,14 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <errno.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <time.h>
 
 #include "jetpack/jetpack.h"
 #include "numfmt.h"
+#include "simcmd.h"
 #include "trimcli.h"
 
 #define DEG (M_PI / 180.0)
@@ -1484,6 +1488,486 @@ done:
     return list;
 }
 
+/* ------------------------------------------------------------ simulation */
+
+/* jp-sim's history columns (the jetpack's; another layout's from
+ * layout_columns) */
+static const char *const hist_cols[] = {
+    "t_s", "u_mps", "v_mps", "w_mps", "p_radps", "q_radps", "r_radps", "phi_deg", "theta_deg",
+    "psi_deg", "xg_m", "yg_m", "zg_m", "Pe_W", "altitude_m", "airspeed_mps", "climb_rate_mps",
+    "xi_deg", "eta_deg", "zeta_deg", "throttle", "thrust_rh_N", "thrust_lh_N", "vane_roll_Fy_N",
+    "vane_pitch_Fx_N", "vane_yaw_Fx_rh_N", "gear_up_N", "cmd_roll", "cmd_pitch", "cmd_yaw_rate_degps",
+    "cmd_climb_rate_mps"};
+#define NHIST ((int)(sizeof hist_cols / sizeof hist_cols[0]))
+#define MAXCOLS (JP_MAX_NX + 8 + JP_MAX_CONTROLS + JP_MAX_DUCTS + JP_MAX_VANES + 5 + JP_MAX_GEAR)
+
+static int layout_columns(const struct jp_model *m, char (*buf)[JP_NAME_LEN + 16],
+                          const char **cols)
+{
+    const struct jp_layout *L = jp_model_layout(m);
+    int n = 0;
+    cols[n++] = "t_s";
+    for (int i = 0; i < jp_model_nx(m); i++) {
+        cols[n] = trimcli_state_column(m, i, buf[n], sizeof buf[n], NULL);
+        n++;
+    }
+    cols[n++] = "altitude_m";
+    cols[n++] = "airspeed_mps";
+    cols[n++] = "climb_rate_mps";
+    for (int c = 0; c < L->n_controls; c++) {
+        jp_model_control_column(m, c, buf[n], sizeof buf[n]);
+        cols[n] = buf[n];
+        n++;
+    }
+    for (int d = 0; d < L->n_ducts; d++) {
+        snprintf(buf[n], sizeof buf[n], "thrust_%s_N", L->duct[d].name);
+        cols[n] = buf[n];
+        n++;
+    }
+    for (int v = 0; v < L->n_vanes; v++) {
+        snprintf(buf[n], sizeof buf[n], "vane_%s_N", L->vane[v].name);
+        cols[n] = buf[n];
+        n++;
+    }
+    cols[n++] = "gear_up_N";
+    cols[n++] = "cmd_roll";
+    cols[n++] = "cmd_pitch";
+    cols[n++] = "cmd_yaw_rate_degps";
+    cols[n++] = "cmd_climb_rate_mps";
+    return n;
+}
+
+struct hist {
+    const struct jp_model *m;
+    int jetpack, ncols;
+    double *v;
+    long n, cap;
+    int oom;
+};
+
+static double *hist_row(struct hist *h)
+{
+    if (h->n == h->cap) {
+        const long cap = h->cap ? 2 * h->cap : 1024;
+        double *v = realloc(h->v, sizeof(double) * (size_t)cap * (size_t)h->ncols);
+        if (!v) {
+            h->oom = 1;
+            return NULL;
+        }
+        h->v = v;
+        h->cap = cap;
+    }
+    return h->v + h->n++ * h->ncols;
+}
+
+/* jp-sim's output: a history row from the sample */
+static int hist_output(void *vctx, double t, const double *x, const double u[JP_NU],
+                       const struct jp_command *cmd, const double *xd,
+                       const struct jp_breakdown *b)
+{
+    struct hist *o = vctx;
+    double *row = hist_row(o);
+    if (!row)
+        return 1;
+    double C[3][3], gear[JP_MAX_GEAR], gear_up = 0.0;
+    int contact = 0;
+    for (int i = 0; i < b->n_gear; i++)
+        contact |= b->gear[i].F[0] != 0.0 || b->gear[i].F[1] != 0.0 || b->gear[i].F[2] != 0.0;
+    if (contact)
+        jp_dcm(x[JP_PHI], x[JP_THETA], x[JP_PSI], C);
+    for (int i = 0; i < b->n_gear; i++) {
+        gear[i] = contact ? -(C[0][2] * b->gear[i].F[0] + C[1][2] * b->gear[i].F[1]
+                              + C[2][2] * b->gear[i].F[2]) : 0.0;
+        gear_up += gear[i];
+    }
+    if (!o->jetpack) {
+        const struct jp_layout *L = jp_model_layout(o->m);
+        double *v = row;
+        int n = 0;
+        v[n++] = t;
+        for (int i = 0; i < JP_NRIGID; i++)
+            v[n++] = i >= JP_PHI && i <= JP_PSI ? x[i] / DEG : x[i];
+        for (int e = 0; e < L->n_engines; e++)
+            v[n++] = x[JP_PE + e];
+        v[n++] = jp_model_params(o->m)->ground - x[JP_ZG];
+        v[n++] = b->airspeed;
+        v[n++] = -xd[JP_ZG];
+        for (int c = 0; c < L->n_controls; c++)
+            v[n++] = L->control[c].is_angle ? u[c] / DEG : u[c];
+        for (int d = 0; d < L->n_ducts; d++)
+            v[n++] = b->duct[d].flow.Td;
+        for (int q = 0; q < L->n_vanes; q++)
+            v[n++] = b->vane[q].F[0] * L->vane[q].lift[0] + b->vane[q].F[1] * L->vane[q].lift[1]
+                + b->vane[q].F[2] * L->vane[q].lift[2];
+        v[n++] = gear_up;
+        v[n++] = cmd->roll / DEG;
+        v[n++] = cmd->pitch / DEG;
+        v[n++] = cmd->yaw_rate / DEG;
+        v[n++] = cmd->climb_rate;
+        for (int i = 0; i < b->n_gear; i++)
+            v[n++] = gear[i];
+        return 0;
+    }
+    const double v[NHIST] = {
+        t, x[JP_U], x[JP_V], x[JP_W], x[JP_P], x[JP_Q], x[JP_R], x[JP_PHI] / DEG,
+        x[JP_THETA] / DEG, x[JP_PSI] / DEG, x[JP_XG], x[JP_YG], x[JP_ZG], x[JP_PE],
+        jp_model_params(o->m)->ground - x[JP_ZG], b->airspeed, -xd[JP_ZG], u[JP_XI] / DEG,
+        u[JP_ETA] / DEG, u[JP_ZETA] / DEG, u[JP_THR], b->duct[0].flow.Td, b->duct[1].flow.Td,
+        b->vane[JP_VANE_INDEX(0, JP_VANE_ROLL)].F[1] + b->vane[JP_VANE_INDEX(1, JP_VANE_ROLL)].F[1],
+        b->vane[JP_VANE_INDEX(0, JP_VANE_PITCH)].F[0] + b->vane[JP_VANE_INDEX(1, JP_VANE_PITCH)].F[0],
+        b->vane[JP_VANE_INDEX(0, JP_VANE_YAW)].F[0], gear_up,
+        cmd->roll / DEG, cmd->pitch / DEG, cmd->yaw_rate / DEG, cmd->climb_rate};
+    memcpy(row, v, sizeof v);
+    for (int i = 0; i < b->n_gear; i++)
+        row[NHIST + i] = gear[i];
+    return 0;
+}
+
+struct gust {
+    int on;
+    double peak[3], t0, dur;
+    const double *base;
+};
+
+static void wind_at(void *ctx, double t, double w[3])
+{
+    const struct gust *g = ctx;
+    const double f = g->on && t >= g->t0 && t <= g->t0 + g->dur
+        ? 0.5 * (1.0 - cos(2.0 * M_PI * (t - g->t0) / g->dur))
+        : 0.0;
+    for (int k = 0; k < 3; k++)
+        w[k] = g->base[k] + f * g->peak[k];
+}
+
+static const char *const axis_names[AX_N] = {"roll", "pitch", "yaw_rate", "climb_rate"};
+
+static double axis_limit(int ax, double scale)
+{
+    if (ax == AX_CLIMB)
+        return 100.0;
+    if (ax == AX_YAW)
+        return 1000.0;
+    return scale == DEG && ax <= AX_PITCH ? 90.0 : 1000.0;
+}
+
+/* simcmd_shape's checks, raising ValueError (opt: step, doublet, ramp) */
+static int parse_shape(const char *opt, const char *v, int kind, struct shape *sh)
+{
+    char ax[32];
+    double a, t0, t1 = 0.0;
+    char tail;
+    const int need = kind == 0 ? 3 : 4;
+    int got;
+    if (kind == 0)
+        got = sscanf(v, "%31[a-z_]:%lf:%lf%c", ax, &a, &t0, &tail);
+    else
+        got = sscanf(v, "%31[a-z_]:%lf:%lf:%lf%c", ax, &a, &t0, &t1, &tail);
+    if (got != need) {
+        PyErr_Format(PyExc_ValueError, "%s %s: expected %s", opt, v,
+                     kind == 0 ? "AXIS:AMP:T0" : (kind == 1 ? "AXIS:AMP:T0:WIDTH" : "AXIS:AMP:T0:T1"));
+        return -1;
+    }
+    sh->kind = kind;
+    sh->axis = -1;
+    for (int k = 0; k < AX_N; k++)
+        if (!strcmp(ax, axis_names[k]))
+            sh->axis = k;
+    if (sh->axis < 0) {
+        PyErr_Format(PyExc_ValueError, "%s %s: unknown axis '%s' (expected roll, pitch, yaw_rate "
+                     "or climb_rate)", opt, v, ax);
+        return -1;
+    }
+    if (!isfinite(a) || !isfinite(t0) || !isfinite(t1) || fabs(t0) > 1e6 || fabs(t1) > 1e6) {
+        PyErr_Format(PyExc_ValueError, "%s %s: expected finite numbers (times within 1e6 s)", opt,
+                     v);
+        return -1;
+    }
+    const double lim = axis_limit(sh->axis, sh->axis == AX_CLIMB ? 1.0 : DEG);
+    if (!(fabs(a) <= lim)) {
+        err_printf(PyExc_ValueError, "%s %s: the amplitude %g is beyond +-%g %s", opt, v, a, lim,
+                   sh->axis == AX_CLIMB ? "m/s" : (sh->axis == AX_YAW ? "deg/s" : "deg or deg/s"));
+        return -1;
+    }
+    sh->amp = sh->axis == AX_CLIMB ? a : a * DEG;
+    sh->t0 = t0;
+    sh->t1 = t1;
+    if (kind == 1 && !(t1 > 0)) {
+        PyErr_Format(PyExc_ValueError, "%s %s: the width must be > 0", opt, v);
+        return -1;
+    }
+    if (kind == 2 && !(t1 > t0)) {
+        PyErr_Format(PyExc_ValueError, "%s %s: expected T1 > T0", opt, v);
+        return -1;
+    }
+    return 0;
+}
+
+/* _simulate(values, by_pitch, general, ..., controller, command_path,
+ * command_text, shapes, gust, on_ground, schedule, stop_on_touchdown,
+ * duration, output_step, tolerance): jp-sim's run ->
+ * (columns, rows, info) */
+static PyObject *Model_simulate(ModelObject *self, PyObject *args, PyObject *kw)
+{
+    static char *kwl[] = {TRIM_KW, "name", "controller", "command_path", "command_text",
+                          "shapes", "gust", "on_ground", "schedule", "stop_on_touchdown",
+                          "duration", "output_step", "tolerance", NULL};
+    PyObject *values, *wind = Py_None, *cpath = Py_None, *ctext = Py_None, *shapes_o = Py_None,
+                      *gust_o = Py_None;
+    int by_pitch = 0, general = 0, cold = 0, on_ground = 0, schedule = 1, stop_td = 0;
+    double climb = 0, turn = 0, heading = 0, sideslip = 0, alt = 100.0;
+    double duration = 10.0, dt = 0.01, tol = 1e-7;
+    const char *vname = "speed", *ctl = "attitude";
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "O|ppdddddOpssOOOOpppddd:_simulate", kwl, &values,
+                                     &by_pitch, &general, &climb, &turn, &heading, &sideslip,
+                                     &alt, &wind, &cold, &vname, &ctl, &cpath, &ctext, &shapes_o,
+                                     &gust_o, &on_ground, &schedule, &stop_td, &duration, &dt,
+                                     &tol))
+        return NULL;
+    if (!ready(self))
+        return NULL;
+    const int mode = jp_ctl_mode_parse(ctl);
+    if (mode < 0) {
+        PyErr_Format(PyExc_ValueError, "controller '%s': expected none, rate or attitude", ctl);
+        return NULL;
+    }
+    if (!(duration > 0 && duration <= 1e6)) {
+        err_printf(PyExc_ValueError, "duration %g: expected a time in (0, 1e6] s", duration);
+        return NULL;
+    }
+    if (!(dt > 0) || !isfinite(dt)) {
+        err_printf(PyExc_ValueError, "output_step %g: expected a step > 0 s", dt);
+        return NULL;
+    }
+    if (!(tol > 0 && tol < 1)) {
+        err_printf(PyExc_ValueError, "tolerance %g: expected a number in (0, 1)", tol);
+        return NULL;
+    }
+    if (duration / dt > 1e8) {
+        err_printf(PyExc_ValueError, "duration %g with output_step %g: %.3g samples, at most 1e8",
+                   duration, dt, duration / dt);
+        return NULL;
+    }
+    struct cmdctx cc;
+    memset(&cc, 0, sizeof cc);
+    struct gust g;
+    memset(&g, 0, sizeof g);
+    if (gust_o != Py_None) {
+        double gv[5];
+        if (small_vector(gust_o, "gust", gv, 5, 0) < 0)
+            return NULL;
+        memcpy(g.peak, gv, sizeof g.peak);
+        g.t0 = gv[3];
+        g.dur = gv[4];
+        if (!(g.dur > 0) || !isfinite(g.dur) || !isfinite(g.t0)
+            || !(fabs(g.peak[0]) <= 200.0 && fabs(g.peak[1]) <= 200.0 && fabs(g.peak[2]) <= 200.0)) {
+            PyErr_SetString(PyExc_ValueError, "gust: expected (x, y, z, t0, duration): m/s within "
+                            "+-200, s, s > 0, all finite");
+            return NULL;
+        }
+        g.on = 1;
+    }
+    if (shapes_o != Py_None) {
+        PyObject *seq = PySequence_Fast(shapes_o, "shapes");
+        if (!seq)
+            return NULL;
+        const Py_ssize_t n = PySequence_Fast_GET_SIZE(seq);
+        if (n > MAXSHAPES) {
+            PyErr_Format(PyExc_ValueError, "at most %d command shapes (step, doublet, ramp)",
+                         MAXSHAPES);
+            Py_DECREF(seq);
+            return NULL;
+        }
+        for (Py_ssize_t k = 0; k < n; k++) {
+            int kind;
+            const char *s;
+            if (!PyArg_ParseTuple(PySequence_Fast_GET_ITEM(seq, k), "is", &kind, &s)
+                || parse_shape(kind == 0 ? "step" : (kind == 1 ? "doublet" : "ramp"), s, kind,
+                               &cc.sh[k]) < 0) {
+                Py_DECREF(seq);
+                return NULL;
+            }
+        }
+        cc.nsh = (int)n;
+        Py_DECREF(seq);
+    }
+    /* the command file (a path, or the text of one made from arrays) */
+    if (cpath != Py_None || ctext != Py_None) {
+        PyObject *pb = NULL;
+        const char *name = "command";
+        FILE *fp = NULL;
+        char err[512];
+        if (cpath != Py_None) {
+            if (!PyUnicode_FSConverter(cpath, &pb))
+                return NULL;
+            name = PyBytes_AS_STRING(pb);
+            struct stat st;
+            if (stat(name, &st) == 0 && S_ISDIR(st.st_mode)) {
+                PyErr_Format(PyExc_ValueError, "command %s: is a directory (expected a CSV file)",
+                             name);
+                Py_DECREF(pb);
+                return NULL;
+            }
+            fp = fopen(name, "r");
+            if (!fp) {
+                PyErr_Format(PyExc_FileNotFoundError, "command %s: %s", name, strerror(errno));
+                Py_DECREF(pb);
+                return NULL;
+            }
+        } else {
+            char *buf;
+            Py_ssize_t len;
+            if (PyBytes_AsStringAndSize(ctext, &buf, &len) < 0)
+                return NULL;
+            fp = fmemopen(buf, (size_t)len, "r");
+            if (!fp)
+                return PyErr_NoMemory();
+        }
+        int st2;
+        Py_BEGIN_ALLOW_THREADS
+        st2 = simcmd_parse(fp, name, mode, &cc.s, err, sizeof err);
+        fclose(fp);
+        Py_END_ALLOW_THREADS
+        Py_XDECREF(pb);
+        if (st2 != 0) {
+            simcmd_free(&cc.s);
+            PyErr_SetString(PyExc_ValueError, err);
+            return NULL;
+        }
+    }
+    struct trim_args a;
+    if (trim_args_init(&a, self, values, by_pitch, general, climb, turn, heading, sideslip, alt,
+                       wind, cold, vname) < 0) {
+        simcmd_free(&cc.s);
+        return NULL;
+    }
+    PyObject *ret = NULL;
+    if (a.t.n != 1) {
+        PyErr_SetString(PyExc_ValueError, "the start is one operating point: give one value "
+                        "of speed or pitch_down_deg");
+        goto done;
+    }
+    const struct jp_model *m = a.m;
+    const int jetpack = jp_model_jetpack_shaped(m, NULL, 0);
+    const struct jp_params *p = jp_model_params(m);
+    struct jp_opspec spec;
+    trimcli_spec(&a.t, m, 0, &spec);
+    struct jp_trim_result tr;
+    int tst;
+    Py_BEGIN_ALLOW_THREADS
+    tst = jp_trim(m, &spec, NULL, &tr);
+    Py_END_ALLOW_THREADS
+    if (tst != JP_TRIM_CONVERGED) {
+        PyErr_Format(ModelError, "no trim at the start point: %s", tr.reason);
+        goto done;
+    }
+    double x0[JP_MAX_NX];
+    memcpy(x0, tr.x, sizeof x0);
+    struct jp_sim_config cfg;
+    jp_sim_config_init(&cfg);
+    cfg.mode = mode;
+    memcpy(cfg.u_trim, tr.u, sizeof cfg.u_trim);
+    jp_command_of_trim(mode, tr.x, &cc.base);
+    if (on_ground) {
+        memset(x0, 0, sizeof x0);
+        double hmax = -INFINITY;
+        for (int i = 0; i < p->n_gear; i++)
+            hmax = fmax(hmax, p->gear_point[i][2]);
+        int nlow = 0;
+        for (int i = 0; i < p->n_gear; i++)
+            nlow += p->gear_point[i][2] == hmax;
+        x0[JP_ZG] = p->ground - hmax + p->mass * p->gravity / (nlow * p->gear_stiffness);
+        x0[JP_PSI] = a.t.heading * DEG;
+        cc.base.roll = cc.base.pitch = cc.base.yaw_rate = cc.base.climb_rate = 0.0;
+    }
+    cfg.command = simcmd_command;
+    cfg.command_ctx = &cc;
+    g.base = p->wind;
+    if (g.on) {
+        cfg.wind = wind_at;
+        cfg.wind_ctx = &g;
+    }
+    cfg.duration = duration;
+    cfg.output_step = dt;
+    cfg.stop_on_touchdown = stop_td;
+    cfg.eps_abs = cfg.eps_rel = tol;
+    double ff_theta[46], ff_u[46 * JP_NU];
+    int no_schedule = 0;
+    const char *cols[MAXCOLS];
+    char gearcol[JP_MAX_GEAR][24], lcol[MAXCOLS][JP_NAME_LEN + 16];
+    int nbase = NHIST;
+    if (jetpack)
+        for (int k = 0; k < NHIST; k++)
+            cols[k] = hist_cols[k];
+    else
+        nbase = layout_columns(m, lcol, cols);
+    for (int i = 0; i < p->n_gear; i++) {
+        snprintf(gearcol[i], sizeof gearcol[i], "gear_%d_up_N", i + 1);
+        cols[nbase + i] = gearcol[i];
+    }
+    const int ncols = nbase + p->n_gear;
+    cols[nbase - 4] = mode == JP_CTL_RATE ? "cmd_roll_rate_degps" : "cmd_roll_deg";
+    cols[nbase - 3] = mode == JP_CTL_RATE ? "cmd_pitch_rate_degps" : "cmd_pitch_deg";
+    struct hist h = {m, jetpack, ncols, NULL, 0, 0, 0};
+    cfg.output_f = hist_output;
+    cfg.output_ctx = &h;
+    struct jp_sim_result R;
+    struct timespec t0, t1;
+    Py_BEGIN_ALLOW_THREADS
+    if (mode == JP_CTL_ATTITUDE && schedule) {
+        const int ok = jp_sim_schedule(m, -35.0 * DEG, 10.0 * DEG, 46, ff_theta, ff_u);
+        if (ok == 0) {
+            no_schedule = 1;
+        } else {
+            cfg.n_ff = 46;
+            cfg.ff_theta = ff_theta;
+            cfg.ff_u = ff_u;
+        }
+    }
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    jp_sim_run(m, &cfg, x0, &R);
+    clock_gettime(CLOCK_MONOTONIC, &t1);
+    Py_END_ALLOW_THREADS
+    if (h.oom) {
+        free(h.v);
+        PyErr_NoMemory();
+        goto done;
+    }
+    const npy_intp dims[2] = {h.n, ncols};
+    PyArrayObject *data = new_array(2, dims);
+    if (!data) {
+        free(h.v);
+        goto done;
+    }
+    if (h.n)
+        memcpy(PyArray_DATA(data), h.v, sizeof(double) * (size_t)h.n * (size_t)ncols);
+    free(h.v);
+    const char *sl[JP_SIM_MAXN];
+    char sb[JP_SIM_MAXN][JP_NAME_LEN + 8];
+    for (int i = 0; i < R.nx; i++)
+        sl[i] = jp_sim_state_label(m, i, sb[i], sizeof sb[i], NULL);
+    PyObject *info = Py_BuildValue(
+        "{s:s,s:s,s:s,s:d,s:N,s:N,s:l,s:l,s:d,s:N,s:N,s:N,s:O}", "status",
+        jp_sim_status_string(R.status), "reason", R.reason, "controller", jp_ctl_mode_name(mode),
+        "t_end", R.t_end, "x_end", vector(R.x, R.nx), "end_states", str_list(sl, R.nx), "steps",
+        R.steps, "evaluations", R.fevals,
+        "wall_s", (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec),
+        "x_start", vector(x0, jp_model_nx(m)), "u_trim", vector(tr.u, jp_model_nu(m)),
+        "schedule_warning",
+        ustr(no_schedule ? "no level-flight trim at any pitch attitude from -35 to 10 deg for "
+                           "the feed-forward schedule; feeding forward the start trim only, as "
+                           "schedule=False" : ""),
+        "schedule", (mode == JP_CTL_ATTITUDE && schedule && !no_schedule) ? Py_True : Py_False);
+    if (!info) {
+        Py_DECREF(data);
+        goto done;
+    }
+    ret = Py_BuildValue("(NNN)", str_list(cols, ncols), data, info);
+done:
+    simcmd_free(&cc.s);
+    trim_args_free(&a);
+    return ret;
+}
+
 /* @@MORE@@ */
 
 /* ------------------------------------------------------------- module */
@@ -1503,6 +1987,8 @@ static PyMethodDef Model_methods[] = {
      "jp-trim's rows"},
     {"_linearise", (PyCFunction)(void (*)(void))Model_linearise, METH_VARARGS | METH_KEYWORDS,
      "jp-lin's points"},
+    {"_simulate", (PyCFunction)(void (*)(void))Model_simulate, METH_VARARGS | METH_KEYWORDS,
+     "jp-sim's run"},
     /* @@METHODS@@ */
     {NULL, NULL, 0, NULL}};
 

@@ -391,6 +391,94 @@ class Aircraft(_jetpack.Model):
             warnings.warn(info["schedule_warning"], RuntimeWarning, stacklevel=2)
         return SimResult(cols, data, info)
 
+    # ------------------------------------------------------------ sweep
+    def sweep(self, params, pitch_down_deg=None, speed=None, modes_at=None, threads=None,
+              cold=False, **trim_options):
+        """A design sweep as jp-sweep runs it (jp_sweep_run): params one or
+        two parameters {name: values} (the first the outer loop), each
+        design trimmed along pitch_down_deg (deg, default 0..30 by 1) or
+        speed (m/s), with the stability summary at the modes_at speeds;
+        threads None: all cores; the numbers are the same for any number.
+        Returns a SweepResult: arrays of the grid's shape (the params'
+        lengths) for n_trimmed, hover_throttle, pitch_max_abs (the pitch
+        control, deg for an angle), pitch_max_at_pitch_down_deg,
+        pitch_zero_cross_pitch_down_deg, max_trimmable_pitch_down_deg,
+        control_margin, airspeed_at_max_trimmable_mps, valid, design,
+        reason, and per modes_at speed max_real (1/s), t_double (s),
+        unstable (names); trims: trim_x, trim_u, trim_status,
+        trim_residual per design and trim point."""
+        if not isinstance(params, _Mapping) or not 1 <= len(params) <= 2:
+            raise TypeError("params: expected a dict of one or two parameter names to arrays "
+                            "of values")
+        names = list(params.keys())
+        for n in names:
+            if not isinstance(n, str):
+                raise TypeError("params: parameter names are strings, got %r" % (n,))
+        if pitch_down_deg is not None and speed is not None:
+            raise ValueError("sweep: give one of pitch_down_deg and speed")
+        unknown = set(trim_options) - {"climb", "turn_rate", "sideslip", "heading", "wind",
+                                       "altitude"}
+        if unknown:
+            raise TypeError("sweep: unknown option %s" % ", ".join(sorted(unknown)))
+        general = any(k in trim_options for k in ("climb", "turn_rate", "sideslip", "heading",
+                                                  "wind"))
+        kw = {k: (_opt_float(k, v) if k != "wind" else v) for k, v in trim_options.items()}
+        if speed is None and pitch_down_deg is None:
+            if general:
+                speed = 0.0
+            else:
+                pitch_down_deg = _np.arange(31.0)
+        by_pitch = pitch_down_deg is not None
+        values = pitch_down_deg if by_pitch else speed
+        if threads is None:
+            threads = 0
+        elif isinstance(threads, bool) or not isinstance(threads, (int, _np.integer)) \
+                or threads < 1:
+            raise ValueError("threads %r: expected a whole number from 1 to 1024" % (threads,))
+        d = self._sweep(values, by_pitch=by_pitch, general=general,
+                        name="pitch_down_deg" if by_pitch else "speed", names=names,
+                        axes=[params[n] for n in names], modes_at=modes_at,
+                        threads=int(threads), cold=bool(cold), **kw)
+        shape = tuple(len(_as_values(params[n])) for n in names)
+        # jp-sweep's summary columns, the pitch control's by its name
+        pc, du = d["pitch_control"], "_deg" if d["pitch_angle"] else ""
+        src = [("n_trimmed", "n_trimmed"), ("hover_throttle", "hover_throttle"),
+               ("%s_max_abs%s" % (pc, du), "pitch_max_abs"),
+               ("%s_max_at_pitch_down_deg" % pc, "pitch_max_at_pitch_down_deg"),
+               ("%s_zero_cross_pitch_down_deg" % pc, "pitch_zero_cross_pitch_down_deg"),
+               ("max_trimmable_pitch_down_deg", "max_trimmable_pitch_down_deg"),
+               ("control_margin%s" % du, "control_margin"),
+               ("airspeed_at_max_trimmable_mps", "airspeed_at_max_trimmable_mps")]
+        grid = {"design": d["design"].astype(int).reshape(shape)}
+        cols = ["design"] + names + ["status"]
+        for k, n in enumerate(names):
+            grid[n] = d["values"][:, k].reshape(shape)
+        grid["valid"] = d["valid"].astype(bool).reshape(shape)
+        grid["status"] = _np.where(grid["valid"], "ok", "invalid")
+        for c, k in src:
+            grid[c] = d[k].reshape(shape)
+            cols.append(c)
+        grid["reason"] = _np.array(d["reason"], dtype=object).reshape(shape)
+        ma = [] if modes_at is None else list(_as_values(modes_at))
+        for k, v in enumerate(ma):
+            tag = ("%g" % v)
+            grid["max_real_%smps_1ps" % tag] = d["max_real"][:, k].reshape(shape)
+            grid["t_double_%smps_s" % tag] = d["t_double"][:, k].reshape(shape)
+            cols += ["max_real_%smps_1ps" % tag, "unstable_modes_%smps" % tag,
+                     "t_double_%smps_s" % tag]
+            c = "unstable_modes_%smps" % tag
+            grid[c] = _np.array([u[k] for u in d["unstable"]], dtype=object).reshape(shape)
+        cols.append("reason")
+        nt = d["trim_x"].shape[1]
+        trims = dict(x=d["trim_x"].reshape(shape + (nt, self.nx)),
+                     u=d["trim_u"].reshape(shape + (nt, self.nu)),
+                     residual=d["trim_residual"].reshape(shape + (nt,)),
+                     status=_np.array(d["trim_status"], dtype=object).reshape(shape + (nt,)),
+                     values=_as_values(values))
+        return SweepResult(cols, grid, shape, trims,
+                           dict(params=names, pitch_control=d["pitch_control"],
+                                pitch_angle=d["pitch_angle"], modes_at=ma))
+
     def linearize(self, *a, **kw):
         """The same as linearise."""
         return self.linearise(*a, **kw)

@@ -1968,6 +1968,208 @@ done:
     return ret;
 }
 
+/* ---------------------------------------------------------------- sweep */
+
+/* _sweep(values, by_pitch, ..., names, axes, modes_at, threads):
+ * jp_sweep_run as jp-sweep sets it up -> dict of per-design arrays (the
+ * summary row's numbers in jp-sweep's units) and the trims */
+static PyObject *Model_sweep(ModelObject *self, PyObject *args, PyObject *kw)
+{
+    static char *kwl[] = {TRIM_KW, "name", "names", "axes", "modes_at", "threads", NULL};
+    PyObject *values, *wind = Py_None, *names_o, *axes_o, *modes_o = Py_None;
+    int by_pitch = 1, general = 0, cold = 0, threads = 0;
+    double climb = 0, turn = 0, heading = 0, sideslip = 0, alt = 100.0;
+    const char *vname = "pitch_down_deg";
+    if (!PyArg_ParseTupleAndKeywords(args, kw, "O|ppdddddOpsOOOi:_sweep", kwl, &values, &by_pitch,
+                                     &general, &climb, &turn, &heading, &sideslip, &alt, &wind,
+                                     &cold, &vname, &names_o, &axes_o, &modes_o, &threads))
+        return NULL;
+    if (!ready(self))
+        return NULL;
+    if (threads < 0 || threads > 1024) {
+        PyErr_Format(PyExc_ValueError, "threads %d: expected a whole number from 1 to 1024",
+                     threads);
+        return NULL;
+    }
+    struct trim_args a;
+    if (trim_args_init(&a, self, values, by_pitch, general, climb, turn, heading, sideslip, alt,
+                       wind, cold, vname) < 0)
+        return NULL;
+    PyObject *ret = NULL, *nseq = NULL, *aseq = NULL;
+    PyArrayObject *ax[JP_SWEEP_MAXAXES] = {0}, *ma = NULL;
+    struct jp_sweep_point *pts = NULL;
+    double *tv = NULL;
+    int n = 0;
+    nseq = PySequence_Fast(names_o, "params");
+    aseq = nseq ? PySequence_Fast(axes_o, "params") : NULL;
+    if (!aseq)
+        goto done;
+    const int nax = (int)PySequence_Fast_GET_SIZE(nseq);
+    if (nax < 1 || nax > JP_SWEEP_MAXAXES || PySequence_Fast_GET_SIZE(aseq) != nax) {
+        PyErr_SetString(PyExc_ValueError, "params: expected one or two parameters to sweep");
+        goto done;
+    }
+    struct jp_sweep_spec s;
+    memset(&s, 0, sizeof s);
+    s.n_axes = nax;
+    for (int k = 0; k < nax; k++) {
+        const char *nm = PyUnicode_AsUTF8(PySequence_Fast_GET_ITEM(nseq, k));
+        if (!nm)
+            goto done;
+        char what[160];
+        snprintf(what, sizeof what, "params['%s']", nm);
+        ax[k] = value_list(PySequence_Fast_GET_ITEM(aseq, k), what);
+        if (!ax[k])
+            goto done;
+        s.axis[k].name = nm;
+        s.axis[k].n = (int)PyArray_DIM(ax[k], 0);
+        s.axis[k].values = PyArray_DATA(ax[k]);
+    }
+    if (modes_o != Py_None) {
+        ma = value_list(modes_o, "modes_at");
+        if (!ma)
+            goto done;
+        if (PyArray_DIM(ma, 0) > JP_SWEEP_MAXMODES) {
+            PyErr_Format(PyExc_ValueError, "modes_at: at most %d speeds", JP_SWEEP_MAXMODES);
+            goto done;
+        }
+        s.n_modes_at = (int)PyArray_DIM(ma, 0);
+        s.modes_at = PyArray_DATA(ma);
+    }
+    trimcli_spec(&a.t, a.m, 0, &s.trim);
+    tv = malloc(sizeof(double) * (size_t)a.t.n);
+    if (!tv) {
+        PyErr_NoMemory();
+        goto done;
+    }
+    for (int k = 0; k < a.t.n; k++)
+        tv[k] = a.t.have_pitch ? -a.t.values[k] * DEG : a.t.values[k];
+    s.n_trim = a.t.n;
+    s.trim_values = tv;
+    s.threads = threads;
+    s.cold = a.t.cold;
+    s.summary_only = 0;
+    char err[1024];
+    if (jp_sweep_check(a.m, &s, err, sizeof err) != JP_OK) {
+        PyErr_SetString(PyExc_ValueError, err);
+        goto done;
+    }
+    int st;
+    Py_BEGIN_ALLOW_THREADS
+    st = jp_sweep_run(a.m, &s, &pts, &n, err, sizeof err);
+    Py_END_ALLOW_THREADS
+    if (st != JP_OK) {
+        PyErr_SetString(st == JP_ENOMEM ? PyExc_MemoryError : PyExc_ValueError, err);
+        pts = NULL;
+        goto done;
+    }
+    int ctl[4];
+    jp_model_axis_controls(a.m, ctl, NULL, 0);
+    const struct jp_layout *L = jp_model_layout(a.m);
+    const int pitch_angle = L->control[ctl[JP_AXIS_PITCH]].is_angle;
+    const double cs = pitch_angle ? DEG : 1.0;
+    const int nt = a.t.n, nm = s.n_modes_at, nx = jp_model_nx(a.m), nu = jp_model_nu(a.m);
+    const npy_intp d1[1] = {n}, d2[2] = {n, nax}, dm[2] = {n, nm}, dt[2] = {n, nt},
+                   dx[3] = {n, nt, nx}, du[3] = {n, nt, nu};
+    enum { NS = 10 };
+    static const char *const sn[NS] = {"n_trimmed", "hover_throttle", "pitch_max_abs",
+                                       "pitch_max_at_pitch_down_deg",
+                                       "pitch_zero_cross_pitch_down_deg",
+                                       "max_trimmable_pitch_down_deg", "control_margin",
+                                       "airspeed_at_max_trimmable_mps", "design", "valid"};
+    PyArrayObject *c[NS];
+    for (int j = 0; j < NS; j++)
+        c[j] = new_array(1, d1);
+    PyArrayObject *vals = new_array(2, d2), *mr = new_array(2, dm), *td = new_array(2, dm);
+    PyArrayObject *X = new_array(3, dx), *U = new_array(3, du), *RES = new_array(2, dt);
+    PyObject *reason = PyList_New(n), *unst = PyList_New(n), *tstat = PyList_New(n);
+    PyObject *d = PyDict_New();
+    int bad = !vals || !mr || !td || !X || !U || !RES || !reason || !unst || !tstat || !d;
+    for (int j = 0; j < NS; j++)
+        bad |= !c[j];
+    for (int i = 0; i < n && !bad; i++) {
+        const struct jp_sweep_point *p = &pts[i];
+        const double v[NS] = {
+            p->n_trimmed, p->hover_throttle, p->eta_max_abs / cs,
+            a.t.have_pitch && p->eta_max_index >= 0 ? a.t.values[p->eta_max_index]
+                                                    : p->eta_max_at / DEG,
+            p->eta_zero_cross / DEG,
+            a.t.have_pitch && p->max_trimmable_index >= 0 ? a.t.values[p->max_trimmable_index]
+                                                          : p->max_trimmable / DEG,
+            p->margin / cs, p->airspeed_at_max, p->design, p->valid};
+        for (int j = 0; j < NS; j++)
+            ((double *)PyArray_DATA(c[j]))[i] = v[j];
+        for (int k = 0; k < nax; k++)
+            ((double *)PyArray_DATA(vals))[i * nax + k] = p->value[k];
+        PyObject *ul = PyList_New(nm), *sl = PyList_New(nt);
+        if (!ul || !sl) {
+            Py_XDECREF(ul);
+            Py_XDECREF(sl);
+            bad = 1;
+            break;
+        }
+        for (int k = 0; k < nm; k++) {
+            ((double *)PyArray_DATA(mr))[i * nm + k] = p->max_real[k];
+            ((double *)PyArray_DATA(td))[i * nm + k] = p->t_double[k];
+            PyList_SET_ITEM(ul, k, ustr(p->unstable[k]));
+        }
+        for (int q = 0; q < nt; q++) {
+            const struct jp_trim_result *r = p->trims ? &p->trims[q].r : NULL;
+            double *xr = (double *)PyArray_DATA(X) + ((size_t)i * nt + q) * nx;
+            double *ur = (double *)PyArray_DATA(U) + ((size_t)i * nt + q) * nu;
+            for (int z = 0; z < nx; z++)
+                xr[z] = r ? r->x[z] : NAN;
+            for (int z = 0; z < nu; z++)
+                ur[z] = r ? r->u[z] : NAN;
+            ((double *)PyArray_DATA(RES))[i * nt + q] = r ? r->residual : NAN;
+            PyList_SET_ITEM(sl, q, ustr(r ? jp_trim_status_string(r->status) : "invalid"));
+        }
+        PyList_SET_ITEM(unst, i, ul);
+        PyList_SET_ITEM(tstat, i, sl);
+        PyList_SET_ITEM(reason, i, ustr(p->reason));
+    }
+    if (bad) {
+        for (int j = 0; j < NS; j++)
+            Py_XDECREF(c[j]);
+        Py_XDECREF(vals);
+        Py_XDECREF(mr);
+        Py_XDECREF(td);
+        Py_XDECREF(X);
+        Py_XDECREF(U);
+        Py_XDECREF(RES);
+        Py_XDECREF(reason);
+        Py_XDECREF(unst);
+        Py_XDECREF(tstat);
+        Py_XDECREF(d);
+        goto done;
+    }
+    for (int j = 0; j < NS; j++)
+        put(d, sn[j], (PyObject *)c[j]);
+    put(d, "values", (PyObject *)vals);
+    put(d, "max_real", (PyObject *)mr);
+    put(d, "t_double", (PyObject *)td);
+    put(d, "unstable", unst);
+    put(d, "reason", reason);
+    put(d, "trim_x", (PyObject *)X);
+    put(d, "trim_u", (PyObject *)U);
+    put(d, "trim_residual", (PyObject *)RES);
+    put(d, "trim_status", tstat);
+    put(d, "pitch_control", ustr(L->control[ctl[JP_AXIS_PITCH]].name));
+    put(d, "pitch_angle", PyBool_FromLong(pitch_angle));
+    ret = d;
+done:
+    if (pts)
+        jp_sweep_free(pts, n);
+    free(tv);
+    for (int k = 0; k < JP_SWEEP_MAXAXES; k++)
+        Py_XDECREF(ax[k]);
+    Py_XDECREF(ma);
+    Py_XDECREF(nseq);
+    Py_XDECREF(aseq);
+    trim_args_free(&a);
+    return ret;
+}
+
 /* @@MORE@@ */
 
 /* ------------------------------------------------------------- module */
@@ -1989,6 +2191,8 @@ static PyMethodDef Model_methods[] = {
      "jp-lin's points"},
     {"_simulate", (PyCFunction)(void (*)(void))Model_simulate, METH_VARARGS | METH_KEYWORDS,
      "jp-sim's run"},
+    {"_sweep", (PyCFunction)(void (*)(void))Model_sweep, METH_VARARGS | METH_KEYWORDS,
+     "jp-sweep's run"},
     /* @@METHODS@@ */
     {NULL, NULL, 0, NULL}};
 

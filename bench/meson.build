@@ -43,3 +43,8 @@ if get_option('apps')
   benchmark('compare', find_program('bash'),
     args: [files('compare.sh'), '2', meson.project_build_root()], suite: 'bench', timeout: 120)
 endif
+# the Python package beside bench_f, bench_trim and bench_lin (README's table)
+if py_ok
+  benchmark('python', py, args: [files('python_bench.py')],
+    env: {'PYTHONPATH': python_build_dir}, suite: 'bench', timeout: 300)
+endif

@@ -1,6 +1,6 @@
 """jetpack: the Jetpack flight-dynamics library on numpy arrays.
 
-The model, trims, linear models, modes, sweeps, simulations and fits of the
+The model, trims, linear models, modes, sweeps and simulations of the
 library, with the apps' numbers bit for bit (the same calls with the same
 options) and the library's messages as exceptions.  See doc/python.md.
 
@@ -17,12 +17,11 @@ import numpy as _np
 from . import _jetpack
 from . import _paths
 from ._jetpack import ModelError, param_range, param_unit
-from ._results import (FitResult, Linear, SimResult, SweepResult, TrimResult,
-                       _as_values)
+from ._results import Linear, SimResult, SweepResult, TrimResult, _as_values
 
 __all__ = ["load", "Aircraft", "ModelError", "param_unit", "param_range",
-           "find_aircraft", "aircraft_dirs", "fit", "TrimResult", "Linear",
-           "SimResult", "SweepResult", "FitResult", "version"]
+           "find_aircraft", "aircraft_dirs", "TrimResult", "Linear",
+           "SimResult", "SweepResult", "version"]
 
 version = _jetpack.version
 __version__ = version
@@ -503,8 +502,3 @@ def _command_csv(cols):
 def _num(v):
     return ("%.15g" % v) if v != int(v) else str(int(v))
 
-
-def fit(*args, **kwargs):
-    """See jetpack._fit.fit."""
-    from ._fit import fit as _f
-    return _f(*args, **kwargs)

@@ -192,16 +192,3 @@ class SweepResult(_Table):
     def to_pandas(self):
         return _pandas().DataFrame({c: _np.asarray(self._cols[c]).reshape(-1)
                                     for c in self.columns})
-
-
-class FitResult:
-    """A parameter identification (jp-fit): estimates, std_errors,
-    correlations, chi2, p_value, statuses, warnings."""
-
-    def __init__(self, info):
-        for k, v in info.items():
-            setattr(self, k, v)
-
-    def __repr__(self):
-        return "<jetpack.FitResult %s>" % ", ".join(
-            "%s=%.6g" % (n, v) for n, v in zip(self.names, self.estimates))

@@ -53,7 +53,8 @@ for app in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit; do
         && ok || bad "man page of $app: $page"
 done
 # the Python package, installed beside the apps, in a clean environment
-# (no PYTHONPATH of the build, no JETPACK_AIRCRAFT_PATH, another directory)
+# (no PYTHONPATH of the build, no JETPACK_AIRCRAFT_PATH, another directory;
+# a sanitizer build's runtimes kept preloaded, tests/meson.build)
 if [ -n "$python" ]; then
     init=$(find "$tmp/root" -path '*/jetpack/__init__.py' | head -n 1)
     [ -f "$init" ] && ok || bad "no installed Python package jetpack"
@@ -63,7 +64,8 @@ if [ -n "$python" ]; then
     *) bad "the package is not in a site-packages directory: $init" ;; esac
     site=$(dirname "$(dirname "$init")")
     mkdir "$tmp/elsewhere"
-    (cd "$tmp/elsewhere" && env -i PATH=/usr/bin:/bin PYTHONPATH="$site" PYTHONDONTWRITEBYTECODE=1 "$python" -c '
+    (cd "$tmp/elsewhere" && env -i PATH=/usr/bin:/bin PYTHONPATH="$site" PYTHONDONTWRITEBYTECODE=1 \
+        ${JETPACK_PY_PRELOAD:+LD_PRELOAD=$JETPACK_PY_PRELOAD ASAN_OPTIONS=detect_leaks=0} "$python" -c '
 import jetpack, numpy as np
 ac = jetpack.load("p11")
 print(ac.path)

@@ -46,7 +46,21 @@ test('sim-app', sh, args: [files('sim_app.sh'), jp_sim, meson.project_source_roo
 test('claims', sh, args: [files('claims.sh'), meson.project_build_root(), meson.project_source_root()],
   suite: 'apps', timeout: 300)
 test('io-app', sh, args: [files('io_app.sh'), jp_trim, jp_lin, jp_sweep, jp_sim, jp_eval], suite: 'apps')
-test('install', sh, args: [files('install.sh'), meson.project_build_root(), meson.project_version(),
+# an instrumented extension in an uninstrumented interpreter: the
+# sanitizers' runtimes first (their leak check off: the interpreter's
+# own allocations live to its exit)
+py_test_env = {}
+if py_ok and get_option('b_sanitize') != 'none'
+  pre = []
+  foreach rt : get_option('b_sanitize').split(',')
+    r = {'address': 'libasan.so', 'undefined': 'libubsan.so', 'thread': 'libtsan.so'}.get(rt, '')
+    if r != ''
+      pre += run_command(cc, '-print-file-name=' + r, check: true).stdout().strip()
+    endif
+  endforeach
+  py_test_env = {'JETPACK_PY_PRELOAD': ':'.join(pre)}
+endif
+test('install', sh, env: py_test_env, args: [files('install.sh'), meson.project_build_root(), meson.project_version(),
   py_ok ? py.full_path() : ''],
   suite: 'apps', is_parallel: false)
 if get_option('fuzz')
@@ -70,7 +84,7 @@ test('fit-app', sh, args: [files('fit_app.sh'), jp_fit, jp_trim, meson.current_s
 # interpreter it is built for; skipped (77) with the reason when it is not
 # built (no interpreter with numpy and Python's headers)
 if py_ok
-  test('python', sh, args: [files('python.sh'), py.full_path(), meson.project_build_root(),
+  test('python', sh, env: py_test_env, args: [files('python.sh'), py.full_path(), meson.project_build_root(),
     meson.project_source_root()],
     depends: [jetpack_ext, jp_eval, jp_trim, jp_lin, jp_sim, jp_sweep, jp_fit],
     suite: 'python', timeout: 900)

@@ -174,6 +174,11 @@ void cli_init(struct cli *c, const char *prog)
     c->prog = slash ? slash + 1 : prog;
     exit_prog = c->prog;
     atexit(close_stdout);
+    /* a file size limit (ulimit -f) makes a write fail with EFBIG, which
+     * the output's checks report and clean up after, instead of a SIGXFSZ
+     * that kills the process with its temporaries left (gnuplot, started
+     * from here, inherits it: its cut image is caught by the plot check) */
+    signal(SIGXFSZ, SIG_IGN);
     c->aircraft = "p11";
     c->format = FMT_TABLE;
     /* GSL's default handler aborts; the library checks return codes */

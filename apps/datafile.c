@@ -26,6 +26,13 @@ int df_next(struct df_reader *r, char *err, size_t errlen)
     char *b = r->line;
     size_t n = 0;
     int ch = EOF, got = 0;
+    if (r->lineno >= DF_LINES_MAX && (ch = getc(fp)) != EOF) {
+        snprintf(err, errlen, "%s:%ld: more than %d lines (the most a data file may have)",
+                 r->name, r->lineno + 1, DF_LINES_MAX);
+        return -1;
+    }
+    if (ch != EOF)
+        ungetc(ch, fp);
     flockfile(fp);
     while ((ch = getc_unlocked(fp)) != EOF) {
         got = 1;

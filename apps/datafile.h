@@ -6,7 +6,7 @@
  * not counted; a longer one, or one holding a NUL byte, is an error naming
  * the input and the line, found after at most DF_LINE_MAX + 2 bytes of it
  * (so /dev/zero or an endless line fails at once, not when memory runs
- * out).  A UTF-8 byte-order mark at the start of the first line is
+ * out); at most DF_LINES_MAX lines.  A UTF-8 byte-order mark at the start of the first line is
  * dropped, as the aircraft reader drops it. */
 #ifndef JETPACK_APPS_DATAFILE_H
 #define JETPACK_APPS_DATAFILE_H
@@ -17,6 +17,9 @@
 /* 64 KiB: a jp-sim history of the widest layout (the quad's, 38 columns)
  * has lines of under 600 bytes, a header of under 400 */
 #define DF_LINE_MAX 65536
+/* and at most DF_LINES_MAX lines (5.6 hours of a history at 100 Hz):
+ * an endless stream of valid rows fails there, not when memory runs out */
+#define DF_LINES_MAX 2000000
 
 struct df_reader {
     FILE *fp;
@@ -32,7 +35,7 @@ int df_init(struct df_reader *r, FILE *fp, const char *name, char *err, size_t e
 
 /* The next line in r->line: 1; 0 at the end of the input; -1 with one line
  * in err, "NAME:LINE: ..." (a NUL byte, a line longer than DF_LINE_MAX, a
- * read error). */
+ * line beyond DF_LINES_MAX, a read error). */
 int df_next(struct df_reader *r, char *err, size_t errlen);
 
 void df_free(struct df_reader *r);

@@ -1015,6 +1015,9 @@ int main(int argc, char **argv)
                             "altitude_m; u_dot_mps2 ... r_dot_radps2) and VALUE > 0", v,
                         datacol.trim[0], datacol.trim[1], datacol.trim[2], datacol.trim[3],
                         datacol.flight[JP_FF_ETA]);
+            if ((ecol >= 0 && esigma[ecol] > 0) || (col >= 0 && sigma[col] > 0)
+                || (fcol >= 0 && fsigma[fcol] > 0))
+                cli_die(&c, "--sigma %s: that column's noise is given twice", v);
             if (ecol >= 0)
                 esigma[ecol] = sv;
             if (col >= 0)
@@ -1127,8 +1130,9 @@ int main(int argc, char **argv)
     const int mixed = method == M_EE_OE ? (given && missing) || (given_e && missing_e)
                                          : (given + given_e) && (missing + missing_e);
     if (mixed)
-        cli_die(&c, "--sigma: give the noise of every measured column, or of none (then one noise "
-                    "scale is estimated from the residuals); --columns chooses the columns");
+        cli_die(&c, "--sigma: give the noise of every measured column, or of none (then each "
+                    "column's noise is estimated from its own residuals); --columns chooses the "
+                    "columns");
     int nres = 0;
     for (int q = 0; q < JP_FIT_NCOL; q++)
         nres += D.has[q] ? D.n : 0;
@@ -1308,6 +1312,10 @@ int main(int argc, char **argv)
         char src[2200];
         snprintf(src, sizeof src, "%s%s%s", data_path ? data_path : "",
                  data_path && flight_path ? " and " : "", flight_path ? flight_path : "");
+        /* a comment line of the file: no control byte of a name may end it */
+        for (char *q = src; *q; q++)
+            if ((unsigned char)*q < 0x20 || *q == 0x7f)
+                *q = '?';
         struct jp_params fitted = *base;
         for (int k = 0; k < np; k++) {
             char err[256];

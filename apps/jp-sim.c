@@ -47,7 +47,7 @@ static const char usage[] =
     "  --duration S        (default 10)   --output-step S  (default 0.01)\n"
     "  --stop-on-touchdown stop at ground contact after flight\n"
     "  --tolerance E       integrator error tolerance, absolute (scaled by each\n"
-    "                      state's size) and relative (default 1e-7)\n"
+    "                      state's size) and relative, 1e-14 to 1 (default 1e-7)\n"
     "  -o FILE             the time history as CSV (the 13 states, angles in deg,\n"
     "                      altitude, airspeed, climb rate, the controls, thrust per\n"
     "                      duct, vane forces, the gear's vertical force in all and\n"
@@ -436,8 +436,10 @@ int main(int argc, char **argv)
                 cli_die(&c, "--output-step %g: expected a step in (0, 1e6] s", dt);
         } else if (!strcmp(a, "--tolerance")) {
             cli_numbers(&c, a, cli_value(&c, argc, argv, &i), &tol, 1);
-            if (!(tol > 0 && tol < 1))
-                cli_die(&c, "--tolerance %g: expected a number in (0, 1)", tol);
+            if (!(tol >= 1e-14 && tol < 1))
+                cli_die(&c, "--tolerance %g: expected a number in [1e-14, 1) (below 1e-14 the "
+                            "double-precision state cannot meet it: the step would shrink "
+                            "without end)", tol);
         } else if (!strcmp(a, "--plot")) {
             plot = cli_value(&c, argc, argv, &i);
         } else {

@@ -194,6 +194,24 @@ st=0; "$fit" --free duct.position.z=-1e300:1e300 --trim-data "$data" > /dev/null
 # a noise so small that chi^2 overflows: said, not 'exceeded max number of iterations'
 st=0; "$fit" --free duct.position.z --trim-data "$data" --sigma eta_deg=1e-300 --sigma airspeed_mps=1e-300 --sigma throttle=1e-300 > /dev/null 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && grep -q 'overflows the sum of squares' "$tmp/err" && ok || bad "noise 1e-300: $st $(cat "$tmp/err")"
+# every noise scaled by one factor scales the standard errors by it and
+# leaves the estimates (times 1e10 made both parameters 'not_identifiable'
+# and stopped at the start)
+"$fit" --free duct.position.z --free vane.pitch.area --trim-data "$data" $tsig --format csv > "$tmp/s1.csv" 2> /dev/null
+"$fit" --free duct.position.z --free vane.pitch.area --trim-data "$data" --sigma eta_deg=5e9 --sigma airspeed_mps=3e9 \
+    --sigma throttle=5e7 --format csv > "$tmp/s2.csv" 2> /dev/null
+awk -F, 'FNR == NR { if (FNR > 1) { e[$1] = $4; s[$1] = $5 } next }
+    FNR > 1 { n++; de = ($4 - e[$1]) / e[$1]; ds = ($5 / s[$1] - 1e10) / 1e10; if (de < 0) de = -de; if (ds < 0) ds = -ds
+              if (!(de < 1e-8 && ds < 1e-6 && $6 == "identified")) bad = 1 } END { exit bad || n != 2 }' "$tmp/s1.csv" "$tmp/s2.csv" \
+    && ok || bad "noise times 1e10: $(cat "$tmp/s1.csv" "$tmp/s2.csv")"
+# a noise given twice is refused; a data file's name with a line break
+# cannot break the fitted file's comment
+bad_data "--sigma eta_deg=0.6: that column's noise is given twice" "pitch_down_deg,eta_deg\n0,0\n10,5\n20,7\n" "--sigma eta_deg=0.5 --sigma eta_deg=0.6"
+cp "$data" "$tmp/tr
+x.csv"
+"$fit" --free duct.position.z --trim-data "$tmp/tr
+x.csv" -o "$tmp/nl.ini" > /dev/null 2>&1 && grep -q '^; fitted by jp-fit: duct.position.z = .* from .*tr?x.csv$' "$tmp/nl.ini" \
+    && ok || bad "a data name with a line break: $(grep fitted "$tmp/nl.ini")"
 # refused: a parameter free twice, a switch
 bad_data "--free vane.pitch.area: given twice" "pitch_down_deg,eta_deg\n0,0\n10,5\n20,7\n" "--free vane.pitch.area"
 bad_data "--free duct.local_velocity: a switch (0 or 1)" "pitch_down_deg,eta_deg\n0,0\n10,5\n20,7\n" "--free duct.local_velocity"
@@ -222,7 +240,8 @@ st=0; "$fit" --free vane.pitch.area --controller attitude --flight-data "$tmp/no
 "$sim" --set mass.iyy=90 --step pitch:-10:1 --duration 10 --output-step 0.05 -o "$tmp/s90.csv" > /dev/null
 "$fit" --free mass.iyy --free duct.position.z --controller attitude --flight-data "$tmp/s90.csv" --columns theta_deg,q_radps \
     --sigma theta_deg=0.2 --sigma q_radps=0.01 > "$tmp/t" 2> "$tmp/err" \
-    && grep -q 'trial steps rejected, the last: the candidate parameters are not valid: mass.iyy' "$tmp/t" \
+    && grep -q 'trial steps rejected; chi^2' "$tmp/t" \
+    && grep -q 'warning: [0-9]* trial steps of the solver were rejected (.*), the last: the candidate parameters are not valid: mass.iyy: principal inertias' "$tmp/err" \
     && ok || bad "an invalid trial step: $(cat "$tmp/t" "$tmp/err")"
 # open loop from controls recorded at 10 Hz: said to be coarse; at 100 Hz not
 "$sim" --command "$srcdir/studies/fig13/command.csv" --duration 10 --output-step 0.1 -o "$tmp/c10.csv" > /dev/null

@@ -343,4 +343,17 @@ st=0; "$sweep" --param duct.position.z=0,0.1 -o "$deep/out" > /dev/null 2> "$tmp
 [ "$st" -eq 2 ] && grep -q "summary.csv: the path is too long" "$tmp/err" \
     && grep -q -- "-o $deep/out: not written" "$tmp/err" \
     && [ -z "$(ls -A "$deep")" ] && ok || bad "sweep -o DIR too long: $st $(tail -c 100 "$tmp/err") $(ls -A "$deep")"
+# a file size limit (ulimit -f): the write fails and is reported, status
+# 2, no temporary left (SIGXFSZ killed the app with status 153 and left it)
+for app in trim sim; do
+    rm -f "$tmp"/xfsz.csv*
+    st=0
+    if [ $app = trim ]; then
+        (ulimit -f 1; "$trim" --pitch 0:30:0.1 --format csv -o "$tmp/xfsz.csv") 2> "$tmp/err" || st=$?
+    else
+        (ulimit -f 1; "$simapp" --duration 2 -o "$tmp/xfsz.csv") > /dev/null 2> "$tmp/err" || st=$?
+    fi
+    [ "$st" -eq 2 ] && grep -q "xfsz.csv: cannot write: File too large" "$tmp/err" && [ -z "$(ls "$tmp" | grep xfsz)" ] \
+        && ok || bad "jp-$app under ulimit -f 1: status $st, $(cat "$tmp/err"; ls "$tmp" | grep xfsz)"
+done
 finish

@@ -116,4 +116,14 @@ grep -q "^jp-sim: warning: the flight is outside the model's validity at [0-9]* 
 "$sim" --duration 3 -o "$tmp/hover.csv" > /dev/null 2> "$tmp/hover.err"
 "$sim" --duration 3 > /dev/null 2>> "$tmp/hover.err"
 [ ! -s "$tmp/hover.err" ] && ok || bad "jp-sim hover: $(cat "$tmp/hover.err")"
+# at most 2,000,000 lines of a command file: an endless stream of valid
+# rows fails there, not when memory runs out
+st=0; awk 'BEGIN { print "time_s,roll_deg"; for (i = 0; ; i++) printf "%.6f,0\n", i * 1e-6 }' \
+    | "$sim" --command /dev/stdin --duration 1 > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q '/dev/stdin:2000001: more than 2000000 lines (the most a data file may have)' "$tmp/err" \
+    && ok || bad "endless rows: $st $(head -c 300 "$tmp/err")"
+# a tolerance the double-precision state cannot meet (1e-100 ran for ever)
+st=0; timeout 20 "$sim" --duration 1 --tolerance 1e-100 > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q -- '--tolerance 1e-100: expected a number in \[1e-14, 1)' "$tmp/err" && ok || bad "--tolerance 1e-100: $st $(cat "$tmp/err")"
+"$sim" --command "$fig13" --duration 5 --tolerance 1e-14 > /dev/null 2>&1 && ok || bad "--tolerance 1e-14 does not finish"
 finish

@@ -311,15 +311,15 @@ static int hold_no_effect(struct fitctx *c, struct jp_fit_result *R)
         snprintf(R->reason, sizeof R->reason, "%s", c->failed ? c->why : gsl_strerror(st));
         rc = -1;
     } else {
+        gsl_vector_memcpy(c->fres, gsl_multifit_nlinear_residual(w));
         const gsl_matrix *J = gsl_multifit_nlinear_jac(w);
-        double cn[JP_FIT_MAXP], cmax = 0.0;
+        double ef[JP_FIT_MAXP], emax = 0.0;
         for (size_t j = 0; j < nf; j++) {
-            gsl_vector_const_view col = gsl_matrix_const_column(J, j);
-            cn[j] = gsl_blas_dnrm2(&col.vector) / fabs(jp_fit_dq_dz(c, c->idx[j], c->z[c->idx[j]]));
-            cmax = fmax(cmax, cn[j]);
+            ef[j] = jp_fit_effect(c, J, j, jp_fit_dq_dz(c, c->idx[j], c->z[c->idx[j]]));
+            emax = fmax(emax, ef[j]);
         }
         for (size_t j = 0; j < nf; j++)
-            if (!(cn[j] > NO_EFFECT_ABS && cn[j] > NO_EFFECT_REL * cmax)) {
+            if (!(ef[j] > NO_EFFECT_ABS && ef[j] > NO_EFFECT_REL * emax)) {
                 const int k = c->idx[j];
                 c->held[k] = HELD_NO_EFFECT;
                 c->value[k] = jp_fit_to_par(c, k, c->z[k]);
@@ -398,6 +398,7 @@ static int solve_with_noise(struct fitctx *c, struct jp_fit_result *R, int again
              * noise is about 1e-10): a column the model fits exactly
              * would weigh without bound */
             next[col] = fmax(sqrt(rss / dof), fmax(1e-8 * mmax, DBL_MIN));
+            c->floored[col] = next[col] > sqrt(rss / dof);
             change = fmax(change, fabs(next[col] / c->sigma[col] - 1.0));
         }
         /* noises to 1e-4 of themselves: the standard errors to 1e-4, the
@@ -634,10 +635,30 @@ int jp_fit_all(const struct jp_params *base, const struct jp_fit_param *p, int n
     /* the solve; then the bounds whose optimum lies beyond them held there
      * and the others solved again, until none is newly held */
     int rc = hold_no_effect(&c, R);
+    /* Given noises far larger than the residuals (chi^2 below the residual
+     * count at the start) are scaled down together for the solve, to make
+     * it so: the optimum is the same, but GSL's gradient test is absolute
+     * for a chi^2 under 2 and would stop at once (every noise times 1e10
+     * stopped at the start).  The statistics take the noises as given. */
+    double g = 1.0;
+    if (rc == 0 && !estimated) {
+        double chi0;
+        gsl_blas_ddot(c.fres, c.fres, &chi0); /* hold_no_effect's residuals at the start */
+        if (chi0 > 0.0 && chi0 < n) {
+            g = sqrt(chi0 / n);
+            for (int col = 0; col < JP_FIT_NALL; col++)
+                c.sigma[col] *= g;
+        }
+    }
     if (rc == 0)
         rc = solve_with_noise(&c, R, 0);
     for (int round = 0; rc == 0 && round < np && hold_bounds(&c) > 0; round++)
         rc = solve_with_noise(&c, R, 1);
+    if (g != 1.0) {
+        for (int col = 0; col < JP_FIT_NALL; col++)
+            c.sigma[col] /= g;
+        gsl_matrix_scale(c.J, g); /* the residuals' Jacobian at the noises given */
+    }
     R->iterations = c.iterations;
     R->fevals = c.fevals;
     R->rejected = c.rejected;
@@ -681,7 +702,12 @@ int jp_fit_all(const struct jp_params *base, const struct jp_fit_param *p, int n
                                                                 : "small change"));
         if (c.rejected && used > 0 && (size_t)used < sizeof R->reason)
             snprintf(R->reason + used, sizeof R->reason - (size_t)used, "; %d trial steps "
-                     "rejected, the last: %.120s", c.rejected, c.why_rejected);
+                     "rejected", c.rejected);
+        if (c.rejected)
+            jp_fit_warn(R, "%d trial steps of the solver were rejected (the parameters not valid "
+                        "there, no trim, or a diverging flight), the last: %.380s; if the "
+                        "estimate lies at the edge of that region, the optimum may be beyond "
+                        "it and the model or data wrong", c.rejected, c.why_rejected);
     }
 done:
     gsl_vector_free(c.fres);

@@ -16,14 +16,14 @@ struct jp_model *jp_fit_candidate(const struct jp_params *base, const struct jp_
 #include <gsl/gsl_matrix.h>
 #include <gsl/gsl_vector.h>
 
-/* A column of the weighted Jacobian (per 100 % of the parameter, in noise
- * standard deviations) shorter than this, or than NO_EFFECT_REL of the
- * longest, is the finite differences' noise: the parameter has no effect
- * on any fitted column.  (The trims and flights are deterministic to
- * about 1e-13 of their values; over the 1e-4 steps that is 1e-9 of a
- * column; a parameter that moves the data by a millionth of its noise for
- * a 100 % change is not identifiable from them either.) */
-#define NO_EFFECT_ABS 1e-6
+/* A parameter has no effect on the data where a change of it by 100 % (of
+ * its starting magnitude) moves the predictions by less than NO_EFFECT_ABS
+ * of the measured columns' magnitudes (RMS over the rows, jp_fit_effect:
+ * the same whatever the noises), or by less than NO_EFFECT_REL of what
+ * the parameter that moves them most does.  (The trims and flights are
+ * deterministic to about 1e-13 of their values, 1e-9 over the 1e-4 steps
+ * of the finite differences; a parameter the data do not see gives 0.) */
+#define NO_EFFECT_ABS 1e-10
 #define NO_EFFECT_REL 1e-9
 /* singular values of the equilibrated Jacobian below COMBINATION of the
  * largest name a combination the data cannot separate (an eigenvalue
@@ -55,6 +55,7 @@ struct fitctx {
     double sigma[JP_FIT_NALL];        /* each column's noise, given or estimated */
     int estimated[JP_FIT_NALL];
     double sigma_dof[JP_FIT_NALL];
+    int floored[JP_FIT_NALL];         /* the estimate is the floor, 1e-8 of the column's values */
     double *pred[JP_FIT_NALL];        /* trim columns, then the flight's, the equations' */
     /* the parameters: one held (HELD_BOUND on a bound, HELD_NO_EFFECT at
      * its start) has its value; the others are moved by the solver through
@@ -78,6 +79,11 @@ const double *jp_fit_measured(const struct fitctx *c, int k, int *n);
  * the scaled parameter (value / scale) by z */
 double jp_fit_to_par(const struct fitctx *c, int k, double z);
 double jp_fit_dq_dz(const struct fitctx *c, int k, double z);
+
+/* The effect of a parameter on the predictions from its column j of J
+ * (weighted residuals by the internal variable, dq = d(value / scale) /
+ * dz): the RMS over the rows of J_ij sigma_c / dq / max|measured_c|. */
+double jp_fit_effect(const struct fitctx *c, const gsl_matrix *J, size_t j, double dq);
 
 /* the name of column col of all for messages */
 const char *jp_fit_column_of(int col);

@@ -55,6 +55,27 @@ const char *jp_fit_column_of(int col)
     return jp_fit_ee_column_name(col - JP_FIT_NCOL - JP_FF_NCOL);
 }
 
+double jp_fit_effect(const struct fitctx *c, const gsl_matrix *J, size_t j, double dq)
+{
+    size_t k = 0;
+    double s = 0.0;
+    for (int col = 0; col < JP_FIT_NALL; col++) {
+        int nn;
+        const double *m = jp_fit_measured(c, col, &nn);
+        if (!m)
+            continue;
+        double mag = 0.0;
+        for (int i = 0; i < nn; i++)
+            mag = fmax(mag, fabs(m[i]));
+        const double f = c->sigma[col] / (mag > 0.0 ? mag : 1.0) / fabs(dq);
+        for (int i = 0; i < nn; i++, k++) {
+            const double v = gsl_matrix_get(J, k, j) * f;
+            s += v * v;
+        }
+    }
+    return sqrt(s / (double)(k ? k : 1));
+}
+
 /* The SVD of the solver's Jacobian in the scaled parameters (value /
  * scale) with unit-norm columns: A (n x nf) becomes U, with the column
  * norms cn, singular values S and right vectors V.  A column of no effect
@@ -62,8 +83,8 @@ const char *jp_fit_column_of(int col)
 void jp_fit_jac_svd(const struct fitctx *c, gsl_matrix *A, gsl_matrix *V, gsl_vector *S,
                     double *cn, int *effect)
 {
-    const size_t n = (size_t)c->n, nf = (size_t)c->nfree;
-    double cmax = 0.0;
+    const size_t nf = (size_t)c->nfree;
+    double emax = 0.0, ef[JP_FIT_MAXP];
     for (size_t j = 0; j < nf; j++) {
         const int k = c->idx[j];
         const double s = jp_fit_dq_dz(c, k, c->z[k]);
@@ -72,17 +93,18 @@ void jp_fit_jac_svd(const struct fitctx *c, gsl_matrix *A, gsl_matrix *V, gsl_ve
         gsl_vector_memcpy(&col.vector, &src.vector);
         gsl_vector_scale(&col.vector, s != 0.0 ? 1.0 / s : 0.0); /* (cos z < 0: another image) */
         cn[j] = gsl_blas_dnrm2(&col.vector);
-        cmax = fmax(cmax, cn[j]);
+        ef[j] = s != 0.0 ? jp_fit_effect(c, c->J, j, s) : 0.0;
+        emax = fmax(emax, ef[j]);
     }
     for (size_t j = 0; j < nf; j++) {
         gsl_vector_view col = gsl_matrix_column(A, j);
-        effect[j] = isfinite(cn[j]) && cn[j] > NO_EFFECT_ABS && cn[j] > NO_EFFECT_REL * cmax;
+        effect[j] = isfinite(cn[j]) && cn[j] > 0.0 && ef[j] > NO_EFFECT_ABS
+                    && ef[j] > NO_EFFECT_REL * emax;
         gsl_vector_scale(&col.vector, effect[j] ? 1.0 / cn[j] : 0.0);
     }
     gsl_vector *work = gsl_vector_alloc(nf);
     gsl_linalg_SV_decomp(A, V, S, work);
     gsl_vector_free(work);
-    (void)n;
 }
 
 /* The leverage of each residual, h_i, the diagonal of the hat matrix
@@ -203,8 +225,10 @@ void jp_fit_statistics(struct fitctx *c, struct jp_fit_result *R, int any_estima
         if (R->param_status[k] == JP_FIT_NO_EFFECT) {
             R->unidentifiable = 1;
             jp_fit_warn(R, "%s is not identifiable from this data: it has no effect on any "
-                        "fitted column (its estimate is its start, its standard error "
-                        "infinite): fix it, or add data it affects", p->name);
+                        "fitted column%s (its estimate is its start%s, its standard error "
+                        "infinite): fix it, or add data it affects", p->name,
+                        p->bounded ? " over its bounds" : "",
+                        p->bounded ? ", moved inside its bounds" : "");
         } else if (c->held[k] == HELD_BOUND) {
             jp_fit_warn(R, "%s is held at its %s bound %.10g: the optimum lies beyond it; its "
                         "standard error does not hold there, the others' are with it held "
@@ -240,6 +264,11 @@ void jp_fit_statistics(struct fitctx *c, struct jp_fit_result *R, int any_estima
         R->sigma[col] = c->sigma[col];
         R->sigma_estimated[col] = c->estimated[col];
         R->sigma_dof[col] = c->estimated[col] ? c->sigma_dof[col] : NAN;
+        if (c->estimated[col] && c->floored[col])
+            jp_fit_warn(R, "the noise of %s is estimated at its floor, %.3g (1e-8 of the column's "
+                        "largest value): the model fits it to its own numerical precision (data "
+                        "without noise?), and its weight in the fit is that floor's",
+                        jp_fit_column_of(col), c->sigma[col]);
         if (c->estimated[col] && c->sigma_dof[col] < 10)
             jp_fit_warn(R, "the noise of %s is estimated from %.3g degrees of freedom: it, and "
                         "so the standard errors, are uncertain by about %.0f %% (give the "

@@ -1551,15 +1551,18 @@ void cli_pending(const struct cli *c, const char *target, const char *note)
 {
     if (!target || !target[0] || !strcmp(target, "-"))
         return;
-    guard_leftovers(c);
+    /* published before the handler is installed: a signal that finds the
+     * handler finds the entry (the other order left a window in which a
+     * stop named nothing) */
     for (int i = 0; i < PENDING_MAX; i++)
         if (!pending[i].target[0]) {
             snprintf(pending[i].note, sizeof pending[i].note, "%s", note ? note : "");
             char t[sizeof pending[i].target];
             snprintf(t, sizeof t, "%s", target);
             publish(pending[i].target, t);
-            return;
+            break;
         }
+    guard_leftovers(c);
 }
 
 /* target's pending entry (cli_pending) dropped: its output is finished */

@@ -17,11 +17,11 @@ import numpy as _np
 from . import _jetpack
 from . import _paths
 from ._jetpack import ModelError, param_range, param_unit
-from ._results import Linear, SimResult, SweepResult, TrimResult, _as_values
+from ._results import FitResult, Linear, SimResult, SweepResult, TrimResult, _as_values
 
 __all__ = ["load", "Aircraft", "ModelError", "param_unit", "param_range",
            "find_aircraft", "aircraft_dirs", "TrimResult", "Linear",
-           "SimResult", "SweepResult", "version"]
+           "SimResult", "SweepResult", "FitResult", "FitError", "fit", "version"]
 
 version = _jetpack.version
 __version__ = version
@@ -478,6 +478,13 @@ class Aircraft(_jetpack.Model):
                            dict(params=names, pitch_control=d["pitch_control"],
                                 pitch_angle=d["pitch_angle"], modes_at=ma))
 
+    def fit(self, free, trims=None, flight=None, sigma=None, operating_point="pitch_down_deg",
+            controller="attitude", commands="linear"):
+        """Identifies the free parameters from measured trims and/or a
+        recorded flight, as jp-fit does (the same call, the same numbers):
+        see jetpack.fit."""
+        return _fit(self, free, trims, flight, sigma, operating_point, controller, commands)
+
     def linearize(self, *a, **kw):
         """The same as linearise."""
         return self.linearise(*a, **kw)
@@ -502,3 +509,141 @@ def _command_csv(cols):
 def _num(v):
     return ("%.15g" % v) if v != int(v) else str(int(v))
 
+
+
+class FitError(RuntimeError):
+    """A fit that did not converge (the library's reason)."""
+
+
+def _columns_of(data, what):
+    """A mapping of columns (a dict, a pandas DataFrame) or a CSV path as
+    jp-trim and jp-sim write them -> {name: float array}."""
+    if isinstance(data, (str, bytes, _os.PathLike)):
+        import csv
+        with open(data, newline="", encoding="utf-8-sig") as fh:
+            rows = list(csv.reader(fh))
+        if len(rows) < 2:
+            raise ValueError("%s %s: no rows" % (what, data))
+        head = rows[0]
+        out = {}
+        for k, name in enumerate(head):
+            try:
+                out[name] = _np.array([float(r[k]) for r in rows[1:]])
+            except (ValueError, IndexError):
+                pass  # a text column (status, reason): not data
+        return out
+    try:
+        return {k: _np.asarray(data[k], dtype=float).reshape(-1) for k in data.keys()}
+    except (TypeError, ValueError) as e:
+        raise TypeError("%s: expected columns of numbers (a dict or DataFrame) or a CSV "
+                        "path: %s" % (what, e))
+
+
+def _fit(ac, free, trims, flight, sigma, operating_point, controller, commands):
+    tcols, fcols = ac._fit_columns()
+    fp = []
+    for f in ([free] if isinstance(free, str) else free):
+        if isinstance(f, str):
+            fp.append((f, None, None))
+        else:
+            name, lo, hi = f
+            fp.append((str(name), float(lo), float(hi)))
+    if not fp:
+        raise ValueError("free: expected at least one parameter name")
+    for name, _lo, _hi in fp:
+        if name not in ac.params:
+            raise ValueError("free: %s: unknown parameter" % name)
+    if trims is None and flight is None:
+        raise ValueError("give trims, flight or both")
+    sigma = dict(sigma or {})
+
+    def noise(which, col):
+        for key in ("%s:%s" % (which, col), col):
+            if key in sigma:
+                v = float(sigma[key])
+                if not v > 0:
+                    raise ValueError("sigma %s: expected a noise > 0, got %r" % (key, v))
+                return v
+        return 0.0
+
+    known = {"%s:%s" % (w, c) for w, cs in (("trim", tcols), ("flight", fcols)) for c in cs}
+    for key in sigma:
+        if key not in known and key not in tcols and key not in fcols:
+            raise ValueError("sigma: %r is not a measured column (%s)" % (key, ", ".join(sorted(known))))
+    by = {"pitch_down_deg": 0, "airspeed_mps": 1}.get(operating_point)
+    if by is None:
+        raise ValueError("operating_point: expected 'pitch_down_deg' or 'airspeed_mps', got %r"
+                         % (operating_point,))
+    op, meas, sig = None, [None] * 4, [0.0] * 4
+    if trims is not None:
+        t = _columns_of(trims, "trims")
+        opcol = tcols[1] if by == 1 else tcols[3]
+        if opcol not in t:
+            raise ValueError("trims: no %s column (the operating point of each row)" % opcol)
+        op = t[opcol]
+        for q, c in enumerate(tcols):
+            if c in t and c != opcol:
+                meas[q] = t[c]
+                sig[q] = noise("trim", c)
+        if all(m is None for m in meas):
+            raise ValueError("trims: no measured column: expected any of %s" % ", ".join(tcols))
+    dt, mode, hold, cmd, fmeas, fsig = 0.0, 0, 0, [None] * 4, [None] * 6, [0.0] * 6
+    if flight is not None:
+        mode = {"rate": 1, "attitude": 2}.get(controller)
+        if mode is None:
+            raise ValueError("controller: expected 'attitude' or 'rate' (the open-loop replay, "
+                             "controller 'none', is jp-fit's only), got %r" % (controller,))
+        hold = {"linear": 0, "hold": 1}.get(commands)
+        if hold is None:
+            raise ValueError("commands: expected 'linear' or 'hold', got %r" % (commands,))
+        fl = _columns_of(flight, "flight")
+        tc = fl.get("time_s", fl.get("t_s"))
+        if tc is None or len(tc) < 2:
+            raise ValueError("flight: expected a time_s (or t_s) column of at least 2 samples")
+        dt = float(tc[1] - tc[0])
+        if not (tc[0] == 0 and dt > 0
+                and _np.all(_np.abs(tc - dt * _np.arange(len(tc))) <= 1e-6 * dt + 1e-9 * _np.abs(tc))):
+            raise ValueError("flight: time_s must start at 0 and step uniformly")
+        names = (("roll_deg", "pitch_deg", "yaw_rate_degps", "climb_rate_mps") if mode == 2 else
+                 ("roll_rate_degps", "pitch_rate_degps", "yaw_rate_degps", "climb_rate_mps"))
+        for a, n in enumerate(names):
+            c = fl.get("cmd_" + n, fl.get(n))
+            if c is not None:
+                cmd[a] = c if a == 3 else c * (_np.pi / 180.0)
+        if all(c is None for c in cmd):
+            raise ValueError("flight: no command column for controller %r: expected any of %s "
+                             "(or their cmd_ names)" % (controller, ", ".join(names)))
+        for q, c in enumerate(fcols):
+            if c in fl:
+                fmeas[q] = fl[c]
+                fsig[q] = noise("flight", c)
+        if all(m is None for m in fmeas):
+            raise ValueError("flight: no measured column: expected any of %s" % ", ".join(fcols))
+    r = ac._fit(fp, op, by, meas, sig, dt, mode, hold, cmd, fmeas, fsig)
+    if r["status"] == 2:
+        raise ValueError(r["reason"])
+    if r["status"] != 0:
+        raise FitError(r["reason"])
+    cols = (["trim:" + c for c in tcols] + ["flight:" + c for c in fcols]
+            + [None] * (len(r["n_used"]) - len(tcols) - len(fcols)))
+    return FitResult([f[0] for f in fp], r, cols)
+
+
+def fit(free, trims=None, flight=None, sigma=None, aircraft="p11", set=None,
+        operating_point="pitch_down_deg", controller="attitude", commands="linear"):
+    """Identifies aircraft parameters as jp-fit does, with its numbers bit
+    for bit: free a name or a list of names or (name, lo, hi) bounds (in the
+    aircraft file's units); trims and flight a dict or DataFrame of columns
+    or a CSV path, named as jp-trim and jp-sim write them (trims: the
+    operating point pitch_down_deg, or airspeed_mps with
+    operating_point="airspeed_mps", and any of eta_deg, airspeed_mps,
+    throttle, pitch_down_deg; flight: time_s, the commands roll_deg,
+    pitch_deg, yaw_rate_degps, climb_rate_mps (or cmd_...; the rate
+    controller's roll_rate_degps, pitch_rate_degps) and any of theta_deg,
+    q_radps, u_mps, w_mps, eta_deg, altitude_m) flown through `controller`;
+    sigma {column: noise} ("trim:COL"/"flight:COL" where a name is in both;
+    a column without one gets its noise estimated from its own residuals).
+    Returns a FitResult; ValueError for bad data or parameters (the
+    library's words), FitError if it does not converge."""
+    return load(aircraft, set).fit(free, trims, flight, sigma, operating_point, controller,
+                                   commands)

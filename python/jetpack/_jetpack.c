@@ -2170,6 +2170,214 @@ done:
     return ret;
 }
 
+/* ---------------------------------------------------------------- fit */
+
+/* The data columns' names for this aircraft, as jp-trim and jp-sim write
+ * them: (trim labels, flight labels) in identify.h's column order. */
+static PyObject *Model_fit_columns(ModelObject *self, PyObject *noargs)
+{
+    (void)noargs;
+    if (!ready(self))
+        return NULL;
+    char b[JP_FIT_NCOL + JP_FF_NCOL][64];
+    const char *t[JP_FIT_NCOL], *f[JP_FF_NCOL];
+    for (int q = 0; q < JP_FIT_NCOL; q++)
+        t[q] = jp_fit_column_label(self->m, q, b[q], sizeof b[q]);
+    for (int q = 0; q < JP_FF_NCOL; q++)
+        f[q] = jp_fit_flight_column_label(self->m, q, b[JP_FIT_NCOL + q], sizeof b[0]);
+    PyObject *a = str_list(t, JP_FIT_NCOL), *c = str_list(f, JP_FF_NCOL);
+    if (!a || !c) {
+        Py_XDECREF(a);
+        Py_XDECREF(c);
+        return NULL;
+    }
+    return Py_BuildValue("(NN)", a, c);
+}
+
+/* a 1-D double array of n values from o (None: NULL, kept in *keep) */
+static const double *fit_vector(PyObject *o, npy_intp n, PyObject **keep, const char *what)
+{
+    *keep = NULL;
+    if (o == Py_None)
+        return NULL;
+    PyArrayObject *a = (PyArrayObject *)PyArray_FROMANY(o, NPY_DOUBLE, 1, 1, NPY_ARRAY_CARRAY_RO);
+    if (!a) {
+        PyErr_Clear();
+        err_printf(PyExc_TypeError, "%s: expected a 1-D array of numbers", what);
+        return NULL;
+    }
+    if (PyArray_DIM(a, 0) != n) {
+        err_printf(PyExc_ValueError, "%s: %ld values, expected %ld", what, (long)PyArray_DIM(a, 0),
+                   (long)n);
+        Py_DECREF(a);
+        return NULL;
+    }
+    *keep = (PyObject *)a;
+    return PyArray_DATA(a);
+}
+
+/* _fit(free, op, by, meas, sigma, dt, mode, hold, cmd, fmeas, fsigma, x0, ctl)
+ * -> dict: jp-fit's call of jp_fit_all on trims (op: the operating points
+ * or None; meas: 4 arrays or None in identify.h's order; sigma: 4 floats)
+ * and a flight (dt > 0; mode, hold as jp_flight_data; cmd: 4 arrays or
+ * None in SI; fmeas: 6 arrays or None; fsigma: 6 floats), free a list of
+ * (name, lo, hi) with lo, hi None for an unbounded parameter. */
+static PyObject *Model_fit(ModelObject *self, PyObject *args)
+{
+    PyObject *free_l, *op, *meas, *sigma, *cmd, *fmeas, *fsigma;
+    int by, mode, hold;
+    double dt;
+    if (!ready(self)
+        || !PyArg_ParseTuple(args, "OOiOOdiiOOO", &free_l, &op, &by, &meas, &sigma, &dt, &mode,
+                             &hold, &cmd, &fmeas, &fsigma))
+        return NULL;
+    struct jp_fit_param fp[JP_FIT_MAXP];
+    const Py_ssize_t np = PySequence_Length(free_l);
+    if (np < 1 || np > JP_FIT_MAXP) {
+        err_printf(PyExc_ValueError, "free: expected 1 to %d parameters", JP_FIT_MAXP);
+        return NULL;
+    }
+    for (Py_ssize_t k = 0; k < np; k++) {
+        PyObject *it = PySequence_GetItem(free_l, k);
+        const char *name;
+        PyObject *lo, *hi;
+        if (!it || !PyArg_ParseTuple(it, "sOO", &name, &lo, &hi)) {
+            Py_XDECREF(it);
+            return NULL;
+        }
+        memset(&fp[k], 0, sizeof fp[k]);
+        snprintf(fp[k].name, sizeof fp[k].name, "%s", name);
+        if (lo != Py_None || hi != Py_None) {
+            fp[k].bounded = 1;
+            fp[k].lo = PyFloat_AsDouble(lo);
+            fp[k].hi = PyFloat_AsDouble(hi);
+        }
+        Py_DECREF(it);
+        if (PyErr_Occurred())
+            return NULL;
+    }
+    PyObject *keep[JP_FIT_NCOL + 4 + JP_FF_NCOL + 1] = {0};
+    int nk = 0, rc = -1;
+    PyObject *ret = NULL;
+    struct jp_trim_data d;
+    struct jp_flight_data f;
+    memset(&d, 0, sizeof d);
+    memset(&f, 0, sizeof f);
+    const int have_t = op != Py_None, have_f = dt > 0.0;
+    if (have_t) {
+        PyArrayObject *a = (PyArrayObject *)PyArray_FROMANY(op, NPY_DOUBLE, 1, 1,
+                                                            NPY_ARRAY_CARRAY_RO);
+        if (!a)
+            return NULL;
+        keep[nk++] = (PyObject *)a;
+        d.n = (int)PyArray_DIM(a, 0);
+        d.op = PyArray_DATA(a);
+        d.by = by;
+        for (int q = 0; q < JP_FIT_NCOL; q++) {
+            PyObject *o = PySequence_GetItem(meas, q);
+            d.meas[q] = o ? fit_vector(o, d.n, &keep[nk], "trims") : NULL;
+            Py_XDECREF(o);
+            nk += keep[nk] != NULL;
+            if (PyErr_Occurred())
+                goto out;
+            PyObject *sg = PySequence_GetItem(sigma, q);
+            d.sigma[q] = sg ? PyFloat_AsDouble(sg) : 0.0;
+            Py_XDECREF(sg);
+        }
+    }
+    if (have_f) {
+        f.dt = dt;
+        f.mode = mode;
+        f.hold = hold;
+        Py_ssize_t n = -1;
+        for (int q = 0; q < JP_FF_NCOL && n < 0; q++) {
+            PyObject *o = PySequence_GetItem(fmeas, q);
+            if (o && o != Py_None)
+                n = PySequence_Length(o);
+            Py_XDECREF(o);
+        }
+        f.n = (int)n;
+        for (int a = 0; a < 4; a++) {
+            PyObject *o = PySequence_GetItem(cmd, a);
+            f.cmd[a] = o ? fit_vector(o, n, &keep[nk], "flight commands") : NULL;
+            Py_XDECREF(o);
+            nk += keep[nk] != NULL;
+            if (PyErr_Occurred())
+                goto out;
+        }
+        for (int q = 0; q < JP_FF_NCOL; q++) {
+            PyObject *o = PySequence_GetItem(fmeas, q);
+            f.meas[q] = o ? fit_vector(o, n, &keep[nk], "flight") : NULL;
+            Py_XDECREF(o);
+            nk += keep[nk] != NULL;
+            if (PyErr_Occurred())
+                goto out;
+            PyObject *sg = PySequence_GetItem(fsigma, q);
+            f.sigma[q] = sg ? PyFloat_AsDouble(sg) : 0.0;
+            Py_XDECREF(sg);
+        }
+    }
+    if (PyErr_Occurred())
+        goto out;
+    struct jp_fit_result *R = malloc(sizeof *R);
+    if (!R) {
+        PyErr_NoMemory();
+        goto out;
+    }
+    const struct jp_params *base = jp_model_params(self->m);
+    Py_BEGIN_ALLOW_THREADS
+    jp_fit_all(base, fp, (int)np, have_t ? &d : NULL, have_f ? &f : NULL, NULL, R);
+    Py_END_ALLOW_THREADS
+    const npy_intp dn[1] = {np}, dc[2] = {np, np}, da[1] = {JP_FIT_NALL};
+    PyArrayObject *est = new_array(1, dn), *se = new_array(1, dn), *cor = new_array(2, dc);
+    PyArrayObject *rms = new_array(1, da), *bias = new_array(1, da), *theil = new_array(1, da);
+    PyArrayObject *sig = new_array(1, da), *sdof = new_array(1, da);
+    PyObject *st = PyList_New(np), *wl = PyList_New(R->nwarnings), *nu = PyList_New(JP_FIT_NALL),
+             *se_from = PyList_New(JP_FIT_NALL);
+    if (!est || !se || !cor || !rms || !bias || !theil || !sig || !sdof || !st || !wl || !nu
+        || !se_from) {
+        Py_XDECREF(est), Py_XDECREF(se), Py_XDECREF(cor), Py_XDECREF(rms), Py_XDECREF(bias);
+        Py_XDECREF(theil), Py_XDECREF(sig), Py_XDECREF(sdof), Py_XDECREF(st), Py_XDECREF(wl);
+        Py_XDECREF(nu), Py_XDECREF(se_from);
+        free(R);
+        goto out;
+    }
+    for (Py_ssize_t k = 0; k < np; k++) {
+        ((double *)PyArray_DATA(est))[k] = R->estimate[k];
+        ((double *)PyArray_DATA(se))[k] = R->std_error[k];
+        for (Py_ssize_t l = 0; l < np; l++)
+            ((double *)PyArray_DATA(cor))[k * np + l] = R->correlation[k][l];
+        PyList_SET_ITEM(st, k, ustr(jp_fit_param_status_name(R->param_status[k])));
+    }
+    for (int q = 0; q < JP_FIT_NALL; q++) {
+        ((double *)PyArray_DATA(rms))[q] = R->n_used[q] ? R->rms[q] : NAN;
+        ((double *)PyArray_DATA(bias))[q] = R->n_used[q] ? R->bias[q] : NAN;
+        ((double *)PyArray_DATA(theil))[q] = R->n_used[q] ? R->theil[q] : NAN;
+        ((double *)PyArray_DATA(sig))[q] = R->n_used[q] ? R->sigma[q] : NAN;
+        ((double *)PyArray_DATA(sdof))[q] = R->n_used[q] ? R->sigma_dof[q] : NAN;
+        PyList_SET_ITEM(nu, q, PyLong_FromLong(R->n_used[q]));
+        PyList_SET_ITEM(se_from, q, ustr(R->sigma_estimated[q] ? "estimated" : "given"));
+    }
+    for (int k = 0; k < R->nwarnings; k++)
+        PyList_SET_ITEM(wl, k, ustr(R->warnings[k]));
+    ret = Py_BuildValue("{s:i,s:s,s:N,s:N,s:N,s:N,s:d,s:i,s:d,s:s,s:N,s:s,s:O,s:i,s:i,s:i,"
+                        "s:N,s:N,s:N,s:N,s:N,s:N,s:N}",
+                        "status", R->status, "reason", R->reason, "estimate", est, "std_error", se,
+                        "correlation", cor, "param_status", st, "chi2", R->chi2, "dof", R->dof,
+                        "p_value", R->p_value, "goodness_of_fit", jp_fit_gof_name(R->gof),
+                        "warnings", wl, "warning", R->warning,
+                        "unidentifiable", R->unidentifiable ? Py_True : Py_False,
+                        "rejected_steps", R->rejected, "iterations", R->iterations,
+                        "fevals", R->fevals, "rms", rms, "bias", bias, "theil_u", theil,
+                        "sigma", sig, "sigma_dof", sdof, "n_used", nu, "sigma_from", se_from);
+    free(R);
+    rc = 0;
+out:
+    for (int k = 0; k < nk; k++)
+        Py_XDECREF(keep[k]);
+    return rc == 0 ? ret : NULL;
+}
+
 /* @@MORE@@ */
 
 /* ------------------------------------------------------------- module */
@@ -2193,6 +2401,9 @@ static PyMethodDef Model_methods[] = {
      "jp-sim's run"},
     {"_sweep", (PyCFunction)(void (*)(void))Model_sweep, METH_VARARGS | METH_KEYWORDS,
      "jp-sweep's run"},
+    {"_fit_columns", (PyCFunction)Model_fit_columns, METH_NOARGS,
+     "the data columns' names: (trim, flight)"},
+    {"_fit", (PyCFunction)Model_fit, METH_VARARGS, "jp-fit's fit"},
     /* @@METHODS@@ */
     {NULL, NULL, 0, NULL}};
 

@@ -192,3 +192,55 @@ class SweepResult(_Table):
     def to_pandas(self):
         return _pandas().DataFrame({c: _np.asarray(self._cols[c]).reshape(-1)
                                     for c in self.columns})
+
+
+class FitResult:
+    """A parameter identification (Aircraft.fit, jetpack.fit), as jp-fit
+    reports it: per free parameter (in `names`' order) `estimate`,
+    `std_error` (1 sigma, the Cramer-Rao bound; inf for a parameter with no
+    effect, NaN for one held on a bound) and `status` ("identified",
+    "not_identifiable", "combination", "at_lower_bound",
+    "at_upper_bound"); `correlation` (NaN where a standard error is not
+    finite); `chi2`, `dof`, `p_value` (NaN where a noise was estimated),
+    `goodness_of_fit` ("untested", "consistent", "residuals_too_large",
+    "residuals_too_small"); `warnings` (every warning, in words);
+    `residuals` {column: {rows, rms, bias, theil_u, sigma, sigma_from,
+    sigma_dof}} with columns named "trim:COL" and "flight:COL" as jp-fit's
+    table names them; `reason`, `iterations`, `rejected_steps`.
+    doc/outputs.md says when the standard errors hold."""
+
+    def __init__(self, names, r, columns):
+        self.names = list(names)
+        self.estimate = r["estimate"]
+        self.std_error = r["std_error"]
+        self.correlation = r["correlation"]
+        self.status = list(r["param_status"])
+        for k in ("chi2", "dof", "p_value", "goodness_of_fit", "warnings", "warning",
+                  "unidentifiable", "rejected_steps", "iterations", "fevals", "reason"):
+            setattr(self, k, r[k])
+        self.residuals = {}
+        for q, col in enumerate(columns):
+            if col is not None and r["n_used"][q]:
+                self.residuals[col] = {"rows": r["n_used"][q], "rms": float(r["rms"][q]),
+                                       "bias": float(r["bias"][q]),
+                                       "theil_u": float(r["theil_u"][q]),
+                                       "sigma": float(r["sigma"][q]),
+                                       "sigma_from": r["sigma_from"][q],
+                                       "sigma_dof": float(r["sigma_dof"][q])}
+
+    @property
+    def estimates(self):
+        """{name: estimate}"""
+        return dict(zip(self.names, (float(v) for v in self.estimate)))
+
+    def to_pandas(self):
+        """The estimates table (parameter, estimate, std_error, status)."""
+        pd = _pandas()
+        return pd.DataFrame({"parameter": self.names, "estimate": self.estimate,
+                             "std_error": self.std_error, "status": self.status})
+
+    def __repr__(self):
+        return "FitResult(%s; chi2 %.4g on %d, %s)" % (
+            ", ".join("%s = %.6g +- %.3g" % (n, e, s)
+                      for n, e, s in zip(self.names, self.estimate, self.std_error)),
+            self.chi2, self.dof, self.goodness_of_fit)

@@ -212,6 +212,14 @@ x.csv"
 "$fit" --free duct.position.z --trim-data "$tmp/tr
 x.csv" -o "$tmp/nl.ini" > /dev/null 2>&1 && grep -q '^; fitted by jp-fit: duct.position.z = .* from .*tr?x.csv$' "$tmp/nl.ini" \
     && ok || bad "a data name with a line break: $(grep fitted "$tmp/nl.ini")"
+# a hover (the Figure-13 flight's first 8 s) replayed open loop: the pitch
+# vane is not deflected, its area moves theta and q by rounding only: not
+# identifiable (it was 'identified', 2e-14 +- 7e12 m^2: the columns' values
+# near 0 made the rounding's effect look large)
+head -n 801 "$tmp/f13.csv" > "$tmp/f8.csv"
+"$fit" --free vane.pitch.area --flight-data "$tmp/f8.csv" --columns theta_deg,q_radps --sigma theta_deg=0.2 --sigma q_radps=0.01 \
+    --format csv > "$tmp/h.csv" 2> /dev/null && grep -q '^vane.pitch.area,m^2,0.06,0.06,Inf,not_identifiable$' "$tmp/h.csv" \
+    && ok || bad "the vane area in a hover: $(cat "$tmp/h.csv")"
 # refused: a parameter free twice, a switch
 bad_data "--free vane.pitch.area: given twice" "pitch_down_deg,eta_deg\n0,0\n10,5\n20,7\n" "--free vane.pitch.area"
 bad_data "--free duct.local_velocity: a switch (0 or 1)" "pitch_down_deg,eta_deg\n0,0\n10,5\n20,7\n" "--free duct.local_velocity"

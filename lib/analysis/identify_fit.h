@@ -18,8 +18,8 @@ struct jp_model *jp_fit_candidate(const struct jp_params *base, const struct jp_
 
 /* A parameter has no effect on the data where a change of it by 100 % (of
  * its starting magnitude) moves the predictions by less than NO_EFFECT_ABS
- * of the measured columns' magnitudes (RMS over the rows, jp_fit_effect:
- * the same whatever the noises), or by less than NO_EFFECT_REL of what
+ * of the measured columns' magnitudes (each at least its characteristic
+ * size; RMS over the rows, jp_fit_effect: the same whatever the noises), or by less than NO_EFFECT_REL of what
  * the parameter that moves them most does.  (The trims and flights are
  * deterministic to about 1e-13 of their values, 1e-9 over the 1e-4 steps
  * of the finite differences; a parameter the data do not see gives 0.) */
@@ -82,7 +82,8 @@ double jp_fit_dq_dz(const struct fitctx *c, int k, double z);
 
 /* The effect of a parameter on the predictions from its column j of J
  * (weighted residuals by the internal variable, dq = d(value / scale) /
- * dz): the RMS over the rows of J_ij sigma_c / dq / max|measured_c|. */
+ * dz): the RMS over the rows of J_ij sigma_c / dq / max(|measured_c|,
+ * the column's characteristic size). */
 double jp_fit_effect(const struct fitctx *c, const gsl_matrix *J, size_t j, double dq);
 
 /* the name of column col of all for messages */

@@ -55,6 +55,15 @@ const char *jp_fit_column_of(int col)
     return jp_fit_ee_column_name(col - JP_FIT_NCOL - JP_FF_NCOL);
 }
 
+/* Each column's characteristic size in its unit, the least magnitude its
+ * effects are measured against (linear.h's jp_linear_sizes: 0.1 rad, 1 m/s,
+ * 0.1 rad/s, 1 m; 1 % throttle; 1 m/s^2, 1 rad/s^2): a column that stays
+ * near 0 (theta in a hover) does not make a rounding's effect large. */
+static const double col_size[JP_FIT_NALL] = {
+    5.7295779513082321, 1.0, 0.01, 5.7295779513082321,         /* eta, airspeed, throttle, pitch */
+    5.7295779513082321, 0.1, 1.0, 1.0, 5.7295779513082321, 1.0, /* theta q u w eta altitude */
+    1.0, 1.0, 1.0, 1.0, 1.0, 1.0};                              /* the accelerations */
+
 double jp_fit_effect(const struct fitctx *c, const gsl_matrix *J, size_t j, double dq)
 {
     size_t k = 0;
@@ -64,10 +73,10 @@ double jp_fit_effect(const struct fitctx *c, const gsl_matrix *J, size_t j, doub
         const double *m = jp_fit_measured(c, col, &nn);
         if (!m)
             continue;
-        double mag = 0.0;
+        double mag = col_size[col];
         for (int i = 0; i < nn; i++)
             mag = fmax(mag, fabs(m[i]));
-        const double f = c->sigma[col] / (mag > 0.0 ? mag : 1.0) / fabs(dq);
+        const double f = c->sigma[col] / mag / fabs(dq);
         for (int i = 0; i < nn; i++, k++) {
             const double v = gsl_matrix_get(J, k, j) * f;
             s += v * v;

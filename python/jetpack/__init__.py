@@ -479,11 +479,12 @@ class Aircraft(_jetpack.Model):
                                 pitch_angle=d["pitch_angle"], modes_at=ma))
 
     def fit(self, free, trims=None, flight=None, sigma=None, operating_point="pitch_down_deg",
-            controller="attitude", commands="linear"):
+            controller="none", commands="linear", columns=None):
         """Identifies the free parameters from measured trims and/or a
         recorded flight, as jp-fit does (the same call, the same numbers):
         see jetpack.fit."""
-        return _fit(self, free, trims, flight, sigma, operating_point, controller, commands)
+        return _fit(self, free, trims, flight, sigma, operating_point, controller, commands,
+                    columns)
 
     def linearize(self, *a, **kw):
         """The same as linearise."""
@@ -539,8 +540,22 @@ def _columns_of(data, what):
                         "path: %s" % (what, e))
 
 
-def _fit(ac, free, trims, flight, sigma, operating_point, controller, commands):
+def _fit(ac, free, trims, flight, sigma, operating_point, controller, commands, columns=None):
     tcols, fcols = ac._fit_columns()
+    use = None
+    if columns is not None:
+        use = set()
+        for col in ([columns] if isinstance(columns, str) else columns):
+            which, _, name = col.rpartition(":")
+            if which not in ("", "trim", "flight") or (name not in tcols and name not in fcols):
+                raise ValueError("columns: %r is not a measured column" % (col,))
+            if which in ("", "trim") and name in tcols:
+                use.add("trim:" + name)
+            if which in ("", "flight") and name in fcols:
+                use.add("flight:" + name)
+
+    def wanted(which, col):
+        return use is None or "%s:%s" % (which, col) in use
     fp = []
     for f in ([free] if isinstance(free, str) else free):
         if isinstance(f, str):
@@ -582,17 +597,18 @@ def _fit(ac, free, trims, flight, sigma, operating_point, controller, commands):
             raise ValueError("trims: no %s column (the operating point of each row)" % opcol)
         op = t[opcol]
         for q, c in enumerate(tcols):
-            if c in t and c != opcol:
+            if c in t and c != opcol and wanted("trim", c):
                 meas[q] = t[c]
                 sig[q] = noise("trim", c)
         if all(m is None for m in meas):
             raise ValueError("trims: no measured column: expected any of %s" % ", ".join(tcols))
     dt, mode, hold, cmd, fmeas, fsig = 0.0, 0, 0, [None] * 4, [None] * 6, [0.0] * 6
+    x0, ctl = None, None
     if flight is not None:
-        mode = {"rate": 1, "attitude": 2}.get(controller)
+        mode = {"none": 0, "rate": 1, "attitude": 2}.get(controller)
         if mode is None:
-            raise ValueError("controller: expected 'attitude' or 'rate' (the open-loop replay, "
-                             "controller 'none', is jp-fit's only), got %r" % (controller,))
+            raise ValueError("controller: expected 'none', 'rate' or 'attitude', got %r"
+                             % (controller,))
         hold = {"linear": 0, "hold": 1}.get(commands)
         if hold is None:
             raise ValueError("commands: expected 'linear' or 'hold', got %r" % (commands,))
@@ -610,16 +626,29 @@ def _fit(ac, free, trims, flight, sigma, operating_point, controller, commands):
             c = fl.get("cmd_" + n, fl.get(n))
             if c is not None:
                 cmd[a] = c if a == 3 else c * (_np.pi / 180.0)
-        if all(c is None for c in cmd):
+        if mode == 0:
+            # the recorded controls replayed from the recorded initial state
+            x0, ctl = _np.zeros(ac.nx), []
+            for k, (name, to_si, is_ctl, required) in enumerate(ac._state_columns()):
+                if name not in fl:
+                    if required:
+                        raise ValueError("flight: no %s column: the open-loop replay needs every "
+                                         "state and control as jp-sim's history has them" % name)
+                    continue
+                if is_ctl:
+                    ctl.append(fl[name] * to_si)
+                else:
+                    x0[k] = fl[name][0] * to_si
+        elif all(c is None for c in cmd):
             raise ValueError("flight: no command column for controller %r: expected any of %s "
                              "(or their cmd_ names)" % (controller, ", ".join(names)))
         for q, c in enumerate(fcols):
-            if c in fl:
+            if c in fl and not (mode == 0 and q == 4) and wanted("flight", c):  # (eta: an input)
                 fmeas[q] = fl[c]
                 fsig[q] = noise("flight", c)
         if all(m is None for m in fmeas):
             raise ValueError("flight: no measured column: expected any of %s" % ", ".join(fcols))
-    r = ac._fit(fp, op, by, meas, sig, dt, mode, hold, cmd, fmeas, fsig)
+    r = ac._fit(fp, op, by, meas, sig, dt, mode, hold, cmd, fmeas, fsig, x0, ctl)
     if r["status"] == 2:
         raise ValueError(r["reason"])
     if r["status"] != 0:
@@ -630,7 +659,7 @@ def _fit(ac, free, trims, flight, sigma, operating_point, controller, commands):
 
 
 def fit(free, trims=None, flight=None, sigma=None, aircraft="p11", set=None,
-        operating_point="pitch_down_deg", controller="attitude", commands="linear"):
+        operating_point="pitch_down_deg", controller="none", commands="linear", columns=None):
     """Identifies aircraft parameters as jp-fit does, with its numbers bit
     for bit: free a name or a list of names or (name, lo, hi) bounds (in the
     aircraft file's units); trims and flight a dict or DataFrame of columns
@@ -640,10 +669,15 @@ def fit(free, trims=None, flight=None, sigma=None, aircraft="p11", set=None,
     throttle, pitch_down_deg; flight: time_s, the commands roll_deg,
     pitch_deg, yaw_rate_degps, climb_rate_mps (or cmd_...; the rate
     controller's roll_rate_degps, pitch_rate_degps) and any of theta_deg,
-    q_radps, u_mps, w_mps, eta_deg, altitude_m) flown through `controller`;
+    q_radps, u_mps, w_mps, eta_deg, altitude_m) flown through `controller`
+    ("none": the recorded controls replayed open loop from the recorded
+    initial state, every state and control column of a jp-sim history
+    needed, as jp-fit's default);
     sigma {column: noise} ("trim:COL"/"flight:COL" where a name is in both;
-    a column without one gets its noise estimated from its own residuals).
+    a column without one gets its noise estimated from its own residuals);
+    columns: only these measured columns, as jp-fit's --columns ("COL",
+    "trim:COL", "flight:COL"; default every measured column the data have).
     Returns a FitResult; ValueError for bad data or parameters (the
     library's words), FitError if it does not converge."""
     return load(aircraft, set).fit(free, trims, flight, sigma, operating_point, controller,
-                                   commands)
+                                   commands, columns)

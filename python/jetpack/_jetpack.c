@@ -2194,6 +2194,34 @@ static PyObject *Model_fit_columns(ModelObject *self, PyObject *noargs)
     return Py_BuildValue("(NN)", a, c);
 }
 
+/* jp-fit's columns of a history's every state and control (jp-sim's
+ * names), each with its factor to SI: [(name, to_si, is_control,
+ * required)] */
+static PyObject *Model_state_columns(ModelObject *self, PyObject *noargs)
+{
+    (void)noargs;
+    if (!ready(self))
+        return NULL;
+    PyObject *l = PyList_New(self->nx + self->nu);
+    if (!l)
+        return NULL;
+    for (int q = 0; q < self->nx + self->nu; q++) {
+        const int ctl = q >= self->nx, i = ctl ? q - self->nx : q;
+        char name[64];
+        double to_si = 1.0;
+        if (ctl) {
+            jp_model_control_column(self->m, i, name, sizeof name);
+            to_si = jp_model_layout(self->m)->control[i].is_angle ? DEG : 1.0;
+        } else {
+            trimcli_state_column(self->m, i, name, sizeof name, &to_si);
+        }
+        PyList_SET_ITEM(l, q, Py_BuildValue("(sdOO)", name, to_si, ctl ? Py_True : Py_False,
+                                            ctl || (i != JP_XG && i != JP_YG) ? Py_True
+                                                                              : Py_False));
+    }
+    return l;
+}
+
 /* a 1-D double array of n values from o (None: NULL, kept in *keep) */
 static const double *fit_vector(PyObject *o, npy_intp n, PyObject **keep, const char *what)
 {
@@ -2224,12 +2252,12 @@ static const double *fit_vector(PyObject *o, npy_intp n, PyObject **keep, const 
  * (name, lo, hi) with lo, hi None for an unbounded parameter. */
 static PyObject *Model_fit(ModelObject *self, PyObject *args)
 {
-    PyObject *free_l, *op, *meas, *sigma, *cmd, *fmeas, *fsigma;
+    PyObject *free_l, *op, *meas, *sigma, *cmd, *fmeas, *fsigma, *x0 = Py_None, *ctl = Py_None;
     int by, mode, hold;
     double dt;
     if (!ready(self)
-        || !PyArg_ParseTuple(args, "OOiOOdiiOOO", &free_l, &op, &by, &meas, &sigma, &dt, &mode,
-                             &hold, &cmd, &fmeas, &fsigma))
+        || !PyArg_ParseTuple(args, "OOiOOdiiOOO|OO", &free_l, &op, &by, &meas, &sigma, &dt, &mode,
+                             &hold, &cmd, &fmeas, &fsigma, &x0, &ctl))
         return NULL;
     struct jp_fit_param fp[JP_FIT_MAXP];
     const Py_ssize_t np = PySequence_Length(free_l);
@@ -2256,7 +2284,7 @@ static PyObject *Model_fit(ModelObject *self, PyObject *args)
         if (PyErr_Occurred())
             return NULL;
     }
-    PyObject *keep[JP_FIT_NCOL + 4 + JP_FF_NCOL + 1] = {0};
+    PyObject *keep[JP_FIT_NCOL + 4 + JP_FF_NCOL + 2 + JP_MAX_NU] = {0};
     int nk = 0, rc = -1;
     PyObject *ret = NULL;
     struct jp_trim_data d;
@@ -2302,6 +2330,19 @@ static PyObject *Model_fit(ModelObject *self, PyObject *args)
             f.cmd[a] = o ? fit_vector(o, n, &keep[nk], "flight commands") : NULL;
             Py_XDECREF(o);
             nk += keep[nk] != NULL;
+            if (PyErr_Occurred())
+                goto out;
+        }
+        if (mode == JP_CTL_NONE) {
+            /* the open-loop replay: the recorded initial state and controls */
+            f.x0 = fit_vector(x0, self->nx, &keep[nk], "flight initial state");
+            nk += keep[nk] != NULL;
+            for (int a = 0; a < self->nu && !PyErr_Occurred(); a++) {
+                PyObject *o = PySequence_GetItem(ctl, a);
+                f.ctl[a] = o ? fit_vector(o, n, &keep[nk], "flight controls") : NULL;
+                Py_XDECREF(o);
+                nk += keep[nk] != NULL;
+            }
             if (PyErr_Occurred())
                 goto out;
         }
@@ -2404,6 +2445,8 @@ static PyMethodDef Model_methods[] = {
     {"_fit_columns", (PyCFunction)Model_fit_columns, METH_NOARGS,
      "the data columns' names: (trim, flight)"},
     {"_fit", (PyCFunction)Model_fit, METH_VARARGS, "jp-fit's fit"},
+    {"_state_columns", (PyCFunction)Model_state_columns, METH_NOARGS,
+     "a history's state and control columns, with their factors to SI"},
     /* @@METHODS@@ */
     {NULL, NULL, 0, NULL}};
 

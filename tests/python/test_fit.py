@@ -81,9 +81,26 @@ def test_flight_attitude(jetpack, tmp_path):
     df = pandas.read_csv(h, float_precision="round_trip")[["t_s", "cmd_roll_deg", "cmd_pitch_deg", "cmd_yaw_rate_degps",
                              "cmd_climb_rate_mps", "theta_deg", "q_radps"]]
     r = jetpack.fit("vane.pitch.area", flight=df, sigma={"theta_deg": 0.2, "q_radps": 0.01},
-                    commands="hold")
+                    controller="attitude", commands="hold")
     same_as_app(r, ref)
     assert abs(r.estimate[0] - 0.07) < 1e-6
+
+
+def test_flight_open_loop(jetpack, tmp_path):
+    """jp-fit's default: the recorded controls replayed from the recorded
+    initial state (every state and control of the history), at 100 Hz and
+    at 10 Hz (coarse: warned)"""
+    for step in ("0.01", "0.1"):
+        h = tmp_path / ("f%s.csv" % step)
+        run("jp-sim", "--set", "vane.pitch.area=0.07", "--command",
+            os.path.join(SOURCE, "studies", "fig13", "command.csv"), "--duration", "12",
+            "--output-step", step, "-o", h)
+        ref = jp_fit("--free", "vane.pitch.area", "--flight-data", h, "--columns", "theta_deg,q_radps",
+                     "--sigma", "theta_deg=0.2", "--sigma", "q_radps=0.01")
+        r = jetpack.fit("vane.pitch.area", flight=h, sigma={"theta_deg": 0.2, "q_radps": 0.01},
+                        columns=["theta_deg", "q_radps"])
+        same_as_app(r, ref)
+        assert any("coarse" in w for w in r.warnings) == (step == "0.1")
 
 
 def test_errors(jetpack, tmp_path):
@@ -101,4 +118,7 @@ def test_errors(jetpack, tmp_path):
     with pytest.raises(ValueError, match="free twice"):
         jetpack.fit(["duct.position.z", "duct.position.z"], trims=TRIMS)
     with pytest.raises(ValueError, match="no command column"):
+        jetpack.fit("vane.pitch.area", flight={"time_s": [0, 0.1, 0.2], "theta_deg": [0, 0, 0]},
+                    controller="attitude")
+    with pytest.raises(ValueError, match="no u_mps column: the open-loop replay needs every state"):
         jetpack.fit("vane.pitch.area", flight={"time_s": [0, 0.1, 0.2], "theta_deg": [0, 0, 0]})

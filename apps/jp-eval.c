@@ -45,7 +45,7 @@ static const char usage[] =
     "Examples:\n"
     "  jp-eval --hover\n"
     "  jp-eval --state 10,0,0,0,0,0,0,-0.1,0,0,0,-10,100000 --control 0,0.05,0,0.7 --breakdown\n"
-    "  jp-eval --format csv < points.csv > xdot.csv\n";
+    "  jp-eval --format csv < studies/examples/points.csv > xdot.csv\n";
 
 static const char *const load_cols[] = {"point", "component", "Fx_N", "Fy_N", "Fz_N",
                                         "Mx_Nm", "My_Nm", "Mz_Nm"};

@@ -167,9 +167,9 @@ static const char usage_more[] =
     "%s"
     "\n"
     "Example:\n"
-    "  jp-trim --format csv -o measured.csv\n"
+    "  jp-trim --set duct.position.z=0.3 --set vane.pitch.area=0.07 --format csv -o measured.csv\n"
     "  jp-fit --free duct.position.z --free vane.pitch.area --trim-data measured.csv \\\n"
-    "         --sigma eta_deg=0.5 --sigma airspeed_mps=0.3 -o fitted.ini\n";
+    "         --sigma eta_deg=0.5 --sigma airspeed_mps=0.3 --sigma throttle=0.005 -o fitted.ini\n";
 
 /* splits a CSV line into fields (quotes honoured), in place; returns the
  * count, which is cap + 1 where there are more (f[] holds cap of them) */

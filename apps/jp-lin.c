@@ -91,8 +91,8 @@ static const char usage_more[] =
     "as their unit column says (L, N are the primed ones when Ixz != 0).\n"
     "\n"
     "Examples:\n"
-    "  jp-lin                               modes and derivatives, 0..28 m/s\n"
-    "  jp-lin --speed 10 -o lin10           one point, matrices to lin10/\n"
+    "  jp-lin                               # modes and derivatives, 0..28 m/s\n"
+    "  jp-lin --speed 10 -o lin10           # one point, matrices to lin10/\n"
     "  jp-lin --duct-local-velocity --print derivatives --format csv\n";
 
 struct app {

@@ -32,11 +32,11 @@ static const char usage[] =
     "blank is NaN in CSV, null in JSON.\n"
     "\n"
     "Examples:\n"
-    "  jp-trim                                 Figure 12: pitch-down 0..30 deg, p11\n"
+    "  jp-trim                                 # Figure 12: pitch-down 0..30 deg, p11\n"
     "  jp-trim --aircraft p11-original --keep-going\n"
     "  jp-trim --speed 0:28:2 --format csv -o envelope.csv\n"
-    "  jp-trim --wind 0,-5,0                   hover in a 5 m/s wind from the right\n"
-    "  jp-trim --speed 10 --turn-rate 10       a level right turn at 10 m/s\n";
+    "  jp-trim --wind 0,-5,0                   # hover in a 5 m/s wind from the right\n"
+    "  jp-trim --speed 10 --turn-rate 10       # a level right turn at 10 m/s\n";
 
 int main(int argc, char **argv)
 {

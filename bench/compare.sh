@@ -6,6 +6,7 @@
 # Usage: compare.sh N BUILD_DIR...   (each with apps/jp-sim; from the
 # source tree, or with JETPACK_AIRCRAFT_PATH set)
 set -eu
+[ $# -ge 2 ] || { echo "compare.sh: expected N and at least one build (usage: compare.sh N BUILD_DIR...)" >&2; exit 2; }
 n=$1
 shift
 here=$(cd "$(dirname "$0")/.." && pwd)

@@ -4,6 +4,13 @@
 # trims) and the flight fit (3 free parameters, the 60 s Figure-13 flight at
 # 100 Hz) by output error, by equation error, and by output error from the
 # equation-error start.  Usage: fit.sh JP_TRIM JP_SIM JP_FIT FIG13_COMMANDS
+# (a missing or wrong argument, or a run that fails, is an error: status 2,
+# never a timing of nothing)
+set -eu
+usage() { echo "fit.sh: $1 (usage: fit.sh JP_TRIM JP_SIM JP_FIT FIG13_COMMANDS)" >&2; exit 2; }
+[ $# -eq 4 ] || usage "expected 4 arguments, got $#"
+for a in "$1" "$2" "$3"; do [ -x "$a" ] && [ -f "$a" ] || usage "$a is no executable file"; done
+[ -f "$4" ] && [ -r "$4" ] || usage "$4 is no readable command file"
 trim=$1
 sim=$2
 fit=$3

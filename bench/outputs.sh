@@ -7,7 +7,8 @@
 #   jp-sim --controller attitude --command fig13 --duration 60
 #          --output-step 0.01 -o h.csv      (6,001 rows of 35 columns)
 # Usage: outputs.sh N JP_LIN JP_SIM COMMAND_CSV
-set -e
+set -eu
+[ $# -eq 4 ] || { echo "outputs.sh: expected 4 arguments, got $# (usage: outputs.sh N JP_LIN JP_SIM COMMAND_CSV)" >&2; exit 2; }
 n=$1 lin=$2 sim=$3 cmd=$4
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT

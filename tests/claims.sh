@@ -487,4 +487,18 @@ claim $Y "needs 492 W/kg" 492 0.5 "$(cmp_v p11 hover_power_W_per_kg)"
 claim $Y "carry 450 kg on 198 W/kg" 198 0.5 "$(cmp_v quad hover_power_W_per_kg)"
 claim $Y "-0.529 and -0.611 (more thrust" -0.529 0.0005 "$(cmp_v tandem pitch_control_10mps)"
 claim $Y "-0.529 and -0.611 (more thrust" -0.611 0.0005 "$(cmp_v quad pitch_control_10mps)"
+
+# the benchmark scripts refuse what they cannot time (bench/fit.sh run
+# without its arguments printed timings of an empty command and exited 0)
+st=0
+for s in fit.sh outputs.sh; do
+    sh "$src/bench/$s" > "$tmp/bench.out" 2> "$tmp/bench.err" </dev/null; r=$?
+    [ "$r" -eq 2 ] && [ ! -s "$tmp/bench.out" ] && grep -q "usage" "$tmp/bench.err" || { st=1; echo "bench/$s without arguments: status $r" >&2; }
+done
+for a in "" "3" "x $trim" "2 false" "2 $trim --pitch 200"; do
+    bash "$src/bench/process.sh" $a > "$tmp/bench.out" 2> /dev/null; r=$?
+    [ "$r" -eq 2 ] && [ ! -s "$tmp/bench.out" ] || { st=1; echo "bench/process.sh $a: status $r" >&2; }
+done
+bash "$src/bench/compare.sh" 2 > /dev/null 2>&1; [ $? -eq 2 ] || st=1
+truth README.md "each script refuses (status 2, no timing) when an argument is missing or a timed run fails" $st
 finish

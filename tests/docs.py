@@ -54,7 +54,7 @@ for app in apps:
 # options mentioned in the README and the doc pages exist (or belong to a tool)
 tools = {"--benchmark", "--print-errorlogs", "--reconfigure", "--buildtype", "--prefix",
          "--no-rebuild", "--quiet", "--timeout-multiplier", "--destdir", "--help", "--tool",
-         "--sshlogin", "--toggle-collect", "--dump-instr"}  # meson, valgrind and GNU parallel options
+         "--sshlogin", "--toggle-collect", "--dump-instr", "--wipe"}  # meson, valgrind and GNU parallel options
 docs = [os.path.join(src, "README.md")] + [os.path.join(src, "doc", f) for f in sorted(os.listdir(os.path.join(src, "doc"))) if f.endswith(".md")] + [os.path.join(src, "studies", "README.md")]
 for d in docs:
     text = open(d).read()

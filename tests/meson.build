@@ -58,6 +58,10 @@ test('figures', sh, args: [files('figures.sh'), meson.project_build_root(), meso
 python3 = find_program('python3')
 test('docs', python3, args: [files('docs.py'), meson.project_build_root(), meson.project_source_root()],
   suite: 'apps', timeout: 120)
+# every ```sh block of the README and doc pages, and every --help example, run
+# in a temporary copy of the source tree (tests/commands.py says which blocks)
+test('commands', python3, args: [files('commands.py'), meson.project_build_root(), meson.project_source_root()],
+  suite: 'apps', timeout: 300)
 test('cluster', sh, args: [files('cluster.sh'), jp_sweep, meson.project_source_root()], suite: 'apps',
   timeout: 120)
 test('pandas', sh, args: [files('pandas.sh'), jp_trim, jp_sweep, jp_lin, jp_sim], suite: 'apps')

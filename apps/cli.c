@@ -30,11 +30,11 @@ static const char common_help[] =
     "  --set SECTION.KEY=VAL  override one aircraft-file value (repeatable), e.g.\n"
     "                         --set duct.position=0,0.55,0.1 or --set duct.position.z=0.1\n"
     "                         (units as in the file: SI, angles in degrees)\n"
+    "  --list-params          print the aircraft's parameters (after --aircraft and\n"
+    "                         --set) that --set%s accept%s: name, unit, value\n"
+    "                         and plausible range, in --format, and exit\n"
     "  --format table|csv|json  output format (default table)\n"
-    "  -o, --output FILE      write the output to FILE instead of stdout (a regular\n"
-    "                         file atomically: nothing half-written on an error or\n"
-    "                         when SIGINT, SIGTERM or SIGHUP stops the run; a device\n"
-    "                         or FIFO in place)\n"
+    "%s"
     "  -h, --help             this help\n"
     "  --version              the version of the jetpack toolkit\n"
     "\n"
@@ -42,7 +42,18 @@ static const char common_help[] =
     "or an I/O error.  SIGINT, SIGTERM or SIGHUP ends a run by that signal (130,\n"
     "143, 129 in a shell), its unfinished outputs removed.\n";
 
+const char cli_o_stdout[] =
+    "  -o, --output FILE      write the output to FILE instead of stdout (a regular\n"
+    "                         file atomically: nothing half-written on an error or\n"
+    "                         when SIGINT, SIGTERM or SIGHUP stops the run; a device\n"
+    "                         or FIFO in place)\n";
+
 const char *cli_common_help_text(void)
+{
+    return cli_common_help_text_for(cli_o_stdout, "", "s");
+}
+
+const char *cli_common_help_text_for(const char *o_help, const char *name_opts, const char *verb_s)
 {
     static char buf[8192];
     char dirs[4096], list[6144] = "";
@@ -54,7 +65,7 @@ const char *cli_common_help_text(void)
     for (char *d = strtok_r(dirs, ":", &save); d; d = strtok_r(NULL, ":", &save))
         if (d[0] && used < sizeof list)
             used += (size_t)snprintf(list + used, sizeof list - used, "                           %s\n", d);
-    snprintf(buf, sizeof buf, common_help, list);
+    snprintf(buf, sizeof buf, common_help, list, name_opts, verb_s, o_help);
     return buf;
 }
 
@@ -199,6 +210,8 @@ const char *cli_value(const struct cli *c, int argc, char **argv, int *i)
     return argv[++*i];
 }
 
+static void list_params(const struct cli *c0, int argc, char **argv);
+
 int cli_common(struct cli *c, int argc, char **argv, int *i)
 {
     const char *a = argv[*i];
@@ -227,10 +240,106 @@ int cli_common(struct cli *c, int argc, char **argv, int *i)
         exit(0);
     } else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
         c->output = cli_value(c, argc, argv, i);
+    } else if (!strcmp(a, "--list-params")) {
+        list_params(c, argc, argv);
     } else {
         return 0;
     }
     return 1;
+}
+
+static void json_str(const char *s)
+{
+    putchar('"');
+    for (const unsigned char *p = (const unsigned char *)s; *p; p++)
+        if (*p == '"' || *p == '\\')
+            printf("\\%c", *p);
+        else if (*p < 0x20 || *p == 0x7f)
+            printf("\\u%04x", *p);
+        else
+            putchar(*p);
+    putchar('"');
+}
+
+/* --list-params: the parameters of the aircraft that --aircraft and --set
+ * (wherever on the command line) give, from the loader's table
+ * (jp_params_names, _unit, _range, _get), in --format; exits 0. */
+static void list_params(const struct cli *c0, int argc, char **argv)
+{
+    static int listing;
+    if (listing)
+        return;
+    listing = 1;
+    struct cli c; /* the defaults of cli_init (which the app has run) */
+    memset(&c, 0, sizeof c);
+    c.prog = c0->prog;
+    c.aircraft = "p11";
+    c.format = FMT_TABLE;
+    for (int i = 1; i < argc; i++)
+        if (strcmp(argv[i], "--list-params") != 0)
+            (void)cli_common(&c, argc, argv, &i); /* others (and their values) skipped */
+    struct jp_model *m = cli_model(&c);
+    const struct jp_params *p = jp_model_params(m);
+    const int n = jp_params_names(p, NULL, 0, NULL, 0);
+    const char **names = malloc(sizeof *names * (size_t)(n > 0 ? n : 1));
+    char *buf = malloc((size_t)(n > 0 ? n : 1) * 128);
+    if (!names || !buf)
+        cli_die(&c, "--list-params: out of memory");
+    jp_params_names(p, names, n, buf, (size_t)(n > 0 ? n : 1) * 128);
+    int wn = 4, wu = 4;
+    for (int k = 0; k < n; k++) {
+        if (!names[k])
+            cli_die(&c, "--list-params: out of memory");
+        const char *u = jp_params_unit(names[k]);
+        if ((int)strlen(names[k]) > wn)
+            wn = (int)strlen(names[k]);
+        if (u && (int)strlen(u) > wu)
+            wu = (int)strlen(u);
+    }
+    if (c.format == FMT_CSV)
+        printf("name,unit,value,min,max\n");
+    else if (c.format == FMT_JSON)
+        printf("[");
+    else
+        printf("%-*s  %-*s  %12s  %12s  %12s\n", wn, "name", wu, "unit", "value", "min", "max");
+    for (int k = 0; k < n; k++) {
+        const char *u = jp_params_unit(names[k]);
+        if (!u || !*u)
+            u = "-"; /* a boolean (0 or 1), as doc/aircraft-files.md has it */
+        double v = NAN, lo = NAN, hi = NAN;
+        (void)jp_params_get(p, names[k], &v);
+        const int has_range = jp_params_range(names[k], &lo, &hi) == JP_OK;
+        char sv[NUMFMT_MAX] = "", slo[NUMFMT_MAX] = "", shi[NUMFMT_MAX] = "";
+        const int table = c.format == FMT_TABLE;
+        const char *blank = table ? "-" : c.format == FMT_CSV ? "NaN" : "null";
+        double vals[3] = {v, lo, hi};
+        char *outs[3] = {sv, slo, shi};
+        for (int j = 0; j < 3; j++) {
+            if (!isfinite(vals[j]) || (j > 0 && !has_range))
+                snprintf(outs[j], NUMFMT_MAX, "%s", blank);
+            else if (table)
+                numfmt_g(outs[j], vals[j], 6);
+            else /* 15 digits: the file's decimal (an angle is held in radians,
+                  * 30 deg reads back as 29.999999999999996) */
+                numfmt_g(outs[j], vals[j], 15);
+        }
+        if (c.format == FMT_CSV) {
+            printf("%s,%s,%s,%s,%s\n", names[k], u, sv, slo, shi);
+        } else if (c.format == FMT_JSON) {
+            printf("%s{\"name\":", k ? "," : "");
+            json_str(names[k]);
+            printf(",\"unit\":");
+            json_str(u);
+            printf(",\"value\":%s,\"min\":%s,\"max\":%s}", sv, slo, shi);
+        } else {
+            printf("%-*s  %-*s  %12s  %12s  %12s\n", wn, names[k], wu, u, sv, slo, shi);
+        }
+    }
+    if (c.format == FMT_JSON)
+        printf("]\n");
+    free(names);
+    free(buf);
+    exit(0);
 }
 
 struct jp_model *cli_model(struct cli *c)

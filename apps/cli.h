@@ -26,6 +26,12 @@ struct cli {
 /* The help text of the common options, with the aircraft directories this
  * program searches and the exit-status rule. */
 const char *cli_common_help_text(void);
+/* The same with the app's own -o entry (o_help, whole lines; cli_o_stdout
+ * is the default: the output to FILE instead of stdout) and the options
+ * besides --set that take parameter names (name_opts, e.g. " and --param",
+ * with verb_s "" for the plural verb, "s" for --set alone). */
+extern const char cli_o_stdout[];
+const char *cli_common_help_text_for(const char *o_help, const char *name_opts, const char *verb_s);
 
 /* Initialises c with the defaults. */
 void cli_init(struct cli *c, const char *prog);

@@ -888,7 +888,11 @@ int main(int argc, char **argv)
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
             fputs(usage, stdout);
             fputs(usage_options, stdout);
-            printf(usage_more, cli_common_help_text());
+            printf(usage_more, cli_common_help_text_for(
+                "  -o, --output FILE      the fitted aircraft file above (the estimates still go\n"
+                "                         to stdout; FILE written atomically: nothing\n"
+                "                         half-written on an error or when SIGINT, SIGTERM or\n"
+                "                         SIGHUP stops the run)\n", " and --free", ""));
             return 0;
         } else if (!strcmp(a, "--free")) {
             const char *v = cli_value(&c, argc, argv, &i);

@@ -126,7 +126,11 @@ static void parse(struct app *a, int argc, char **argv)
             continue;
         if (!strcmp(s, "-h") || !strcmp(s, "--help")) {
             printf(usage, trimcli_help);
-            printf(usage_more, cli_common_help_text());
+            printf(usage_more, cli_common_help_text_for(
+                "  -o, --output DIR       the directory of per-point files above (the table\n"
+                "                         still goes to stdout; DIR created, not its parents,\n"
+                "                         and written whole: nothing half-written on an error\n"
+                "                         or when SIGINT, SIGTERM or SIGHUP stops the run)\n", "", "s"));
             exit(0);
         } else if (!strcmp(s, "--model")) {
             const char *v = cli_value(&a->c, argc, argv, &i);

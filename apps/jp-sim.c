@@ -394,7 +394,11 @@ int main(int argc, char **argv)
         if (cli_common(&c, argc, argv, &i) || trimcli_option(&t, &c, argc, argv, &i))
             continue;
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-            printf(usage, trimcli_help, cli_common_help_text());
+            printf(usage, trimcli_help, cli_common_help_text_for(
+                "  -o, --output FILE      the time history above (the run's summary still goes\n"
+                "                         to stdout; FILE written atomically: nothing\n"
+                "                         half-written on an error or when SIGINT, SIGTERM or\n"
+                "                         SIGHUP stops the run; a device or FIFO in place)\n", "", "s"));
             return 0;
         } else if (!strcmp(a, "--controller")) {
             const char *v = cli_value(&c, argc, argv, &i);

@@ -158,7 +158,12 @@ static void parse(struct app *a, int argc, char **argv)
         if (cli_common(&a->c, argc, argv, &i) || trimcli_option(&a->t, &a->c, argc, argv, &i))
             continue;
         if (!strcmp(s, "-h") || !strcmp(s, "--help")) {
-            printf(usage, trimcli_help, cli_common_help_text());
+            printf(usage, trimcli_help, cli_common_help_text_for(
+                "  -o, --output DIR       the directory of summary and trim files above (the\n"
+                "                         summary still goes to stdout; DIR created, not its\n"
+                "                         parents, and written whole: nothing half-written on an\n"
+                "                         error or when SIGINT, SIGTERM or SIGHUP stops the run)\n",
+                " and --param", ""));
             exit(0);
         } else if (!strcmp(s, "--param")) {
             const char *v = cli_value(&a->c, argc, argv, &i);

@@ -10,12 +10,18 @@ man_names = {
   'jp-fit': 'identify jetpack parameters from measured trims and flights',
 }
 man_pages = []
+# EXAMPLES (one unbroken line each, from --help) and SEE ALSO: man-include.sh
+man_include = files('man-include.sh')
 foreach app, exe : {'jp-eval': jp_eval, 'jp-trim': jp_trim, 'jp-lin': jp_lin,
                     'jp-sweep': jp_sweep, 'jp-sim': jp_sim, 'jp-fit': jp_fit}
+  inc = custom_target(app + '.h2m',
+    output: app + '.h2m',
+    command: [find_program('sh'), man_include, exe, '@OUTPUT@'])
   man_pages += custom_target(app + '.1',
     output: app + '.1',
+    input: inc,
     command: [env_prog, 'JETPACK_MAN=1', help2man, '--no-info', '--name=' + man_names[app], '--section=1',
-              '--output=@OUTPUT@', exe],
+              '--include=@INPUT@', '--output=@OUTPUT@', exe],
     build_by_default: true,
     install: true,
     install_dir: get_option('mandir') / 'man1')

@@ -50,6 +50,31 @@ for app in apps:
               "%s accepts %s but its man page does not name it" % (app, o))
     for o in set(re.findall(r"(?:^|\s)(--[a-z][a-z-]*)", helptext)):
         check(o in acc, "%s --help names %s, which it does not accept" % (app, o))
+    # the man page's EXAMPLES are --help's, each one unbroken line with ASCII
+    # minus signs (copyable: no hyphen, no filled paragraph), and SEE ALSO
+    # names the other apps
+    hm = re.search(r"^Examples?:\n((?:  .*\n?)+)", helptext, re.M)
+    check(hm is not None, "%s --help has no Examples section" % app)
+    if hm and os.path.exists(man):
+        r = subprocess.run(["man", "-l", man], capture_output=True, text=True,
+                           env=dict(os.environ, MANWIDTH="80", MAN_KEEP_FORMATTING="0", LC_ALL="C.UTF-8"))
+        raw = re.sub(r".\x08", "", r.stdout)
+        sect = re.search(r"^EXAMPLES\n(.*?)^SEE ALSO\n(.*?)(?=^\S)", raw, re.M | re.S)
+        check(sect is not None, "%s: the man page has no EXAMPLES followed by SEE ALSO" % app)
+        if sect:
+            want = [l[2:].rstrip() for l in hm.group(1).rstrip("\n").split("\n")]
+            got = [l.strip() for l in sect.group(1).strip("\n").split("\n")]
+            check([w.strip() for w in want] == got,
+                  "%s: the man page's EXAMPLES %s differ from --help's %s" % (app, got, want))
+            for a in apps:
+                check(a == app or a + "(1)" in sect.group(2), "%s: the man page's SEE ALSO lacks %s(1)" % (app, a))
+    # what -o is, in the app's own words
+    o_is = {"jp-lin": r"-o, --output DIR +the directory of per-point files",
+            "jp-sweep": r"-o, --output DIR +the directory of summary and trim files",
+            "jp-sim": r"-o, --output FILE +the time history",
+            "jp-fit": r"-o, --output FILE +the fitted aircraft file"}.get(app, r"-o, --output FILE +write the output to FILE instead of stdout")
+    check(re.search(o_is, helptext) is not None and len(re.findall(r"^  -o, --output", helptext, re.M)) == 1,
+          "%s --help does not say what its -o is (%s)" % (app, o_is))
 
 # options mentioned in the README and the doc pages exist (or belong to a tool)
 tools = {"--benchmark", "--print-errorlogs", "--reconfigure", "--buildtype", "--prefix",
@@ -105,6 +130,30 @@ for k, v, rng in rows:
     base = k.split(" (")[0]
     if base in ranges:
         check(rng.strip() == ranges[base], "doc/model.md 9: %s range %s, the loader's %s" % (k, rng.strip(), ranges[base]))
+
+# --list-params: the loader's table (every key of p11.ini that has one
+# value, that value, and the range of doc/aircraft-files.md), in every app;
+# --set is applied, and an explicit layout lists its own names
+for app in apps:
+    r = subprocess.run([os.path.join(build, "apps", app), "--list-params", "--format", "csv"],
+                       capture_output=True, text=True)
+    check(r.returncode == 0, "%s --list-params exits %d: %s" % (app, r.returncode, r.stderr))
+    rows = [l.split(",") for l in r.stdout.strip().split("\n")]
+    check(rows[0] == ["name", "unit", "value", "min", "max"], "%s --list-params header %s" % (app, rows[0]))
+    listed = dict((x[0], x[1:]) for x in rows[1:])
+    for k, v in values.items():
+        if "," in v or " (" in k or not re.match(r"^[-+]?[0-9.]+(e[-+]?[0-9]+)?$", v):
+            continue  # vectors, gear points (their components are listed), text, booleans
+        check(k in listed and float(listed[k][1]) == float(v), "%s --list-params: %s = %s, p11.ini has %s" % (app, k, listed.get(k), v))
+        if k in ranges and k in listed:
+            check("[%s, %s]" % (listed[k][2], listed[k][3]) == ranges[k] or
+                  [float(t) for t in listed[k][2:]] == [float(t) for t in ranges[k][1:-1].split(", ")],
+                  "%s --list-params: %s range %s, doc/aircraft-files.md %s" % (app, k, listed[k][2:], ranges[k]))
+r = subprocess.run([os.path.join(build, "apps", "jp-sweep"), "--param", "mass.mass=200", "--set", "mass.mass=250",
+                    "--list-params", "--format", "csv"], capture_output=True, text=True)
+check("mass.mass,kg,250,0.1,100000" in r.stdout.split("\n"), "jp-sweep --set mass.mass=250 --list-params: %s" % r.stdout[:200])
+r = subprocess.run([os.path.join(build, "apps", "jp-fit"), "--list-params", "--aircraft", "quad"], capture_output=True, text=True)
+check(re.search(r"^duct\.fr\.position\.z +m ", r.stdout, re.M) is not None, "jp-fit --aircraft quad --list-params lacks duct.fr.position.z")
 
 # output tables: run each command, compare its columns with the table
 out = open(os.path.join(src, "doc", "outputs.md")).read()

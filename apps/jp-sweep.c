@@ -387,8 +387,12 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
     cli_path(&a->c, path, sizeof path, a->dir, "/trim-curves.dat", "");
     FILE *fp = out_open_path(&o, &a->c, path);
     const char *du = a->pitch_angle ? "_deg" : ""; /* as the CSV's columns */
-    fprintf(fp, "# pitch_down_deg %s%s airspeed_mps value1 [value2], one block per design point\n",
-            a->pitch, du);
+    /* the swept parameters' columns named as summary.csv names them */
+    char *c1 = unit_suffix(a->names[0]), *c2 = a->n_axes == 2 ? unit_suffix(a->names[1]) : NULL;
+    if (!c1 || (a->n_axes == 2 && !c2))
+        cli_die(&a->c, "out of memory");
+    fprintf(fp, "# pitch_down_deg %s%s airspeed_mps %s%s%s, one block per design point\n",
+            a->pitch, du, c1, c2 ? " " : "", c2 ? c2 : "");
     for (int i = 0; i < n; i++) {
         fprintf(fp, "# design %d\n", pts[i].design);
         int any = 0;
@@ -413,9 +417,10 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
         exit(2);
     cli_path(&a->c, path, sizeof path, a->dir, "/summary-curve.dat", "");
     fp = out_open_path(&o, &a->c, path);
-    fprintf(fp, "# value1 %s_max_abs%s control_margin%s %s_zero_cross_pitch_down_deg "
-            "max_trimmable_pitch_down_deg hover_throttle airspeed_at_max_mps [value2]; "
-            "one block per value2\n", a->pitch, du, du, a->pitch);
+    fprintf(fp, "# %s %s_max_abs%s control_margin%s %s_zero_cross_pitch_down_deg "
+            "max_trimmable_pitch_down_deg hover_throttle airspeed_at_max_trimmable_mps%s%s%s%s\n",
+            c1, a->pitch, du, du, a->pitch, c2 ? " " : "", c2 ? c2 : "",
+            c2 ? "; one block per " : "", c2 ? c2 : "");
     /* one block per value of the second parameter (in the order met), its
      * design points in the order of the first */
     for (int j = 0; j < (a->n_axes == 2 ? n : 1); j++) {
@@ -442,7 +447,7 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
     if (a->n_axes == 2) {
         cli_path(&a->c, path, sizeof path, a->dir, "/margin-grid.dat", "");
         fp = out_open_path(&o, &a->c, path);
-        fprintf(fp, "# value1 value2 control_margin%s, blank lines between rows of value1\n", du);
+        fprintf(fp, "# %s %s control_margin%s, blank lines between rows of %s\n", c1, c2, du, c1);
         for (int i = 0; i < n; i++) {
             if (i > 0 && pts[i].value[0] != pts[i - 1].value[0])
                 fputc('\n', fp);
@@ -454,6 +459,8 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
         if (out_commit(&o, &a->c))
             exit(2);
     }
+    free(c1);
+    free(c2);
 }
 
 /* one curve of a summary panel: its column, on the y2 axis or not, its

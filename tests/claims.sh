@@ -488,6 +488,52 @@ claim $Y "carry 450 kg on 198 W/kg" 198 0.5 "$(cmp_v quad hover_power_W_per_kg)"
 claim $Y "-0.529 and -0.611 (more thrust" -0.529 0.0005 "$(cmp_v tandem pitch_control_10mps)"
 claim $Y "-0.529 and -0.611 (more thrust" -0.611 0.0005 "$(cmp_v quad pitch_control_10mps)"
 
+# doc/model.md 13, other layouts: what the code does, each rerun
+M=doc/model.md
+ev=$build/apps/jp-eval
+# the duct frame's switch to the body y axis: the code's test, and its angle
+grep -q 'fabs(dot3(dm->a, ex)) < 0.9 ? ex : ey' "$src/lib/model/model.c" \
+    && awk 'BEGIN { a = atan2(sqrt(1 - 0.81), 0.9) * 180 / 3.141592653589793; exit !(sprintf("%.2f", a) == "25.84") }'
+truth $M "where \`|a.x| >= 0.9\` (a within 25.84 deg of +x or of -x) the body y axis takes x's place, projected the same way" $?
+# engine power states in the file order of the [engine.NAME] sections
+[ "$("$ev" --aircraft quad --list | awk '$1 == "state" && $2 ~ /^Pe_/ { printf "%s ", substr($2, 4) }')" = \
+  "$(sed -n 's/^\[engine\.\(.*\)\]$/\1/p' "$src/studies/aircraft/quad.ini" | tr '\n' ' ')" ]
+truth $M "in the file order of the \`[engine.NAME]\` sections" $?
+# an engine that drives no duct is refused
+sed -e 's/^\[engine.m_fr\]/[engine.spare]\npower_max = 40000\ntime_constant = 0.05\n[engine.m_fr]/' \
+    -e 's/^m_fr = thr - 0.3/spare = thr\nm_fr = thr - 0.3/' "$src/studies/aircraft/quad.ini" > "$tmp/spare.ini"
+"$ev" --hover --aircraft "$tmp/spare.ini" 2>&1 | grep -q '^.*spare.ini:27: \[engine.spare\]: the engine drives no duct'
+truth $M "An engine that drives no duct is refused" $?
+# the mixer: a constant and a control given twice are refused at their line
+sed 's/^m_fr = thr - 0.3/m_fr = thr + 0.5 - 0.3/' "$src/studies/aircraft/quad.ini" > "$tmp/const.ini"
+sed 's/^m_fr = thr - 0.3 \* droll/m_fr = thr - 0.3 * thr/' "$src/studies/aircraft/quad.ini" > "$tmp/twice.ini"
+{ "$ev" --hover --aircraft "$tmp/const.ini" 2>&1 | grep -q 'const.ini:105: \[mixer\] m_fr: expected a control name'; } \
+    && { "$ev" --hover --aircraft "$tmp/twice.ini" 2>&1 | grep -q 'twice.ini:105: \[mixer\] m_fr: control thr appears twice'; }
+truth $M "a term without a control (a constant) and a control given twice in a row are refused, each with its line" $?
+# a vane's lift with a component along its duct's axis is taken as given
+"$ev" --aircraft single-duct --set vane.pitch.lift=-0.6,0,0.8 --state 0,0,0,0,0,0,0,0,0,0,0,-10,1800 \
+    --control 0,0.1,0,0.5 --breakdown --format csv > "$tmp/lift.csv" 2> /dev/null \
+    && awk -F, '$2 == "vane_pitch" && $3 == "Fx_N" { x = $4 } $2 == "vane_pitch" && $3 == "Fz_N" { z = $4 } END { exit !(x < 0 && z > 0) }' "$tmp/lift.csv"
+truth $M "a component along the duct's axis is allowed and acts along the axis too" $?
+# the reaction torque: shaft power over rotor speed (1800 W / 900 rad/s =
+# 2 N m; the air's power, efficiency 0.65, would give 1.3)
+claim $M "the shaft power's share, not the air's" 2 1e-12 \
+    "$("$ev" --aircraft single-duct --state 0,0,0,0,0,0,0,0,0,0,0,-10,1800 --control 0,0,0,0.5 --breakdown --format csv 2> /dev/null \
+       | awk -F, '$2 == "duct_fan_rotor_torque" && $3 == "Mz_Nm" { print ($4 < 0 ? -$4 : $4) }')"
+# the mixer's units: 20 deg of pitch vane per unit of throttle at thr 0.5
+# is eta = 10 deg; 0.01 of throttle per deg of eta at eta 0.1 rad is
+# 0.0573 of throttle (the same loads, the same engine power rate)
+sd=$src/studies/aircraft/single-duct.ini
+X=0,0,0,0,0,0,0,0,0,0,0,-10,1800
+sed 's/^pitch = eta$/pitch = eta + 20 * thr/' "$sd" > "$tmp/mixv.ini"
+sed 's/^engine = thr$/engine = thr + 0.01 * eta/' "$sd" > "$tmp/mixe.ini"
+a=$("$ev" --aircraft "$tmp/mixv.ini" --state $X --control 0,0,0,0.5 --breakdown --format csv 2> /dev/null | grep 'vane_pitch,F')
+b=$("$ev" --aircraft single-duct --state $X --control 0,0.17453292519943295,0,0.5 --breakdown --format csv 2> /dev/null | grep 'vane_pitch,F')
+c=$("$ev" --aircraft "$tmp/mixe.ini" --state $X --control 0,0.1,0,0.5 --format csv 2> /dev/null | cut -d, -f14)
+d=$("$ev" --aircraft single-duct --state $X --control 0,0.1,0,0.5572957795130823 --format csv 2> /dev/null | cut -d, -f14)
+[ -n "$a" ] && [ "$a" = "$b" ] && [ -n "$c" ] && [ "$c" = "$d" ]
+truth $M "a vane row's coefficient of a fraction control (a throttle-like one) times pi/180, an engine row's coefficient of an angle control times 180/pi" $?
+
 # the benchmark scripts refuse what they cannot time (bench/fit.sh run
 # without its arguments printed timings of an empty command and exited 0)
 st=0

@@ -5,9 +5,11 @@ are the loader's (those of p11.ini, which must give every key); every
 output table of doc/outputs.md is what its command writes, column for
 column; every link of the README and the doc pages resolves.
 Usage: python3 docs.py BUILD_DIR SOURCE_DIR; prints 'N passed, M failed'."""
-import json, os, re, subprocess, sys, tempfile
+import atexit, json, os, re, shutil, subprocess, sys, tempfile
 
-build, src = sys.argv[1], sys.argv[2]
+build, src = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+tmp = tempfile.mkdtemp()
+atexit.register(shutil.rmtree, tmp, True)
 npass = nfail = 0
 
 def check(cond, what):
@@ -91,6 +93,36 @@ for d in docs:
             continue
         check(os.path.exists(os.path.join(os.path.dirname(d), link)), "%s links to %s, which is missing" % (os.path.relpath(d, src), link))
 
+# every file the pages name in backticks (`tests/docs.py`, `studies/fig13/`)
+# is in the tree (doc/outputs.md named tests/docs.sh, which is docs.py)
+for d in docs + [os.path.join(src, p) for p in ("studies/cluster/README.md", "studies/layouts/README.md",
+                 "studies/identification/README.md", "studies/duct-height/README.md",
+                 "studies/vane-area/README.md", "studies/duct-height-vane-area/README.md",
+                 "studies/hq/README.md")]:
+    for f in set(re.findall(r"`((?:apps|bench|doc|include|lib|studies|tests)/[\w./+-]*[\w/])`", open(d).read())):
+        if "NAME" in f:
+            continue  # a pattern (apps/jp-NAME.c)
+        check(os.path.exists(os.path.join(src, f)), "%s names %s, which is not in the tree" % (os.path.relpath(d, src), f))
+
+# doc/architecture.md's tests by suite are tests/meson.build's: each test's
+# file under its suite's item, and every test file of the suite there
+mb = open(os.path.join(src, "tests", "meson.build")).read()
+suites = {}
+for name, suite in re.findall(r"\['(\w+)', '(\w+)'\]", mb):
+    suites.setdefault(suite, set()).add("test_%s.c" % name)
+for stmt in re.split(r"\n(?=test\()", mb)[1:]:
+    stmt = stmt.split("\n\n")[0]
+    f = re.search(r"(?:files\('|'test_\w+', ')([\w.]+\.(?:sh|py|c))'", stmt) or re.search(r"'(test_\w+\.c)'", stmt)
+    su = re.search(r"suite: '(\w+)'", stmt)
+    if f and su:
+        suites.setdefault(su.group(1), set()).add(f.group(1))
+arch = open(os.path.join(src, "doc", "architecture.md")).read()
+items = dict(re.findall(r"^- suite `(\w+)`: (.*?)(?=^- suite|^\n)", arch, re.M | re.S))
+check(sorted(items) == sorted(suites), "doc/architecture.md lists the suites %s, tests/meson.build has %s" % (sorted(items), sorted(suites)))
+for su, fs in suites.items():
+    named = set(re.findall(r"`([\w.]+\.(?:sh|py|c))`", items.get(su, "")))
+    check(named == fs, "doc/architecture.md suite %s: missing %s, not in it %s" % (su, sorted(fs - named), sorted(named - fs)))
+
 # aircraft keys: the reference against the loader's (p11.ini has every key)
 keys, sec = [], None
 for line in open(os.path.join(src, "studies", "aircraft", "p11.ini")):
@@ -105,6 +137,31 @@ for line in open(os.path.join(src, "studies", "aircraft", "p11.ini")):
 ref = open(os.path.join(src, "doc", "aircraft-files.md")).read()
 documented = re.findall(r"^\| `([a-z_.]+)` \|", ref, re.M)
 check(sorted(set(documented)) == sorted(keys), "doc/aircraft-files.md keys %s differ from the loader's %s" % (sorted(set(documented) ^ set(keys)), ""))
+
+# doc/aircraft-files.md's example errors are what the loader says: a file
+# of tests/aircraft as it is, or one of studies/aircraft with the value the
+# message says it got put at the line it names (the p11 example said line
+# 16 for the key on line 13)
+nex = 0
+for name, line, msg in re.findall(r"^    ([\w.-]+\.ini):(\d+): (.*)$", ref, re.M):
+    nex += 1
+    if os.path.exists(os.path.join(src, "tests", "aircraft", name)):
+        d = os.path.join(src, "tests", "aircraft")
+    else:
+        d = tempfile.mkdtemp(dir=tmp)
+        lines = open(os.path.join(src, "studies", "aircraft", name)).read().split("\n")
+        got = re.search(r", got (\S+)$", msg)
+        k = int(line) - 1
+        check(got is not None and "=" in lines[k], "doc/aircraft-files.md: the example %s:%s: no value to put there" % (name, line))
+        if got and "=" in lines[k]:
+            lines[k] = lines[k].split("=")[0] + "= " + got.group(1)
+        open(os.path.join(d, name), "w").write("\n".join(lines))
+    r = subprocess.run([os.path.join(build, "apps", "jp-eval"), "--hover", "--aircraft", "./" + name],
+                       capture_output=True, text=True, cwd=d)
+    first = r.stderr.split("\n")[0]
+    check(r.returncode == 2 and first == "./%s:%s: %s" % (name, line, msg),
+          "doc/aircraft-files.md's example '%s:%s: %s' differs from the run's '%s'" % (name, line, msg, first))
+check(nex >= 4, "doc/aircraft-files.md has %d example errors" % nex)
 
 # doc/model.md 9: each parameter's p11 value and range as the file and the loader have them
 values = {}
@@ -157,7 +214,6 @@ check(re.search(r"^duct\.fr\.position\.z +m ", r.stdout, re.M) is not None, "jp-
 
 # output tables: run each command, compare its columns with the table
 out = open(os.path.join(src, "doc", "outputs.md")).read()
-tmp = tempfile.mkdtemp()
 sections = re.split(r"^### ", out, flags=re.M)[1:]
 ntables = 0
 for sect in sections:
@@ -182,5 +238,58 @@ for sect in sections:
     check(got == documented, "doc/outputs.md '%s': documented %s, written %s" % (head, documented, got))
     ntables += 1
 check(ntables >= 12, "doc/outputs.md documents %d tables" % ntables)
+# jp-sweep --plot's data files name their columns as summary.csv and
+# trims.csv do (they said value1, value2, airspeed_at_max_mps)
+sd = tempfile.mkdtemp(dir=tmp)
+r = subprocess.run([os.path.join(build, "apps", "jp-sweep"), "--param", "vane.pitch.area=0.03,0.06",
+                    "--param", "duct.position.z=0,0.2", "--pitch", "0:30:10", "-o", sd + "/s", "--plot"],
+                   capture_output=True, text=True)
+check(r.returncode == 0 or "gnuplot" in r.stderr, "jp-sweep --plot: %s" % r.stderr)
+known = set(open(sd + "/s/summary.csv").readline().strip().split(",")) | \
+    set(open(sd + "/s/trims.csv").readline().strip().split(","))
+for f in ("trim-curves.dat", "summary-curve.dat", "margin-grid.dat"):
+    head = open(os.path.join(sd, "s", f)).readline()
+    cols = re.split(r"[,;]", head[1:])[0].split()
+    ncol = max(len(l.split()) for l in open(os.path.join(sd, "s", f)) if l.strip() and not l.startswith("#"))
+    check(len(cols) == ncol and all(c in known for c in cols),
+          "jp-sweep's %s names its %d columns %s, not all summary.csv's or trims.csv's" % (f, ncol, cols))
+
+# jp-sweep --speed: the pitch-down columns are the trimmed attitudes
+# (jp-trim's at those speeds), the airspeed the grid's value as given
+def csv_rows(text):
+    lines = text.strip().split("\n")
+    h = lines[0].split(",")
+    return [dict(zip(h, l.split(","))) for l in lines[1:]]
+sw = csv_rows(subprocess.run([os.path.join(build, "apps", "jp-sweep"), "--param", "vane.pitch.area=0.06", "--speed", "0:28:2",
+                              "--format", "csv"], capture_output=True, text=True).stdout)[0]
+tr = csv_rows(subprocess.run([os.path.join(build, "apps", "jp-trim"), "--speed", "0:28:2", "--format", "csv"],
+                             capture_output=True, text=True).stdout)
+big = max(tr, key=lambda t: abs(float(t["eta_deg"])))
+check(abs(float(sw["eta_max_at_pitch_down_deg"]) - float(big["pitch_down_deg"])) < 1e-6 and
+      abs(float(sw["max_trimmable_pitch_down_deg"]) - float(tr[-1]["pitch_down_deg"])) < 1e-6 and
+      sw["airspeed_at_max_trimmable_mps"] == "28",
+      "jp-sweep --speed: %s against jp-trim's %s, %s" % (sw, big["pitch_down_deg"], tr[-1]["pitch_down_deg"]))
+
+# jp-fit --format json: one object, its keys as doc/outputs.md lists them
+r = subprocess.run([os.path.join(build, "apps", "jp-fit"), "--free", "duct.position.z", "--free", "vane.pitch.area",
+                    "--trim-data", os.path.join(src, "tests", "data", "measured-trims.csv"), "--format", "json"],
+                   capture_output=True, text=True)
+fit_sect = out[out.index("## jp-fit"):]
+para = re.search(r"`--format json` writes one object(.*?)\n\n", fit_sect, re.S)
+check(para is not None, "doc/outputs.md's jp-fit section does not say what --format json writes")
+if para and r.returncode == 0:
+    obj = json.loads(r.stdout)
+    check(isinstance(obj, dict), "jp-fit --format json is no object")
+    names = [n for n in re.findall(r"`(\w+)`(?! \(an array of objects: `column`)", para.group(1)) if n != "null"]
+    # (the keys of the residuals' objects are named after "residuals")
+    names = [n for n in names if n != "column"]
+    check(list(obj) == names, "jp-fit --format json keys %s, doc/outputs.md %s" % (list(obj), names))
+    table = re.findall(r"^\| `(\w+)` \|", fit_sect.split("### ")[1], re.M)
+    check(list(obj["estimates"][0]) == table, "jp-fit JSON estimates keys %s, the table %s" % (list(obj["estimates"][0]), table))
+    st = re.search(r"\(the body accelerations.*?\): (.*?)\)\)\.", fit_sect, re.S).group(1)
+    while re.search(r"\([^()]*\)", st):
+        st = re.sub(r"\([^()]*\)", "", st)  # the names, not what the parentheses say of them
+    stats = ["column"] + re.findall(r"`(\w+)`", st)
+    check(list(obj["residuals"][0]) == stats, "jp-fit JSON residuals keys %s, doc/outputs.md %s" % (list(obj["residuals"][0]), stats))
 print("%d passed, %d failed" % (npass, nfail))
 sys.exit(1 if nfail else 0)

@@ -81,7 +81,7 @@ got=$(awk -F, 'NR == 2 { printf "%.12g %.12g", $6, $5 }' "$tmp/qs")
 # --plot: the figures' data in the pitch control's units (a fraction), the
 # same numbers as summary.csv (tests/figures.sh draws them)
 st=0; "$apps/jp-sweep" --aircraft quad --param duct.fr.position.z=-0.1,0.1 --speed 0:20:5 --climb 0 --plot -o "$tmp/qd" > /dev/null 2> "$tmp/err" || st=$?
-[ "$st" -eq 0 ] && head -n 1 "$tmp/qd/summary-curve.dat" | grep -q "^# value1 dpitch_max_abs control_margin dpitch_zero_cross_pitch_down_deg " \
+[ "$st" -eq 0 ] && head -n 1 "$tmp/qd/summary-curve.dat" | grep -q "^# duct.fr.position.z_m dpitch_max_abs control_margin dpitch_zero_cross_pitch_down_deg " \
     && [ "$(awk -F, 'NR > 1 { printf "%.9g %.9g\n", $6, $10 }' "$tmp/qd/summary.csv")" = "$(awk '!/^#/ && NF { printf "%.9g %.9g\n", $2, $3 }' "$tmp/qd/summary-curve.dat")" ] \
     && ok || bad "quad --plot data: exit $st $(cat "$tmp/err"; head -n 3 "$tmp/qd/summary-curve.dat")"
 # a sweep of the single duct's level trims: its rotor torque leaves a

@@ -395,6 +395,22 @@ static void eigen(void)
           worst);
 }
 
+/* Names unique at the point (doc/outputs.md, Mode name): two modes of one
+ * kind and family get their dominant states in brackets, and where those
+ * agree too the later one (in the table's order) " #2" after them.  Two
+ * subsidences over two states that are both u (-1 and -2 1/s). */
+static void numbered_names(void)
+{
+    const int st[2] = {JP_U, JP_U};
+    const double size[2] = {1.0, 1.0};
+    static struct jp_modes ms;
+    const double A[4] = {-1.0, 0.0, 0.0, -2.0};
+    CHECK(jp_modes_compute(2, A, st, size, &ms) == 0 && ms.n_modes == 2
+              && !strcmp(ms.mode[0].name, "speed subsidence (u)")
+              && !strcmp(ms.mode[1].name, "speed subsidence (u) #2"),
+          "the names '%s', '%s'", ms.mode[0].name, ms.mode[1].name);
+}
+
 /* jp_modes_compute_bounded: a part of a root within its error bound is 0,
  * so the kind says only what A resolves.  A slow real root of 2e-5 1/s
  * whose entry is uncertain by 3e-5 is neutral (a divergence without E);
@@ -795,6 +811,7 @@ static void envelope_points(void)
 int main(void)
 {
     gsl_set_error_handler_off();
+    numbered_names();
     linear_function();
     closed_forms();
     position_columns();

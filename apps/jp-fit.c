@@ -705,6 +705,50 @@ static void write_fitted(const struct cli *c, const struct jp_params *q,
         exit(2);
 }
 
+/* A column's name in words with its unit, for an axis label: the columns
+ * jp-trim and jp-sim write by their meaning ("pitch attitude theta [deg]"),
+ * any other (another layout's controls) as its name with the unit its
+ * suffix gives ("dpitch [-]"). */
+static void col_words(const char *col, char *out, size_t n)
+{
+    static const char *const known[][2] = {
+        {"theta_deg", "pitch attitude theta [deg]"},   {"phi_deg", "roll attitude phi [deg]"},
+        {"psi_deg", "heading psi [deg]"},              {"q_radps", "pitch rate q [rad/s]"},
+        {"p_radps", "roll rate p [rad/s]"},            {"r_radps", "yaw rate r [rad/s]"},
+        {"u_mps", "body velocity u [m/s]"},            {"v_mps", "body velocity v [m/s]"},
+        {"w_mps", "body velocity w [m/s]"},            {"eta_deg", "pitch-vane deflection eta [deg]"},
+        {"xi_deg", "roll-vane deflection xi [deg]"},   {"zeta_deg", "yaw-vane deflection zeta [deg]"},
+        {"altitude_m", "altitude [m]"},                {"airspeed_mps", "airspeed [m/s]"},
+        {"throttle", "throttle [-]"},                  {"pitch_down_deg", "pitch-down attitude [deg]"},
+        {"time_s", "time [s]"}};
+    for (size_t i = 0; i < sizeof known / sizeof known[0]; i++)
+        if (!strcmp(col, known[i][0])) {
+            snprintf(out, n, "%s", known[i][1]);
+            return;
+        }
+    static const char *const unit[][2] = {{"_deg", "deg"}, {"_radps", "rad/s"}, {"_mps2", "m/s^2"},
+                                          {"_mps", "m/s"}, {"_m", "m"}, {"_s", "s"}, {"_kW", "kW"},
+                                          {"_W", "W"}, {"_N", "N"}};
+    const size_t lc = strlen(col);
+    for (size_t i = 0; i < sizeof unit / sizeof unit[0]; i++) {
+        const size_t ls = strlen(unit[i][0]);
+        if (lc > ls && !strcmp(col + lc - ls, unit[i][0])) {
+            snprintf(out, n, "%.*s [%s]", (int)(lc - ls), col, unit[i][1]);
+            return;
+        }
+    }
+    snprintf(out, n, "%s [-]", col);
+}
+
+/* the unit of col's label ("deg" of "... [deg]"), for the residual's axis */
+static void col_unit(const char *col, char *out, size_t n)
+{
+    char w[200];
+    col_words(col, w, sizeof w);
+    const char *b = strrchr(w, '[');
+    snprintf(out, n, "%s", b ? b : "[-]");
+}
+
 /* --plot PREFIX: one set of measured columns against the operating point
  * or time, with the model at the start and at the estimate, as
  * PREFIX-SET.csv and, drawn by gnuplot, PREFIX-SET.png and .svg (left:
@@ -745,23 +789,31 @@ static int plot_set(const struct cli *c, const char *aircraft, const char *prefi
     struct plot P;
     plot_begin(&P, c, "--plot");
     FILE *pp = P.fp;
-    fputs("set datafile separator ','\nset grid\nset key top left font ',9' box opaque\n", pp);
+    /* the key in the panel's top margin, clear of the data */
+    fputs("set datafile separator ','\nset grid\nset key tmargin horizontal left font ',9'\n", pp);
     const int flight = !strcmp(set, "flight");
     for (int f = 0; f < 2; f++) {
         cli_path(c, img[f], sizeof img[f], stem, f ? ".svg" : ".png", "");
         fprintf(pp, "set terminal %s size 1100,%d font 'Sans,10'\nset termoption noenhanced\n"
                     "set output ", f ? "svg" : "pngcairo", 80 + 240 * ns);
         plot_output(&P, img[f]);
-        char title[4400];
-        snprintf(title, sizeof title, "jp-fit: %s, %s data (%s)", aircraft, flight ? "flight" : "trim", csv);
+        char title[600];
+        snprintf(title, sizeof title, "Fit of %s to %s: measured, the model at the start and at the "
+                 "estimate (left), the residuals (right)\n", aircraft, /* \n: room for the keys */
+                 flight ? "a recorded flight" : "measured trims");
         fprintf(pp, "\nset multiplot layout %d,2 title ", ns);
         plot_string(pp, title);
         fputc('\n', pp);
+        char xw[200];
+        col_words(xcol, xw, sizeof xw);
         for (int k = 0; k < ns; k++) {
+            char yw[200], yu[64];
+            col_words(S[k].name, yw, sizeof yw);
+            col_unit(S[k].name, yu, sizeof yu);
             fputs("set xlabel ", pp);
-            plot_string(pp, k + 1 == ns ? xcol : "");
+            plot_string(pp, k + 1 == ns ? xw : "");
             fputs("\nset ylabel ", pp);
-            plot_string(pp, S[k].name);
+            plot_string(pp, yw);
             fputs("\nplot ", pp);
             char col[160];
             snprintf(col, sizeof col, "measured_%s", S[k].name);
@@ -786,7 +838,7 @@ static int plot_set(const struct cli *c, const char *aircraft, const char *prefi
             fputc(':', pp);
             plot_string(pp, col);
             fputs(" with lines lw 2 lc rgb '#1f4e9c' title 'fitted'\nset ylabel ", pp);
-            snprintf(col, sizeof col, "residual %s", S[k].name);
+            snprintf(col, sizeof col, "residual %s", yu);
             plot_string(pp, col);
             snprintf(col, sizeof col, "residual_%s", S[k].name);
             fputs("\nplot 0 with lines lc rgb '#888888' notitle, ", pp);

@@ -447,13 +447,15 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
     if (a->n_axes == 2) {
         cli_path(&a->c, path, sizeof path, a->dir, "/margin-grid.dat", "");
         fp = out_open_path(&o, &a->c, path);
-        fprintf(fp, "# %s %s control_margin%s, blank lines between rows of %s\n", c1, c2, du, c1);
+        fprintf(fp, "# %s %s control_margin%s %s_max_abs%s, blank lines between rows of %s\n", c1, c2,
+                du, a->pitch, du, c1);
         for (int i = 0; i < n; i++) {
             if (i > 0 && pts[i].value[0] != pts[i - 1].value[0])
                 fputc('\n', fp);
             dat(fp, 1, pts[i].value[0]);
             dat(fp, 0, pts[i].value[1]);
             dat(fp, 0, pts[i].margin / a->pitch_scale);
+            dat(fp, 0, summary_value(a, &pts[i], 2));
             fputc('\n', fp);
         }
         if (out_commit(&o, &a->c))
@@ -513,6 +515,9 @@ static void summary_panel(FILE *gp, const struct app *a, const struct jp_sweep_p
                     "  set label 2 'no design point trims' at graph 0.5, 0.5 center front\n"
                     "  plot NaN notitle\n  unset label 2\n", xlo, xhi);
     } else {
+        /* the end points' markers and a curve at a range's end (the
+         * largest trimmable attitude at 30 deg) clear of the borders */
+        fputs("  set autoscale xfix\n  set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05\n", gp);
         const char *sep = "  plot dir.'/summary-curve.dat'";
         for (int k = 0; k < nc; k++) {
             if (!use[k])
@@ -528,7 +533,7 @@ static void summary_panel(FILE *gp, const struct app *a, const struct jp_sweep_p
     }
     if (y2label)
         fputs("  unset y2tics\n  unset y2label\n  set ytics mirror\n", gp);
-    fputs("  set autoscale xy\n  set autoscale y2\n", gp);
+    fputs("  set offsets 0, 0, 0, 0\n  set autoscale xy\n  set autoscale y2\n", gp);
 }
 
 /* Where the script draws NAME (trim-curves, summary, margin-map): in the
@@ -704,8 +709,11 @@ static void plot_script(FILE *gp, struct plot *run, const struct app *a,
     }
     /* the summary against the first parameter; every value of the second as a colour */
     gp_output(gp, a, run, "summary");
-    fputs("  set multiplot layout 1,2 title ac.': design summary against '.l1.(l2 eq '' ? '' : ' (colour: '.l2.')')\n"
-          "  set xlabel l1\n  set xtics rotate by -30\n  set key below horizontal maxcols 2 width 2\n", gp);
+    /* the keys in each panel's top margin (below the title, clear of the
+     * curves), the tick labels level and inside the canvas */
+    fputs("  set multiplot layout 1,2 title ac.': design summary against '.l1.(l2 eq '' ? '' : "
+          "' (left: colour '.l2.'; right: a map over both)').\"\\n\"\n"
+          "  set xlabel l1\n  set key tmargin center horizontal maxrows 2 width 2 font ',10'\n", gp);
     if (a->n_axes == 1) {
         const int y2 = !a->pitch_angle; /* a fraction beside attitudes in deg: two axes */
         const struct curve c1[] = {
@@ -723,11 +731,28 @@ static void plot_script(FILE *gp, struct plot *run, const struct app *a,
     } else {
         fputs("  set cblabel l2\n", gp);
         fprintf(gp, "  set cbrange [%.10g:%.10g]\n", lo[1], hi[1]);
-        const struct curve c1[] = {{3, 0, NULL, NULL}}, c2[] = {{2, 0, NULL, NULL}};
+        const struct curve c1[] = {{3, 0, NULL, NULL}};
         summary_panel(gp, a, pts, n, c1, 1, "'Control margin ['.pu.']'", NULL, lo[0], hi[0]);
-        summary_panel(gp, a, pts, n, c2, 1, "'Largest |'.pn.'| ['.pu.']'", NULL, lo[0], hi[0]);
+        /* the largest |eta| as a map over both parameters (as lines, one
+         * per value of the second, they tangled where the curves stop
+         * short of the vane limit) */
+        int any_eta = 0;
+        for (int i = 0; i < n; i++)
+            any_eta |= isfinite(summary_value(a, &pts[i], 2));
+        fputs("  set ylabel l2\n", gp);
+        if (!any_eta) {
+            fprintf(gp, "  set xrange [%.10g:%.10g]\n  set yrange [%.10g:%.10g]\n"
+                        "  set label 2 'no design point trims' at graph 0.5, 0.5 center front\n"
+                        "  plot NaN notitle\n  unset label 2\n  set autoscale xy\n",
+                    lo[0], hi[0], lo[1], hi[1]);
+        } else {
+            fputs("  set view map\n  set pm3d map\n  set cblabel 'Largest |'.pn.'| ['.pu.']'\n"
+                  "  set cbrange [0:pmax]\n  unset key\n"
+                  "  splot dir.'/margin-grid.dat' using 1:2:4 with pm3d notitle\n"
+                  "  unset view\n  unset pm3d\n  set autoscale xy\n", gp);
+        }
     }
-    fputs("  unset multiplot\n  set xtics norotate\n  unset key\n", gp);
+    fputs("  unset multiplot\n  unset key\n", gp);
     /* the zero-margin line exists where the margin changes sign */
     double mg_lo = INFINITY, mg_hi = -INFINITY;
     for (int i = 0; i < n; i++)

@@ -23,6 +23,30 @@ for f in fig12/fig12-p11.png fig12/fig12-p11-original.png fig13/fig13.png modes/
          layouts/layouts.png; do
     png "$tmp/$f" && ok || bad "no image $f"
 done
+# the committed gallery is what the studies draw now (the committed
+# identification.png once labelled its residual with the opposite sign of
+# the study's): studies/gallery.sh's copy of these renders, file for file
+# and pixel for pixel (the PNGs' bytes; regenerate with sh studies/gallery.sh)
+sh "$src/studies/gallery.sh" "$build" "$tmp/gallery" "$tmp" > /dev/null 2> "$tmp/gallery.err" \
+    && ok || bad "studies/gallery.sh: $(cat "$tmp/gallery.err")"
+[ "$(cd "$tmp/gallery" && ls)" = "$(cd "$src/studies/gallery" && ls)" ] && ok \
+    || bad "studies/gallery holds $(cd "$src/studies/gallery" && ls | tr '\n' ' '), the studies draw $(cd "$tmp/gallery" && ls | tr '\n' ' ')"
+for f in "$tmp/gallery"/*.png; do
+    cmp -s "$f" "$src/studies/gallery/$(basename "$f")" && ok \
+        || bad "studies/gallery/$(basename "$f") is stale: the study draws another figure (sh studies/gallery.sh)"
+done
+# axis labels in words with units, titles without file paths: jp-fit
+# --plot's (the joint fit's; it labelled axes theta_deg and put the CSV's
+# path in the title), takeoff.png's one unit per axis (not "m, m/s" nor a
+# "throttle x 2000")
+for f in joint-flight joint-trims; do
+    s="$tmp/identification/$f.svg"
+    [ -s "$s" ] && ! grep -q "$tmp" "$s" && ! grep -q "<text>theta_deg</text>\|<text>eta_deg</text>\|<text>pitch_down_deg</text>" "$s" \
+        && grep -q "pitch-vane deflection eta \[deg\]" "$s" && ok || bad "$f.svg: raw column names or a path: $(grep -o '<text>[^<]*</text>' "$s" | head -n 3)"
+done
+grep -q "pitch attitude theta \[deg\]" "$tmp/identification/joint-flight.svg" && ok || bad "joint-flight.svg: theta not in words"
+! grep -q "m, m/s\|x 2000" "$tmp/takeoff/takeoff.svg" && grep -q "Throttle \[-\]" "$tmp/takeoff/takeoff.svg" \
+    && ok || bad "takeoff.svg mixes units on an axis"
 # identification.png's residual panel plots fitted - measured theta:
 # its curve, as gnuplot draws it (set table), against the two flight
 # files' theta_deg columns found by name and subtracted here (awk)

@@ -38,5 +38,5 @@ done
 "$build/apps/jp-sweep" --param duct.position.z=-0.2:0.4:0.2 --pitch 0 --modes-at 0,10 --hq attitude \
     --set controller.actuator_time_constant=0.05 --format csv > "$out/sweep-duct.csv"
 . "$here/../draw.sh"
-draw "$here/hq.gp" "$out/hq" 1500,800 10 "dir='$out'"
+draw "$here/hq.gp" "$out/hq" 1500,880 10 "dir='$out'"
 echo "Written: $out/ (attitude.csv, rate.csv, open.csv, lag.csv, gains.csv, sweep-duct.csv, hq.{png,svg})"

@@ -28,7 +28,8 @@ if command -v gnuplot > /dev/null; then
     for fmt in png svg; do
         if [ $fmt = png ]; then term="pngcairo size 1000,700 font 'Sans,10'"; else term="svg size 1000,700 font 'Sans,10'"; fi
         gnuplot -e "set terminal $term; set output '$out/root-locus.$fmt'; off='$out/off/modes.csv'; on='$out/on/modes.csv'" "$here/root-locus.gp"
-        gnuplot -e "set terminal $term; set output '$out/derivatives.$fmt'; off='$out/off/derivatives-by-speed.csv'; on='$out/on/derivatives-by-speed.csv'" "$here/derivatives.gp"
+        # (taller: each panel's key sits above it)
+        gnuplot -e "set terminal $(echo "$term" | sed 's/1000,700/1000,780/'); set output '$out/derivatives.$fmt'; off='$out/off/derivatives-by-speed.csv'; on='$out/on/derivatives-by-speed.csv'" "$here/derivatives.gp"
     done
 else
     echo "run.sh: gnuplot not found: no plots" >&2

@@ -13,5 +13,5 @@ mkdir -p "$out"
 "$build/apps/jp-sim" --aircraft p11 --controller attitude --on-ground --command "$here/command.csv" \
     --duration 60 --tolerance 1e-6 -o "$out/takeoff.csv"
 . "$here/../draw.sh"
-draw "$here/takeoff.gp" "$out/takeoff" 1000,800 10 "csv='$out/takeoff.csv'"
+draw "$here/takeoff.gp" "$out/takeoff" 1000,1100 10 "csv='$out/takeoff.csv'"
 echo "Written: $out/takeoff.csv, $out/takeoff.{png,svg}"

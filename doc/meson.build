@@ -1,5 +1,10 @@
-# A man page per app, made from its --help and --version by help2man.
-help2man = find_program('help2man', required: true)
+# A man page per app, made from its --help and --version by help2man.  The
+# quick start's study installs no help2man (the tests need it: tests/docs.py
+# and install.sh read the pages): without it the build has no man pages.
+help2man = find_program('help2man', required: false)
+if not help2man.found()
+  warning('help2man not found: no man pages (./quickstart test installs it)')
+endif
 env_prog = find_program('env')
 man_names = {
   'jp-eval': 'evaluate the jetpack model xdot = f(x, u)',
@@ -12,8 +17,8 @@ man_names = {
 man_pages = []
 # EXAMPLES (one unbroken line each, from --help) and SEE ALSO: man-include.sh
 man_include = files('man-include.sh')
-foreach app, exe : {'jp-eval': jp_eval, 'jp-trim': jp_trim, 'jp-lin': jp_lin,
-                    'jp-sweep': jp_sweep, 'jp-sim': jp_sim, 'jp-fit': jp_fit}
+foreach app, exe : help2man.found() ? {'jp-eval': jp_eval, 'jp-trim': jp_trim, 'jp-lin': jp_lin,
+                    'jp-sweep': jp_sweep, 'jp-sim': jp_sim, 'jp-fit': jp_fit} : {}
   inc = custom_target(app + '.h2m',
     output: app + '.h2m',
     command: [find_program('sh'), man_include, exe, '@OUTPUT@'])

@@ -534,6 +534,45 @@ d=$("$ev" --aircraft single-duct --state $X --control 0,0.1,0,0.5572957795130823
 [ -n "$a" ] && [ "$a" = "$b" ] && [ -n "$c" ] && [ "$c" = "$d" ]
 truth $M "a vane row's coefficient of a fraction control (a throttle-like one) times pi/180, an engine row's coefficient of an angle control times 180/pi" $?
 
+# the quick start: study installs what the study needs (no help2man,
+# parallel, pandas, Octave: the tests' packages), test adds those, both
+# without recommends; apt's output goes to a log shown when a step fails
+# (an apt-get that fails its install, a dpkg-query that finds nothing and
+# a sudo that runs its command, first on PATH: the quick start stops
+# before it builds anything)
+mkdir -p "$tmp/bin"
+printf '#!/bin/sh\nexit 1\n' > "$tmp/bin/dpkg-query"
+printf '#!/bin/sh\nexec "$@"\n' > "$tmp/bin/sudo"
+printf '#!/bin/sh\necho "apt-get $*" >> "%s/apt.args"\necho "Reading package lists... (apt noise)"\n[ "$1" = update ] || { echo "E: Unable to locate package (apt noise)"; exit 100; }\n' "$tmp" > "$tmp/bin/apt-get"
+chmod +x "$tmp/bin/dpkg-query" "$tmp/bin/sudo" "$tmp/bin/apt-get"
+st=0
+study=$(sh "$src/quickstart" packages study)
+tst=$(sh "$src/quickstart" packages test)
+for p in help2man parallel python3-pandas octave; do
+    case " $study " in *" $p "*) st=1; echo "quickstart study installs $p" >&2 ;; esac
+    case " $tst " in *" $p "*) ;; *) st=1; echo "quickstart test does not install $p" >&2 ;; esac
+done
+case " $study " in *" gnuplot-nox "*) ;; *) st=1 ;; esac
+for w in study test; do
+    rm -f "$tmp/apt.args"
+    r=0; PATH="$tmp/bin:$PATH" TMPDIR="$tmp" sh "$src/quickstart" $w > "$tmp/qs.out" 2> "$tmp/qs.err" || r=$?
+    want=$(sh "$src/quickstart" packages $w)
+    [ "$r" -ne 0 ] && [ ! -s "$tmp/qs.out" ] \
+        && [ "$(sed -n 1p "$tmp/qs.err")" = "quickstart: apt-get update" ] \
+        && [ "$(sed -n 2p "$tmp/qs.err")" = "quickstart: installing $want" ] \
+        && sed -n 3p "$tmp/qs.err" | grep -q "^quickstart: failed: installing .*kept in $tmp/quickstart-apt\." \
+        && grep -q "Unable to locate package (apt noise)" "$tmp/qs.err" \
+        && [ "$(grep -c 'apt noise' "$tmp/qs.err")" -eq 3 ] \
+        && grep -q "^apt-get install -y -q --no-install-recommends $want\$" "$tmp/apt.args" \
+        || { st=1; echo "quickstart $w: status $r, $(cat "$tmp/qs.err") $(cat "$tmp/apt.args")" >&2; }
+done
+truth README.md "\`./quickstart study\` installs only what the study needs" $st
+# the study's p11-original table shows the saturated points (a table cut
+# at 120 characters lost the status column)
+sh "$src/studies/fig12/run.sh" "$build" "$tmp/fig12" > "$tmp/fig12.out" 2> /dev/null
+sed -n '/^p11-original/,/^$/p' "$tmp/fig12.out" | awk '$1 == 12 { a = $NF } $1 == 13 { b = $NF } END { exit !(a == "converged" && b == "saturated") }'
+truth README.md "p11-original (ducts high, where the pitch vane saturates)" $?
+
 # the benchmark scripts refuse what they cannot time (bench/fit.sh run
 # without its arguments printed timings of an empty command and exited 0)
 st=0

@@ -32,6 +32,13 @@ echo "Figure 12, p11 (ducts lowered): level-flight trim against pitch-down attit
 "$trim" --aircraft p11 --pitch 0:30:1
 echo
 echo "p11-original (ducts high): the pitch vane saturates"
-"$trim" --aircraft p11-original --pitch 0:30:1 --keep-going 2>/dev/null | cut -c1-120
+# the columns that show it, from the CSV written above (the whole table,
+# cut to a terminal's width, lost its status column): a saturated point
+# has no trim numbers
+awk -F, 'function v(s) { return s == "NaN" || s == "" ? "-" : sprintf("%.6g", s) }
+    NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i
+              printf "%14s  %12s  %12s  %9s  %s\n", "pitch_down_deg", "airspeed_mps", "eta_deg", "throttle", "status"; next }
+    { printf "%14s  %12s  %12s  %9s  %s\n", $c["pitch_down_deg"], v($c["airspeed_mps"]), v($c["eta_deg"]), v($c["throttle"]), $c["status"] }' \
+    "$out/fig12-p11-original.csv"
 echo
 echo "Written: $out/fig12-p11.{csv,png,svg} $out/fig12-p11-original.{csv,png,svg}"

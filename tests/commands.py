@@ -61,7 +61,7 @@ def blocks(page):
             i += 1
         i += 1
         prev = lines[start - 1] if start > 0 else ""
-        mk = marker_re.search(prev)
+        mk = marker_re.search(prev) if prev.strip().startswith("<!--") else None
         out.append((start + 1, lang, "\n".join(body) + "\n", mk.group(1) if mk else None))
     return out, lines
 
@@ -148,8 +148,9 @@ try:
     for page in pages:
         bl, lines = blocks(page)
         # every marker names a reason and stands right before a sh fence
+        # (a line that is the comment: one quoted in the text, in backticks, is none)
         for n, l in enumerate(lines):
-            for mk in marker_re.finditer(l):
+            for mk in (marker_re.finditer(l) if l.strip().startswith("<!--") else []):
                 reason = mk.group(1).strip().lstrip(":").strip()
                 check(mk.group(1).strip().startswith(":") and len(reason.split()) >= 2,
                       "%s:%d: a 'not run' marker without a reason (write <!-- not run: REASON -->)" % (page, n + 1))

@@ -15,7 +15,11 @@ static const char usage[] =
     "point starts from the last.  A point without a trim is printed with its status\n"
     "(saturated: a vane at its limit; infeasible: e.g. more power than the engine\n"
     "has; not converged; invalid: f cannot be evaluated there, e.g. pitch at +-90\n"
-    "deg) and the reason, and no trim numbers.\n"
+    "deg) and the reason, and no trim numbers.  Without --pitch or --speed the\n"
+    "points are --pitch 0:30:1 (the paper's Figure 12), or with a general option\n"
+    "(--climb, --wind ...) one point at --speed 0.  The controls are the vanes xi\n"
+    "(roll), eta (pitch) and zeta (yaw), in deg in the columns, and the throttle\n"
+    "(0..1).\n"
     "\n"
     "%s"
     "\n"
@@ -32,11 +36,11 @@ static const char usage[] =
     "blank is NaN in CSV, null in JSON.\n"
     "\n"
     "Examples:\n"
-    "  jp-trim                                 Figure 12: pitch-down 0..30 deg, p11\n"
+    "  jp-trim                                 # Figure 12: pitch-down 0..30 deg, p11\n"
     "  jp-trim --aircraft p11-original --keep-going\n"
     "  jp-trim --speed 0:28:2 --format csv -o envelope.csv\n"
-    "  jp-trim --wind 0,-5,0                   hover in a 5 m/s wind from the right\n"
-    "  jp-trim --speed 10 --turn-rate 10       a level right turn at 10 m/s\n";
+    "  jp-trim --wind 0,-5,0                   # hover in a 5 m/s wind from the right\n"
+    "  jp-trim --speed 10 --turn-rate 10       # a level right turn at 10 m/s\n";
 
 int main(int argc, char **argv)
 {

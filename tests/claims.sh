@@ -487,4 +487,103 @@ claim $Y "needs 492 W/kg" 492 0.5 "$(cmp_v p11 hover_power_W_per_kg)"
 claim $Y "carry 450 kg on 198 W/kg" 198 0.5 "$(cmp_v quad hover_power_W_per_kg)"
 claim $Y "-0.529 and -0.611 (more thrust" -0.529 0.0005 "$(cmp_v tandem pitch_control_10mps)"
 claim $Y "-0.529 and -0.611 (more thrust" -0.611 0.0005 "$(cmp_v quad pitch_control_10mps)"
+
+# doc/model.md 13, other layouts: what the code does, each rerun
+M=doc/model.md
+ev=$build/apps/jp-eval
+# the duct frame's switch to the body y axis: the code's test, and its angle
+grep -q 'fabs(dot3(dm->a, ex)) < 0.9 ? ex : ey' "$src/lib/model/model.c" \
+    && awk 'BEGIN { a = atan2(sqrt(1 - 0.81), 0.9) * 180 / 3.141592653589793; exit !(sprintf("%.2f", a) == "25.84") }'
+truth $M "where \`|a.x| >= 0.9\` (a within 25.84 deg of +x or of -x) the body y axis takes x's place, projected the same way" $?
+# engine power states in the file order of the [engine.NAME] sections
+[ "$("$ev" --aircraft quad --list | awk '$1 == "state" && $2 ~ /^Pe_/ { printf "%s ", substr($2, 4) }')" = \
+  "$(sed -n 's/^\[engine\.\(.*\)\]$/\1/p' "$src/studies/aircraft/quad.ini" | tr '\n' ' ')" ]
+truth $M "in the file order of the \`[engine.NAME]\` sections" $?
+# an engine that drives no duct is refused
+sed -e 's/^\[engine.m_fr\]/[engine.spare]\npower_max = 40000\ntime_constant = 0.05\n[engine.m_fr]/' \
+    -e 's/^m_fr = thr - 0.3/spare = thr\nm_fr = thr - 0.3/' "$src/studies/aircraft/quad.ini" > "$tmp/spare.ini"
+"$ev" --hover --aircraft "$tmp/spare.ini" 2>&1 | grep -q '^.*spare.ini:27: \[engine.spare\]: the engine drives no duct'
+truth $M "An engine that drives no duct is refused" $?
+# the mixer: a constant and a control given twice are refused at their line
+sed 's/^m_fr = thr - 0.3/m_fr = thr + 0.5 - 0.3/' "$src/studies/aircraft/quad.ini" > "$tmp/const.ini"
+sed 's/^m_fr = thr - 0.3 \* droll/m_fr = thr - 0.3 * thr/' "$src/studies/aircraft/quad.ini" > "$tmp/twice.ini"
+{ "$ev" --hover --aircraft "$tmp/const.ini" 2>&1 | grep -q 'const.ini:105: \[mixer\] m_fr: expected a control name'; } \
+    && { "$ev" --hover --aircraft "$tmp/twice.ini" 2>&1 | grep -q 'twice.ini:105: \[mixer\] m_fr: control thr appears twice'; }
+truth $M "a term without a control (a constant) and a control given twice in a row are refused, each with its line" $?
+# a vane's lift with a component along its duct's axis is taken as given
+"$ev" --aircraft single-duct --set vane.pitch.lift=-0.6,0,0.8 --state 0,0,0,0,0,0,0,0,0,0,0,-10,1800 \
+    --control 0,0.1,0,0.5 --breakdown --format csv > "$tmp/lift.csv" 2> /dev/null \
+    && awk -F, '$2 == "vane_pitch" && $3 == "Fx_N" { x = $4 } $2 == "vane_pitch" && $3 == "Fz_N" { z = $4 } END { exit !(x < 0 && z > 0) }' "$tmp/lift.csv"
+truth $M "a component along the duct's axis is allowed and acts along the axis too" $?
+# the reaction torque: shaft power over rotor speed (1800 W / 900 rad/s =
+# 2 N m; the air's power, efficiency 0.65, would give 1.3)
+claim $M "the shaft power's share, not the air's" 2 1e-12 \
+    "$("$ev" --aircraft single-duct --state 0,0,0,0,0,0,0,0,0,0,0,-10,1800 --control 0,0,0,0.5 --breakdown --format csv 2> /dev/null \
+       | awk -F, '$2 == "duct_fan_rotor_torque" && $3 == "Mz_Nm" { print ($4 < 0 ? -$4 : $4) }')"
+# the mixer's units: 20 deg of pitch vane per unit of throttle at thr 0.5
+# is eta = 10 deg; 0.01 of throttle per deg of eta at eta 0.1 rad is
+# 0.0573 of throttle (the same loads, the same engine power rate)
+sd=$src/studies/aircraft/single-duct.ini
+X=0,0,0,0,0,0,0,0,0,0,0,-10,1800
+sed 's/^pitch = eta$/pitch = eta + 20 * thr/' "$sd" > "$tmp/mixv.ini"
+sed 's/^engine = thr$/engine = thr + 0.01 * eta/' "$sd" > "$tmp/mixe.ini"
+a=$("$ev" --aircraft "$tmp/mixv.ini" --state $X --control 0,0,0,0.5 --breakdown --format csv 2> /dev/null | grep 'vane_pitch,F')
+b=$("$ev" --aircraft single-duct --state $X --control 0,0.17453292519943295,0,0.5 --breakdown --format csv 2> /dev/null | grep 'vane_pitch,F')
+c=$("$ev" --aircraft "$tmp/mixe.ini" --state $X --control 0,0.1,0,0.5 --format csv 2> /dev/null | cut -d, -f14)
+d=$("$ev" --aircraft single-duct --state $X --control 0,0.1,0,0.5572957795130823 --format csv 2> /dev/null | cut -d, -f14)
+[ -n "$a" ] && [ "$a" = "$b" ] && [ -n "$c" ] && [ "$c" = "$d" ]
+truth $M "a vane row's coefficient of a fraction control (a throttle-like one) times pi/180, an engine row's coefficient of an angle control times 180/pi" $?
+
+# the quick start: study installs what the study needs (no help2man,
+# parallel, pandas, Octave: the tests' packages), test adds those, both
+# without recommends; apt's output goes to a log shown when a step fails
+# (an apt-get that fails its install, a dpkg-query that finds nothing and
+# a sudo that runs its command, first on PATH: the quick start stops
+# before it builds anything)
+mkdir -p "$tmp/bin"
+printf '#!/bin/sh\nexit 1\n' > "$tmp/bin/dpkg-query"
+printf '#!/bin/sh\nexec "$@"\n' > "$tmp/bin/sudo"
+printf '#!/bin/sh\necho "apt-get $*" >> "%s/apt.args"\necho "Reading package lists... (apt noise)"\n[ "$1" = update ] || { echo "E: Unable to locate package (apt noise)"; exit 100; }\n' "$tmp" > "$tmp/bin/apt-get"
+chmod +x "$tmp/bin/dpkg-query" "$tmp/bin/sudo" "$tmp/bin/apt-get"
+st=0
+study=$(sh "$src/quickstart" packages study)
+tst=$(sh "$src/quickstart" packages test)
+for p in help2man parallel python3-pandas octave; do
+    case " $study " in *" $p "*) st=1; echo "quickstart study installs $p" >&2 ;; esac
+    case " $tst " in *" $p "*) ;; *) st=1; echo "quickstart test does not install $p" >&2 ;; esac
+done
+case " $study " in *" gnuplot-nox "*) ;; *) st=1 ;; esac
+for w in study test; do
+    rm -f "$tmp/apt.args"
+    r=0; PATH="$tmp/bin:$PATH" TMPDIR="$tmp" sh "$src/quickstart" $w > "$tmp/qs.out" 2> "$tmp/qs.err" || r=$?
+    want=$(sh "$src/quickstart" packages $w)
+    [ "$r" -ne 0 ] && [ ! -s "$tmp/qs.out" ] \
+        && [ "$(sed -n 1p "$tmp/qs.err")" = "quickstart: apt-get update" ] \
+        && [ "$(sed -n 2p "$tmp/qs.err")" = "quickstart: installing $want" ] \
+        && sed -n 3p "$tmp/qs.err" | grep -q "^quickstart: failed: installing .*kept in $tmp/quickstart-apt\." \
+        && grep -q "Unable to locate package (apt noise)" "$tmp/qs.err" \
+        && [ "$(grep -c 'apt noise' "$tmp/qs.err")" -eq 3 ] \
+        && grep -q "^apt-get install -y -q --no-install-recommends $want\$" "$tmp/apt.args" \
+        || { st=1; echo "quickstart $w: status $r, $(cat "$tmp/qs.err") $(cat "$tmp/apt.args")" >&2; }
+done
+truth README.md "\`./quickstart study\` installs only what the study needs" $st
+# the study's p11-original table shows the saturated points (a table cut
+# at 120 characters lost the status column)
+sh "$src/studies/fig12/run.sh" "$build" "$tmp/fig12" > "$tmp/fig12.out" 2> /dev/null
+sed -n '/^p11-original/,/^$/p' "$tmp/fig12.out" | awk '$1 == 12 { a = $NF } $1 == 13 { b = $NF } END { exit !(a == "converged" && b == "saturated") }'
+truth README.md "p11-original (ducts high, where the pitch vane saturates)" $?
+
+# the benchmark scripts refuse what they cannot time (bench/fit.sh run
+# without its arguments printed timings of an empty command and exited 0)
+st=0
+for s in fit.sh outputs.sh; do
+    sh "$src/bench/$s" > "$tmp/bench.out" 2> "$tmp/bench.err" </dev/null; r=$?
+    [ "$r" -eq 2 ] && [ ! -s "$tmp/bench.out" ] && grep -q "usage" "$tmp/bench.err" || { st=1; echo "bench/$s without arguments: status $r" >&2; }
+done
+for a in "" "3" "x $trim" "2 false" "2 $trim --pitch 200"; do
+    bash "$src/bench/process.sh" $a > "$tmp/bench.out" 2> /dev/null; r=$?
+    [ "$r" -eq 2 ] && [ ! -s "$tmp/bench.out" ] || { st=1; echo "bench/process.sh $a: status $r" >&2; }
+done
+bash "$src/bench/compare.sh" 2 > /dev/null 2>&1; [ $? -eq 2 ] || st=1
+truth README.md "each script refuses (status 2, no timing) when an argument is missing or a timed run fails" $st
 finish

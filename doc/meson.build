@@ -19,12 +19,12 @@ man_pages = []
 man_include = files('man-include.sh')
 foreach app, exe : help2man.found() ? {'jp-eval': jp_eval, 'jp-trim': jp_trim, 'jp-lin': jp_lin,
                     'jp-sweep': jp_sweep, 'jp-sim': jp_sim, 'jp-fit': jp_fit} : {}
-  inc = custom_target(app + '.h2m',
+  man_h2m = custom_target(app + '.h2m',
     output: app + '.h2m',
     command: [find_program('sh'), man_include, exe, '@OUTPUT@'])
   man_pages += custom_target(app + '.1',
     output: app + '.1',
-    input: inc,
+    input: man_h2m,
     command: [env_prog, 'JETPACK_MAN=1', help2man, '--no-info', '--name=' + man_names[app], '--section=1',
               '--include=@INPUT@', '--output=@OUTPUT@', exe],
     build_by_default: true,

@@ -220,6 +220,14 @@ head -n 801 "$tmp/f13.csv" > "$tmp/f8.csv"
 "$fit" --free vane.pitch.area --flight-data "$tmp/f8.csv" --columns theta_deg,q_radps --sigma theta_deg=0.2 --sigma q_radps=0.01 \
     --format csv > "$tmp/h.csv" 2> /dev/null && grep -q '^vane.pitch.area,m^2,0.06,0.06,Inf,not_identifiable$' "$tmp/h.csv" \
     && ok || bad "the vane area in a hover: $(cat "$tmp/h.csv")"
+# data made by the starting aircraft itself: fitted at its start, said so
+# (it was 'exceeded max number of iterations', noise given or estimated)
+"$trim" --format csv > "$tmp/own.csv"
+for sg in "$tsig" ""; do
+    "$fit" --free duct.position.z --free vane.pitch.area --trim-data "$tmp/own.csv" $sg > "$tmp/t" 2> "$tmp/err" \
+        && grep -q "the data fitted to the predictions' precision" "$tmp/t" && grep -q '^duct.position.z  *m  *0.25  *0.25 ' "$tmp/t" \
+        && ok || bad "own data (${sg:-noise estimated}): $(cat "$tmp/t" "$tmp/err")"
+done
 # refused: a parameter free twice, a switch
 bad_data "--free vane.pitch.area: given twice" "pitch_down_deg,eta_deg\n0,0\n10,5\n20,7\n" "--free vane.pitch.area"
 bad_data "--free duct.local_velocity: a switch (0 or 1)" "pitch_down_deg,eta_deg\n0,0\n10,5\n20,7\n" "--free duct.local_velocity"

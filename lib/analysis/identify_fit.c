@@ -273,6 +273,16 @@ static int lm_run(struct fitctx *c, int again, double tol)
         st = GSL_SUCCESS; /* no step improves on the earlier solution */
     else if (st == GSL_SUCCESS)
         c->info = info;
+    if ((st == GSL_EMAXITER || st == GSL_ENOPROG) && !c->failed) {
+        /* the data fitted to the predictions' own precision (data made by
+         * the starting aircraft): the steps are rounding's, and no test
+         * of the solver's stops them */
+        gsl_vector_memcpy(c->fres, gsl_multifit_nlinear_residual(w));
+        if (jp_fit_residual_size(c) < 1e-9) {
+            st = GSL_SUCCESS;
+            c->info = 5;
+        }
+    }
     c->iterations += (int)gsl_multifit_nlinear_niter(w);
     if (st == GSL_SUCCESS && !c->failed) {
         const gsl_vector *pos = gsl_multifit_nlinear_position(w);
@@ -639,12 +649,15 @@ int jp_fit_all(const struct jp_params *base, const struct jp_fit_param *p, int n
      * count at the start) are scaled down together for the solve, to make
      * it so: the optimum is the same, but GSL's gradient test is absolute
      * for a chi^2 under 2 and would stop at once (every noise times 1e10
-     * stopped at the start).  The statistics take the noises as given. */
+     * stopped at the start).  The statistics take the noises as given.  Not
+     * where the start fits the data to the predictions' own precision
+     * (1e-9 of the columns' magnitudes: data made by the starting aircraft):
+     * its residuals are rounding, and they would be scaled up to steer. */
     double g = 1.0;
     if (rc == 0 && !estimated) {
         double chi0;
         gsl_blas_ddot(c.fres, c.fres, &chi0); /* hold_no_effect's residuals at the start */
-        if (chi0 > 0.0 && chi0 < n) {
+        if (chi0 > 0.0 && chi0 < n && jp_fit_residual_size(&c) > 1e-9) {
             g = sqrt(chi0 / n);
             for (int col = 0; col < JP_FIT_NALL; col++)
                 c.sigma[col] *= g;
@@ -698,8 +711,10 @@ int jp_fit_all(const struct jp_params *base, const struct jp_fit_param *p, int n
                                   "parameter is held (no effect, or on a bound)")
                        : snprintf(R->reason, sizeof R->reason, "converged in %d iterations (%s)",
                                   R->iterations, c.info == 1 ? "small step"
-                                                 : (c.info == 2 ? "small gradient"
-                                                                : "small change"));
+                                                 : c.info == 2 ? "small gradient"
+                                                 : c.info == 5 ? "the data fitted to the "
+                                                                 "predictions' precision"
+                                                               : "small change");
         if (c.rejected && used > 0 && (size_t)used < sizeof R->reason)
             snprintf(R->reason + used, sizeof R->reason - (size_t)used, "; %d trial steps "
                      "rejected", c.rejected);

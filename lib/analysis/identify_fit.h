@@ -86,6 +86,10 @@ double jp_fit_dq_dz(const struct fitctx *c, int k, double z);
  * the column's characteristic size). */
 double jp_fit_effect(const struct fitctx *c, const gsl_matrix *J, size_t j, double dq);
 
+/* The residuals at c->fres, unweighted, relative to their columns'
+ * magnitudes (as jp_fit_effect's): RMS over the rows. */
+double jp_fit_residual_size(const struct fitctx *c);
+
 /* the name of column col of all for messages */
 const char *jp_fit_column_of(int col);
 

@@ -64,6 +64,33 @@ static const double col_size[JP_FIT_NALL] = {
     5.7295779513082321, 0.1, 1.0, 1.0, 5.7295779513082321, 1.0, /* theta q u w eta altitude */
     1.0, 1.0, 1.0, 1.0, 1.0, 1.0};                              /* the accelerations */
 
+/* the column's magnitude: its largest measured value, at least its size */
+static double col_magnitude(int col, const double *m, int nn)
+{
+    double mag = col_size[col];
+    for (int i = 0; i < nn; i++)
+        mag = fmax(mag, fabs(m[i]));
+    return mag;
+}
+
+double jp_fit_residual_size(const struct fitctx *c)
+{
+    size_t k = 0;
+    double s = 0.0;
+    for (int col = 0; col < JP_FIT_NALL; col++) {
+        int nn;
+        const double *m = jp_fit_measured(c, col, &nn);
+        if (!m)
+            continue;
+        const double f = c->sigma[col] / col_magnitude(col, m, nn);
+        for (int i = 0; i < nn; i++, k++) {
+            const double v = gsl_vector_get(c->fres, k) * f;
+            s += v * v;
+        }
+    }
+    return sqrt(s / (double)(k ? k : 1));
+}
+
 double jp_fit_effect(const struct fitctx *c, const gsl_matrix *J, size_t j, double dq)
 {
     size_t k = 0;
@@ -73,10 +100,7 @@ double jp_fit_effect(const struct fitctx *c, const gsl_matrix *J, size_t j, doub
         const double *m = jp_fit_measured(c, col, &nn);
         if (!m)
             continue;
-        double mag = col_size[col];
-        for (int i = 0; i < nn; i++)
-            mag = fmax(mag, fabs(m[i]));
-        const double f = c->sigma[col] / mag / fabs(dq);
+        const double f = c->sigma[col] / col_magnitude(col, m, nn) / fabs(dq);
         for (int i = 0; i < nn; i++, k++) {
             const double v = gsl_matrix_get(J, k, j) * f;
             s += v * v;

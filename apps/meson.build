@@ -4,7 +4,7 @@
 # jp-sim, jp-trim, jp-eval and jp-fit then do not load liblapacke, LAPACK
 # and OpenBLAS, whose mapping and relocation cost every process 7-8 ms on
 # the benchmark machine (doc/performance.md).
-cli_lib = static_library('jpcli', 'cli.c', 'args.c', 'tables.c', 'stream.c', 'outfile.c', 'writeerr.c',
+cli_lib = static_library('jpcli', 'cli.c', 'args.c', 'tables.c', 'stream.c', 'outfile.c', 'leftovers.c', 'writeerr.c',
   'trimcli.c', 'numfmt.c', 'plot.c', 'datafile.c',
   include_directories: inc,
   dependencies: [gsl_dep.partial_dependency(compile_args: true, includes: true),

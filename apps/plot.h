@@ -9,7 +9,7 @@
  * is put in place only when gnuplot succeeded and the file is whole (a
  * PNG's chunks through IEND, an SVG's closing </svg>); otherwise every
  * output of the script is removed and named "not written", with why.  A
- * stop signal removes the temporaries too (cli.c's leftovers), gnuplot
+ * stop signal removes the temporaries too (leftovers.c), gnuplot
  * stopped first. */
 #ifndef JETPACK_APPS_PLOT_H
 #define JETPACK_APPS_PLOT_H

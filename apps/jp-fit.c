@@ -398,6 +398,12 @@ struct fdata {
     double *xs, *us; /* states and controls (SI), with states: for equation error */
 };
 
+/* a flight's command columns, as a jp-sim command file names them: for the
+ * attitude controller and for the rate controller */
+static const char *const att[4] = {"roll_deg", "pitch_deg", "yaw_rate_degps", "climb_rate_mps"};
+static const char *const rate[4] = {"roll_rate_degps", "pitch_rate_degps", "yaw_rate_degps",
+                                    "climb_rate_mps"};
+
 /* A recorded flight: jp-sim's history is one (time_s, the cmd_ columns,
  * theta_deg, q_radps, u_mps, w_mps, the pitch control eta_deg, altitude_m;
  * every state and control, datacol.state, for equation error). */
@@ -410,9 +416,6 @@ static void read_flight(const struct cli *c, const char *path, int mode, int sta
     FILE *fp = fopen(path, "r");
     if (!fp)
         cli_die(c, "--flight-data %s: %s", path, strerror(errno));
-    static const char *const att[4] = {"roll_deg", "pitch_deg", "yaw_rate_degps", "climb_rate_mps"};
-    static const char *const rate[4] = {"roll_rate_degps", "pitch_rate_degps", "yaw_rate_degps",
-                                        "climb_rate_mps"};
     const char *const *cn = mode == JP_CTL_ATTITUDE ? att : rate;
     struct df_reader rd;
     char err[512];
@@ -1111,10 +1114,6 @@ int main(int argc, char **argv)
         if (mode != JP_CTL_NONE && method != M_EE) {
             /* the controller flies the recorded commands: a flight without
              * any would fly none (the commands it lacks are 0) */
-            static const char *const att[4] = {"roll_deg", "pitch_deg", "yaw_rate_degps",
-                                               "climb_rate_mps"};
-            static const char *const rate[4] = {"roll_rate_degps", "pitch_rate_degps",
-                                                "yaw_rate_degps", "climb_rate_mps"};
             const char *const *cn = mode == JP_CTL_ATTITUDE ? att : rate;
             char lacking[200] = "";
             size_t used = 0;

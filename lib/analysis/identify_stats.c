@@ -73,7 +73,10 @@ static double col_magnitude(int col, const double *m, int nn)
     return mag;
 }
 
-double jp_fit_residual_size(const struct fitctx *c)
+/* The RMS over the rows of v_k sigma_c / (the column's magnitude): a
+ * vector over the residuals (the residuals, a Jacobian's column) in its
+ * columns' own units, relative to their magnitudes. */
+static double relative_rms(const struct fitctx *c, const gsl_vector *v)
 {
     size_t k = 0;
     double s = 0.0;
@@ -84,29 +87,19 @@ double jp_fit_residual_size(const struct fitctx *c)
             continue;
         const double f = c->sigma[col] / col_magnitude(col, m, nn);
         for (int i = 0; i < nn; i++, k++) {
-            const double v = gsl_vector_get(c->fres, k) * f;
-            s += v * v;
+            const double x = gsl_vector_get(v, k) * f;
+            s += x * x;
         }
     }
     return sqrt(s / (double)(k ? k : 1));
 }
 
+double jp_fit_residual_size(const struct fitctx *c) { return relative_rms(c, c->fres); }
+
 double jp_fit_effect(const struct fitctx *c, const gsl_matrix *J, size_t j, double dq)
 {
-    size_t k = 0;
-    double s = 0.0;
-    for (int col = 0; col < JP_FIT_NALL; col++) {
-        int nn;
-        const double *m = jp_fit_measured(c, col, &nn);
-        if (!m)
-            continue;
-        const double f = c->sigma[col] / col_magnitude(col, m, nn) / fabs(dq);
-        for (int i = 0; i < nn; i++, k++) {
-            const double v = gsl_matrix_get(J, k, j) * f;
-            s += v * v;
-        }
-    }
-    return sqrt(s / (double)(k ? k : 1));
+    gsl_vector_const_view col = gsl_matrix_const_column(J, j);
+    return relative_rms(c, &col.vector) / fabs(dq);
 }
 
 /* The SVD of the solver's Jacobian in the scaled parameters (value /

@@ -4,12 +4,8 @@
 # jp-sim, jp-trim, jp-eval and jp-fit then do not load liblapacke, LAPACK
 # and OpenBLAS, whose mapping and relocation cost every process 7-8 ms on
 # the benchmark machine (doc/performance.md).
-cli_lib = static_library('jpcli', 'cli.c', 'args.c', 'tables.c', 'stream.c', 'outfile.c', 'leftovers.c', 'writeerr.c',
-  'trimcli.c', 'numfmt.c', 'plot.c', 'datafile.c',
-  include_directories: inc,
-  dependencies: [gsl_dep.partial_dependency(compile_args: true, includes: true),
-                 dependency('threads')])
-cli_dep = declare_dependency(link_with: cli_lib, include_directories: inc,
+subdir('common')
+cli_dep = declare_dependency(link_with: cli_lib, include_directories: [inc, common_inc],
   dependencies: [jetpack_static_dep])
 lapack_cli_dep = [cli_dep, lapacke_dep]
 
@@ -17,5 +13,5 @@ jp_eval = executable('jp-eval', 'jp-eval.c', dependencies: cli_dep, install: tru
 jp_trim = executable('jp-trim', 'jp-trim.c', dependencies: cli_dep, install: true)
 jp_lin = executable('jp-lin', 'jp-lin.c', 'linfiles.c', dependencies: lapack_cli_dep, install: true)
 jp_sweep = executable('jp-sweep', 'jp-sweep.c', dependencies: lapack_cli_dep, install: true)
-jp_sim = executable('jp-sim', 'jp-sim.c', 'simcmd.c', dependencies: cli_dep, install: true)
+jp_sim = executable('jp-sim', 'jp-sim.c', simcmd_src, dependencies: cli_dep, install: true)
 jp_fit = executable('jp-fit', 'jp-fit.c', dependencies: cli_dep, install: true)

@@ -25,7 +25,7 @@ trim_apps = {"jp-trim", "jp-lin", "jp-sweep", "jp-sim"}
 opt_re = re.compile(r'strcmp\((?:a|s), "(--?[a-z][a-z-]*)"\)')
 
 def accepted(app):
-    files = ["apps/%s.c" % app, "apps/cli.c"] + (["apps/trimcli.c"] if app in trim_apps else [])
+    files = ["apps/%s.c" % app, "apps/common/cli.c"] + (["apps/common/trimcli.c"] if app in trim_apps else [])
     opts = set()
     for f in files:
         opts |= set(opt_re.findall(open(os.path.join(src, f)).read()))

@@ -63,7 +63,7 @@ st=0; "$eval_bin" --aircraft "$ac" -o "$tmp/x.csv" < "$tmp/short.csv" 2>/dev/nul
     && grep -q '^duct lh  *engine engine position 0,-0.55,0.25 m' "$tmp/list" \
     && grep -q '^vane yaw_lh  *duct lh area 0.06 m^2 lift -1,0,0$' "$tmp/list" \
     && ok || bad "--list: $(cat "$tmp/list" "$tmp/err")"
-# stdin's line rules (apps/datafile.h): /dev/zero ends at line 1 at once,
+# stdin's line rules (apps/common/datafile.h): /dev/zero ends at line 1 at once,
 # in bounded memory and time (it ran for ever); a NUL byte after the 17
 # numbers is an error, not junk ignored; a byte-order mark and CRLF are text
 st=0; bounded "$eval_bin" --aircraft "$ac" < /dev/zero > /dev/null 2> "$tmp/err" || st=$?

@@ -284,7 +284,7 @@ flight "time_s,pitch_deg,theta_deg,q_radps\n0,0,0,0\n0.1,0,0,0\n0.2,0,0,0\n" "--
 [ "$st" -eq 2 ] && grep -q "give the noise of every measured column, or of none" "$tmp/err" && ok || bad "mixed sigma: $(cat "$tmp/err")"
 flight "time_s,pitch_deg,theta_deg\n0,0,0\n0.1,0,0\n0.2,0,0\n" "--columns u_mps"
 [ "$st" -eq 2 ] && grep -q "'u_mps' is not a measured column" "$tmp/err" && ok || bad "--columns: $(cat "$tmp/err")"
-# the data files' line rules (apps/datafile.h): an endless line (/dev/zero:
+# the data files' line rules (apps/common/datafile.h): an endless line (/dev/zero:
 # NUL bytes) is an error at line 1 found in bounded memory and time, as is
 # a line over 65536 bytes; a byte-order mark and CRLF are read as text
 for opt in --trim-data --flight-data; do

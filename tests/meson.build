@@ -14,12 +14,12 @@ foreach t : [['duct', 'model'], ['model', 'model'], ['params', 'model'],
 endforeach
 
 # the apps' number formatter against printf and strtod
-test('numfmt', executable('test_numfmt', 'test_numfmt.c', meson.project_source_root() / 'apps' / 'numfmt.c',
-  include_directories: include_directories('..' / 'apps'), dependencies: m_dep), suite: 'apps', timeout: 120)
+test('numfmt', executable('test_numfmt', 'test_numfmt.c', numfmt_src,
+  include_directories: common_inc, dependencies: m_dep), suite: 'apps', timeout: 120)
 # and as on a machine without 128-bit integers (printf for every number)
 test('numfmt-printf', executable('test_numfmt_printf', 'test_numfmt.c',
-  meson.project_source_root() / 'apps' / 'numfmt.c', c_args: ['-U__SIZEOF_INT128__', '-DSHARE=10'],
-  include_directories: include_directories('..' / 'apps'), dependencies: m_dep), suite: 'apps', timeout: 120)
+  numfmt_src, c_args: ['-U__SIZEOF_INT128__', '-DSHARE=10'],
+  include_directories: common_inc, dependencies: m_dep), suite: 'apps', timeout: 120)
 
 sh = find_program('sh')
 # OpenBLAS's thread pool stopped at the apps' start (env -u: the pool only

@@ -1,7 +1,7 @@
 #!/bin/sh
 # The plots of every app that draws (jp-sim --plot, jp-fit --plot, jp-sweep
 # -o DIR --plot, jp-lin --hq -o DIR's Bode plots) against hostile names and
-# failures (apps/plot.c): a name is data, never a command (names that
+# failures (apps/common/plot.c): a name is data, never a command (names that
 # start with '|' or '<', a backquote, '~'), a line break in a name plots
 # that very file, a plot that cannot be written whole (a file size limit)
 # is removed and named, with status 2, an output gnuplot cannot read back

@@ -80,7 +80,7 @@ fi
 # a gust is felt: lateral motion appears
 "$sim" --gust 0,-5,0:1:2 --duration 4 -o "$tmp/gust.csv" > /dev/null 2>&1 && \
     awk -F, 'NR > 1 && ($8 > 0.5 || $8 < -0.5) { f = 1 } END { exit !f }' "$tmp/gust.csv" && ok || bad "no roll response to a side gust"
-# the command file's line rules (apps/datafile.h): /dev/zero fails at line 1
+# the command file's line rules (apps/common/datafile.h): /dev/zero fails at line 1
 # at once, in bounded memory; a line over 65536 bytes is an error at its line
 st=0; bounded "$sim" --command /dev/zero --duration 1 > /dev/null 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && grep -qx "jp-sim: /dev/zero:1: the line contains a NUL byte (expected text)" "$tmp/err" \

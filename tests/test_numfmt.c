@@ -1,4 +1,4 @@
-/* numfmt (apps/numfmt.c) against printf and strtod, its reference: the
+/* numfmt (apps/common/numfmt.c) against printf and strtod, its reference: the
  * same bytes as "%.*g" for every precision 1..17 and "%.*f" for 0..17
  * decimals, and as the shortest of
  * %.15g, %.16g, %.17g that strtod reads back, over random bit patterns

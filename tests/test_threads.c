@@ -7,7 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "../apps/cli.h"
+#include "../apps/common/cli.h"
 
 static int threads(void)
 {

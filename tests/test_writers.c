@@ -1,4 +1,4 @@
-/* The apps' table and stream writers (apps/tables.c, apps/stream.c) on a small table of
+/* The apps' table and stream writers (apps/common/tables.c, apps/common/stream.c) on a small table of
  * every kind of cell: CSV (a text with a comma and quotes quoted, its
  * quotes doubled; NaN, Inf), JSON (escapes, null for a blank or an
  * infinity) against the texts those formats define, and the aligned
@@ -8,7 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../apps/cli.h"
+#include "../apps/common/cli.h"
 
 static int fails;
 

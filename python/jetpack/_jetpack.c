@@ -1,6 +1,6 @@
 /* _jetpack: the library on numpy arrays (the Python package jetpack,
  * doc/python.md).  The calls and their options are the apps' (jp-eval,
- * jp-trim via apps/trimcli.c, jp-lin, jp-sweep, jp-sim, jp-fit), so that
+ * jp-trim via apps/common/trimcli.c, jp-lin, jp-sweep, jp-sim, jp-fit), so that
  * the numbers are theirs bit for bit; the loops over points run in C with
  * the GIL released.  A Model is immutable once made (the library's model
  * is pure), so one may be shared by threads; a call that needs a changed

@@ -17,8 +17,8 @@ configure_file(input: '_paths.py.in', output: '_paths_install',
 install_data(meson.current_build_dir() / '_paths_install', install_dir: py_pkg_install_dir,
   rename: '_paths.py')
 
-jetpack_ext = py.extension_module('_jetpack', '_jetpack.c', '../../apps/simcmd.c',
-  include_directories: [inc, include_directories(numpy_inc), include_directories('../../apps')],
+jetpack_ext = py.extension_module('_jetpack', '_jetpack.c', simcmd_src,
+  include_directories: [inc, include_directories(numpy_inc), common_inc],
   c_args: ['-DNPY_NO_DEPRECATED_API=NPY_1_7_API_VERSION', '-Wno-pedantic'],
   link_with: [jetpack_objs, cli_lib],
   dependencies: [py.dependency(), gsl_dep, inih_dep, nlopt_dep, lapacke_dep, m_dep,

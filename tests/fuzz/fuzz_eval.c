@@ -4,7 +4,7 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "../../apps/cli.h"
+#include "../../apps/common/cli.h"
 #include "fuzzcheck.h"
 
 static struct jp_model *model;

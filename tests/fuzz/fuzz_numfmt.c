@@ -1,4 +1,4 @@
-/* libFuzzer harness for the apps' number formatter (apps/numfmt.c): the
+/* libFuzzer harness for the apps' number formatter (apps/common/numfmt.c): the
  * input's bytes, 8 at a time, are doubles; numfmt_g must write printf's
  * "%.*g" bytes for every precision 1..17, numfmt_f (where it accepts the
  * number) "%.*f"'s for 0..17 decimals, and numfmt_exact the shortest of
@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "../../apps/numfmt.h"
+#include "../../apps/common/numfmt.h"
 
 static void fail(const char *what, double v, const char *got, const char *want)
 {

@@ -7,7 +7,7 @@ if not cc.has_argument('-fsanitize=fuzzer-no-link')
 endif
 fuzz_args = ['-DJP_FUZZ_P11="' + aircraft_src_dir / 'p11.ini' + '"']
 foreach h : ['aircraft', 'set', 'range', 'eval', 'simcmd', 'numfmt']
-  extra = h == 'simcmd' ? files('../../apps/simcmd.c') : []
+  extra = h == 'simcmd' ? simcmd_src : []
   executable('fuzz_' + h, 'fuzz_' + h + '.c', extra,
     c_args: fuzz_args,
     link_args: ['-fsanitize=fuzzer,address,undefined'],

@@ -1,0 +1,15 @@
+# The apps' shared machinery, one file per job (doc/architecture.md):
+# cli (the common options and the model), args (numbers, ranges, lists),
+# tables and numfmt (the writers and their number formatter), stream (the
+# asynchronous row writer), outfile, leftovers and writeerr (output files
+# made whole or not at all), plot (the one gnuplot driver), datafile (the
+# one reader of data files), trimcli (the trim options and rows), simcmd
+# (jp-sim's command files, also read by the Python package).
+common_inc = include_directories('.')
+cli_lib = static_library('jpcli', 'cli.c', 'args.c', 'tables.c', 'stream.c', 'outfile.c', 'leftovers.c', 'writeerr.c',
+  'trimcli.c', 'numfmt.c', 'plot.c', 'datafile.c',
+  include_directories: [inc, common_inc],
+  dependencies: [gsl_dep.partial_dependency(compile_args: true, includes: true),
+                 dependency('threads')])
+simcmd_src = files('simcmd.c')
+numfmt_src = files('numfmt.c')

@@ -5,6 +5,7 @@
 # and OpenBLAS, whose mapping and relocation cost every process 7-8 ms on
 # the benchmark machine (doc/performance.md).
 subdir('common')
+subdir('plots')
 cli_dep = declare_dependency(link_with: cli_lib, include_directories: [inc, common_inc],
   dependencies: [jetpack_static_dep])
 lapack_cli_dep = [cli_dep, lapacke_dep]

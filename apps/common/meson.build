@@ -9,6 +9,10 @@ common_inc = include_directories('.')
 cli_lib = static_library('jpcli', 'cli.c', 'args.c', 'tables.c', 'stream.c', 'outfile.c', 'leftovers.c', 'writeerr.c',
   'trimcli.c', 'numfmt.c', 'plot.c', 'datafile.c',
   include_directories: [inc, common_inc],
+  c_args: ['-DJP_PLOTS_SRC_DIR="' + meson.project_source_root() / 'apps' / 'plots' + '"',
+           '-DJP_PLOTS_INSTALL_DIR="' + datadir / 'plots' + '"',
+           '-DJP_PLOTS_REL_DIR="' + bin_up + get_option('datadir') / 'jetpack' / 'plots' + '"',
+           '-DJP_BUILD_ROOT="' + meson.project_build_root() + '"'],
   dependencies: [gsl_dep.partial_dependency(compile_args: true, includes: true),
                  dependency('threads')])
 simcmd_src = files('simcmd.c')

@@ -75,6 +75,84 @@ void plot_source(const struct cli *c, const char *opt, const char *path)
                    "reads the data back from the file; give -o FILE", opt, path);
 }
 
+#ifndef JP_PLOTS_SRC_DIR
+#define JP_PLOTS_SRC_DIR ""
+#endif
+#ifndef JP_PLOTS_INSTALL_DIR
+#define JP_PLOTS_INSTALL_DIR ""
+#endif
+#ifndef JP_PLOTS_REL_DIR
+#define JP_PLOTS_REL_DIR ""
+#endif
+#ifndef JP_BUILD_ROOT
+#define JP_BUILD_ROOT ""
+#endif
+
+void plot_style_path(char *out, size_t n)
+{
+    const char *env = getenv("JETPACK_PLOT_PATH");
+    char exe[4096], rel[4600] = "";
+    const ssize_t l = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    int in_build = 0;
+    if (l > 0) {
+        exe[l] = '\0';
+        const size_t lb = strlen(JP_BUILD_ROOT);
+        in_build = lb > 0 && !strncmp(exe, JP_BUILD_ROOT, lb) && exe[lb] == '/';
+        char *slash = strrchr(exe, '/');
+        if (slash && JP_PLOTS_REL_DIR[0]) {
+            *slash = '\0';
+            snprintf(rel, sizeof rel, "%s/%s", exe, JP_PLOTS_REL_DIR);
+            char canon[4096];
+            if (realpath(rel, canon))
+                snprintf(rel, sizeof rel, "%s", canon);
+        }
+    }
+    const int e = env && *env;
+    if (in_build)
+        snprintf(out, n, "%s%s%s", e ? env : "", e ? ":" : "", JP_PLOTS_SRC_DIR);
+    else
+        snprintf(out, n, "%s%s%s:%s", e ? env : "", e ? ":" : "", rel, JP_PLOTS_INSTALL_DIR);
+}
+
+void plot_style(struct plot *p, const char *name)
+{
+    char path[8192], file[8400];
+    plot_style_path(path, sizeof path);
+    for (char *dir = path, *end; dir; dir = end ? end + 1 : NULL) {
+        end = strchr(dir, ':');
+        if (end)
+            *end = '\0';
+        if (!*dir)
+            continue;
+        struct stat st;
+        snprintf(file, sizeof file, "%s/%s", dir, name);
+        if (stat(file, &st) == 0 && S_ISREG(st.st_mode)) {
+            fputs("load ", p->fp);
+            plot_path(p->fp, file);
+            fputc('\n', p->fp);
+            return;
+        }
+    }
+    plot_style_path(path, sizeof path);
+    cli_die(p->c, "%s: the figure's style %s is in none of the directories searched (%s; "
+                  "$JETPACK_PLOT_PATH first): is the installation whole?", p->opt, name, path);
+}
+
+void plot_var(struct plot *p, const char *name, const char *value)
+{
+    fprintf(p->fp, "%s = ", name);
+    plot_string(p->fp, value);
+    fputc('\n', p->fp);
+}
+
+void plot_num(struct plot *p, const char *name, double value)
+{
+    if (value != value)
+        fprintf(p->fp, "%s = NaN\n", name);
+    else
+        fprintf(p->fp, "%s = %.17g\n", name, value);
+}
+
 void plot_begin(struct plot *p, const struct cli *c, const char *opt)
 {
     p->c = c;

@@ -56,6 +56,24 @@ int plot_output(struct plot *p, const char *target);
 /* output k's name written to the script again */
 void plot_ref(struct plot *p, int k);
 
+/* The figure's style, the gnuplot file name (e.g. "sweep-maps.gp", no
+ * '/'), loaded by the script (`load '...'`) after the variables the app
+ * set with plot_var: found in $JETPACK_PLOT_PATH's directories
+ * (':'-separated: a user's restyled copies) first, then, for a program of
+ * the build tree, the source tree's apps/plots, else the installed
+ * DATADIR/jetpack/plots found from the program's own place and the one
+ * configured at build time.  Dies (status 2) naming the directories
+ * searched when there is none. */
+void plot_style(struct plot *p, const char *name);
+
+/* The directories plot_style searches, ':'-separated, into out. */
+void plot_style_path(char *out, size_t n);
+
+/* A variable of the script: name = value as a gnuplot string (plot_string),
+ * or a number (plot_num: %.17g, NaN as NaN). */
+void plot_var(struct plot *p, const char *name, const char *value);
+void plot_num(struct plot *p, const char *name, double value);
+
 /* Runs gnuplot on the script and puts its outputs in place: 0 when all
  * are; -1 when none is (each named "not written" on stderr with why:
  * gnuplot missing, its exit status, a file cut short); 1 when gnuplot is

@@ -218,10 +218,18 @@ kill -HUP $pid 2> /dev/null; st=0; wait $pid || st=$?
     && ok || bad "jp-sim -o NEW stopped by SIGHUP (seen $seen): status $st, $(cat "$tmp/err"); left: $(ls -A "$tmp" | grep new-hist)"
 # caught PID SIG: waits while process PID runs until it catches signal
 # number SIG (its handler installed: /proc's SigCgt mask); found 1, or 0
-# if the run ended first
+# if the run ended first.  Only once PID is the app (its name jp-...):
+# before its exec, PID is this shell's forked copy, which catches SIGINT
+# too (dash does), and a SIGINT sent then ended that copy with status 130
+# before the app ran (the one flaky check of earlier stops, about 1 in 20
+# under load: "jp-fit -o FILE stopped by SIGINT: status 130", no message)
 caught() {
     found=0
     while kill -0 "$1" 2> /dev/null; do
+        case $(cat "/proc/$1/comm" 2> /dev/null) in
+        jp-*) ;;
+        *) sleep 0.01; continue ;;
+        esac
         mask=$(awk '$1 == "SigCgt:" { print $2 }' "/proc/$1/status" 2> /dev/null)
         [ -n "$mask" ] && [ $(( (0x$mask >> ($2 - 1)) & 1 )) -eq 1 ] && { found=1; return; }
         sleep 0.01

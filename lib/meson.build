@@ -23,6 +23,8 @@ jetpack_sources = files(
   'analysis/sweep.c',         # analysis: design sweeps on all cores
   'analysis/bigmem.c',        # large zeroed result arrays on huge pages
   'analysis/control.c',       # the rate and attitude controllers
+  'analysis/statefb.c',       # the state-feedback controller with a gain schedule: its law
+  'analysis/statefb_load.c',  # the state-feedback controller: controller files (INI)
   'analysis/sim.c',           # analysis: simulation (GSL odeiv2)
   'analysis/identify.c',      # analysis: parameter identification: the model's predictions of trims and flights
   'analysis/identify_fit.c',  # analysis: parameter identification: the fit (GSL multifit)

@@ -15,9 +15,14 @@
 extern "C" {
 #endif
 
-enum jp_ctl_mode { JP_CTL_NONE, JP_CTL_RATE, JP_CTL_ATTITUDE };
+/* JP_CTL_STATEFB: a state-feedback controller from a controller file
+ * (statefb.h), which the simulation and the closed-loop linearisation take
+ * beside the mode (jp_sim_config.statefb, jp_linearise_closed_loop_fb);
+ * jp_control itself returns u_trim for it. */
+enum jp_ctl_mode { JP_CTL_NONE, JP_CTL_RATE, JP_CTL_ATTITUDE, JP_CTL_STATEFB };
 
-/* "none", "rate", "attitude"; and back (-1 if unknown) */
+/* "none", "rate", "attitude", "statefb"; and back (-1 if unknown; only the
+ * first three parse: a controller file is named by its path) */
 JP_API const char *jp_ctl_mode_name(int mode);
 JP_API int jp_ctl_mode_parse(const char *name);
 

@@ -34,6 +34,9 @@ struct jp_envelope_options {
     double max_step;          /* largest step between tracking points (0: none) */
     enum jp_reduced which;    /* the reduced model for the modes */
     int mode;                 /* JP_CTL_NONE (open loop) or a controller (control.h) */
+    const struct jp_statefb *statefb; /* mode JP_CTL_STATEFB's controller (statefb.h):
+                                       * jp_linearise_closed_loop_fb, its integral
+                                       * states among the modes' */
     enum jp_stencil stencil;  /* finite-difference stencil of the linearisation */
     const char *const *outputs; /* ny output names for C and D (linear.h), may be NULL */
     int ny;

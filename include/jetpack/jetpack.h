@@ -14,6 +14,7 @@
 #include "jetpack/derivatives.h"
 #include "jetpack/sweep.h"
 #include "jetpack/control.h"
+#include "jetpack/statefb.h"
 #include "jetpack/sim.h"
 #include "jetpack/identify.h"
 #include "jetpack/freq.h"

@@ -17,11 +17,18 @@
 extern "C" {
 #endif
 
-#define JP_SIM_MAXN (JP_MAX_NX + 3) /* the model's states and 3 vane actuators */
+/* the model's states, 3 vane actuators and a state-feedback controller's
+ * integral states (jp_statefb_load refuses more than fit) */
+#define JP_SIM_MAXN (JP_MAX_NX + 4)
 #define JP_SIM_MAX_SAMPLES 1e12     /* output steps of a run at most (duration / output_step) */
 
 /* Number of simulated states for the model (13 or 16). */
 JP_API int jp_sim_nstates(const struct jp_model *m);
+
+/* The same with the integral states of a state-feedback controller fb
+ * (NULL: none) after them. */
+struct jp_statefb;
+JP_API int jp_sim_nstates_fb(const struct jp_model *m, const struct jp_statefb *fb);
 
 /* The closed-loop derivative: controls from the controller (mode, cmd,
  * feed-forward u_trim) through the actuator lag, then the model with wind
@@ -31,6 +38,14 @@ JP_API int jp_sim_derivs(const struct jp_model *m, int mode, const double *xs,
                          const struct jp_command *cmd, const double u_trim[JP_NU],
                          const double *wind, double *dxs, double u[JP_NU],
                          struct jp_breakdown *bd);
+
+/* The same for mode JP_CTL_STATEFB with its controller fb (u_trim unused
+ * then, may be NULL): xs has jp_sim_nstates_fb(m, fb) entries, the
+ * integral states last.  Any other mode: jp_sim_derivs (fb unused). */
+JP_API int jp_sim_derivs_fb(const struct jp_model *m, int mode, const struct jp_statefb *fb,
+                            const double *xs, const struct jp_command *cmd,
+                            const double u_trim[JP_NU], const double *wind, double *dxs,
+                            double u[JP_NU], struct jp_breakdown *bd);
 
 enum jp_sim_status {
     JP_SIM_DONE = 0,       /* ran to the end */
@@ -47,6 +62,11 @@ JP_API const char *jp_sim_status_string(int status);
 
 struct jp_sim_config {
     int mode;                         /* enum jp_ctl_mode */
+    /* mode JP_CTL_STATEFB: the controller (statefb.h), whose trims replace
+     * u_trim and the feed-forward schedule; its integral states follow
+     * the actuator states in the simulated state, starting at 0, and the
+     * actuator states start at its controls at t = 0 */
+    const struct jp_statefb *statefb;
     double u_trim[JP_NU];             /* feed-forward (held controls for JP_CTL_NONE) */
     /* commands at time t; NULL: cmd0 throughout */
     void (*command)(void *ctx, double t, struct jp_command *cmd);
@@ -109,6 +129,10 @@ struct jp_sim_result {
     long steps;     /* accepted integrator steps */
     long fevals;    /* evaluations of the closed-loop derivative: the integrator's, and
                      * those of the samples that could not take one of its */
+    /* a state-feedback controller's schedule (two or more points) left:
+     * 1 and the first sample's time where the airspeed was outside it */
+    int left_schedule;
+    double t_left_schedule;
 };
 
 /* The name and unit of state i of a simulation or closed loop: the
@@ -118,6 +142,11 @@ struct jp_sim_result {
  * gets the unit. */
 JP_API const char *jp_sim_state_label(const struct jp_model *m, int i, char *buf, size_t n,
                                       const char **unit);
+
+/* The same with the integral states of a state-feedback controller fb
+ * (NULL: none) after the actuators: "int_NAME" (statefb.h). */
+JP_API const char *jp_sim_state_label_fb(const struct jp_model *m, const struct jp_statefb *fb,
+                                         int i, char *buf, size_t n, const char **unit);
 
 /* Simulates from x0 (13 model states; the vane states, if any, start at
  * the feed-forward).  Returns result->status. */
@@ -150,6 +179,20 @@ JP_API int jp_linearise_closed_loop(const struct jp_model *m, int mode, const do
 JP_API int jp_linearise_closed_loop_ex(const struct jp_model *m, int mode,
                                        const double x0[JP_NX], const double u_trim[JP_NU],
                                        int stencil, const char *const *outputs, int ny,
+                                       struct jp_linear *lin);
+
+/* The closed loop of the aircraft with the state-feedback controller fb
+ * about the trim x0, with the commands that hold it
+ * (jp_statefb_command_of_trim): A over the simulated states and the
+ * integral states (jp_sim_nstates_fb), B over the commands (roll, pitch,
+ * yaw rate, climb rate), C, D as jp_linearise_closed_loop_ex's.  The
+ * schedule is frozen at x0's airspeed (the gains and trims there, not
+ * their change with the airspeed: the linear model the design assumes,
+ * whose A is A - B K of the open loop).  lin->xdot0 is the closed loop's
+ * residual at x0 (with the controller's controls there). */
+JP_API int jp_linearise_closed_loop_fb(const struct jp_model *m, const struct jp_statefb *fb,
+                                       const double x0[JP_NX], int stencil,
+                                       const char *const *outputs, int ny,
                                        struct jp_linear *lin);
 
 #ifdef __cplusplus

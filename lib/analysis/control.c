@@ -17,6 +17,7 @@ const char *jp_ctl_mode_name(int mode)
     case JP_CTL_NONE: return "none";
     case JP_CTL_RATE: return "rate";
     case JP_CTL_ATTITUDE: return "attitude";
+    case JP_CTL_STATEFB: return "statefb";
     default: return "?";
     }
 }
@@ -72,7 +73,7 @@ void jp_control_sc(const struct jp_model *m, int mode, const double *x, const do
 {
     const struct jp_params *p = jp_model_params(m);
     memcpy(u, u_trim, sizeof(double) * (size_t)jp_model_nu(m));
-    if (mode == JP_CTL_NONE)
+    if (mode == JP_CTL_NONE || mode == JP_CTL_STATEFB) /* statefb: jp_statefb_control */
         return;
     double p_cmd, q_cmd;
     const double *ki;

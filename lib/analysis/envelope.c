@@ -6,6 +6,7 @@
 
 #include "jetpack/envelope.h"
 #include "jetpack/sim.h"
+#include "jetpack/statefb.h"
 
 #include "bigmem.h"
 #include "eig.h"
@@ -49,6 +50,12 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v,
     int st;
     if (o->mode == JP_CTL_NONE) {
         st = jp_linearise(m, tr->x, tr->u, o->stencil, o->outputs, o->ny, lin);
+    } else if (o->mode == JP_CTL_STATEFB) {
+        /* the closed loop with a controller file: its trim check is the
+         * closed loop's own residual (the controller's trims are the file's) */
+        st = jp_linearise_closed_loop_fb(m, o->statefb, tr->x, o->stencil, o->outputs, o->ny, lin);
+        if (st == JP_OK)
+            jp_linear_trim_check(lin->xdot0, lin);
     } else {
         /* the closed loop (its A may carry the vane actuator states too);
          * the trim check is the open-loop one, from the trim's own f */
@@ -75,7 +82,8 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v,
     char lab[JP_LIN_MAXN][JP_NAME_LEN + 8];
     for (int i = 0; i < n; i++) {
         size[i] = xi[i] < nxm ? xs[xi[i]] : 0.1;
-        labels[i] = jp_sim_state_label(m, xi[i], lab[i], sizeof lab[i], NULL);
+        labels[i] = jp_sim_state_label_fb(m, o->mode == JP_CTL_STATEFB ? o->statefb : NULL, xi[i],
+                                          lab[i], sizeof lab[i], NULL);
         for (int j = 0; j < n; j++) {
             A[i * n + j] = lin->A[xi[i]][xi[j]];
             E[i * n + j] = lin->errA[xi[i]][xi[j]];

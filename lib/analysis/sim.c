@@ -25,14 +25,34 @@
 
 #include "jetpack/linear.h"
 #include "jetpack/sim.h"
+#include "jetpack/statefb.h"
 #include "jetpack/trim.h"
 #include "../model/attitude.h"
 #include "control_sc.h"
 #include "join.h"
+#include "statefb_int.h"
 
 int jp_sim_nstates(const struct jp_model *m)
 {
     return jp_model_nx(m) + (jp_model_params(m)->ctl_actuator_tau > 0.0 ? 3 : 0);
+}
+
+int jp_sim_nstates_fb(const struct jp_model *m, const struct jp_statefb *fb)
+{
+    return jp_sim_nstates(m) + (fb ? fb->nz : 0);
+}
+
+const char *jp_sim_state_label_fb(const struct jp_model *m, const struct jp_statefb *fb, int i,
+                                  char *buf, size_t n, const char **unit)
+{
+    const int ns = jp_sim_nstates(m);
+    if (!fb || i < ns)
+        return jp_sim_state_label(m, i, buf, n, unit);
+    const int q = i - ns < fb->nz ? i - ns : -1;
+    jp_join4(buf, n, q >= 0 ? fb->z_name[q] : "?", "", "", "");
+    if (unit)
+        *unit = q >= 0 ? fb->z_unit[q] : "?";
+    return buf;
 }
 
 const char *jp_sim_state_label(const struct jp_model *m, int i, char *buf, size_t n,
@@ -54,15 +74,24 @@ const char *jp_sim_state_label(const struct jp_model *m, int i, char *buf, size_
     return buf;
 }
 
-int jp_sim_derivs(const struct jp_model *m, int mode, const double *xs,
-                  const struct jp_command *cmd, const double u_trim[JP_NU], const double *wind,
-                  double *dxs, double u_out[JP_NU], struct jp_breakdown *bd)
+/* jp_sim_derivs_fb, with a state-feedback controller's schedule frozen
+ * at airspeed V where V is a number (NaN: the state's airspeed) */
+static int derivs(const struct jp_model *m, int mode, const struct jp_statefb *fb, double V,
+                  const double *xs, const struct jp_command *cmd, const double u_trim[JP_NU],
+                  const double *wind, double *dxs, double u_out[JP_NU], struct jp_breakdown *bd)
 {
     const struct jp_params *p = jp_model_params(m);
     const int nx = jp_model_nx(m), nu = jp_model_nu(m);
     double uc[JP_MAX_NU], u[JP_MAX_NU], sc[6];
     jp_attitude_sc(xs, sc); /* once, for the controller and f */
-    jp_control_sc(m, mode, xs, sc, cmd, u_trim, uc);
+    const int sfb = mode == JP_CTL_STATEFB && fb;
+    if (sfb) {
+        if (isnan(V))
+            V = jp_statefb_airspeed(m, xs, wind);
+        jp_statefb_control_at(fb, m, V, xs, xs + jp_sim_nstates(m), cmd, uc);
+    } else {
+        jp_control_sc(m, mode, xs, sc, cmd, u_trim, uc);
+    }
     memcpy(u, uc, sizeof(double) * (size_t)nu);
     const int lag = p->ctl_actuator_tau > 0.0;
     int ctl[4];
@@ -75,9 +104,26 @@ int jp_sim_derivs(const struct jp_model *m, int mode, const double *xs,
     if (lag)
         for (int k = 0; k < 3; k++)
             dxs[nx + k] = (uc[ctl[k]] - xs[nx + k]) / p->ctl_actuator_tau;
+    if (sfb)
+        jp_statefb_integrals(fb, m, V, xs, cmd, dxs + jp_sim_nstates(m));
     if (u_out)
         memcpy(u_out, u, sizeof(double) * (size_t)nu);
     return st;
+}
+
+int jp_sim_derivs_fb(const struct jp_model *m, int mode, const struct jp_statefb *fb,
+                     const double *xs, const struct jp_command *cmd, const double u_trim[JP_NU],
+                     const double *wind, double *dxs, double u_out[JP_NU],
+                     struct jp_breakdown *bd)
+{
+    return derivs(m, mode, fb, NAN, xs, cmd, u_trim, wind, dxs, u_out, bd);
+}
+
+int jp_sim_derivs(const struct jp_model *m, int mode, const double *xs,
+                  const struct jp_command *cmd, const double u_trim[JP_NU], const double *wind,
+                  double *dxs, double u_out[JP_NU], struct jp_breakdown *bd)
+{
+    return derivs(m, mode, NULL, NAN, xs, cmd, u_trim, wind, dxs, u_out, bd);
 }
 
 const char *jp_sim_status_string(int status)
@@ -107,6 +153,8 @@ void jp_sim_config_init(struct jp_sim_config *c)
 struct ctx {
     const struct jp_model *m;
     const struct jp_sim_config *c;
+    const struct jp_statefb *fb; /* mode JP_CTL_STATEFB's controller, else NULL */
+    int n;                       /* the simulated states */
     long fevals;
     int bad;
     double bad_x[JP_SIM_MAXN], bad_u[JP_NU], bad_w[3];
@@ -224,10 +272,10 @@ static int rhs(double t, const double y[], double dydt[], void *params)
     feedforward_at(c, &X->ff_acc, t, cmd.pitch, uff);
     double ua[JP_NU];
     X->have_last = 0;
-    if (jp_sim_derivs(X->m, c->mode, y, &cmd, uff, wp, dydt, ua,
-                      X->keep_last ? &X->last_b : NULL) != JP_OK) {
+    if (jp_sim_derivs_fb(X->m, c->mode, X->fb, y, &cmd, uff, wp, dydt, ua,
+                         X->keep_last ? &X->last_b : NULL) != JP_OK) {
         X->bad = 1;
-        memcpy(X->bad_x, y, sizeof(double) * (size_t)jp_sim_nstates(X->m));
+        memcpy(X->bad_x, y, sizeof(double) * (size_t)X->n);
         memcpy(X->bad_u, ua, sizeof ua);
         X->bad_has_wind = wp != NULL;
         if (wp)
@@ -235,7 +283,7 @@ static int rhs(double t, const double y[], double dydt[], void *params)
         return GSL_EBADFUNC;
     }
     if (X->keep_last) {
-        const size_t n = (size_t)jp_sim_nstates(X->m);
+        const size_t n = (size_t)X->n;
         X->have_last = 1;
         X->last_t = t;
         memcpy(X->last_y, y, n * sizeof y[0]);
@@ -310,12 +358,31 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
             return R->status;
         }
     }
-    const int n = jp_sim_nstates(m), nx = jp_model_nx(m);
+    const struct jp_statefb *fb = c->mode == JP_CTL_STATEFB ? c->statefb : NULL;
+    if (c->mode == JP_CTL_STATEFB && !fb) {
+        R->status = JP_SIM_INVALID;
+        snprintf(R->reason, sizeof R->reason, "the state-feedback mode without a controller");
+        return R->status;
+    }
+    const int n = jp_sim_nstates_fb(m, fb), nx = jp_model_nx(m), nsim = jp_sim_nstates(m);
     R->nx = n;
     double y[JP_SIM_MAXN];
     memcpy(y, x0, sizeof(double) * (size_t)nx);
-    for (int k = nx; k < n; k++)
-        y[k] = c->u_trim[ctl[k - nx]];
+    if (fb && nsim > nx) { /* the actuators at the controller's controls at t = 0 */
+        struct jp_command cmd0;
+        command_at(c, 0.0, &cmd0);
+        double w[3], uc[JP_MAX_NU];
+        if (c->wind)
+            c->wind(c->wind_ctx, 0.0, w);
+        jp_statefb_control(fb, m, x0, NULL, &cmd0, c->wind ? w : NULL, uc);
+        for (int k = nx; k < nsim; k++)
+            y[k] = uc[ctl[k - nx]];
+    } else {
+        for (int k = nx; k < nsim; k++)
+            y[k] = c->u_trim[ctl[k - nx]];
+    }
+    for (int k = nsim; k < n; k++)
+        y[k] = 0.0; /* the integral states */
     /* absolute error scales: the states' sizes */
     double xs[JP_MAX_NX], us[JP_MAX_NU], scale[JP_SIM_MAXN];
     jp_linear_sizes(m, xs, us);
@@ -327,6 +394,8 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
     memset(&X, 0, sizeof X);
     X.m = m;
     X.c = c;
+    X.fb = fb;
+    X.n = n;
     /* with an output each sample needs its controls (and f there) */
     const int out = c->output || c->output_f;
     X.keep_last = out;
@@ -369,9 +438,13 @@ int jp_sim_run(const struct jp_model *m, const struct jp_sim_config *c, const do
         } else if (out) {
             X.sample_evals++;
             X.have_last = 0; /* its breakdown is the sample's now */
-            bad = jp_sim_derivs(m, c->mode, y, &cmd, uff, wp, dy, u, b) != JP_OK;
+            bad = jp_sim_derivs_fb(m, c->mode, fb, y, &cmd, uff, wp, dy, u, b) != JP_OK;
         } else {
             bad = jp_model_check_input(m, y, uff, NULL, 0) != JP_OK;
+        }
+        if (fb && !R->left_schedule && jp_statefb_outside(fb, jp_statefb_airspeed(m, y, wp))) {
+            R->left_schedule = 1;
+            R->t_left_schedule = t;
         }
         if (bad) {
             char msg[200];
@@ -440,6 +513,8 @@ struct clctx {
     const double *u_trim;
     const char *const *outputs;
     int ny;
+    const struct jp_statefb *fb; /* JP_CTL_STATEFB's, with its schedule frozen at V */
+    double V;
 };
 
 static int cl_fn(void *ctx, const double *x, const double *u, double *xd)
@@ -448,10 +523,10 @@ static int cl_fn(void *ctx, const double *x, const double *u, double *xd)
     const struct jp_command cmd = {u[0], u[1], u[2], u[3]};
     struct jp_breakdown b;
     double ua[JP_MAX_NU];
-    const int st = jp_sim_derivs(c->m, c->mode, x, &cmd, c->u_trim, NULL, xd, ua, &b);
+    const int st = derivs(c->m, c->mode, c->fb, c->V, x, &cmd, c->u_trim, NULL, xd, ua, &b);
     if (st != JP_OK || !c->ny)
         return st;
-    return jp_output_values(c->m, x, xd, &b, c->outputs, c->ny, xd + jp_sim_nstates(c->m));
+    return jp_output_values(c->m, x, xd, &b, c->outputs, c->ny, xd + jp_sim_nstates_fb(c->m, c->fb));
 }
 
 static int cl_scale(void *ctx, const double *x, const double *u, double *S)
@@ -461,17 +536,25 @@ static int cl_scale(void *ctx, const double *x, const double *u, double *S)
     const struct jp_params *p = jp_model_params(c->m);
     struct jp_breakdown b;
     double xd[JP_SIM_MAXN], ua[JP_MAX_NU], uc[JP_MAX_NU];
-    const int st = jp_sim_derivs(c->m, c->mode, x, &cmd, c->u_trim, NULL, xd, ua, &b);
+    const int st = derivs(c->m, c->mode, c->fb, c->V, x, &cmd, c->u_trim, NULL, xd, ua, &b);
     if (st != JP_OK)
         return st;
     jp_f_term_scale(c->m, x, ua, &b, S);
     const int n = jp_sim_nstates(c->m), nx = jp_model_nx(c->m);
-    jp_control(c->m, c->mode, x, &cmd, c->u_trim, uc);
+    if (c->fb)
+        jp_statefb_control_at(c->fb, c->m, c->V, x, x + n, &cmd, uc);
+    else
+        jp_control(c->m, c->mode, x, &cmd, c->u_trim, uc);
     int ctl[4];
     jp_model_axis_controls(c->m, ctl, NULL, 0);
     for (int k = nx; k < n; k++)
         S[k] = (fabs(uc[ctl[k - nx]]) + fabs(x[k])) / p->ctl_actuator_tau;
-    jp_output_scales(c->m, x, S, &b, c->outputs, c->ny, S + n);
+    const int nf = jp_sim_nstates_fb(c->m, c->fb);
+    if (c->fb) {
+        double dz[JP_STATEFB_MAXZ];
+        jp_statefb_integral_terms(c->fb, c->m, c->V, x, &cmd, dz, S + n);
+    }
+    jp_output_scales(c->m, x, S, &b, c->outputs, c->ny, S + nf);
     return 0;
 }
 
@@ -481,9 +564,39 @@ int jp_linearise_closed_loop(const struct jp_model *m, int mode, const double x0
     return jp_linearise_closed_loop_ex(m, mode, x0, u_trim, JP_STENCIL_4, NULL, 0, lin);
 }
 
+static int closed_loop(const struct jp_model *m, int mode, const struct jp_statefb *fb,
+                       const double x0[JP_NX], const double u_trim[JP_NU], int stencil,
+                       const char *const *outputs, int ny, struct jp_linear *lin);
+
 int jp_linearise_closed_loop_ex(const struct jp_model *m, int mode, const double x0[JP_NX],
                                 const double u_trim[JP_NU], int stencil,
                                 const char *const *outputs, int ny, struct jp_linear *lin)
+{
+    if (mode == JP_CTL_STATEFB) { /* its controller is jp_linearise_closed_loop_fb's */
+        memset(lin, 0, sizeof *lin);
+        snprintf(lin->fail_reason, sizeof lin->fail_reason,
+                 "the state-feedback mode without a controller");
+        return JP_EPARAM;
+    }
+    return closed_loop(m, mode, NULL, x0, u_trim, stencil, outputs, ny, lin);
+}
+
+int jp_linearise_closed_loop_fb(const struct jp_model *m, const struct jp_statefb *fb,
+                                const double x0[JP_NX], int stencil,
+                                const char *const *outputs, int ny, struct jp_linear *lin)
+{
+    if (!fb || fb->model_nx != jp_model_nx(m) || fb->model_nu != jp_model_nu(m)) {
+        memset(lin, 0, sizeof *lin);
+        snprintf(lin->fail_reason, sizeof lin->fail_reason,
+                 "the controller was not read for this aircraft");
+        return JP_EPARAM;
+    }
+    return closed_loop(m, JP_CTL_STATEFB, fb, x0, NULL, stencil, outputs, ny, lin);
+}
+
+static int closed_loop(const struct jp_model *m, int mode, const struct jp_statefb *fb,
+                       const double x0[JP_NX], const double u_trim[JP_NU], int stencil,
+                       const char *const *outputs, int ny, struct jp_linear *lin)
 {
     int ctl[4];
     if (!jp_model_axis_controls(m, ctl, NULL, 0)) {
@@ -491,17 +604,29 @@ int jp_linearise_closed_loop_ex(const struct jp_model *m, int mode, const double
         jp_model_axis_controls(m, ctl, lin->fail_reason, sizeof lin->fail_reason);
         return JP_EPARAM;
     }
-    const int n = jp_sim_nstates(m), nx = jp_model_nx(m);
+    const int nsim = jp_sim_nstates(m), n = jp_sim_nstates_fb(m, fb), nx = jp_model_nx(m);
     _Static_assert(JP_SIM_MAXN <= JP_LIN_MAXN, "the closed loop's states fit a linearisation");
     double hu_m[JP_MAX_NU], x[JP_SIM_MAXN], hx[JP_LIN_MAXN], hu[4];
     jp_linear_steps(m, hx, hu_m);
     memcpy(x, x0, sizeof(double) * (size_t)nx);
-    for (int k = nx; k < n; k++) {
+    struct jp_command c0;
+    double V = NAN, uc[JP_MAX_NU];
+    if (fb) {
+        jp_statefb_command_of_trim(fb, x0, &c0);
+        V = jp_statefb_airspeed(m, x0, NULL);
+        jp_statefb_control_at(fb, m, V, x0, NULL, &c0, uc); /* the actuators' trim */
+        u_trim = uc;
+    } else {
+        jp_command_of_trim(mode, x0, &c0);
+    }
+    for (int k = nx; k < nsim; k++) {
         x[k] = u_trim[ctl[k - nx]];
         hx[k] = 1e-5;
     }
-    struct jp_command c0;
-    jp_command_of_trim(mode, x0, &c0);
+    for (int k = nsim; k < n; k++) { /* the integral states, from 0 */
+        x[k] = 0.0;
+        hx[k] = 1e-5;
+    }
     const double cmd[4] = {c0.roll, c0.pitch, c0.yaw_rate, c0.climb_rate};
     for (int k = 0; k < 4; k++)
         hu[k] = 1e-5;
@@ -510,7 +635,7 @@ int jp_linearise_closed_loop_ex(const struct jp_model *m, int mode, const double
             memset(lin, 0, sizeof *lin);
             return JP_ENOTFOUND;
         }
-    struct clctx c = {m, mode, u_trim, outputs, ny};
+    struct clctx c = {m, mode, u_trim, outputs, ny, fb, V};
     const int st = jp_linearise_fny(cl_fn, cl_scale, &c, n, 4, ny, x, cmd, hx, hu,
                                     (enum jp_stencil)stencil, lin);
     lin->n_engines = jp_model_layout(m)->n_engines; /* its inputs are the commands (ctl 0..3) */

@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "ctlopt.h"
 #include "linfiles.h"
 #include "numfmt.h"
 #include "trimcli.h"
@@ -41,11 +42,15 @@ static const char usage[] =
     "                      the rate damping the paper's CG formulation lacks\n"
     "  --track-step S      largest step between tracking points (m/s or deg,\n"
     "                      default 0.1; 0 = only the given points; else 1e-4 to 1000)\n"
-    "  --closed-loop rate|attitude  linearise the aircraft with its controller\n"
+    "  --closed-loop rate|attitude|FILE  linearise the aircraft with its controller\n"
     "                      ([controller] gains, trim feed-forward): the modes of\n"
     "                      the closed loop; B is then over the commands (roll,\n"
     "                      pitch, yaw rate, climb rate) and the control\n"
-    "                      derivatives are left out\n"
+    "                      derivatives are left out.\n"
+    "%s"
+    "                      (linearised with its gains and trims at the trim's\n"
+    "                      airspeed; its integral states are closed-loop states\n"
+    "                      int_NAME)\n"
     "  --hq                handling-quality metrics per point instead of the modes\n"
     "                      (ADS-33E-PRF 3.3.2.1 definitions, 200 frequencies\n"
     "                      0.01-100 rad/s).  With --closed-loop: pitch and roll\n"
@@ -108,6 +113,7 @@ struct app {
     int print_modes, print_derivs, print_given;
     int scale;
     int closed; /* 0 or the controller mode */
+    struct ctlopt ctl; /* --closed-loop's controller (a file's, read with the model) */
     int hq;     /* --hq: the handling-quality table */
     const char *dir;
 };
@@ -125,7 +131,7 @@ static void parse(struct app *a, int argc, char **argv)
         if (cli_common(&a->c, argc, argv, &i) || trimcli_option(&a->t, &a->c, argc, argv, &i))
             continue;
         if (!strcmp(s, "-h") || !strcmp(s, "--help")) {
-            printf(usage, trimcli_help);
+            printf(usage, trimcli_help, ctlopt_help);
             printf(usage_more, cli_common_help_text_for(
                 "  -o, --output DIR       the directory of per-point files above (the table\n"
                 "                         still goes to stdout; DIR created, not its parents,\n"
@@ -174,10 +180,8 @@ static void parse(struct app *a, int argc, char **argv)
                 cli_die(&a->c, "--track-step %g: expected 0 or a step from 1e-4 to 1000",
                         a->track_step);
         } else if (!strcmp(s, "--closed-loop")) {
-            const char *v = cli_value(&a->c, argc, argv, &i);
-            a->closed = jp_ctl_mode_parse(v);
-            if (a->closed != JP_CTL_RATE && a->closed != JP_CTL_ATTITUDE)
-                cli_die(&a->c, "--closed-loop %s: expected rate or attitude", v);
+            ctlopt_parse(&a->ctl, &a->c, "--closed-loop", cli_value(&a->c, argc, argv, &i), 0);
+            a->closed = a->ctl.mode;
         } else if (!strcmp(s, "--hq")) {
             a->hq = 1;
         } else if (!strcmp(s, "--print")) {
@@ -321,6 +325,7 @@ int main(int argc, char **argv)
     struct cli *c = &a.c;
     struct jp_model *m = cli_model(c);
     trimcli_apply(&a.t, c, m);
+    ctlopt_load(&a.ctl, c, m);
     char err[512];
     if (a.local_velocity && jp_param_set(m, "duct.local_velocity", 1.0, err, sizeof err))
         cli_die(c, "%s", err);
@@ -339,6 +344,7 @@ int main(int argc, char **argv)
     eo.max_step = a.t.have_pitch ? a.track_step * DEG : a.track_step;
     eo.which = a.which;
     eo.mode = a.closed;
+    eo.statefb = a.ctl.fb;
     eo.stencil = a.stencil;
     eo.outputs = a.outputs;
     eo.ny = a.ny;
@@ -378,7 +384,8 @@ int main(int argc, char **argv)
         if (a.dir) {
             const struct linfiles lf = {c, wdir, a.outputs, a.ny, a.closed, (int)a.stencil,
                                         a.t.have_pitch, a.scale,
-                                        a.t.have_speed && !a.t.general, a.t.values[k]};
+                                        a.t.have_speed && !a.t.general, a.t.values[k],
+                                        a.ctl.fb, ctlopt_name(&a.ctl)};
             linfiles_write_point(&lf, m, &P[k]);
         }
     }
@@ -483,7 +490,7 @@ int main(int argc, char **argv)
             if (!P[k].ok)
                 continue;
             struct jp_hq_point h;
-            if (jp_hq_point(&P[k].lin, a.closed, 200, 0.01, 100.0, &h) != 0)
+            if (jp_hq_point(&P[k].lin, ctlopt_command_mode(&a.ctl), 200, 0.01, 100.0, &h) != 0)
                 cli_die(c, "%s %g: the frequency response failed", a.t.have_pitch ? "pitch-down"
                         : "speed", a.t.values[k]);
             const struct jp_hq_bandwidth *b[3] = {&h.pitch, &h.roll, &h.yaw};
@@ -505,12 +512,13 @@ int main(int argc, char **argv)
             v[24] = mt.wn;
             v[25] = mt.damping;
             v[26] = mt.n_oscillatory;
-            const char *tx[NHQ_COLS] = {NULL, NULL, jp_ctl_mode_name(a.closed), [23] = mt.mode ? mt.mode : "none"};
+            const char *tx[NHQ_COLS] = {NULL, NULL, ctlopt_name(&a.ctl), [23] = mt.mode ? mt.mode : "none"};
             table_row(th, v, tx);
         }
         if (a.dir) {
             const struct linfiles lf = {c, wdir, a.outputs, a.ny, a.closed, (int)a.stencil,
-                                        a.t.have_pitch, a.scale, 0, 0.0};
+                                        a.t.have_pitch, a.scale, 0, 0.0, a.ctl.fb,
+                                        ctlopt_name(&a.ctl)};
             int gp_failed = 0;
             for (int k = 0; k < n && a.closed && !gp_failed; k++)
                 if (P[k].ok) {
@@ -553,7 +561,7 @@ int main(int argc, char **argv)
         if (c->format == FMT_TABLE)
             fprintf(fp, "== %s, %s loop, controller %s: handling-quality metrics (ADS-33E-PRF "
                         "definitions; no Level verdicts)\n", jp_model_params(m)->name,
-                    a.closed ? "closed" : "open", jp_ctl_mode_name(a.closed));
+                    a.closed ? "closed" : "open", ctlopt_name(&a.ctl));
         table_print(th, c->format, fp);
     } else if (c->format == FMT_TABLE) {
         if (a.print_modes) {
@@ -581,7 +589,7 @@ int main(int argc, char **argv)
                 }
                 fprintf(fp, "== %s%s%s: airspeed %.4g m/s, pitch-down %.4g deg, throttle %.4f%s\n",
                         jp_model_params(m)->name, a.closed ? ", closed loop, controller " : "",
-                        a.closed ? jp_ctl_mode_name(a.closed) : "", linfiles_airspeed(m, &P[k].trim),
+                        a.closed ? ctlopt_name(&a.ctl) : "", linfiles_airspeed(m, &P[k].trim),
                         -P[k].trim.x[JP_THETA] / DEG, P[k].trim.value[JP_TV_THR], coupling);
                 if (P[k].trim.warning[0])
                     fprintf(fp, "   warning: %s\n", P[k].trim.warning);
@@ -623,6 +631,7 @@ int main(int argc, char **argv)
     jp_envelope_points_free(P);
     free(values);
     free(a.t.values);
+    ctlopt_free(&a.ctl);
     jp_model_free(m);
     if (failed)
         fprintf(stderr, "%s: %d of %d points could not be linearised\n", c->prog, failed, n);

@@ -8,6 +8,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "ctlopt.h"
 #include "plot.h"
 #include "simcmd.h"
 #include "trimcli.h"
@@ -22,11 +23,15 @@ static const char usage[] =
     "controller, output every --output-step.  Starts from a trim (the jp-trim\n"
     "options; default hover) or at rest on the gear (--on-ground).\n"
     "\n"
-    "  --controller none|rate|attitude  (default attitude).  none holds the trim\n"
+    "  --controller none|rate|attitude|FILE  (default attitude).  none holds the trim\n"
     "                      controls; rate: vanes on p, q, r errors; attitude:\n"
     "                      roll and pitch attitude (nested, rate target limited\n"
     "                      by controller.rate_limit); yaw rate and climb rate are\n"
-    "                      rate-controlled in both\n"
+    "                      rate-controlled in both.\n"
+    "%s"
+    "                      (its trims are the feed-forward; the commands follow\n"
+    "                      its commanded states, roll_deg/pitch_deg for attitudes;\n"
+    "                      leaving its airspeeds is said once on stderr)\n"
     "  --command FILE      pilot commands, CSV with a header: time_s and any of\n"
     "                      roll_deg, pitch_deg (attitude controller),\n"
     "                      roll_rate_degps, pitch_rate_degps (rate controller),\n"
@@ -320,7 +325,7 @@ static int plot_history(const struct cli *c, const char *aircraft, const char *h
 }
 
 /* How the run ended, in the chosen format. */
-static void summary(const struct cli *c, const struct jp_sim_result *R, int mode,
+static void summary(const struct cli *c, const struct jp_sim_result *R, const char *ctl,
                     const struct jp_params *p, double wall, int progress)
 {
     static const char *const names[] = {
@@ -329,7 +334,7 @@ static void summary(const struct cli *c, const struct jp_sim_result *R, int mode
     static const int text[] = {1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
     if (c->format == FMT_TABLE) {
         printf("%s: %s (%s)\n", jp_sim_status_string(R->status), R->reason,
-               jp_ctl_mode_name(mode));
+               ctl);
         printf("final: t %.3f s, altitude %.3f m, u %.4f m/s, w %.4f m/s, phi %.3f deg, theta "
                "%.3f deg, psi %.3f deg\n",
                R->t_end, p->ground - R->x[JP_ZG], R->x[JP_U], R->x[JP_W], R->x[JP_PHI] / DEG,
@@ -345,7 +350,7 @@ static void summary(const struct cli *c, const struct jp_sim_result *R, int mode
                           R->x[JP_PHI] / DEG, R->x[JP_THETA] / DEG, R->x[JP_PSI] / DEG,
                           (double)R->steps, (double)R->fevals, wall * 1e3,
                           wall > 0 ? R->t_end / wall : NAN};
-    const char *tx[14] = {jp_sim_status_string(R->status), R->reason, jp_ctl_mode_name(mode)};
+    const char *tx[14] = {jp_sim_status_string(R->status), R->reason, ctl};
     table_row(t, v, tx);
     table_print(t, c->format, stdout);
     table_free(t);
@@ -380,6 +385,7 @@ int main(int argc, char **argv)
     cli_init(&c, argv[0]);
     trimcli_init(&t);
     int mode = JP_CTL_ATTITUDE, on_ground = 0, schedule = 1, stop_td = 0;
+    struct ctlopt ctl = {"--controller", 1, JP_CTL_ATTITUDE, NULL, NULL};
     double duration = 10.0, dt = 0.01, tol = 1e-7;
     const char *cmdfile = NULL, *plot = NULL;
     struct cmdctx cc;
@@ -394,16 +400,15 @@ int main(int argc, char **argv)
         if (cli_common(&c, argc, argv, &i) || trimcli_option(&t, &c, argc, argv, &i))
             continue;
         if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-            printf(usage, trimcli_help, cli_common_help_text_for(
+            printf(usage, ctlopt_help, trimcli_help, cli_common_help_text_for(
                 "  -o, --output FILE      the time history above (the run's summary still goes\n"
                 "                         to stdout; FILE written atomically: nothing\n"
                 "                         half-written on an error or when SIGINT, SIGTERM or\n"
                 "                         SIGHUP stops the run; a device or FIFO in place)\n", "", "s"));
             return 0;
         } else if (!strcmp(a, "--controller")) {
-            const char *v = cli_value(&c, argc, argv, &i);
-            if ((mode = jp_ctl_mode_parse(v)) < 0)
-                cli_die(&c, "--controller %s: expected none, rate or attitude", v);
+            ctlopt_parse(&ctl, &c, "--controller", cli_value(&c, argc, argv, &i), 1);
+            mode = ctl.mode;
         } else if (!strcmp(a, "--command")) {
             cmdfile = cli_value(&c, argc, argv, &i);
         } else if (!strcmp(a, "--step") || !strcmp(a, "--doublet") || !strcmp(a, "--ramp")) {
@@ -470,7 +475,7 @@ int main(int argc, char **argv)
     for (int k = 0; k < nsh; k++)
         simcmd_shape(&c, shape_kind[k] == 0 ? "--step" : (shape_kind[k] == 1 ? "--doublet" : "--ramp"),
                      shape_args[k], shape_kind[k], &shapes[k]);
-    if (cmdfile)
+    if (cmdfile && !ctl.path) /* a controller file's: read with it, below */
         simcmd_read(&c, cmdfile, mode, &cc.s);
     if (t.have_pitch + t.have_speed == 0)
         trimcli_finish(&t, &c, "0", "0");
@@ -482,6 +487,10 @@ int main(int argc, char **argv)
     int axes[4];
     if (!jp_model_axis_controls(m, axes, why, sizeof why))
         cli_die(&c, "cannot simulate: %s", why);
+    ctlopt_load(&ctl, &c, m);
+    const int cmode = ctlopt_command_mode(&ctl); /* how roll and pitch commands read */
+    if (cmdfile && ctl.path)
+        simcmd_read(&c, cmdfile, cmode, &cc.s);
     const int jetpack = jp_model_jetpack_shaped(m, NULL, 0);
     trimcli_apply(&t, &c, m);
     const struct jp_params *p = jp_model_params(m);
@@ -500,8 +509,12 @@ int main(int argc, char **argv)
     struct jp_sim_config cfg;
     jp_sim_config_init(&cfg);
     cfg.mode = mode;
+    cfg.statefb = ctl.fb;
     memcpy(cfg.u_trim, tr.u, sizeof cfg.u_trim);
-    jp_command_of_trim(mode, tr.x, &cc.base);
+    if (ctl.fb)
+        jp_statefb_command_of_trim(ctl.fb, tr.x, &cc.base);
+    else
+        jp_command_of_trim(mode, tr.x, &cc.base);
     if (on_ground) {
         memset(x0, 0, sizeof x0);
         double hmax = -INFINITY;
@@ -557,8 +570,8 @@ int main(int argc, char **argv)
     }
     const int ncols = nbase + p->n_gear;
     char cr[32], cp[32];
-    snprintf(cr, sizeof cr, mode == JP_CTL_RATE ? "cmd_roll_rate_degps" : "cmd_roll_deg");
-    snprintf(cp, sizeof cp, mode == JP_CTL_RATE ? "cmd_pitch_rate_degps" : "cmd_pitch_deg");
+    snprintf(cr, sizeof cr, cmode == JP_CTL_RATE ? "cmd_roll_rate_degps" : "cmd_roll_deg");
+    snprintf(cp, sizeof cp, cmode == JP_CTL_RATE ? "cmd_pitch_rate_degps" : "cmd_pitch_deg");
     cols[nbase - 4] = cr;
     cols[nbase - 3] = cp;
     /* the plot's columns exist: checked before the run */
@@ -632,13 +645,15 @@ int main(int argc, char **argv)
         jp_sim_feedforward(&cfg, cmd.pitch, uff);
         if (cfg.wind)
             cfg.wind(cfg.wind_ctx, R.t_end, w);
-        if (jp_sim_derivs(m, mode, R.x, &cmd, uff, cfg.wind ? w : NULL, dy, NULL, &b) == JP_OK
+        if (jp_sim_derivs_fb(m, mode, ctl.fb, R.x, &cmd, uff, cfg.wind ? w : NULL, dy, NULL, &b) == JP_OK
             && jp_vortex_ring(m, &b, msg, sizeof msg) > 0)
             fprintf(stderr, "%s: warning: the final state (t = %.3f s) is outside the model's "
                             "validity: %s (-o FILE checks every sample)\n", c.prog, R.t_end,
                     msg);
     }
-    summary(&c, &R, mode, p, wall, cfg.progress != NULL);
+    ctlopt_report(&ctl, &c, &R);
+    summary(&c, &R, ctlopt_name(&ctl), p, wall, cfg.progress != NULL);
+    ctlopt_free(&ctl);
     simcmd_free(&cc.s);
     free(t.values);
     jp_model_free(m);

@@ -1,5 +1,6 @@
 /* The files jp-lin writes per operating point: A, B, C, D as CSV with
  * names and units, a JSON object and an Octave/MATLAB .m file. */
+#include "ctlopt.h"
 #include "linfiles.h"
 #include "plot.h"
 
@@ -215,7 +216,9 @@ static void index_sets(const struct linfiles *a, const struct jp_model *m,
         S->nx[k] = jp_reduced_indices(L, which[k], S->x[k], ui, &nu);
         for (int j = nxm; j < L->nx; j++) {
             const int vane = JP_XI + j - nxm; /* xi, eta, zeta actuators of a closed loop */
-            if (k == 0 || (k == 1 && vane == JP_ETA) || (k == 2 && vane != JP_ETA))
+            const int zi = j - jp_sim_nstates(m); /* then a controller file's integrals */
+            const int lon = zi >= 0 ? ctlopt_integral_longitudinal(a->fb, zi) : vane == JP_ETA;
+            if (k == 0 || (k == 1 && lon) || (k == 2 && !lon))
                 S->x[k][S->nx[k]++] = j;
         }
         if (a->closed) {
@@ -287,7 +290,7 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     for (int i = 0; i < nx; i++) {
         const int engine = i >= JP_PE && i < nxm;
         const char *unit;
-        sn[i] = jp_sim_state_label(m, i, sb[i], sizeof sb[i], &unit);
+        sn[i] = jp_sim_state_label_fb(m, a->fb, i, sb[i], sizeof sb[i], &unit);
         xs[i] = a->scale && engine ? 1000.0 : 1.0;
         su[i] = a->scale && engine ? "kW" : unit;
         cli_join(rn[i], sizeof rn[i], sn[i], "_dot", "");
@@ -309,7 +312,8 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     static const char *const cmd_units_rate[4] = {"rad/s", "rad/s", "rad/s", "m/s"};
     for (int i = 0; i < nu; i++) {
         un[i] = a->closed ? cmd_names[i] : jp_model_control_name(m, i);
-        uu[i] = a->closed ? (a->closed == JP_CTL_ATTITUDE ? cmd_units_att[i] : cmd_units_rate[i])
+        uu[i] = a->closed ? ((a->fb ? jp_statefb_command_mode(a->fb) : a->closed) == JP_CTL_ATTITUDE
+                                 ? cmd_units_att[i] : cmd_units_rate[i])
                           : jp_model_control_unit(m, i);
         us[i] = 1.0;
     }
@@ -593,7 +597,7 @@ int linfiles_write_bode(const struct linfiles *a, const struct jp_envelope_point
                     "set output ", f ? "svg" : "pngcairo");
         plot_output(&Pl, img[f]);
         char title[1600];
-        snprintf(title, sizeof title, "jp-lin --hq: closed loop (%s controller), %s", jp_ctl_mode_name(a->closed), label);
+        snprintf(title, sizeof title, "jp-lin --hq: closed loop (%s controller), %s", a->controller, label);
         fputs("\nset multiplot layout 2,1 title ", pp);
         plot_string(pp, title);
         for (int panel = 0; panel < 2; panel++) {

@@ -19,6 +19,8 @@ struct linfiles {
      * trim's, which differs by a rounding (23.999999999999996 for 24) */
     int by_airspeed;
     double given;
+    const struct jp_statefb *fb;  /* a closed loop's controller file (statefb.h), or NULL */
+    const char *controller;       /* the controller's name in the outputs (ctlopt_name) */
 };
 
 /* The point's name for its files ("V10", "pitchm5"), into out (n bytes). */

@@ -1,0 +1,87 @@
+/* The apps' controller options; see ctlopt.h. */
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "jetpack/control.h"
+#include "jetpack/sim.h"
+#include "jetpack/statefb.h"
+
+#include "ctlopt.h"
+
+const char ctlopt_help[] =
+    "                      Any other value is the path of a controller file (state\n"
+    "                      feedback with a gain schedule in airspeed, as jp-design\n"
+    "                      writes; doc/controller-files.md)\n";
+
+void ctlopt_parse(struct ctlopt *o, const struct cli *c, const char *opt, const char *value,
+                  int allow_none)
+{
+    o->opt = opt;
+    o->allow_none = allow_none;
+    o->path = NULL;
+    o->fb = NULL;
+    const int mode = jp_ctl_mode_parse(value);
+    if (mode == JP_CTL_NONE && !allow_none)
+        cli_die(c, "%s %s: expected rate, attitude or a controller file", opt, value);
+    if (mode >= 0) {
+        o->mode = mode;
+        return;
+    }
+    if (!value[0])
+        cli_die(c, "%s '': expected %srate, attitude or the path of a controller file", opt,
+                allow_none ? "none, " : "");
+    o->mode = JP_CTL_STATEFB;
+    o->path = value;
+}
+
+void ctlopt_load(struct ctlopt *o, const struct cli *c, const struct jp_model *m)
+{
+    if (!o->path)
+        return;
+    struct stat st;
+    if (stat(o->path, &st) != 0 && errno == ENOENT) /* a misspelt name, most likely */
+        cli_die(c, "%s %s: expected %srate or attitude, or a controller file: no such file",
+                o->opt, o->path, o->allow_none ? "none, " : "");
+    char err[1024];
+    if (jp_statefb_load(m, o->path, &o->fb, err, sizeof err) != JP_OK)
+        cli_die(c, "%s: the controller file: %s", o->opt, err);
+}
+
+const char *ctlopt_name(const struct ctlopt *o)
+{
+    return o->path ? o->path : jp_ctl_mode_name(o->mode);
+}
+
+int ctlopt_command_mode(const struct ctlopt *o)
+{
+    return o->fb ? jp_statefb_command_mode(o->fb) : o->mode;
+}
+
+void ctlopt_report(const struct ctlopt *o, const struct cli *c, const struct jp_sim_result *R)
+{
+    if (!o->fb || !R->left_schedule)
+        return;
+    fprintf(stderr, "%s: warning: the flight left the schedule at t = %.3f s (the controller "
+                    "file's airspeeds are %g to %g m/s; beyond them the end point's gains and "
+                    "trims are held)\n", c->prog, R->t_left_schedule, o->fb->V[0],
+            o->fb->V[o->fb->np - 1]);
+}
+
+void ctlopt_free(struct ctlopt *o)
+{
+    jp_statefb_free(o->fb);
+    o->fb = NULL;
+}
+
+int ctlopt_integral_longitudinal(const struct jp_statefb *fb, int k)
+{
+    if (!fb || k < 0 || k >= fb->nz)
+        return 0;
+    const int j = fb->z_state[k];
+    if (j < 0)
+        return 1;
+    const int s = fb->state[j];
+    return !(s == JP_V || s == JP_P || s == JP_R || s == JP_PHI || s == JP_PSI || s == JP_YG);
+}

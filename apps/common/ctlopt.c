@@ -11,9 +11,9 @@
 #include "ctlopt.h"
 
 const char ctlopt_help[] =
-    "                      Any other value is the path of a controller file (state\n"
+    "                      Any other value is the path of a controller file: state\n"
     "                      feedback with a gain schedule in airspeed, as jp-design\n"
-    "                      writes; doc/controller-files.md)\n";
+    "                      writes (doc/controller-files.md);\n";
 
 void ctlopt_parse(struct ctlopt *o, const struct cli *c, const char *opt, const char *value,
                   int allow_none)

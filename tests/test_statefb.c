@@ -412,7 +412,7 @@ static void closed_loop(double V0, const double *Vs, int np, int with_integrals)
     CHECK(jp_linearise_closed_loop_fb(M, fb, tr.x, JP_STENCIL_4, NULL, 0, &cl) == JP_OK,
           "closed loop: %s", cl.fail_reason);
     const int nx = jp_model_nx(M);
-    CHECK(cl.nx == nx + nz && cl.nu == 4, "closed loop %d x %d", cl.nx, cl.nu);
+    CHECK(cl.nu == 4, "closed loop inputs %d", cl.nu);
     /* the gains at V0, interpolated as the law does */
     double Kv[4][11];
     int k0 = 0;
@@ -436,20 +436,38 @@ static void closed_loop(double V0, const double *Vs, int np, int with_integrals)
     /* the expected closed loop: rows of the model, then of the integrals */
     const double sf = sin(tr.x[JP_PHI]), cf = cos(tr.x[JP_PHI]), st = sin(tr.x[JP_THETA]),
                  ct = cos(tr.x[JP_THETA]);
-    for (int i = 0; i < nx + nz; i++)
-        for (int j = 0; j < nx + nz; j++) {
+    /* with the vane actuator lag tau the vanes act through the actuator
+     * states nx .. nx+2: d act/dt = (u_controller - act) / tau */
+    const double tau = jp_model_params(M)->ctl_actuator_tau;
+    const int nsim = jp_sim_nstates(M), nact = nsim - nx;
+    for (int i = 0; i < nsim + nz; i++)
+        for (int j = 0; j < nsim + nz; j++) {
             double want, tol, size;
+            /* the gain of control c on column j (none on the actuator states) */
+#define GAIN(c) (j < nx ? (col[j] >= 0 ? Kv[c][col[j]] : 0.0) : j >= nsim ? Kv[c][ns + j - nsim] : 0.0)
             if (i < nx) {
                 want = j < nx ? open.A[i][j] : 0.0;
                 tol = j < nx ? open.errA[i][j] : 0.0;
                 size = fabs(want);
                 for (int c = 0; c < 4; c++) {
-                    const double g = j < nx ? (col[j] >= 0 ? Kv[c][col[j]] : 0.0) : Kv[c][ns + j - nx];
+                    if (c < nact) { /* lagged: B through its actuator state */
+                        if (j == nx + c) {
+                            want += open.B[i][c];
+                            tol += open.errB[i][c];
+                            size += fabs(open.B[i][c]);
+                        }
+                        continue;
+                    }
+                    const double g = GAIN(c);
                     want -= open.B[i][c] * g;
                     tol += open.errB[i][c] * fabs(g);
                     size += fabs(open.B[i][c] * g);
                 }
-            } else if (i == nx) { /* d int_climb_rate/dt = cmd - climb rate */
+            } else if (i < nsim) { /* an actuator: (u - act) / tau */
+                want = (-GAIN(i - nx) - (i == j)) / tau;
+                tol = 0.0;
+                size = (fabs(GAIN(i - nx)) + 1.0) / tau;
+            } else if (i == nsim) { /* d int_climb_rate/dt = cmd - climb rate */
                 const double u = tr.x[JP_U], v = tr.x[JP_V], w = tr.x[JP_W];
                 want = j == JP_U ? -st : j == JP_V ? sf * ct : j == JP_W ? cf * ct
                      : j == JP_PHI ? cf * ct * v - sf * ct * w
@@ -474,11 +492,14 @@ static void closed_loop(double V0, const double *Vs, int np, int with_integrals)
             if (tol > 0)
                 worst = fmax(worst, d / tol);
         }
-    CHECK(nbad == 0, "V %g, %d points, %s: %d entries of A_cl differ from A - B K beyond their "
-                     "error bounds", V0, np, with_integrals ? "integrals" : "no integrals", nbad);
-    printf("A_cl = A - B K at %g m/s (%d points%s): worst |diff| / bound %.3g\n", V0, np,
-           with_integrals ? ", 2 integrals" : "", worst);
-    if (with_integrals) {
+#undef GAIN
+    CHECK(cl.nx == nsim + nz, "closed loop of %d states", cl.nx);
+    CHECK(nbad == 0, "V %g, %d points, %s%s: %d entries of A_cl differ from A - B K beyond their "
+                     "error bounds", V0, np, with_integrals ? "integrals" : "no integrals",
+          nact ? ", actuator lag" : "", nbad);
+    printf("A_cl = A - B K at %g m/s (%d points%s%s): worst |diff| / bound %.3g\n", V0, np,
+           with_integrals ? ", 2 integrals" : "", nact ? ", actuator lag" : "", worst);
+    if (with_integrals && !nact) {
         /* B over the commands: theta and phi commanded (B K of their
          * columns), the integrals' commands (1) */
         for (int i = 0; i < nx; i++) {
@@ -601,6 +622,19 @@ int main(void)
     closed_loop(0.0, V1, 1, 1);
     closed_loop(10.0, V3, 2, 0); /* the gains interpolated midway, frozen there */
     closed_loop(10.0, V3, 2, 1);
+    /* with the vane actuator lag: the actuator states between the model's
+     * and the integrals' */
+    {
+        struct jp_model *m0 = M;
+        M = jp_model_clone(m0);
+        char err[256];
+        CHECK(jp_param_set(M, "controller.actuator_time_constant", 0.05, err, sizeof err) == 0,
+              "lag: %s", err);
+        closed_loop(10.0, V3, 2, 1);
+        closed_loop(0.0, V1, 1, 1);
+        jp_model_free(M);
+        M = m0;
+    }
     zero_gain_flight();
     jp_model_free(M);
     for (int k = 1; k <= nfile; k++) {

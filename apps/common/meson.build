@@ -3,7 +3,7 @@
 # tables and numfmt (the writers and their number formatter), stream (the
 # asynchronous row writer), outfile, leftovers and writeerr (output files
 # made whole or not at all), plot (the one gnuplot driver), datafile (the
-# one reader of data files), trimcli (the trim options and rows), simcmd
+# one reader of data files, their CSV through libcsv), trimcli (the trim options and rows), simcmd
 # (jp-sim's command files, also read by the Python package).
 common_inc = include_directories('.')
 cli_lib = static_library('jpcli', 'cli.c', 'args.c', 'tables.c', 'stream.c', 'outfile.c', 'leftovers.c', 'writeerr.c',
@@ -14,6 +14,6 @@ cli_lib = static_library('jpcli', 'cli.c', 'args.c', 'tables.c', 'stream.c', 'ou
            '-DJP_PLOTS_REL_DIR="' + bin_up + get_option('datadir') / 'jetpack' / 'plots' + '"',
            '-DJP_BUILD_ROOT="' + meson.project_build_root() + '"'],
   dependencies: [gsl_dep.partial_dependency(compile_args: true, includes: true),
-                 dependency('threads')])
+                 dependency('threads'), csv_dep])
 simcmd_src = files('simcmd.c')
 numfmt_src = files('numfmt.c')

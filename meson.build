@@ -14,8 +14,9 @@ gsl_dep = dependency('gsl')
 nlopt_dep = dependency('nlopt')
 lapacke_dep = dependency('lapacke')
 inih_dep = dependency('inih')
-# libcsv (Debian's libcsv-dev) has no pkg-config file: the apps' CSV data files
-csv_dep = cc.find_library('csv', has_headers: ['csv.h'])
+# libcsv (Debian's libcsv-dev; no pkg-config file): the CSV of jp-fit's data
+# files (apps/common/datafile.c), linked statically as GSL and inih are
+csv_dep = cc.find_library('csv', has_headers: ['csv.h'], static: true)
 
 datadir = get_option('prefix') / get_option('datadir') / 'jetpack'
 aircraft_src_dir = meson.current_source_dir() / 'studies' / 'aircraft'

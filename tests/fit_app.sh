@@ -49,6 +49,13 @@ grep -A1 '^; fitted by jp-fit: vane.pitch.area = 0.07 +- .*(1 sigma, identified)
 if command -v gnuplot > /dev/null; then
     [ "$(head -c 4 "$tmp/p-trims.png" | od -An -c | tr -d ' ')" = "211PNG" ] && grep -q '<svg' "$tmp/p-trims.svg" \
         && ok || bad "--plot figures: $(ls "$tmp")"
+    # the figure is the style apps/plots/fit-trims.gp's; a copy in
+    # $JETPACK_PLOT_PATH restyles it (here: a title of its own in the SVG)
+    mkdir "$tmp/style"
+    sed 's/title fig_title/title "restyled ".fig_title/' "$srcdir/apps/plots/fit-trims.gp" > "$tmp/style/fit-trims.gp"
+    JETPACK_PLOT_PATH=$tmp/style "$fit" --free duct.position.z --trim-data "$data" --plot "$tmp/r" > /dev/null 2> "$tmp/err" \
+        && grep -q '>restyled Fit of p11 to measured trims' "$tmp/r-trims.svg" && ! grep -q 'restyled' "$tmp/p-trims.svg" \
+        && ok || bad "--plot restyled by JETPACK_PLOT_PATH: $(cat "$tmp/err")"
 fi
 # flights of the truth at 100 Hz: a 10 s pitch step and the Figure-13 flight
 true_set="--set duct.position.z=0.30 --set vane.pitch.area=0.07 --set duct.cp_height_max=0.8"
@@ -311,6 +318,17 @@ bad_data "d.csv:3: eta_deg is '1e300': expected a number from -1e+09 to 1e+09" "
 bad_data "d.csv:3: eta_deg is '1e999': expected a number from -1e+09 to 1e+09" "pitch_down_deg,eta_deg\n0,0\n10,1e999\n"
 bad_data "d.csv:2: pitch_down_deg is '1e300': expected a number from -180 to 180" "pitch_down_deg,eta_deg\n1e300,0\n10,5\n"
 bad_data "d.csv:2: the line contains a NUL byte" "pitch_down_deg,eta_deg\n0,0\0junk\n10,5\n"
+# CSV by libcsv: quoted fields (a comma, a doubled quote inside) read as
+# the plain ones; a quote out of place, or not closed on its line, is an
+# error at its line (it was read as the field up to the quote)
+awk -F, 'BEGIN { OFS = "," } NR == 1 { $0 = $0 ",\"a note, \"\"quoted\"\"\"" ; print; next }
+    { for (i = 1; i <= NF; i++) $i = "\"" $i "\""; print $0 ",x" }' "$data" > "$tmp/quoted.csv"
+"$fit" --free vane.pitch.area --trim-data "$tmp/quoted.csv" --format csv > "$tmp/quoted.out" 2> "$tmp/err" \
+    && cmp -s "$tmp/plain.csv" "$tmp/quoted.out" && ok || bad "quoted trim data: $(cat "$tmp/err"; head -n 2 "$tmp/quoted.csv")"
+bad_data "d.csv:3: field 2: a quote out of place" "pitch_down_deg,eta_deg\n0,0\n10,\"5\"0\n20,6\n"
+bad_data "d.csv:3: field 2: its quote is not closed on the line" "pitch_down_deg,eta_deg\n0,0\n10,\"5\n20,6\n"
+flight "time_s,pitch_deg,theta_deg\n0,0,0\n0.1,0,0\"\n"
+[ "$st" -eq 2 ] && grep -q "f.csv:3: field 3: a quote out of place" "$tmp/err" && ok || bad "a quote in a flight: $(cat "$tmp/err")"
 flight "time_s,pitch_deg,theta_deg,theta_deg\n0,0,0,0\n0.1,0,0,0\n"
 [ "$st" -eq 2 ] && grep -q "f.csv:1: columns 3 and 4 are both named 'theta_deg'" "$tmp/err" && ok || bad "twin flight columns: $(cat "$tmp/err")"
 flight "t_ms,pitch_deg,theta_deg\n0,0,0\n100,0,0\n"

@@ -25,11 +25,11 @@ for app in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit; do
 done
 # what each installed app loads (ldd: the whole closure): LAPACK and its
 # BLAS only in the two apps that solve eigenproblems (README, doc/
-# architecture.md); none of them loads libjetpack.so, GSL or inih (linked
+# architecture.md); none of them loads libjetpack.so, GSL, inih or libcsv (linked
 # statically)
 for app in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit; do
     env -u LD_LIBRARY_PATH ldd "$bindir/$app" > "$tmp/ldd" 2>&1 || bad "ldd $app: $(cat "$tmp/ldd")"
-    ! grep -q 'not found' "$tmp/ldd" && ! grep -Eq 'libjetpack|libgsl|libinih' "$tmp/ldd" && ok \
+    ! grep -q 'not found' "$tmp/ldd" && ! grep -Eq 'libjetpack|libgsl|libinih|libcsv' "$tmp/ldd" && ok \
         || bad "$app loads: $(cat "$tmp/ldd")"
     case $app in
     jp-lin|jp-sweep) grep -q 'liblapack' "$tmp/ldd" && ok || bad "$app does not load LAPACK: $(cat "$tmp/ldd")" ;;

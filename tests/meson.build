@@ -29,6 +29,8 @@ sh = find_program('sh')
 test('writers', executable('test_writers', 'test_writers.c', dependencies: cli_dep), suite: 'apps')
 # the data files' reader: the line rules and the CSV (libcsv), in memory
 test('datafile', executable('test_datafile', 'test_datafile.c', dependencies: cli_dep), suite: 'apps')
+# jp-fit's data, fitted file and figures (apps/common/fit*.h)
+test('fitmods', executable('test_fitmods', 'test_fitmods.c', dependencies: cli_dep), suite: 'apps')
 test('threads', find_program('env'), args: ['-u', 'OPENBLAS_NUM_THREADS',
   executable('test_threads', 'test_threads.c', dependencies: lapack_cli_dep,
     link_args: ['-Wl,--no-as-needed'])], suite: 'apps')

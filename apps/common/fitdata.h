@@ -35,10 +35,12 @@ struct fit_columns {
         double to_si;
     } state[FIT_NSTATECOLS];
     char state_list[512]; /* "Pe_W, xi_deg, eta_deg, zeta_deg, throttle" for messages */
-    const char *trim_known[32]; /* every column jp-trim writes */
+    const char *trim_known[32]; /* every column jp-trim writes (names held by trimcli:
+                                 * the last fit_columns call's aircraft) */
     int n_trim_known;
 };
 
+/* The columns of m's data into dc (trim_known: see above). */
 void fit_columns(const struct jp_model *m, struct fit_columns *dc);
 
 /* measured trims: the operating point of each row, and the columns it has */

@@ -126,7 +126,7 @@ static void write_fitted(const struct cli *c, const struct jp_params *q,
     static char nbuf[65536];
     const int nn = jp_params_names(q, names, 2048, nbuf, sizeof nbuf);
     for (int i = 0; i < nn && i < 2048; i++) {
-        double a, b;
+        double a = NAN, b = NAN; /* (a name q lacks, or r: NaN in the message) */
         if (jp_params_get(q, names[i], &a) != JP_OK || jp_params_get(&r, names[i], &b) != JP_OK
             || !(a == b || (isnan(a) && isnan(b))))
             cli_die(c, "-o: the fitted aircraft file would give %s = %.17g instead of %.17g (a "

@@ -96,3 +96,9 @@ else
   test('python', sh, args: ['-c', 'echo "python: the package is not built: $1" >&2; exit 77',
     'python', py_why], suite: 'python')
 endif
+# every JSON output of every app through a strict JSON parser, with an
+# aircraft name of quotes, control bytes and bytes of no UTF-8 character
+test('json-app', sh, args: [files('json_app.sh'), meson.project_build_root() / 'apps', aircraft_src_dir,
+  meson.project_source_root() / 'studies' / 'fig13' / 'command.csv',
+  meson.current_source_dir() / 'data' / 'measured-trims.csv'],
+  depends: [jp_trim, jp_lin, jp_sweep, jp_sim, jp_eval, jp_fit], suite: 'apps', timeout: 120)

@@ -27,6 +27,14 @@ sh = find_program('sh')
 # kept although the test calls none of it (--no-as-needed): the apps that
 # load LAPACK are the ones with the pool
 test('writers', executable('test_writers', 'test_writers.c', dependencies: cli_dep), suite: 'apps')
+# the shared modules' promises (apps/common/*.h), each error path included:
+# args (numbers, ranges, lists and their messages), outfile with leftovers
+# and writeerr (atomic files, staging directories, signals, a full disk),
+# plot (the names gnuplot reads, the styles' search), trimcli
+foreach t : ['args']
+  test(t, executable('test_' + t, 'test_' + t + '.c', c_args: test_args,
+    dependencies: [cli_dep, gsl_dep]), suite: 'apps')
+endforeach
 test('threads', find_program('env'), args: ['-u', 'OPENBLAS_NUM_THREADS',
   executable('test_threads', 'test_threads.c', dependencies: lapack_cli_dep,
     link_args: ['-Wl,--no-as-needed'])], suite: 'apps')

@@ -70,12 +70,12 @@ static inline int child_code(const struct child *ch)
          : WIFSIGNALED(ch->status) ? 128 + WTERMSIG(ch->status) : -1;
 }
 
-/* Runs stmt in a child: its exit code and stderr into ch (stmt returning
- * is exit 0) */
-#define IN_CHILD(ch, stmt)         \
+/* Runs the statement (a block may hold commas) in a child: its exit code
+ * and stderr into ch (the statement ending is exit 0) */
+#define IN_CHILD(ch, ...)          \
     do {                           \
         if (!child_start(ch)) {    \
-            stmt;                  \
+            __VA_ARGS__;           \
             fflush(stdout);        \
             _exit(0);              \
         }                          \

@@ -31,7 +31,7 @@ test('writers', executable('test_writers', 'test_writers.c', dependencies: cli_d
 # args (numbers, ranges, lists and their messages), outfile with leftovers
 # and writeerr (atomic files, staging directories, signals, a full disk),
 # plot (the names gnuplot reads, the styles' search), trimcli
-foreach t : ['args']
+foreach t : ['args', 'outfile']
   test(t, executable('test_' + t, 'test_' + t + '.c', c_args: test_args,
     dependencies: [cli_dep, gsl_dep]), suite: 'apps')
 endforeach

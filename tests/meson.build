@@ -31,8 +31,11 @@ test('writers', executable('test_writers', 'test_writers.c', dependencies: cli_d
 # args (numbers, ranges, lists and their messages), outfile with leftovers
 # and writeerr (atomic files, staging directories, signals, a full disk),
 # plot (the names gnuplot reads, the styles' search), trimcli
-foreach t : ['args', 'outfile']
-  test(t, executable('test_' + t, 'test_' + t + '.c', c_args: test_args,
+plot_test_args = ['-DJP_TEST_PLOTS_SRC_DIR="' + meson.project_source_root() / 'apps' / 'plots' + '"',
+  '-DJP_TEST_PLOTS_INSTALL_DIR="' + datadir / 'plots' + '"',
+  '-DJP_TEST_PLOTS_REL_DIR="' + bin_up + get_option('datadir') / 'jetpack' / 'plots' + '"']
+foreach t : ['args', 'outfile', 'plot']
+  test(t, executable('test_' + t, 'test_' + t + '.c', c_args: test_args + plot_test_args,
     dependencies: [cli_dep, gsl_dep]), suite: 'apps')
 endforeach
 test('threads', find_program('env'), args: ['-u', 'OPENBLAS_NUM_THREADS',

@@ -27,16 +27,19 @@ void plot_string(FILE *fp, const char *s)
     for (int first = 1; *s; first = 0) {
         if (!first)
             fputc('.', fp);
-        if (control((unsigned char)*s)) {
+        if (control((unsigned char)*s) || *s == '\'') {
             /* gnuplot's double-quoted escapes: octal, three digits (no
              * backquote can be in it: gnuplot substitutes `cmd` in
-             * double-quoted strings, never in single-quoted ones) */
+             * double-quoted strings, never in single-quoted ones); so is
+             * a quote that would start a piece or follow a quote: gnuplot
+             * 5.4 reads a doubled quote only after another character
+             * ('''a' is '' and a stray 'a'; 'a''''b' is a' and a stray) */
             fprintf(fp, "\"\\%03o\"", (unsigned char)*s++);
             continue;
         }
         fputc('\'', fp);
-        for (; *s && !control((unsigned char)*s); s++) {
-            if (*s == '\'')
+        for (int quote = 0; *s && !control((unsigned char)*s) && !(quote && *s == '\''); s++) {
+            if ((quote = *s == '\''))
                 fputc('\'', fp);
             fputc(*s, fp);
         }

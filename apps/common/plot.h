@@ -32,7 +32,9 @@ struct plot {
 
 /* s as a gnuplot string expression whose value is s exactly: single-quoted
  * (no escapes, no substitution; a quote doubled), a control character
- * (a line break) as a double-quoted octal escape joined by '.' ('a'."\012".'b'). */
+ * (a line break) as a double-quoted octal escape joined by '.' ('a'."\012".'b'),
+ * and so is a quote that starts a piece or follows a quote ("\047".'a':
+ * gnuplot 5.4 cannot read '''a' nor 'a''''b'). */
 void plot_string(FILE *fp, const char *s);
 
 /* A file's path for gnuplot: plot_string of the path, with "./" before a

@@ -34,9 +34,9 @@ test('writers', executable('test_writers', 'test_writers.c', dependencies: cli_d
 plot_test_args = ['-DJP_TEST_PLOTS_SRC_DIR="' + meson.project_source_root() / 'apps' / 'plots' + '"',
   '-DJP_TEST_PLOTS_INSTALL_DIR="' + datadir / 'plots' + '"',
   '-DJP_TEST_PLOTS_REL_DIR="' + bin_up + get_option('datadir') / 'jetpack' / 'plots' + '"']
-foreach t : ['args', 'outfile', 'plot']
-  test(t, executable('test_' + t, 'test_' + t + '.c', c_args: test_args + plot_test_args,
-    dependencies: [cli_dep, gsl_dep]), suite: 'apps')
+foreach t : [['args', 'apps'], ['outfile', 'apps'], ['plot', 'apps']]
+  test(t[0], executable('test_' + t[0], 'test_' + t[0] + '.c', c_args: test_args + plot_test_args,
+    dependencies: [cli_dep, gsl_dep]), suite: t[1])
 endforeach
 test('threads', find_program('env'), args: ['-u', 'OPENBLAS_NUM_THREADS',
   executable('test_threads', 'test_threads.c', dependencies: lapack_cli_dep,

@@ -8,6 +8,9 @@
 
 #include "cli.h"
 #include "datafile.h"
+#include "args.h"
+#include "tables.h"
+#include "outfile.h"
 
 static const char usage[] =
     "Usage: jp-eval [OPTIONS] --state X --control U\n"

@@ -12,6 +12,9 @@
 #include "datafile.h"
 #include "plot.h"
 #include "trimcli.h"
+#include "args.h"
+#include "outfile.h"
+#include "tables.h"
 
 enum method { M_OE, M_EE, M_EE_OE };
 

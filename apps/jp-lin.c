@@ -11,6 +11,10 @@
 #include "linfiles.h"
 #include "numfmt.h"
 #include "trimcli.h"
+#include "cli.h"
+#include "args.h"
+#include "tables.h"
+#include "outfile.h"
 
 #define DEG (M_PI / 180.0)
 

@@ -11,6 +11,11 @@
 #include "plot.h"
 #include "simcmd.h"
 #include "trimcli.h"
+#include "cli.h"
+#include "args.h"
+#include "tables.h"
+#include "stream.h"
+#include "outfile.h"
 
 #define DEG (M_PI / 180.0)
 

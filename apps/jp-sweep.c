@@ -10,6 +10,10 @@
 
 #include "plot.h"
 #include "trimcli.h"
+#include "cli.h"
+#include "args.h"
+#include "tables.h"
+#include "outfile.h"
 
 #define DEG (M_PI / 180.0)
 

@@ -6,6 +6,9 @@
 #include <unistd.h>
 
 #include "trimcli.h"
+#include "cli.h"
+#include "tables.h"
+#include "outfile.h"
 
 static const char usage[] =
     "Usage: jp-trim [OPTIONS]\n"

@@ -2,6 +2,9 @@
  * names and units, a JSON object and an Octave/MATLAB .m file. */
 #include "linfiles.h"
 #include "plot.h"
+#include "cli.h"
+#include "tables.h"
+#include "outfile.h"
 
 #include <math.h>
 #include <stdlib.h>

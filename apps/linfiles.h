@@ -2,7 +2,11 @@
 #ifndef JETPACK_APPS_LINFILES_H
 #define JETPACK_APPS_LINFILES_H
 
-#include "cli.h"
+#include <stddef.h>
+
+#include "jetpack/jetpack.h"
+
+struct cli;
 
 struct linfiles {
     const struct cli *c;

@@ -9,6 +9,8 @@
 #include <string.h>
 
 #include "../apps/common/cli.h"
+#include "../apps/common/tables.h"
+#include "../apps/common/stream.h"
 
 static int fails;
 

@@ -2,6 +2,7 @@
 #include "cli.h"
 #include "numfmt.h"
 #include "writeerr.h"
+#include "tables.h"
 
 #include <dirent.h>
 #include <errno.h>

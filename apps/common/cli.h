@@ -1,19 +1,15 @@
 /* What every app shares: the common options (--aircraft, --set, --format,
- * -o), loading the model, and output as an aligned table, CSV or JSON,
- * written atomically. */
+ * -o), loading the model, the error exit, and the paths of output files.
+ * The rest is included where it is used: args.h (numbers, ranges),
+ * tables.h and stream.h (the writers), outfile.h (output files). */
 #ifndef JETPACK_APPS_CLI_H
 #define JETPACK_APPS_CLI_H
 
-#include <stdio.h>
-#include <string.h>
-#include <sys/types.h>
+#include <stddef.h>
 
 #include "jetpack/jetpack.h"
 
-#include "tables.h"
-#include "args.h"
-#include "stream.h"
-#include "outfile.h"
+#include "tables.h" /* enum cli_format */
 
 struct cli {
     const char *prog;

@@ -3,6 +3,7 @@
  * (remove_leftovers) touches is in this file. */
 #include "leftovers.h"
 #include "cli.h"
+#include "outfile.h"
 
 #include <dirent.h>
 #include <errno.h>

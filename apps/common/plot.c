@@ -1,5 +1,7 @@
 /* The apps' gnuplot driver; see plot.h. */
 #include "plot.h"
+#include "cli.h"
+#include "outfile.h"
 
 #include <errno.h>
 #include <fcntl.h>

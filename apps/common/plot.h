@@ -14,7 +14,12 @@
 #ifndef JETPACK_APPS_PLOT_H
 #define JETPACK_APPS_PLOT_H
 
-#include "cli.h"
+#include <stddef.h>
+#include <stdio.h>
+
+#include "outfile.h" /* struct out */
+
+struct cli;
 
 #define PLOT_MAX 8
 

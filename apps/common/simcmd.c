@@ -1,6 +1,8 @@
 /* Pilot commands for jp-sim; see simcmd.h. */
 #include "simcmd.h"
 #include "datafile.h"
+#include "cli.h"
+#include "args.h"
 
 #include <errno.h>
 #include <math.h>

@@ -6,7 +6,11 @@
 
 #include <gsl/gsl_interp.h>
 
-#include "cli.h"
+#include <stdio.h>
+
+#include "jetpack/jetpack.h"
+
+struct cli;
 
 #define MAXSHAPES 16
 

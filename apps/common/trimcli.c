@@ -1,5 +1,7 @@
 /* Trim options and rows shared by the apps; see trimcli.h. */
 #include "trimcli.h"
+#include "cli.h"
+#include "args.h"
 
 #include <math.h>
 #include <stdlib.h>

@@ -4,7 +4,11 @@
 #ifndef JETPACK_APPS_TRIMCLI_H
 #define JETPACK_APPS_TRIMCLI_H
 
-#include "cli.h"
+#include <stddef.h>
+
+#include "jetpack/jetpack.h"
+
+struct cli;
 
 struct trimcli {
     int have_pitch, have_speed, general;

@@ -21,6 +21,7 @@
 #include <time.h>
 
 #include "jetpack/jetpack.h"
+#include "cli.h"
 #include "numfmt.h"
 #include "simcmd.h"
 #include "trimcli.h"

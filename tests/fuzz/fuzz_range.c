@@ -5,6 +5,7 @@
 #include <stdint.h>
 #include <string.h>
 
+#include "../../apps/common/args.h"
 #include "../../apps/common/cli.h"
 #include "fuzzcheck.h"
 

@@ -34,7 +34,7 @@ test('writers', executable('test_writers', 'test_writers.c', dependencies: cli_d
 plot_test_args = ['-DJP_TEST_PLOTS_SRC_DIR="' + meson.project_source_root() / 'apps' / 'plots' + '"',
   '-DJP_TEST_PLOTS_INSTALL_DIR="' + datadir / 'plots' + '"',
   '-DJP_TEST_PLOTS_REL_DIR="' + bin_up + get_option('datadir') / 'jetpack' / 'plots' + '"']
-foreach t : [['args', 'apps'], ['outfile', 'apps'], ['plot', 'apps']]
+foreach t : [['args', 'apps'], ['outfile', 'apps'], ['plot', 'apps'], ['trimcli', 'apps']]
   test(t[0], executable('test_' + t[0], 'test_' + t[0] + '.c', c_args: test_args + plot_test_args,
     dependencies: [cli_dep, gsl_dep]), suite: t[1])
 endforeach

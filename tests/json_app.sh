@@ -3,7 +3,7 @@
 # json: the text strict UTF-8, no control character in a string, no
 # NaN/Infinity, no duplicate key), with an aircraft name that holds a quote,
 # a backslash, control bytes, a line break, bytes of no UTF-8 character
-# and | < ~ -: the name comes back as given, each byte of no UTF-8
+# and | < ~ - (and the input files named so): the name comes back as given, each byte of no UTF-8
 # character as U+FFFD.  The writers are hand-written (tables.c's
 # lb_json_string; doc/performance.md says why not yajl_gen).
 # Usage: json_app.sh BUILD_APPS_DIR AIRCRAFT_DIR COMMAND_CSV TRIM_DATA_CSV
@@ -47,6 +47,10 @@ PY
     done
 }
 set_name="aircraft.name=$name"
+# the input files under hostile names too (a message or a warning in the
+# JSON may name them)
+cp "$cmd" "$tmp/c$name.csv" && cmd="$tmp/c$name.csv"
+cp "$data" "$tmp/d$name.csv" && data="$tmp/d$name.csv"
 # jp-trim: stdout and -o FILE
 "$apps/jp-trim" --set "$set_name" --pitch 0:2:1 --format json > "$tmp/trim.json" 2> "$tmp/err" \
     && "$apps/jp-trim" --set "$set_name" --pitch 0:2:1 --format json -o "$tmp/trim-o.json" 2>> "$tmp/err" \

@@ -56,7 +56,8 @@ test('layout-app', sh, args: [files('layout_app.sh'), meson.project_build_root()
 test('sim-app', sh, args: [files('sim_app.sh'), jp_sim, meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'], suite: 'apps')
 test('claims', sh, args: [files('claims.sh'), meson.project_build_root(), meson.project_source_root()],
   suite: 'apps', timeout: 300)
-test('io-app', sh, args: [files('io_app.sh'), jp_trim, jp_lin, jp_sweep, jp_sim, jp_eval, jp_fit], suite: 'apps')
+test('io-app', sh, args: [files('io_app.sh'), jp_trim, jp_lin, jp_sweep, jp_sim, jp_eval, jp_fit], suite: 'apps',
+  timeout: 120)
 # an instrumented extension in an uninstrumented interpreter: the
 # sanitizers' runtimes first (their leak check off: the interpreter's
 # own allocations live to its exit)

@@ -11,6 +11,12 @@
 #include "fitdata.h"
 #include "fitfile.h"
 #include "fitplot.h"
+#include "args.h"
+#include "outfile.h"
+#include "tables.h"
+#include "plot.h"
+#include "trimcli.h"
+#include "datafile.h"
 
 enum method { M_OE, M_EE, M_EE_OE };
 

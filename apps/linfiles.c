@@ -3,6 +3,9 @@
 #include "ctlopt.h"
 #include "linfiles.h"
 #include "plot.h"
+#include "cli.h"
+#include "tables.h"
+#include "outfile.h"
 
 #include <math.h>
 #include <stdlib.h>

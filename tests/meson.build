@@ -27,10 +27,20 @@ sh = find_program('sh')
 # kept although the test calls none of it (--no-as-needed): the apps that
 # load LAPACK are the ones with the pool
 test('writers', executable('test_writers', 'test_writers.c', dependencies: cli_dep), suite: 'apps')
-# the data files' reader: the line rules and the CSV (libcsv), in memory
-test('datafile', executable('test_datafile', 'test_datafile.c', dependencies: cli_dep), suite: 'apps')
-# jp-fit's data, fitted file and figures (apps/common/fit*.h)
-test('fitmods', executable('test_fitmods', 'test_fitmods.c', dependencies: cli_dep), suite: 'apps')
+# the shared modules' promises (apps/common/*.h), each error path included:
+# args (numbers, ranges, lists and their messages), outfile with leftovers
+# and writeerr (atomic files, staging directories, signals, a full disk),
+# plot (the names gnuplot reads, the styles' search), trimcli; datafile
+# (the line rules and the CSV by libcsv, in memory) and fitmods (jp-fit's
+# data, fitted file and figures: apps/common/fit*.h)
+plot_test_args = ['-DJP_TEST_PLOTS_SRC_DIR="' + meson.project_source_root() / 'apps' / 'plots' + '"',
+  '-DJP_TEST_PLOTS_INSTALL_DIR="' + datadir / 'plots' + '"',
+  '-DJP_TEST_PLOTS_REL_DIR="' + bin_up + get_option('datadir') / 'jetpack' / 'plots' + '"']
+foreach t : [['args', 'apps'], ['outfile', 'apps'], ['plot', 'apps'], ['trimcli', 'apps'],
+             ['datafile', 'apps'], ['fitmods', 'apps']]
+  test(t[0], executable('test_' + t[0], 'test_' + t[0] + '.c', c_args: test_args + plot_test_args,
+    dependencies: [cli_dep, gsl_dep]), suite: t[1])
+endforeach
 test('threads', find_program('env'), args: ['-u', 'OPENBLAS_NUM_THREADS',
   executable('test_threads', 'test_threads.c', dependencies: lapack_cli_dep,
     link_args: ['-Wl,--no-as-needed'])], suite: 'apps')
@@ -50,7 +60,8 @@ test('statefb-app', sh, args: [files('statefb_app.sh'), jp_lin, jp_sim], suite: 
 test('sim-app', sh, args: [files('sim_app.sh'), jp_sim, meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'], suite: 'apps')
 test('claims', sh, args: [files('claims.sh'), meson.project_build_root(), meson.project_source_root()],
   suite: 'apps', timeout: 300)
-test('io-app', sh, args: [files('io_app.sh'), jp_trim, jp_lin, jp_sweep, jp_sim, jp_eval, jp_fit], suite: 'apps')
+test('io-app', sh, args: [files('io_app.sh'), jp_trim, jp_lin, jp_sweep, jp_sim, jp_eval, jp_fit], suite: 'apps',
+  timeout: 120)
 # an instrumented extension in an uninstrumented interpreter: the
 # sanitizers' runtimes first (their leak check off: the interpreter's
 # own allocations live to its exit)
@@ -101,3 +112,9 @@ else
   test('python', sh, args: ['-c', 'echo "python: the package is not built: $1" >&2; exit 77',
     'python', py_why], suite: 'python')
 endif
+# every JSON output of every app through a strict JSON parser, with an
+# aircraft name of quotes, control bytes and bytes of no UTF-8 character
+test('json-app', sh, args: [files('json_app.sh'), meson.project_build_root() / 'apps', aircraft_src_dir,
+  meson.project_source_root() / 'studies' / 'fig13' / 'command.csv',
+  meson.current_source_dir() / 'data' / 'measured-trims.csv'],
+  depends: [jp_trim, jp_lin, jp_sweep, jp_sim, jp_eval, jp_fit], suite: 'apps', timeout: 120)

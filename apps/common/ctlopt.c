@@ -9,6 +9,7 @@
 #include "jetpack/statefb.h"
 
 #include "ctlopt.h"
+#include "cli.h"
 
 const char ctlopt_help[] =
     "                      Any other value is the path of a controller file: state\n"

@@ -8,6 +8,8 @@
 
 #include "datafile.h"
 #include "trimcli.h"
+#include "cli.h"
+#include "args.h"
 
 void fit_columns(const struct jp_model *m, struct fit_columns *dc)
 {

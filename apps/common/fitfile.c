@@ -1,5 +1,9 @@
 /* jp-fit's -o: the fitted aircraft file; see fitfile.h. */
 #include "fitfile.h"
+#include "cli.h"
+#include "outfile.h"
+#include "tables.h"
+#include "numfmt.h"
 
 #include <errno.h>
 #include <math.h>

@@ -7,6 +7,9 @@
 #include <string.h>
 
 #include "plot.h"
+#include "cli.h"
+#include "outfile.h"
+#include "tables.h"
 
 /* A column's name in words with its unit, for an axis label: the columns
  * jp-trim and jp-sim write by their meaning ("pitch attitude theta [deg]"),

@@ -221,6 +221,10 @@ static void parse(struct app *a, int argc, char **argv)
     a->c.output = NULL;
     if (a->plot && !a->dir)
         cli_die(&a->c, "--plot needs -o DIR");
+    if (a->plot) { /* the figures' style there before any work */
+        char style[8400];
+        plot_style_find(&a->c, "--plot", "sweep-maps.gp", style, sizeof style);
+    }
     if (a->hq && a->n_modes_at == 0)
         cli_die(&a->c, "--hq needs --modes-at LIST: the speeds of the metrics");
     trimcli_finish(&a->t, &a->c, "0:30:1", "0:28:2");
@@ -465,123 +469,155 @@ static void write_plot_data(const struct app *a, const struct jp_sweep_point *pt
     free(c2);
 }
 
-/* one curve of a summary panel: its column, on the y2 axis or not, its
- * point style and title (NULL: a line per value of the second parameter,
- * coloured by it) */
-struct curve {
-    int col, y2;
-    const char *style, *title;
-};
+/* A variable of the figures' script: a string (plot_string), or a number
+ * as the script before the style files wrote it (%.10g, a non-finite one
+ * as NaN) */
+static void gv_s(FILE *gp, const char *name, const char *v)
+{
+    fprintf(gp, "%s = ", name);
+    plot_string(gp, v);
+    fputc('\n', gp);
+}
 
-/* A summary panel of the curves that have a number: a curve with none (a
- * zero crossing no design has; nothing trims) is left out, an axis whose
- * curves are flat gets a range around them, and a panel with no curve says
- * that no design point trims, where gnuplot would stop at "all points
- * undefined". */
-static void summary_panel(FILE *gp, const struct app *a, const struct jp_sweep_point *pts, int n,
-                          const struct curve *c, int nc, const char *ylabel, const char *y2label,
-                          double xlo, double xhi)
+static void gv_n(FILE *gp, const char *name, double v)
+{
+    if (isfinite(v))
+        fprintf(gp, "%s = %.10g\n", name, v);
+    else
+        fprintf(gp, "%s = NaN\n", name);
+}
+
+/* a range the style sets (NAME = 1, NAME_lo, NAME_hi) or not (NAME = 0) */
+static void gv_range(FILE *gp, const char *name, int on, double lo, double hi)
+{
+    char b[64];
+    fprintf(gp, "%s = %d\n", name, on);
+    snprintf(b, sizeof b, "%s_lo", name);
+    gv_n(gp, b, on ? lo : NAN);
+    snprintf(b, sizeof b, "%s_hi", name);
+    gv_n(gp, b, on ? hi : NAN);
+}
+
+/* A summary panel's axes (sweep-maps.gp draws the columns that have a
+ * number, cols[] those of the panel, y2[] whether on the y2 axis): the y2
+ * axis drawn when a curve is on it; an axis whose curves are flat gets a
+ * range around them, one with no curve [0:1] (gnuplot would stop at
+ * "all points undefined"). */
+static void summary_axes(FILE *gp, const struct app *a, const struct jp_sweep_point *pts, int n,
+                         int panel, const int *cols, const int *y2, int nc)
 {
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-    int use[8] = {0}, used = 0;
+    int on_y2 = 0;
     for (int k = 0; k < nc; k++)
         for (int i = 0; i < n; i++) {
-            const double v = summary_value(a, &pts[i], c[k].col);
+            const double v = summary_value(a, &pts[i], cols[k]);
             if (isfinite(v)) {
-                use[k] = 1;
-                lo[c[k].y2] = fmin(lo[c[k].y2], v);
-                hi[c[k].y2] = fmax(hi[c[k].y2], v);
+                on_y2 |= y2[k];
+                lo[y2[k]] = fmin(lo[y2[k]], v);
+                hi[y2[k]] = fmax(hi[y2[k]], v);
             }
         }
-    int on_y2 = 0; /* an axis of no curve is not drawn */
-    for (int k = 0; k < nc; k++) {
-        used += use[k];
-        on_y2 |= use[k] && c[k].y2;
-    }
-    if (!on_y2)
-        y2label = NULL;
-    fprintf(gp, "  set ylabel %s\n", ylabel);
-    if (y2label)
-        fprintf(gp, "  set y2label %s\n  set y2tics\n  set ytics nomirror\n", y2label);
-    for (int y = 0; y < (y2label ? 2 : 1); y++)
+    char b[32];
+    snprintf(b, sizeof b, "sum%d_y2", panel);
+    fprintf(gp, "%s = %d\n", b, on_y2);
+    for (int y = 0; y < 2; y++) {
+        double r0 = 0.0, r1 = 1.0;
+        int on = y == 0 || on_y2;
         if (isfinite(lo[y]) && !(hi[y] - lo[y] > 1e-3)) {
             const double d = fmax(0.01, 0.01 * fabs(lo[y]));
-            fprintf(gp, "  set %srange [%.10g:%.10g]\n", y ? "y2" : "y", lo[y] - d, hi[y] + d);
-        } else if (!isfinite(lo[y])) {
-            fprintf(gp, "  set %srange [0:1]\n", y ? "y2" : "y");
+            r0 = lo[y] - d;
+            r1 = hi[y] + d;
+        } else if (isfinite(lo[y])) {
+            on = 0;
         }
-    if (!used) {
-        fprintf(gp, "  set xrange [%.10g:%.10g]\n"
-                    "  set label 2 'no design point trims' at graph 0.5, 0.5 center front\n"
-                    "  plot NaN notitle\n  unset label 2\n", xlo, xhi);
-    } else {
-        /* the end points' markers and a curve at a range's end (the
-         * largest trimmable attitude at 30 deg) clear of the borders */
-        fputs("  set autoscale xfix\n  set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05\n", gp);
-        const char *sep = "  plot dir.'/summary-curve.dat'";
-        for (int k = 0; k < nc; k++) {
-            if (!use[k])
-                continue;
-            if (c[k].title)
-                fprintf(gp, "%s using 1:%d%s with linespoints %s title %s", sep, c[k].col,
-                        c[k].y2 ? " axes x1y2" : "", c[k].style, c[k].title);
-            else
-                fprintf(gp, "%s using 1:%d:8 with lines lw 1 lc palette notitle", sep, c[k].col);
-            sep = ", \\\n    ''";
-        }
-        fputc('\n', gp);
+        snprintf(b, sizeof b, "sum%d_%s", panel, y ? "y2r" : "yr");
+        gv_range(gp, b, on, r0, r1);
     }
-    if (y2label)
-        fputs("  unset y2tics\n  unset y2label\n  set ytics mirror\n", gp);
-    fputs("  set offsets 0, 0, 0, 0\n  set autoscale xy\n  set autoscale y2\n", gp);
 }
 
-/* Where the script draws NAME (trim-curves, summary, margin-map): in the
- * kept plots.gp DIR/NAME.png and .svg (dir.'/NAME.'.fmt); in the app's
- * own run (run) the temporaries of DIR/NAME.png and .svg. */
-static void gp_output(FILE *gp, const struct app *a, struct plot *run, const char *name)
+/* The variables of the figures' style, apps/plots/sweep-maps.gp (the
+ * script's words and the numbers taken from the data: ranges, the panels'
+ * values, the contour label's place), into gp; and where it draws: run
+ * NULL, plots.gp's DIR/NAME.png and .svg (dir the one -o names, or set by
+ * the user); else the app's own run, dir where the files are, the
+ * outputs gnuplot writes to their temporaries, kept in run. */
+static void plot_vars(FILE *gp, struct plot *run, const struct app *a,
+                      const struct jp_sweep_point *pts, int n, int n_trim)
 {
     if (!run) {
-        fprintf(gp, "  set output dir.'/%s.'.fmt\n", name);
-        return;
+        fputs("# jp-sweep plots: gnuplot plots.gp (from this directory or with dir set)\n", gp);
+        fputs("if (!exists('dir')) dir = ", gp);
+        plot_path(gp, a->dir_name);
+    } else {
+        fputs("dir = ", gp);
+        plot_path(gp, a->dir);
     }
-    char stem[1200], img[2][1200];
-    cli_path(&a->c, stem, sizeof stem, a->dir, "/", name);
-    cli_path(&a->c, img[0], sizeof img[0], stem, ".png", "");
-    cli_path(&a->c, img[1], sizeof img[1], stem, ".svg", "");
-    fputs("  set output (fmt eq 'png' ? ", gp);
-    plot_output(run, img[0]);
-    fputs(" : ", gp);
-    plot_output(run, img[1]);
-    fputs(")\n", gp);
-}
-
-/* The plots' script into gp: plots.gp (run NULL: dir the one -o names,
- * or set by the user), or the same commands for the app's own run (dir
- * where the files are, the outputs gnuplot writes to their temporaries,
- * kept in run). */
-static void plot_script(FILE *gp, struct plot *run, const struct app *a,
-                        const struct jp_sweep_point *pts, int n, int n_trim)
-{
-    char contour[1200];
-    const char *acname = jp_model_params(a->model)->name;
+    fputc('\n', gp);
+    static const char *const fig[] = {"trim_curves", "summary", "margin_contour", "margin_map"};
+    double mg_lo = INFINITY, mg_hi = -INFINITY; /* the zero-margin line: where the margin changes sign */
+    for (int i = 0; i < n; i++)
+        if (isfinite(pts[i].margin)) {
+            mg_lo = fmin(mg_lo, pts[i].margin);
+            mg_hi = fmax(mg_hi, pts[i].margin);
+        }
+    const int boundary = a->n_axes == 2 && mg_lo < 0.0 && mg_hi >= 0.0;
+    for (int f = 0; f < 4; f++) {
+        if (f >= 2 && a->n_axes == 1)
+            break;
+        for (int e = 0; e < (f == 2 ? 1 : 2); e++) {
+            const char *ext = f == 2 ? ".dat" : e ? ".svg" : ".png";
+            char file[64], target[1200];
+            snprintf(file, sizeof file, "%s%s", fig[f], ext);
+            for (char *u = file; *u; u++)
+                *u = *u == '_' ? '-' : *u;
+            fprintf(gp, "out_%s%s%s = ", fig[f], f == 2 ? "" : "_", f == 2 ? "" : ext + 1);
+            if (f == 2 && !boundary)
+                fputs("''", gp);
+            else if (!run)
+                fprintf(gp, "dir.'/%s'", file);
+            else {
+                cli_path(&a->c, target, sizeof target, a->dir, "/", file);
+                plot_output(run, target);
+            }
+            fputc('\n', gp);
+        }
+    }
     char l1[160], l2[160] = "";
     label_of(a->names[0], l1, sizeof l1);
     if (a->n_axes == 2)
         label_of(a->names[1], l2, sizeof l2);
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
-    for (int i = 0; i < n; i++) {
+    for (int i = 0; i < n; i++)
         for (int k = 0; k < a->n_axes; k++) {
             lo[k] = fmin(lo[k], pts[i].value[k]);
             hi[k] = fmax(hi[k], pts[i].value[k]);
         }
-    }
     for (int k = 0; k < a->n_axes; k++)
         if (!(hi[k] > lo[k])) { /* one value: a range around it */
             const double d = fmax(fabs(lo[k]) * 0.05, 1e-3);
             lo[k] -= d;
             hi[k] += d;
         }
+    fprintf(gp, "n_params = %d\n", a->n_axes);
+    gv_s(gp, "l1", l1);
+    gv_s(gp, "l2", l2);
+    gv_n(gp, "p1_lo", lo[0]);
+    gv_n(gp, "p1_hi", hi[0]);
+    gv_n(gp, "p2_lo", a->n_axes == 2 ? lo[1] : NAN);
+    gv_n(gp, "p2_hi", a->n_axes == 2 ? hi[1] : NAN);
+    gv_s(gp, "ac", jp_model_params(a->model)->name);
+    /* the pitch control: its name, unit, words and upper limit (the margin's reference) */
+    gv_s(gp, "pn", a->pitch);
+    gv_s(gp, "pu", a->pitch_unit);
+    gv_s(gp, "pc", a->pitch_label);
+    gv_s(gp, "pk", a->pitch_vanes ? "pitch-vane" : "pitch-control");
+    gv_n(gp, "pmax", a->pitch_max);
+    /* what the trims are: level flight, or a steady climb or turn */
+    char kind[96] = "level-flight";
+    if (a->t.general && (a->t.climb != 0.0 || a->t.turn_rate != 0.0))
+        snprintf(kind, sizeof kind, "steady-flight (climb %g m/s, turn %g deg/s)", a->t.climb,
+                 a->t.turn_rate);
+    gv_s(gp, "kind", kind);
     /* the trims' extent: the ranges of a trim-curve panel with no trim in it */
     double pd_lo = INFINITY, pd_hi = -INFINITY, pc_lo = INFINITY, pc_hi = -INFINITY,
            sp_lo = INFINITY, sp_hi = -INFINITY;
@@ -603,191 +639,54 @@ static void plot_script(FILE *gp, struct plot *run, const struct app *a,
         most = got > most ? got : most;
     }
     const int any_trim = most > 0;
-    const char *curve = most > 1 ? "with lines lw 1.5 lc palette" : "with points pt 7 ps 1 lc palette";
+    fprintf(gp, "trim_most = %d\n", most);
     /* an axis over which every trim has one value (a hover point, one
      * attitude) gets a range around it; gnuplot would warn */
-    char xr[96] = "", pr[96] = "", sr[96] = "";
-    if (any_trim && !(pd_hi - pd_lo > 1e-6))
-        snprintf(xr, sizeof xr, "  set xrange [%.10g:%.10g]\n", pd_lo - 1.0, pd_hi + 1.0);
-    if (any_trim && !(pc_hi - pc_lo > 1e-9 * a->pitch_max))
-        snprintf(pr, sizeof pr, "  set yrange [%.10g:%.10g]\n", pc_lo - 0.1 * a->pitch_max,
-                 pc_hi + 0.1 * a->pitch_max);
-    if (any_trim && !(sp_hi - sp_lo > 1e-6))
-        snprintf(sr, sizeof sr, "  set yrange [%.10g:%.10g]\n", sp_lo - 1.0, sp_hi + 1.0);
-    char empty[256]; /* what a panel with no trim shows */
-    snprintf(empty, sizeof empty,
-             "  set xrange [%.10g:%.10g]\n  set yrange [%.10g:%.10g]\n"
-             "  set label 2 'no design point trims here' at graph 0.5, 0.5 center front\n",
-             any_trim ? pd_lo : 0.0, any_trim && pd_hi > pd_lo ? pd_hi : (any_trim ? pd_lo + 1.0 : 30.0),
-             -a->pitch_max, a->pitch_max);
-    if (!run) {
-        fputs("# jp-sweep plots: gnuplot plots.gp (from this directory or with dir set)\n", gp);
-        fputs("if (!exists('dir')) dir = ", gp);
-        plot_path(gp, a->dir_name);
-    } else {
-        fputs("dir = ", gp);
-        plot_path(gp, a->dir);
-    }
-    fputs("\nset termoption noenhanced\nset grid\n", gp);
-    /* a sequential colour map that prints in grey: dark to light */
-    fputs("set palette defined (0 '#08306b', 0.35 '#2171b5', 0.7 '#6baed6', 1 '#c6dbef')\n", gp);
-    fputs("l1 = ", gp);
-    plot_string(gp, l1);
-    fputs("\nl2 = ", gp);
-    plot_string(gp, l2);
-    fputs("\nac = ", gp);
-    plot_string(gp, acname);
-    /* the pitch control: its name, unit, words and upper limit (the margin's reference) */
-    fputs("\npn = ", gp);
-    plot_string(gp, a->pitch);
-    fputs("\npu = ", gp);
-    plot_string(gp, a->pitch_unit);
-    fputs("\npc = ", gp);
-    plot_string(gp, a->pitch_label);
-    fputs("\npk = ", gp);
-    plot_string(gp, a->pitch_vanes ? "pitch-vane" : "pitch-control");
-    fprintf(gp, "\npmax = %.10g\npm = sprintf('%%g%%s', pmax, pu eq '-' ? '' : ' '.pu)", a->pitch_max);
-    /* what the trims are: level flight, or a steady climb or turn */
-    char kind[96] = "level-flight";
-    if (a->t.general && (a->t.climb != 0.0 || a->t.turn_rate != 0.0))
-        snprintf(kind, sizeof kind, "steady-flight (climb %g m/s, turn %g deg/s)", a->t.climb,
-                 a->t.turn_rate);
-    fputs("\nkind = ", gp);
-    plot_string(gp, kind);
-    fprintf(gp, "\nset cbrange [%.10g:%.10g]\n", lo[a->n_axes == 2 ? 1 : 0],
-            hi[a->n_axes == 2 ? 1 : 0]);
-    fputs("do for [fmt in 'png svg'] {\n"
-          "  if (fmt eq 'png') { set terminal pngcairo size 1300,560 font 'Sans,11' } "
-          "else { set terminal svg size 1300,560 font 'Sans,11' }\n"
-          "  set termoption noenhanced\n", gp);
-    /* trim curves, coloured by the (first) parameter */
-    gp_output(gp, a, run, "trim-curves");
-    if (a->n_axes == 1) {
-        fprintf(gp, "  set cbrange [%.10g:%.10g]\n", lo[0], hi[0]);
-        fputs("  set multiplot layout 1,2 margins 0.06,0.91,0.12,0.9 spacing 0.19 title ac.': '.kind.' trim curves, one per '.l1.' (colour)'\n"
-              "  set cblabel l1\n  set xlabel 'Pitch-down attitude [deg]'\n"
-              "  set ylabel pc\n", gp);
-        if (!any_trim)
-            fputs(empty, gp);
-        fprintf(gp, "%s%s  plot dir.'/trim-curves.dat' using 1:2:4 %s notitle\n", xr, pr, curve);
-        fputs("  set ylabel 'Airspeed [m/s]'\n  set autoscale y\n", gp);
-        if (!any_trim)
-            fputs("  set yrange [0:1]\n", gp);
-        fprintf(gp, "%s  plot dir.'/trim-curves.dat' using 1:3:4 %s notitle\n", sr, curve);
-        fputs("  unset multiplot\n  unset label 2\n  set autoscale xy\n", gp);
-    } else {
-        /* small multiples: eta curves against attitude at six values of the second
-         * parameter (every design of the first in each panel); the margin map
-         * shows every value */
-        fprintf(gp, "  set cbrange [%.10g:%.10g]\n", lo[0], hi[0]);
-        fputs("  set multiplot layout 2,3 title ac.': '.pk.' trim curves (colour: '.l1.'), one panel per '.l2.' (the margin map shows every value)'\n"
-              "  set cblabel l1\n  set xlabel 'Pitch-down attitude [deg]'\n"
-              "  set ylabel pn.' ['.pu.']'\n", gp);
-        double vals[6];
-        for (int q = 0; q < 6; q++) {
-            /* the value of the second parameter nearest to an even spread */
+    gv_range(gp, "trim_xr", any_trim && !(pd_hi - pd_lo > 1e-6), pd_lo - 1.0, pd_hi + 1.0);
+    gv_range(gp, "trim_pr", any_trim && !(pc_hi - pc_lo > 1e-9 * a->pitch_max),
+             pc_lo - 0.1 * a->pitch_max, pc_hi + 0.1 * a->pitch_max);
+    gv_range(gp, "trim_sr", any_trim && !(sp_hi - sp_lo > 1e-6), sp_lo - 1.0, sp_hi + 1.0);
+    gv_n(gp, "empty_x_lo", any_trim ? pd_lo : 0.0);
+    gv_n(gp, "empty_x_hi", any_trim && pd_hi > pd_lo ? pd_hi : (any_trim ? pd_lo + 1.0 : 30.0));
+    for (int q = 0; q < 6; q++) {
+        /* the value of the second parameter nearest to an even spread */
+        double best = NAN;
+        int some = 0;
+        if (a->n_axes == 2) {
             const double want = lo[1] + (hi[1] - lo[1]) * q / 5.0;
-            double best = pts[0].value[1];
+            best = pts[0].value[1];
             for (int i = 0; i < n; i++)
                 if (fabs(pts[i].value[1] - want) < fabs(best - want))
                     best = pts[i].value[1];
-            vals[q] = best;
-        }
-        for (int q = 0; q < 6; q++) {
-            int some = 0;
             for (int i = 0; i < n && !some; i++)
-                for (int k = 0; k < n_trim && pts[i].value[1] == vals[q]; k++)
+                for (int k = 0; k < n_trim && pts[i].value[1] == best; k++)
                     some |= pts[i].trims[k].r.status == JP_TRIM_CONVERGED;
-            fputs(some ? "  unset label 2\n  set autoscale xy\n" : empty, gp);
-            if (some)
-                fprintf(gp, "%s%s", xr, pr);
-            fprintf(gp, "  set title sprintf('%%s = %%g', l2, %.10g)\n", vals[q]);
-            fprintf(gp, "  plot dir.'/trim-curves.dat' using 1:($5 == %.10g ? $2 : NaN):4 %s notitle\n",
-                    vals[q], most > 1 ? "with lines lw 1 lc palette" : curve);
         }
-        fputs("  unset title\n  unset multiplot\n  unset label 2\n  set autoscale xy\n", gp);
+        char b[32];
+        snprintf(b, sizeof b, "panel_value_%d", q + 1);
+        gv_n(gp, b, best);
+        fprintf(gp, "panel_trims_%d = %d\n", q + 1, some);
     }
-    /* the summary against the first parameter; every value of the second as a colour */
-    gp_output(gp, a, run, "summary");
-    /* the keys in each panel's top margin (below the title, clear of the
-     * curves), the tick labels level and inside the canvas */
-    fputs("  set multiplot layout 1,2 title ac.': design summary against '.l1.(l2 eq '' ? '' : "
-          "' (left: colour '.l2.'; right: a map over both)').\"\\n\"\n"
-          "  set xlabel l1\n  set key tmargin center horizontal maxrows 2 width 2 font ',10'\n", gp);
+    /* the summary panels: the columns that have a number, the axes */
+    int has[8] = {0};
+    for (int col = 2; col <= 7; col++) {
+        for (int i = 0; i < n && !has[col]; i++)
+            has[col] = isfinite(summary_value(a, &pts[i], col));
+        fprintf(gp, "has_%d = %d\n", col, has[col]);
+    }
     if (a->n_axes == 1) {
         const int y2 = !a->pitch_angle; /* a fraction beside attitudes in deg: two axes */
-        const struct curve c1[] = {
-            {2, 0, "pt 7 ps 0.6 dt 1", "'largest |'.pn.'|'"},
-            {3, 0, "pt 5 ps 0.6 dt 2", "'control margin'"},
-            {4, y2, "pt 9 ps 0.6 dt 3", "pn.' zero crossing (pitch-down)'"},
-            {5, y2, "pt 13 ps 0.6 dt 4", "'largest trimmable pitch-down'"}};
-        summary_panel(gp, a, pts, n, c1, 4, y2 ? "pn.' ['.pu.']'" : "'Angle [deg]'",
-                      y2 ? "'Pitch-down attitude [deg]'" : NULL, lo[0], hi[0]);
-        const struct curve c2[] = {
-            {6, 0, "pt 7 ps 0.6", "'hover throttle'"},
-            {7, 1, "pt 5 ps 0.6 dt 2", "'airspeed at the largest trimmable pitch-down'"}};
-        summary_panel(gp, a, pts, n, c2, 2, "'Hover throttle [-]'", "'Airspeed [m/s]'", lo[0],
-                      hi[0]);
+        summary_axes(gp, a, pts, n, 1, (const int[]){2, 3, 4, 5}, (const int[]){0, 0, y2, y2}, 4);
+        summary_axes(gp, a, pts, n, 2, (const int[]){6, 7}, (const int[]){0, 1}, 2);
     } else {
-        fputs("  set cblabel l2\n", gp);
-        fprintf(gp, "  set cbrange [%.10g:%.10g]\n", lo[1], hi[1]);
-        const struct curve c1[] = {{3, 0, NULL, NULL}};
-        summary_panel(gp, a, pts, n, c1, 1, "'Control margin ['.pu.']'", NULL, lo[0], hi[0]);
-        /* the largest |eta| as a map over both parameters (as lines, one
-         * per value of the second, they tangled where the curves stop
-         * short of the vane limit) */
-        int any_eta = 0;
-        for (int i = 0; i < n; i++)
-            any_eta |= isfinite(summary_value(a, &pts[i], 2));
-        fputs("  set ylabel l2\n", gp);
-        if (!any_eta) {
-            fprintf(gp, "  set xrange [%.10g:%.10g]\n  set yrange [%.10g:%.10g]\n"
-                        "  set label 2 'no design point trims' at graph 0.5, 0.5 center front\n"
-                        "  plot NaN notitle\n  unset label 2\n  set autoscale xy\n",
-                    lo[0], hi[0], lo[1], hi[1]);
-        } else {
-            fputs("  set view map\n  set pm3d map\n  set cblabel 'Largest |'.pn.'| ['.pu.']'\n"
-                  "  set cbrange [0:pmax]\n  unset key\n"
-                  "  splot dir.'/margin-grid.dat' using 1:2:4 with pm3d notitle\n"
-                  "  unset view\n  unset pm3d\n  set autoscale xy\n", gp);
-        }
+        summary_axes(gp, a, pts, n, 1, (const int[]){3}, (const int[]){0}, 1);
     }
-    fputs("  unset multiplot\n  unset key\n", gp);
-    /* the zero-margin line exists where the margin changes sign */
-    double mg_lo = INFINITY, mg_hi = -INFINITY;
-    for (int i = 0; i < n; i++)
-        if (isfinite(pts[i].margin)) {
-            mg_lo = fmin(mg_lo, pts[i].margin);
-            mg_hi = fmax(mg_hi, pts[i].margin);
-        }
-    const int boundary = mg_lo < 0.0 && mg_hi >= 0.0;
-    /* the zero-margin contour: a table gnuplot writes and reads back */
-    int ci = -1;
-    if (a->n_axes == 2 && boundary) {
-        fputs("  set contour base\n  set cntrparam levels discrete 0\n  unset surface\n"
-              "  set table ", gp);
-        if (run) {
-            cli_path(&a->c, contour, sizeof contour, a->dir, "/margin-contour.dat", "");
-            ci = plot_output(run, contour);
-        } else {
-            fputs("dir.'/margin-contour.dat'", gp);
-        }
-        fputs("\n  splot dir.'/margin-grid.dat' using 1:2:3 with lines notitle\n"
-              "  unset table\n  unset contour\n  set surface\n", gp);
-    }
+    fprintf(gp, "any_eta = %d\nboundary = %d\n", has[2], boundary);
+    /* the contour's label beside it: at the middle value of the second
+     * parameter, just right of the lowest design with a margin >= 0 */
+    double zl = NAN, ly = NAN;
     if (a->n_axes == 2) {
-        gp_output(gp, a, run, "margin-map");
-        fputs("  set view map\n  set pm3d map\n", gp);
-        fputs("  set xlabel l1\n  set ylabel l2\n  set cblabel 'Control margin ['.pu.']'\n", gp);
-        fputs("  set title ac.': control margin over '.l1.' and '.l2.\"\\n\"."
-              "'('.pm.' less the largest |'.pn.'|; negative: the share of 0-'.pm.' that does not trim)'\n", gp);
-        fprintf(gp, "  set cbrange [%.10g:%.10g]\n  set zrange [%.10g:%.10g]\n"
-                    "  set palette defined (%.10g '#67001f', %.10g '#f4a582', 0 '#d1e5f0', %.10g '#053061')\n"
-                    "  unset key\n", -a->pitch_max, a->pitch_max, -a->pitch_max, a->pitch_max, -a->pitch_max,
-                -a->pitch_max / 3000.0, a->pitch_max);
-        /* the contour's label beside it: at the middle value of the second
-         * parameter, just right of the lowest design with a margin >= 0 */
-        double mid = pts[0].value[1], zl = NAN;
+        double mid = pts[0].value[1];
         const double want = 0.5 * (lo[1] + hi[1]);
         for (int i = 0; i < n; i++)
             if (fabs(pts[i].value[1] - want) < fabs(mid - want))
@@ -799,7 +698,7 @@ static void plot_script(FILE *gp, struct plot *run, const struct app *a,
          * parameter) would put the label on the title: then it goes
          * halfway up, beside the mean of the two edge rows' lowest
          * trimmable designs (the contour runs between them) */
-        double ly = mid;
+        ly = mid;
         if (isfinite(zl) && hi[1] > lo[1] && (mid == lo[1] || mid == hi[1])) {
             const double other = mid == lo[1] ? hi[1] : lo[1];
             double zo = NAN;
@@ -810,24 +709,12 @@ static void plot_script(FILE *gp, struct plot *run, const struct app *a,
                 zl = 0.5 * (zl + zo);
             ly = want;
         }
-        if (boundary && isfinite(zl))
-            fprintf(gp, "  set label 1 'zero margin: the lowest trimmable design' at %.10g, %.10g "
-                        "left offset 1,0 front tc rgb 'black'\n", zl + 0.02 * (hi[0] - lo[0]), ly);
-        fputs("  splot dir.'/margin-grid.dat' using 1:2:3 with pm3d notitle", gp);
-        if (boundary) {
-            fputs(", \\\n    ", gp);
-            if (run)
-                plot_ref(run, ci);
-            else
-                fputs("dir.'/margin-contour.dat'", gp);
-            fputs(" using 1:2:(0) with lines lw 3 lc rgb 'black' notitle\n", gp);
-        } else {
-            fputc('\n', gp);
-        }
-        fputs("  unset label 1\n  unset view\n  unset pm3d\n  unset title\n  set autoscale z\n"
-              "  set palette defined (0 '#08306b', 0.35 '#2171b5', 0.7 '#6baed6', 1 '#c6dbef')\n", gp);
     }
-    fputs("  unset output\n}\n", gp);
+    const int label = boundary && isfinite(zl);
+    fprintf(gp, "zero_label = %d\n", label);
+    gv_n(gp, "zero_label_x", label ? zl + 0.02 * (hi[0] - lo[0]) : NAN);
+    gv_n(gp, "zero_label_y", label ? ly : NAN);
+    gv_n(gp, "margin_knee", -a->pitch_max / 3000.0);
 }
 
 /* --plot: the data files, plots.gp (kept, for the user to draw again), and
@@ -840,12 +727,15 @@ static void write_plots(const struct app *a, const struct jp_sweep_point *pts, i
     char path[1200];
     struct out o;
     cli_path(&a->c, path, sizeof path, a->dir, "/plots.gp", "");
-    plot_script(out_open_path(&o, &a->c, path), NULL, a, pts, n, n_trim);
+    FILE *fp = out_open_path(&o, &a->c, path);
+    plot_vars(fp, NULL, a, pts, n, n_trim);
+    plot_style_copy(fp, &a->c, "--plot", "sweep-maps.gp");
     if (out_commit(&o, &a->c))
         exit(2);
     struct plot P;
     plot_begin(&P, &a->c, "--plot");
-    plot_script(P.fp, &P, a, pts, n, n_trim);
+    plot_vars(P.fp, &P, a, pts, n, n_trim);
+    plot_style(&P, "sweep-maps.gp");
     if (plot_run(&P) != 0) {
         if (a->dir != a->dir_name)
             fprintf(stderr, "%s: --plot: the plots are not drawn: -o %s is not made\n", a->c.prog,

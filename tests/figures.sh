@@ -103,11 +103,14 @@ grep -qx "if (!exists('dir')) dir = '$tmp/quad'" "$tmp/quad/plots.gp" && rm "$tm
 # the map (0.075 m^2), not on its top edge under the title (where the
 # middle row, an edge row, put it)
 sweep_plot two --param duct.position.z=-0.4:0.4:0.2 --param vane.pitch.area=0.05,0.1 --pitch 0:30:10
-grep -q "^  set label 1 'zero margin: the lowest trimmable design' at [-0-9.e]*, 0.075 " "$tmp/two/plots.gp" \
-    && ok || bad "two: the zero-margin label is not halfway up: $(grep 'set label 1' "$tmp/two/plots.gp")"
+grep -qx "zero_label = 1" "$tmp/two/plots.gp" && grep -qx "zero_label_y = 0.075" "$tmp/two/plots.gp" \
+    && grep -q "zero margin: the lowest trimmable design" "$tmp/two/margin-map.svg" \
+    && ok || bad "two: the zero-margin label is not halfway up: $(grep '^zero_label' "$tmp/two/plots.gp")"
 sweep_plot heavy --param mass.mass=300:900:300 --pitch 0:10:5
-grep -c "no design point trims" "$tmp/heavy/plots.gp" | grep -qx 2 && ok || bad "heavy: the empty panels do not say so"
+# (the words drawn: both trim-curve panels and the summary's left one)
+cat "$tmp/heavy/trim-curves.svg" "$tmp/heavy/summary.svg" | grep -c "no design point trims" | grep -qx 3 \
+    && ok || bad "heavy: the empty panels do not say so"
 sweep_plot heavy2 --param mass.mass=300:900:300 --param duct.position.z=-0.1,0.1 --pitch 0:10:5
 sweep_plot single --aircraft single-duct --param vane.pitch.area=0.002:0.006:0.002 --climb 0 --speed 0:10:5
-grep -q "with points" "$tmp/single/plots.gp" && ok || bad "single: one trim per design is not drawn as points"
+grep -qx "trim_most = 1" "$tmp/single/plots.gp" && ok || bad "single: one trim per design is not drawn as points"
 finish

@@ -114,9 +114,10 @@ void plot_style_path(char *out, size_t n)
         snprintf(out, n, "%s%s%s:%s", e ? env : "", e ? ":" : "", rel, JP_PLOTS_INSTALL_DIR);
 }
 
-void plot_style(struct plot *p, const char *name)
+void plot_style_find(const struct cli *c, const char *opt, const char *name, char *out,
+                     size_t n)
 {
-    char path[8192], file[8400];
+    char path[8192];
     plot_style_path(path, sizeof path);
     for (char *dir = path, *end; dir; dir = end ? end + 1 : NULL) {
         end = strchr(dir, ':');
@@ -125,17 +126,40 @@ void plot_style(struct plot *p, const char *name)
         if (!*dir)
             continue;
         struct stat st;
-        snprintf(file, sizeof file, "%s/%s", dir, name);
-        if (stat(file, &st) == 0 && S_ISREG(st.st_mode)) {
-            fputs("load ", p->fp);
-            plot_path(p->fp, file);
-            fputc('\n', p->fp);
+        snprintf(out, n, "%s/%s", dir, name);
+        if (stat(out, &st) == 0 && S_ISREG(st.st_mode))
             return;
-        }
     }
     plot_style_path(path, sizeof path);
-    cli_die(p->c, "%s: the figure's style %s is in none of the directories searched (%s; "
-                  "$JETPACK_PLOT_PATH first): is the installation whole?", p->opt, name, path);
+    cli_die(c, "%s: the figure's style %s is in none of the directories searched (%s; "
+               "$JETPACK_PLOT_PATH first): is the installation whole?", opt, name, path);
+}
+
+void plot_style(struct plot *p, const char *name)
+{
+    char file[8400];
+    plot_style_find(p->c, p->opt, name, file, sizeof file);
+    fputs("load ", p->fp);
+    plot_path(p->fp, file);
+    fputc('\n', p->fp);
+}
+
+void plot_style_copy(FILE *fp, const struct cli *c, const char *opt, const char *name)
+{
+    char file[8400];
+    plot_style_find(c, opt, name, file, sizeof file);
+    FILE *in = fopen(file, "rbe");
+    if (!in)
+        cli_die(c, "%s: cannot read the figure's style %s: %s", opt, file, strerror(errno));
+    fprintf(fp, "# the figures' style: a copy of %s (edit it here to restyle)\n", name);
+    char b[8192];
+    size_t k;
+    while ((k = fread(b, 1, sizeof b, in)) > 0)
+        fwrite(b, 1, k, fp);
+    const int bad = ferror(in);
+    fclose(in);
+    if (bad)
+        cli_die(c, "%s: cannot read the figure's style %s", opt, file);
 }
 
 void plot_var(struct plot *p, const char *name, const char *value)

@@ -66,6 +66,16 @@ void plot_ref(struct plot *p, int k);
  * searched when there is none. */
 void plot_style(struct plot *p, const char *name);
 
+/* The file plot_style loads, its path into out (opt names the option in
+ * the message): for a check before any work, or a copy of the style
+ * (jp-sweep's DIR/plots.gp).  Dies (status 2) as plot_style does. */
+void plot_style_find(const struct cli *c, const char *opt, const char *name, char *out,
+                     size_t n);
+
+/* The style's text copied into fp (after a comment naming it): a script
+ * the user runs again that does not depend on the installation. */
+void plot_style_copy(FILE *fp, const struct cli *c, const char *opt, const char *name);
+
 /* The directories plot_style searches, ':'-separated, into out. */
 void plot_style_path(char *out, size_t n);
 

@@ -1,0 +1,58 @@
+/* jp-sweep's files: the summary's columns and rows, the tables written
+ * into -o DIR, and --plot's data files, DIR/plots.gp and the figures
+ * (the style apps/plots/sweep-maps.gp, plot.h); see sweepfiles.c. */
+#ifndef JETPACK_APPS_SWEEPFILES_H
+#define JETPACK_APPS_SWEEPFILES_H
+
+#include "tables.h"
+#include "trimcli.h"
+
+struct sweep_app {
+    struct cli c;
+    struct trimcli t;
+    int n_axes;
+    char *names[2];
+    double *vals[2];
+    int nvals[2];
+    double *modes_at;
+    int n_modes_at;
+    int threads, shard_k, shard_n, plot;
+    int hq; /* 0 or the controller of --hq */
+    const char *dir;      /* where the files go: DIR, or its staging directory */
+    const char *dir_name; /* DIR as given (plots.gp's default dir) */
+    const struct jp_model *model; /* the base aircraft, for names in the plots */
+    char pitch[JP_NAME_LEN];      /* the control commanding pitch: "eta" for the jetpack */
+    int pitch_angle;              /* 1: an angle (columns in deg), 0: a fraction */
+    double pitch_scale;           /* rad per deg for an angle, 1 for a fraction */
+    double pitch_max;             /* its upper limit in those units: the margin's reference */
+    char pitch_label[JP_NAME_LEN + 48]; /* "Pitch-vane deflection eta [deg]" */
+    char pitch_unit[8];           /* "deg" or "-" */
+    int pitch_vanes;              /* 1: it drives vanes only */
+};
+
+/* The pitch control's words for the plots: "Pitch-vane deflection eta
+ * [deg]" when its mixer column drives vanes only, "Pitch control dpitch
+ * [-]" otherwise; its upper limit is the margin's reference. */
+void sweep_pitch_words(struct sweep_app *a, const struct jp_model *m, int c);
+
+/* The summary's columns (names strdup'ed, is_text) and the number of them. */
+int sweep_summary_columns(const struct sweep_app *a, char **names, int *is_text);
+
+/* Design point p's summary row: numbers into v, texts into tx. */
+void sweep_summary_row(const struct sweep_app *a, const struct jp_sweep_point *p, double *v,
+                       const char **tx);
+
+/* Table t as DIR/file in format f, written whole; exits 2 on a failure. */
+void sweep_write_table(const struct sweep_app *a, struct table *t, const char *file,
+                       enum cli_format f);
+
+/* A CSV table without its header line (for shards after the first). */
+void sweep_csv_no_header(const struct table *t, FILE *fp);
+
+/* --plot: the data files, plots.gp (kept, for the user to draw again), and
+ * the plots drawn by gnuplot, each written whole (plot.h); a plot that is
+ * not written is an error: status 2, and a new DIR does not appear. */
+void sweep_write_plots(const struct sweep_app *a, const struct jp_sweep_point *pts, int n,
+                       int n_trim);
+
+#endif

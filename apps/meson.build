@@ -14,5 +14,5 @@ jp_eval = executable('jp-eval', 'jp-eval.c', dependencies: cli_dep, install: tru
 jp_trim = executable('jp-trim', 'jp-trim.c', dependencies: cli_dep, install: true)
 jp_lin = executable('jp-lin', 'jp-lin.c', 'linfiles.c', dependencies: lapack_cli_dep, install: true)
 jp_sweep = executable('jp-sweep', 'jp-sweep.c', 'sweepfiles.c', dependencies: lapack_cli_dep, install: true)
-jp_sim = executable('jp-sim', 'jp-sim.c', simcmd_src, dependencies: cli_dep, install: true)
+jp_sim = executable('jp-sim', 'jp-sim.c', 'simplot.c', simcmd_src, dependencies: cli_dep, install: true)
 jp_fit = executable('jp-fit', 'jp-fit.c', dependencies: cli_dep, install: true)

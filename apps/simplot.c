@@ -31,6 +31,8 @@ static const char *column_unit(const char *col)
 void simplot_check(const struct cli *c, const char *hist)
 {
     plot_source(c, "--plot", hist);
+    char style[8400]; /* the figure's style there before the run */
+    plot_style_find(c, "--plot", "sim-history.gp", style, sizeof style);
     char img[4200];
     for (int f = 0; f < 2; f++) {
         plot_name(img, sizeof img, hist, f ? "svg" : "png");
@@ -85,41 +87,36 @@ int simplot_history(const struct cli *c, const char *aircraft, const char *hist,
     }
     struct plot P;
     plot_begin(&P, c, "--plot");
-    FILE *pp = P.fp;
-    fputs("set datafile separator ','\nset grid\nset key outside right\nset lmargin 12\nset rmargin 24\n", pp);
-    char title[4400];
-    snprintf(title, sizeof title, "jp-sim: %s, %s", aircraft, hist);
     char name[2][4200];
     for (int f = 0; f < 2; f++) {
         plot_name(name[f], sizeof name[f], hist, f ? "svg" : "png");
-        fprintf(pp, "set terminal %s size 1000,%d font 'Sans,10'\nset termoption noenhanced\n"
-                    "set output ", f ? "svg" : "pngcairo", 120 + 260 * nu);
+        fprintf(P.fp, "out_%s = ", f ? "svg" : "png");
         plot_output(&P, name[f]);
-        fputs("\nset multiplot layout ", pp);
-        fprintf(pp, "%d,1 title ", nu);
-        plot_string(pp, title);
-        fputc('\n', pp);
-        for (int g = 0; g < nu; g++) {
-            fprintf(pp, "set xlabel %s\nset ylabel ", g + 1 == nu ? "'Time [s]'" : "''");
-            char yl[64];
-            snprintf(yl, sizeof yl, "[%s]", units[g]);
-            plot_string(pp, yl);
-            fputs("\nplot ", pp);
-            int first = 1;
-            for (int k = 0; k < ns; k++) {
-                if (strcmp(column_unit(list[k]), units[g]))
-                    continue;
-                fputs(first ? "" : ", ", pp);
-                plot_path(pp, hist);
-                fputs(" using 't_s':", pp);
-                plot_string(pp, list[k]);
-                fprintf(pp, " with lines lw 2 dt %d title ", 1 + k % 4);
-                plot_string(pp, list[k]);
-                first = 0;
-            }
-            fputc('\n', pp);
-        }
-        fputs("unset multiplot\nunset output\n", pp);
+        fputc('\n', P.fp);
     }
+    fputs("history = ", P.fp);
+    plot_path(P.fp, hist);
+    fputc('\n', P.fp);
+    char title[4400], v[64];
+    snprintf(title, sizeof title, "jp-sim: %s, %s", aircraft, hist);
+    plot_var(&P, "title", title);
+    plot_num(&P, "n_signals", ns);
+    for (int k = 0; k < ns; k++) {
+        snprintf(v, sizeof v, "signal_%d", k + 1);
+        plot_var(&P, v, list[k]);
+    }
+    plot_num(&P, "n_panels", nu);
+    for (int g = 0; g < nu; g++) {
+        char yl[64], ks[64 * 4] = "";
+        snprintf(v, sizeof v, "panel_unit_%d", g + 1);
+        snprintf(yl, sizeof yl, "[%s]", units[g]);
+        plot_var(&P, v, yl);
+        for (int k = 0; k < ns; k++) /* the panel's columns by number */
+            if (!strcmp(column_unit(list[k]), units[g]))
+                snprintf(ks + strlen(ks), sizeof ks - strlen(ks), "%s%d", ks[0] ? " " : "", k + 1);
+        snprintf(v, sizeof v, "panel_signals_%d", g + 1);
+        plot_var(&P, v, ks);
+    }
+    plot_style(&P, "sim-history.gp");
     return plot_run(&P) == 0 ? 0 : -1;
 }

@@ -224,7 +224,6 @@ static const char *const mode_cols[] = {
 static const int mode_text[] = {0, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
 #define NMODE_COLS 16
 
-
 /* The airspeed and pitch-down of a point: the one given (given, in the
  * user's units) as given, the other as trimmed; join keys with jp-trim and
  * jp-sweep then match exactly. */
@@ -266,53 +265,6 @@ static void mode_rows(struct table *t, const struct app *a, const struct jp_mode
     }
 }
 
-/* The derivative table's note on the controls that drive engines only:
- * they act through the engine lag, so their force derivatives are zero
- * by construction (the jetpack's throttle; the quad's four controls). */
-static void engine_only_note(const struct jp_model *m, FILE *fp)
-{
-    const struct jp_layout *L = jp_model_layout(m);
-    char names[256] = "";
-    size_t used = 0;
-    int count = 0, thr = 0;
-    for (int c = 0; c < L->n_controls; c++) {
-        int vanes, engines;
-        jp_layout_control_drives(L, c, &vanes, &engines);
-        if (engines == 0 || vanes > 0)
-            continue;
-        count++;
-        thr = !strcmp(L->control[c].name, "thr");
-        if (used < sizeof names)
-            used += (size_t)cli_join(names + used, sizeof names - used, count > 1 ? ", " : "",
-                                     L->control[c].name, "");
-    }
-    if (count == 1 && thr && L->n_engines == 1)
-        fputs("the throttle acts only through the engine\n"
-              "   lag (its force derivatives are zero by construction: see X_Pe, Z_Pe, M_Pe and "
-              "B's Pe_dot/thr).\n", fp);
-    else if (count > 0)
-        fprintf(fp, "the controls that drive engines only\n"
-                    "   (%s) act through the engine lag (their force derivatives are zero by\n"
-                    "   construction: see the %s rows and B's engine-power rows).\n", names,
-                L->n_engines == 1 ? "X_Pe, Z_Pe, M_Pe" : "X_Pe_NAME, Z_Pe_NAME, M_Pe_NAME");
-    else
-        fputs("no control drives engines only.\n", fp);
-}
-
-/* The points done, on a terminal's stderr: every 16 and the last */
-struct lin_progress {
-    int failed;
-};
-static void lin_progress(void *ctx, const struct jp_envelope_point *P, int done, int total)
-{
-    struct lin_progress *lp = ctx;
-    lp->failed += !P[done - 1].ok;
-    if (done % 16 == 0 || done == total)
-        fprintf(stderr, "\rjp-lin: %d/%d points, %d failed", done, total, lp->failed);
-    if (done == total)
-        fputc('\n', stderr);
-}
-
 int main(int argc, char **argv)
 {
     struct app a;
@@ -342,9 +294,9 @@ int main(int argc, char **argv)
     eo.stencil = a.stencil;
     eo.outputs = a.outputs;
     eo.ny = a.ny;
-    struct lin_progress lp = {0};
+    struct linfiles_progress lp = {0};
     if (isatty(STDERR_FILENO) && n > 100) { /* as jp-trim's */
-        eo.progress = lin_progress;
+        eo.progress = linfiles_progress;
         eo.progress_ctx = &lp;
     }
     /* a DIR this run creates is written whole, in a staging directory put
@@ -602,7 +554,7 @@ int main(int argc, char **argv)
                   "   bound (errA, errB of the point) is 0.  Listed: the textbook set and every "
                   "other that exceeds its error bound\n"
                   "   at some point; ", fp);
-            engine_only_note(m, fp);
+            linfiles_engine_only_note(m, fp);
             table_print(td, FMT_TABLE, fp);
         }
     } else {

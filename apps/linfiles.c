@@ -614,3 +614,46 @@ int linfiles_write_bode(const struct linfiles *a, const struct jp_envelope_point
     }
     return plot_run(&Pl) < 0 ? -1 : 0;
 }
+
+/* The derivative table's note on the controls that drive engines only:
+ * they act through the engine lag, so their force derivatives are zero
+ * by construction (the jetpack's throttle; the quad's four controls). */
+void linfiles_engine_only_note(const struct jp_model *m, FILE *fp)
+{
+    const struct jp_layout *L = jp_model_layout(m);
+    char names[256] = "";
+    size_t used = 0;
+    int count = 0, thr = 0;
+    for (int c = 0; c < L->n_controls; c++) {
+        int vanes, engines;
+        jp_layout_control_drives(L, c, &vanes, &engines);
+        if (engines == 0 || vanes > 0)
+            continue;
+        count++;
+        thr = !strcmp(L->control[c].name, "thr");
+        if (used < sizeof names)
+            used += (size_t)cli_join(names + used, sizeof names - used, count > 1 ? ", " : "",
+                                     L->control[c].name, "");
+    }
+    if (count == 1 && thr && L->n_engines == 1)
+        fputs("the throttle acts only through the engine\n"
+              "   lag (its force derivatives are zero by construction: see X_Pe, Z_Pe, M_Pe and "
+              "B's Pe_dot/thr).\n", fp);
+    else if (count > 0)
+        fprintf(fp, "the controls that drive engines only\n"
+                    "   (%s) act through the engine lag (their force derivatives are zero by\n"
+                    "   construction: see the %s rows and B's engine-power rows).\n", names,
+                L->n_engines == 1 ? "X_Pe, Z_Pe, M_Pe" : "X_Pe_NAME, Z_Pe_NAME, M_Pe_NAME");
+    else
+        fputs("no control drives engines only.\n", fp);
+}
+
+void linfiles_progress(void *ctx, const struct jp_envelope_point *P, int done, int total)
+{
+    struct linfiles_progress *lp = ctx;
+    lp->failed += !P[done - 1].ok;
+    if (done % 16 == 0 || done == total)
+        fprintf(stderr, "\rjp-lin: %d/%d points, %d failed", done, total, lp->failed);
+    if (done == total)
+        fputc('\n', stderr);
+}

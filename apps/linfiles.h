@@ -43,4 +43,16 @@ void linfiles_write_point(const struct linfiles *f, const struct jp_model *m,
 int linfiles_write_bode(const struct linfiles *f, const struct jp_envelope_point *P, int nw,
                         double w0, double w1);
 
+/* The derivative table's note on the controls that drive engines only:
+ * they act through the engine lag, so their force derivatives are zero
+ * by construction (the jetpack's throttle; the quad's four controls). */
+void linfiles_engine_only_note(const struct jp_model *m, FILE *fp);
+
+/* The points done, on a terminal's stderr: every 16 and the last
+ * (jp_envelope's progress; ctx a struct linfiles_progress) */
+struct linfiles_progress {
+    int failed;
+};
+void linfiles_progress(void *ctx, const struct jp_envelope_point *P, int done, int total);
+
 #endif

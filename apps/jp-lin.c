@@ -205,6 +205,8 @@ static void parse(struct app *a, int argc, char **argv)
     /* -o names a directory here; stdout stays the tables' */
     a->dir = a->c.output;
     a->c.output = NULL;
+    if (a->hq && a->dir && a->closed) /* the Bode plots' style there before any work */
+        linfiles_bode_style(&a->c);
     trimcli_finish(&a->t, &a->c, NULL, "0:28:2");
 }
 

@@ -542,6 +542,12 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
 #undef PATH
 }
 
+void linfiles_bode_style(const struct cli *c)
+{
+    char style[8400];
+    plot_style_find(c, "--hq", "lin-bode.gp", style, sizeof style);
+}
+
 int linfiles_write_bode(const struct linfiles *a, const struct jp_envelope_point *P, int nw,
                         double w0, double w1)
 {
@@ -580,38 +586,20 @@ int linfiles_write_bode(const struct linfiles *a, const struct jp_envelope_point
     struct plot Pl;
     plot_begin(&Pl, a->c, "--hq");
     Pl.optional = 1; /* drawn when gnuplot is installed: no option asks for them */
-    FILE *pp = Pl.fp;
-    fputs("set datafile separator ','\nset grid\nset logscale x\nset key outside right\n"
-          "set lmargin 12\nset rmargin 34\n", pp);
-    static const char *const ax[4] = {"pitch", "roll", "yaw", "climb_rate"};
-    static const char *const lab[4] = {"theta / pitch command", "phi / roll command",
-                                       "psi / yaw-rate command", "climb rate / its command"};
-    char img[2][1400];
+    char img[2][1400], title[1600];
     for (int f = 0; f < 2; f++) {
         point_path(a, img[f], sizeof img[f], label, f ? "_bode.svg" : "_bode.png");
-        fprintf(pp, "set terminal %s size 1000,700 font 'Sans,10'\nset termoption noenhanced\n"
-                    "set output ", f ? "svg" : "pngcairo");
+        fprintf(Pl.fp, "out_%s = ", f ? "svg" : "png");
         plot_output(&Pl, img[f]);
-        char title[1600];
-        snprintf(title, sizeof title, "jp-lin --hq: closed loop (%s controller), %s", jp_ctl_mode_name(a->closed), label);
-        fputs("\nset multiplot layout 2,1 title ", pp);
-        plot_string(pp, title);
-        for (int panel = 0; panel < 2; panel++) {
-            fprintf(pp, "\nset xlabel %s\nset ylabel %s\nplot ", panel ? "'Frequency [rad/s]'" : "''",
-                    panel ? "'Phase [deg]'" : "'Magnitude [dB]'");
-            for (int q = 0; q < 4; q++) {
-                char col[64];
-                snprintf(col, sizeof col, "%s_%s", ax[q], panel ? "phase_deg" : "mag_dB");
-                fputs(q ? ", " : "", pp);
-                plot_path(pp, csv);
-                fputs(" using 'frequency_radps':", pp);
-                plot_string(pp, col);
-                fprintf(pp, " with lines lw 2 dt %d title ", 1 + q);
-                plot_string(pp, lab[q]);
-            }
-        }
-        fputs("\nunset multiplot\nunset output\n", pp);
+        fputc('\n', Pl.fp);
     }
+    fputs("bode_csv = ", Pl.fp);
+    plot_path(Pl.fp, csv);
+    fputc('\n', Pl.fp);
+    snprintf(title, sizeof title, "jp-lin --hq: closed loop (%s controller), %s",
+             jp_ctl_mode_name(a->closed), label);
+    plot_var(&Pl, "title", title);
+    plot_style(&Pl, "lin-bode.gp");
     return plot_run(&Pl) < 0 ? -1 : 0;
 }
 

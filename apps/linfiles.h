@@ -34,6 +34,10 @@ double linfiles_airspeed(const struct jp_model *m, const struct jp_trim_result *
 void linfiles_write_point(const struct linfiles *f, const struct jp_model *m,
                           const struct jp_envelope_point *P);
 
+/* Dies (status 2) unless the Bode plots' style, lin-bode.gp, is found
+ * (plot.h: plot_style). */
+void linfiles_bode_style(const struct cli *c);
+
 /* With --hq: DIR/NAME_bode.csv and .json (frequency_radps and, per axis,
  * the magnitude in dB and the unwrapped phase in deg: pitch, roll attitude
  * and heading to their commands, the climb rate to its command), drawn by

@@ -67,6 +67,7 @@ static const char usage[] =
     "                      command; the plots drawn by gnuplot when it is installed,\n"
     "                      each written whole or not at all: a plot not written\n"
     "                      makes the exit status 2, and a new DIR does not appear)\n"
+    "                      (its style: lin-bode.gp; restyled by a copy in $JETPACK_PLOT_PATH)\n"
     ;
 static const char usage_more[] =
     "  --print modes|derivatives|both  what goes to stdout (default both as tables;\n"

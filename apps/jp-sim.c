@@ -58,6 +58,7 @@ static const char usage[] =
     "                      FIFO or a device); each plot is written whole or not at\n"
     "                      all, and one not written (gnuplot missing or failing, a\n"
     "                      full disk) makes the exit status 2, the history kept\n"
+    "                      (its style: sim-history.gp; restyled by a copy in $JETPACK_PLOT_PATH)\n"
     "\n"
     "%s"
     "\n"

@@ -52,6 +52,7 @@ static const char usage[] =
     "                      not at all: one not written (gnuplot missing or failing,\n"
     "                      a full disk) makes the exit status 2, and a new DIR\n"
     "                      does not appear\n"
+    "                      (its style: sweep-maps.gp; restyled by a copy in $JETPACK_PLOT_PATH)\n"
     "  --format table|csv|json  the summary on stdout\n"
     "\n"
     "%s"

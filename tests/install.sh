@@ -83,6 +83,40 @@ except FileNotFoundError as e:
     grep -qF "$real/no-such.ini" "$tmp/py.out" && ! grep -q "studies/aircraft" "$tmp/py.out" && ok \
         || bad "installed package, unknown name: $(cat "$tmp/py.out")"
 fi
+# the figures' styles installed with the apps (share/jetpack/plots): every
+# apps/plots/*.gp of the source, the same bytes; the installed jp-sweep
+# draws with them (its DIR/plots.gp a copy of the installed style); one
+# missing is a clear error before any work: status 2, the directories
+# searched named (the installed one, not the source tree's), nothing
+# written (skipped if a real installation at the configured place has it)
+src=$(cd "$(dirname "$0")/.." && pwd)
+plots=$(find "$tmp/root" -type d -path '*/share/jetpack/plots' | head -n 1)
+[ -n "$plots" ] && [ "$(cd "$plots" && ls)" = "$(cd "$src/apps/plots" && ls *.gp)" ] && ok \
+    || bad "installed styles: $(ls "$plots" 2>&1 | tr '\n' ' ') (apps/plots: $(cd "$src/apps/plots" && ls *.gp | tr '\n' ' '))"
+for f in "$src"/apps/plots/*.gp; do
+    cmp -s "$f" "$plots/$(basename "$f")" && ok || bad "installed style $(basename "$f") differs from apps/plots'"
+done
+run_inst() { env -u LD_LIBRARY_PATH -u JETPACK_AIRCRAFT_PATH -u JETPACK_PLOT_PATH "$@"; }
+if command -v gnuplot > /dev/null; then
+    run_inst "$bindir/jp-sweep" --param duct.position.z=0.1,0.3 --pitch 0:20:10 -o "$tmp/isw" --plot > /dev/null 2> "$tmp/err" \
+        && [ -s "$tmp/isw/summary.png" ] && grep -q "a copy of sweep-maps.gp" "$tmp/isw/plots.gp" \
+        && ok || bad "installed jp-sweep --plot: $(cat "$tmp/err")"
+fi
+realplots=$(cd "$plots" && pwd -P)
+if [ ! -e "${plots#"$tmp/root"}/sweep-maps.gp" ]; then
+    rm "$plots/sweep-maps.gp" "$plots/sim-history.gp" "$plots/lin-bode.gp"
+    st=0; run_inst "$bindir/jp-sweep" --param duct.position.z=0.1,0.3 --pitch 0:20:10 -o "$tmp/isw2" --plot > /dev/null 2> "$tmp/err" || st=$?
+    [ "$st" -eq 2 ] && [ ! -e "$tmp/isw2" ] && [ -z "$(ls "$tmp" | grep '^isw2')" ] \
+        && grep -qF -- "--plot: the figure's style sweep-maps.gp is in none of the directories searched (" "$tmp/err" \
+        && grep -qF "$realplots" "$tmp/err" && ! grep -q "apps/plots" "$tmp/err" \
+        && ok || bad "installed jp-sweep --plot, no style: $st $(cat "$tmp/err")"
+    st=0; run_inst "$bindir/jp-sim" --duration 1 -o "$tmp/ih.csv" --plot theta_deg > /dev/null 2> "$tmp/err" || st=$?
+    [ "$st" -eq 2 ] && [ -z "$(ls "$tmp" | grep '^ih')" ] && grep -qF "sim-history.gp is in none" "$tmp/err" \
+        && ok || bad "installed jp-sim --plot, no style: $st $(cat "$tmp/err")"
+    st=0; run_inst "$bindir/jp-lin" --closed-loop attitude --hq --speed 0 -o "$tmp/il" > /dev/null 2> "$tmp/err" || st=$?
+    [ "$st" -eq 2 ] && [ -z "$(ls "$tmp" | grep '^il')" ] && grep -qF -- "--hq: the figure's style lin-bode.gp is in none" "$tmp/err" \
+        && ok || bad "installed jp-lin --hq, no style: $st $(cat "$tmp/err")"
+fi
 # the build tree's apps search the source tree
 "$build/apps/jp-trim" --help | grep -q "studies/aircraft" && ok || bad "the build's jp-trim does not search the source tree"
 finish

@@ -6,7 +6,8 @@
 # that very file, a plot that cannot be written whole (a file size limit)
 # is removed and named, with status 2, an output gnuplot cannot read back
 # (a FIFO, standard output) is refused before the run, a missing gnuplot
-# is a clear error, and a stop signal removes a plot's temporaries.
+# is a clear error, a stop signal removes a plot's temporaries, and a
+# figure's style is the one found first in $JETPACK_PLOT_PATH.
 # Usage: plot_app.sh JP_SIM JP_FIT JP_SWEEP JP_LIN MEASURED_TRIMS_CSV
 abs() { case $1 in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; } # the tests run in $tmp/w
 sim=$(abs "$1")
@@ -14,6 +15,7 @@ fit=$(abs "$2")
 sweep=$(abs "$3")
 lin=$(abs "$4")
 data=$(abs "$5")
+src=$(cd "$(dirname "$0")/.." && pwd) # the figures' styles, apps/plots
 . "$(dirname "$0")/testlib.sh"
 gp=$(command -v gnuplot) || { bad "gnuplot is not installed (the quick start installs gnuplot-nox)"; finish; exit 1; }
 
@@ -186,5 +188,37 @@ gpid=$(cat "$tmp/gp.pid" 2> /dev/null)
     && grep -q -- "--plot sg.png: not written (stopped by SIGTERM)" "$tmp/err" \
     && ok || bad "jp-sim --plot stopped by SIGTERM: $st $(cat "$tmp/err")"
 [ -n "$gpid" ] && kill "$gpid" 2> /dev/null
+# 9. the figures' styles (apps/plots/*.gp, loaded by the scripts after the
+# variables the apps set): a restyled copy in a directory of
+# $JETPACK_PLOT_PATH is the one drawn (a smaller PNG canvas), and
+# jp-sweep's DIR/plots.gp carries that copy; a directory of that name or
+# an empty entry is passed over (the build's style drawn)
+png_width() { od -An -tu1 -j16 -N4 "$1" | awk '{print $1 * 16777216 + $2 * 65536 + $3 * 256 + $4}'; }
+mkdir "$tmp/style" "$tmp/style-dirs" "$tmp/style-dirs/sweep-maps.gp"
+sed 's/pngcairo size 1300,560/pngcairo size 640,300/' "$src/apps/plots/sweep-maps.gp" > "$tmp/style/sweep-maps.gp"
+sed 's/pngcairo size 1000,/pngcairo size 700,/' "$src/apps/plots/sim-history.gp" > "$tmp/style/sim-history.gp"
+sed 's/pngcairo size 1000,700/pngcairo size 600,500/' "$src/apps/plots/lin-bode.gp" > "$tmp/style/lin-bode.gp"
+st=0; JETPACK_PLOT_PATH="$tmp/style-dirs::$tmp/style" sweep_run -o rs --plot > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 0 ] && [ "$(png_width rs/trim-curves.png)" = 640 ] && [ "$(png_width rs/summary.png)" = 640 ] \
+    && grep -q "pngcairo size 640,300" rs/plots.gp && svg_ok rs/summary.svg \
+    && ok || bad "jp-sweep --plot, a restyled sweep-maps.gp: $st $(png_width rs/summary.png) $(cat "$tmp/err")"
+rm -rf rs/*.png && (cd rs/.. && "$gp" rs/plots.gp 2> "$tmp/err") && [ "$(png_width rs/summary.png)" = 640 ] \
+    && ok || bad "jp-sweep's plots.gp does not redraw the restyled figures: $(cat "$tmp/err")"
+st=0; JETPACK_PLOT_PATH="$tmp/style-dirs" sweep_run -o rd --plot > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 0 ] && [ "$(png_width rd/summary.png)" = 1300 ] && ! grep -q "640,300" rd/plots.gp \
+    && ok || bad "jp-sweep --plot, a directory named sweep-maps.gp: $st $(png_width rd/summary.png) $(cat "$tmp/err")"
+st=0; JETPACK_PLOT_PATH="$tmp/style" sim_run -o rs.csv --plot theta_deg,q_radps > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 0 ] && [ "$(png_width rs.png)" = 700 ] && svg_ok rs.svg \
+    && ok || bad "jp-sim --plot, a restyled sim-history.gp: $st $(png_width rs.png) $(cat "$tmp/err")"
+st=0; JETPACK_PLOT_PATH="$tmp/style" lin_run -o rl > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 0 ] && [ "$(png_width rl/V0_bode.png)" = 600 ] && svg_ok rl/V0_bode.svg \
+    && ok || bad "jp-lin --hq, a restyled lin-bode.gp: $st $(png_width rl/V0_bode.png) $(cat "$tmp/err")"
+# a style gnuplot stops at (a typing error in a user's copy): the plots
+# not written, status 2, a new DIR not made, the message gnuplot's own
+printf 'set terminal pngcairo\nplot nosuchfunction(x)\n' > "$tmp/style/sweep-maps.gp"
+st=0; JETPACK_PLOT_PATH="$tmp/style" sweep_run -o rf --plot > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && [ ! -e rf ] && [ -z "$(ls | grep '^rf')" ] && grep -q "nosuchfunction" "$tmp/err" \
+    && grep -q -- "--plot .*trim-curves.png: not written (gnuplot failed" "$tmp/err" \
+    && ok || bad "jp-sweep --plot, a broken style: $st $(cat "$tmp/err")"
 cd / || exit 1
 finish

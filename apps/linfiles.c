@@ -1,7 +1,6 @@
 /* The files jp-lin writes per operating point: A, B, C, D as CSV with
  * names and units, a JSON object and an Octave/MATLAB .m file. */
 #include "linfiles.h"
-#include "plot.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -63,6 +62,15 @@ static void point_label(const struct linfiles *a, const struct jp_envelope_point
         out[k++] = *p == '.' ? 'p' : (*p == '-' ? 'm' : *p);
     }
     out[k] = '\0';
+}
+
+static const char *point_path(const struct linfiles *a, char *path, size_t n, const char *label,
+                              const char *suffix);
+
+const char *linfiles_path(const struct linfiles *a, char *path, size_t n, const char *label,
+                          const char *suffix)
+{
+    return point_path(a, path, n, label, suffix);
 }
 
 /* DIR/label+suffix into path (n bytes): cli_path's, an error where it
@@ -540,67 +548,6 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
     if (out_commit(&o, a->c))
         exit(2);
 #undef PATH
-}
-
-void linfiles_bode_style(const struct cli *c)
-{
-    char style[8400];
-    plot_style_find(c, "--hq", "lin-bode.gp", style, sizeof style);
-}
-
-int linfiles_write_bode(const struct linfiles *a, const struct jp_envelope_point *P, int nw,
-                        double w0, double w1)
-{
-    static const char *const cols[] = {
-        "frequency_radps", "pitch_mag_dB", "pitch_phase_deg", "roll_mag_dB", "roll_phase_deg",
-        "yaw_mag_dB", "yaw_phase_deg", "climb_rate_mag_dB", "climb_rate_phase_deg"};
-    static const int text[9] = {0};
-    double *w = malloc(sizeof(double) * (size_t)nw * 9);
-    if (!w)
-        cli_die(a->c, "out of memory");
-    double *r = w + nw; /* 8 columns of nw */
-    jp_freq_grid(w0, w1, nw, w);
-    for (int q = 0; q < JP_HQ_NAXES; q++)
-        if (jp_hq_response(&P->lin, q, w, nw, r + 2 * q * nw, r + (2 * q + 1) * nw))
-            cli_die(a->c, "the frequency response failed");
-    struct table *t = table_new(9, cols, text);
-    for (int k = 0; k < nw; k++) {
-        double v[9] = {w[k]};
-        for (int q = 0; q < 8; q++)
-            v[q + 1] = r[q * nw + k];
-        table_row(t, v, NULL);
-    }
-    char label[64], csv[1400], path[1400];
-    point_label(a, P, label, sizeof label);
-    struct out o;
-    point_path(a, csv, sizeof csv, label, "_bode.csv");
-    table_print(t, FMT_CSV, out_open_path(&o, a->c, csv));
-    if (out_commit(&o, a->c))
-        exit(2);
-    point_path(a, path, sizeof path, label, "_bode.json");
-    table_print(t, FMT_JSON, out_open_path(&o, a->c, path));
-    if (out_commit(&o, a->c))
-        exit(2);
-    table_free(t);
-    free(w);
-    struct plot Pl;
-    plot_begin(&Pl, a->c, "--hq");
-    Pl.optional = 1; /* drawn when gnuplot is installed: no option asks for them */
-    char img[2][1400], title[1600];
-    for (int f = 0; f < 2; f++) {
-        point_path(a, img[f], sizeof img[f], label, f ? "_bode.svg" : "_bode.png");
-        fprintf(Pl.fp, "out_%s = ", f ? "svg" : "png");
-        plot_output(&Pl, img[f]);
-        fputc('\n', Pl.fp);
-    }
-    fputs("bode_csv = ", Pl.fp);
-    plot_path(Pl.fp, csv);
-    fputc('\n', Pl.fp);
-    snprintf(title, sizeof title, "jp-lin --hq: closed loop (%s controller), %s",
-             jp_ctl_mode_name(a->closed), label);
-    plot_var(&Pl, "title", title);
-    plot_style(&Pl, "lin-bode.gp");
-    return plot_run(&Pl) < 0 ? -1 : 0;
 }
 
 /* The derivative table's note on the controls that drive engines only:

@@ -25,6 +25,11 @@ struct linfiles {
 void linfiles_label(const struct linfiles *a, const struct jp_envelope_point *P, char *out,
                     size_t n);
 
+/* DIR/label+suffix into path (n bytes), as cli_path: an error where it
+ * does not fit; returns path. */
+const char *linfiles_path(const struct linfiles *a, char *path, size_t n, const char *label,
+                          const char *suffix);
+
 /* The airspeed of a trim (m/s). */
 double linfiles_airspeed(const struct jp_model *m, const struct jp_trim_result *r);
 
@@ -34,6 +39,7 @@ double linfiles_airspeed(const struct jp_model *m, const struct jp_trim_result *
 void linfiles_write_point(const struct linfiles *f, const struct jp_model *m,
                           const struct jp_envelope_point *P);
 
+/* linbode.c: */
 /* Dies (status 2) unless the Bode plots' style, lin-bode.gp, is found
  * (plot.h: plot_style). */
 void linfiles_bode_style(const struct cli *c);

@@ -69,6 +69,15 @@ static void point_label(const struct linfiles *a, const struct jp_envelope_point
     out[k] = '\0';
 }
 
+static const char *point_path(const struct linfiles *a, char *path, size_t n, const char *label,
+                              const char *suffix);
+
+const char *linfiles_path(const struct linfiles *a, char *path, size_t n, const char *label,
+                          const char *suffix)
+{
+    return point_path(a, path, n, label, suffix);
+}
+
 /* DIR/label+suffix into path (n bytes): cli_path's, an error where it
  * does not fit */
 static const char *point_path(const struct linfiles *a, char *path, size_t n, const char *label,
@@ -549,75 +558,45 @@ void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,
 #undef PATH
 }
 
-int linfiles_write_bode(const struct linfiles *a, const struct jp_envelope_point *P, int nw,
-                        double w0, double w1)
+/* The derivative table's note on the controls that drive engines only:
+ * they act through the engine lag, so their force derivatives are zero
+ * by construction (the jetpack's throttle; the quad's four controls). */
+void linfiles_engine_only_note(const struct jp_model *m, FILE *fp)
 {
-    static const char *const cols[] = {
-        "frequency_radps", "pitch_mag_dB", "pitch_phase_deg", "roll_mag_dB", "roll_phase_deg",
-        "yaw_mag_dB", "yaw_phase_deg", "climb_rate_mag_dB", "climb_rate_phase_deg"};
-    static const int text[9] = {0};
-    double *w = malloc(sizeof(double) * (size_t)nw * 9);
-    if (!w)
-        cli_die(a->c, "out of memory");
-    double *r = w + nw; /* 8 columns of nw */
-    jp_freq_grid(w0, w1, nw, w);
-    for (int q = 0; q < JP_HQ_NAXES; q++)
-        if (jp_hq_response(&P->lin, q, w, nw, r + 2 * q * nw, r + (2 * q + 1) * nw))
-            cli_die(a->c, "the frequency response failed");
-    struct table *t = table_new(9, cols, text);
-    for (int k = 0; k < nw; k++) {
-        double v[9] = {w[k]};
-        for (int q = 0; q < 8; q++)
-            v[q + 1] = r[q * nw + k];
-        table_row(t, v, NULL);
+    const struct jp_layout *L = jp_model_layout(m);
+    char names[256] = "";
+    size_t used = 0;
+    int count = 0, thr = 0;
+    for (int c = 0; c < L->n_controls; c++) {
+        int vanes, engines;
+        jp_layout_control_drives(L, c, &vanes, &engines);
+        if (engines == 0 || vanes > 0)
+            continue;
+        count++;
+        thr = !strcmp(L->control[c].name, "thr");
+        if (used < sizeof names)
+            used += (size_t)cli_join(names + used, sizeof names - used, count > 1 ? ", " : "",
+                                     L->control[c].name, "");
     }
-    char label[64], csv[1400], path[1400];
-    point_label(a, P, label, sizeof label);
-    struct out o;
-    point_path(a, csv, sizeof csv, label, "_bode.csv");
-    table_print(t, FMT_CSV, out_open_path(&o, a->c, csv));
-    if (out_commit(&o, a->c))
-        exit(2);
-    point_path(a, path, sizeof path, label, "_bode.json");
-    table_print(t, FMT_JSON, out_open_path(&o, a->c, path));
-    if (out_commit(&o, a->c))
-        exit(2);
-    table_free(t);
-    free(w);
-    struct plot Pl;
-    plot_begin(&Pl, a->c, "--hq");
-    Pl.optional = 1; /* drawn when gnuplot is installed: no option asks for them */
-    FILE *pp = Pl.fp;
-    fputs("set datafile separator ','\nset grid\nset logscale x\nset key outside right\n"
-          "set lmargin 12\nset rmargin 34\n", pp);
-    static const char *const ax[4] = {"pitch", "roll", "yaw", "climb_rate"};
-    static const char *const lab[4] = {"theta / pitch command", "phi / roll command",
-                                       "psi / yaw-rate command", "climb rate / its command"};
-    char img[2][1400];
-    for (int f = 0; f < 2; f++) {
-        point_path(a, img[f], sizeof img[f], label, f ? "_bode.svg" : "_bode.png");
-        fprintf(pp, "set terminal %s size 1000,700 font 'Sans,10'\nset termoption noenhanced\n"
-                    "set output ", f ? "svg" : "pngcairo");
-        plot_output(&Pl, img[f]);
-        char title[1600];
-        snprintf(title, sizeof title, "jp-lin --hq: closed loop (%s controller), %s", a->controller, label);
-        fputs("\nset multiplot layout 2,1 title ", pp);
-        plot_string(pp, title);
-        for (int panel = 0; panel < 2; panel++) {
-            fprintf(pp, "\nset xlabel %s\nset ylabel %s\nplot ", panel ? "'Frequency [rad/s]'" : "''",
-                    panel ? "'Phase [deg]'" : "'Magnitude [dB]'");
-            for (int q = 0; q < 4; q++) {
-                char col[64];
-                snprintf(col, sizeof col, "%s_%s", ax[q], panel ? "phase_deg" : "mag_dB");
-                fputs(q ? ", " : "", pp);
-                plot_path(pp, csv);
-                fputs(" using 'frequency_radps':", pp);
-                plot_string(pp, col);
-                fprintf(pp, " with lines lw 2 dt %d title ", 1 + q);
-                plot_string(pp, lab[q]);
-            }
-        }
-        fputs("\nunset multiplot\nunset output\n", pp);
-    }
-    return plot_run(&Pl) < 0 ? -1 : 0;
+    if (count == 1 && thr && L->n_engines == 1)
+        fputs("the throttle acts only through the engine\n"
+              "   lag (its force derivatives are zero by construction: see X_Pe, Z_Pe, M_Pe and "
+              "B's Pe_dot/thr).\n", fp);
+    else if (count > 0)
+        fprintf(fp, "the controls that drive engines only\n"
+                    "   (%s) act through the engine lag (their force derivatives are zero by\n"
+                    "   construction: see the %s rows and B's engine-power rows).\n", names,
+                L->n_engines == 1 ? "X_Pe, Z_Pe, M_Pe" : "X_Pe_NAME, Z_Pe_NAME, M_Pe_NAME");
+    else
+        fputs("no control drives engines only.\n", fp);
+}
+
+void linfiles_progress(void *ctx, const struct jp_envelope_point *P, int done, int total)
+{
+    struct linfiles_progress *lp = ctx;
+    lp->failed += !P[done - 1].ok;
+    if (done % 16 == 0 || done == total)
+        fprintf(stderr, "\rjp-lin: %d/%d points, %d failed", done, total, lp->failed);
+    if (done == total)
+        fputc('\n', stderr);
 }

@@ -31,6 +31,11 @@ struct linfiles {
 void linfiles_label(const struct linfiles *a, const struct jp_envelope_point *P, char *out,
                     size_t n);
 
+/* DIR/label+suffix into path (n bytes), as cli_path: an error where it
+ * does not fit; returns path. */
+const char *linfiles_path(const struct linfiles *a, char *path, size_t n, const char *label,
+                          const char *suffix);
+
 /* The airspeed of a trim (m/s). */
 double linfiles_airspeed(const struct jp_model *m, const struct jp_trim_result *r);
 
@@ -40,6 +45,11 @@ double linfiles_airspeed(const struct jp_model *m, const struct jp_trim_result *
 void linfiles_write_point(const struct linfiles *f, const struct jp_model *m,
                           const struct jp_envelope_point *P);
 
+/* linbode.c: */
+/* Dies (status 2) unless the Bode plots' style, lin-bode.gp, is found
+ * (plot.h: plot_style). */
+void linfiles_bode_style(const struct cli *c);
+
 /* With --hq: DIR/NAME_bode.csv and .json (frequency_radps and, per axis,
  * the magnitude in dB and the unwrapped phase in deg: pitch, roll attitude
  * and heading to their commands, the climb rate to its command), drawn by
@@ -48,5 +58,17 @@ void linfiles_write_point(const struct linfiles *f, const struct jp_model *m,
  * not written (said on stderr; the data are written). */
 int linfiles_write_bode(const struct linfiles *f, const struct jp_envelope_point *P, int nw,
                         double w0, double w1);
+
+/* The derivative table's note on the controls that drive engines only:
+ * they act through the engine lag, so their force derivatives are zero
+ * by construction (the jetpack's throttle; the quad's four controls). */
+void linfiles_engine_only_note(const struct jp_model *m, FILE *fp);
+
+/* The points done, on a terminal's stderr: every 16 and the last
+ * (jp_envelope's progress; ctx a struct linfiles_progress) */
+struct linfiles_progress {
+    int failed;
+};
+void linfiles_progress(void *ctx, const struct jp_envelope_point *P, int done, int total);
 
 #endif

@@ -15,4 +15,5 @@ jp_trim = executable('jp-trim', 'jp-trim.c', dependencies: cli_dep, install: tru
 jp_lin = executable('jp-lin', 'jp-lin.c', 'linfiles.c', 'linbode.c', dependencies: lapack_cli_dep, install: true)
 jp_sweep = executable('jp-sweep', 'jp-sweep.c', 'sweepfiles.c', dependencies: lapack_cli_dep, install: true)
 jp_sim = executable('jp-sim', 'jp-sim.c', 'simplot.c', simcmd_src, dependencies: cli_dep, install: true)
-jp_fit = executable('jp-fit', 'jp-fit.c', dependencies: cli_dep, install: true)
+fit_src = files('fitdata.c', 'fitfile.c', 'fitplot.c') # jp-fit's data, fitted file and figures
+jp_fit = executable('jp-fit', 'jp-fit.c', fit_src, dependencies: cli_dep, install: true)

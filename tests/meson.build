@@ -32,13 +32,14 @@ test('writers', executable('test_writers', 'test_writers.c', dependencies: cli_d
 # and writeerr (atomic files, staging directories, signals, a full disk),
 # plot (the names gnuplot reads, the styles' search), trimcli; datafile
 # (the line rules and the CSV by libcsv, in memory) and fitmods (jp-fit's
-# data, fitted file and figures: apps/common/fit*.h)
+# data, fitted file and figures: apps/fit*.h, jp-fit's own modules)
 plot_test_args = ['-DJP_TEST_PLOTS_SRC_DIR="' + meson.project_source_root() / 'apps' / 'plots' + '"',
   '-DJP_TEST_PLOTS_INSTALL_DIR="' + datadir / 'plots' + '"',
   '-DJP_TEST_PLOTS_REL_DIR="' + bin_up + get_option('datadir') / 'jetpack' / 'plots' + '"']
 foreach t : [['args', 'apps'], ['outfile', 'apps'], ['plot', 'apps'], ['trimcli', 'apps'],
              ['datafile', 'apps'], ['fitmods', 'apps']]
-  test(t[0], executable('test_' + t[0], 'test_' + t[0] + '.c', c_args: test_args + plot_test_args,
+  test(t[0], executable('test_' + t[0], 'test_' + t[0] + '.c', t[0] == 'fitmods' ? fit_src : [],
+    c_args: test_args + plot_test_args, include_directories: include_directories('../apps'),
     dependencies: [cli_dep, gsl_dep]), suite: t[1])
 endforeach
 test('threads', find_program('env'), args: ['-u', 'OPENBLAS_NUM_THREADS',

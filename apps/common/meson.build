@@ -4,13 +4,12 @@
 # asynchronous row writer), outfile, leftovers and writeerr (output files
 # made whole or not at all), plot (the one gnuplot driver), datafile (the
 # one reader of data files, their CSV through libcsv), trimcli (the trim
-# options and rows), fitdata, fitfile and fitplot (jp-fit's data, its
-# fitted aircraft file and its figures), simcmd (jp-sim's command files,
+# options and rows), simcmd (jp-sim's command files,
 # also read by the Python package), ctlopt (the controller options: a
 # paper's controller or a controller file).
 common_inc = include_directories('.')
 cli_lib = static_library('jpcli', 'cli.c', 'args.c', 'tables.c', 'stream.c', 'outfile.c', 'leftovers.c', 'writeerr.c',
-  'trimcli.c', 'numfmt.c', 'plot.c', 'datafile.c', 'fitdata.c', 'fitfile.c', 'fitplot.c', 'ctlopt.c',
+  'trimcli.c', 'numfmt.c', 'plot.c', 'datafile.c', 'ctlopt.c',
   include_directories: [inc, common_inc],
   c_args: ['-DJP_PLOTS_SRC_DIR="' + meson.project_source_root() / 'apps' / 'plots' + '"',
            '-DJP_PLOTS_INSTALL_DIR="' + datadir / 'plots' + '"',

@@ -2,7 +2,7 @@
 # (left: measured, the model at the start and at the estimate; right: the
 # residuals, fitted - measured), one row per measured column.
 #
-# jp-fit sets these variables, then loads this file (apps/common/fitplot.h;
+# jp-fit sets these variables, then loads this file (apps/fitplot.h;
 # restyle by a copy of this file in a directory of $JETPACK_PLOT_PATH):
 #   data_file            PREFIX-flight.csv, the data drawn
 #   png_file, svg_file   the figure's two files

@@ -1,15 +1,15 @@
 /* The files jp-lin writes per operating point: A, B, C, D as CSV with
  * names and units, a JSON object and an Octave/MATLAB .m file. */
-#include "ctlopt.h"
 #include "linfiles.h"
-#include "plot.h"
-#include "cli.h"
-#include "tables.h"
-#include "outfile.h"
 
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "cli.h"
+#include "ctlopt.h"
+#include "outfile.h"
+#include "tables.h"
 
 #define DEG (M_PI / 180.0)
 #define CM(x) ((const double(*)[JP_LIN_MAXN])(x))
@@ -275,14 +275,12 @@ static void m_vector(struct lbuf *w, const char *var, const int *v, int n, int o
     lb_str(w, "];\n");
 }
 
-static void json_ints(struct lbuf *w, const int *v, int n)
+static void json_ints(struct lbuf *w, const int *v, int n) /* n <= JP_LIN_MAXN */
 {
-    lb_put(w, "[", 1);
-    for (int i = 0; i < n; i++) {
-        lb_str(w, i ? ", " : "");
-        lb_g(w, v[i], 17);
-    }
-    lb_put(w, "]", 1);
+    double d[JP_LIN_MAXN];
+    for (int i = 0; i < n; i++)
+        d[i] = v[i];
+    json_g17(w, d, n, 0);
 }
 
 void linfiles_write_point(const struct linfiles *a, const struct jp_model *m,

@@ -11,6 +11,7 @@
 #include "fitdata.h"
 #include "fitfile.h"
 #include "fitplot.h"
+#include "ctlopt.h"
 #include "args.h"
 #include "outfile.h"
 #include "tables.h"
@@ -72,7 +73,7 @@ static const char usage_options[] =
     "                      the model flies it (--controller) and is compared sample\n"
     "                      by sample (another layout: its states and controls as\n"
     "                      jp-sim's history names them, Pe_m_fr_W, dpitch ...)\n"
-    "  --controller none|rate|attitude  none (default): the model replays the\n"
+    "  --controller none|rate|attitude|FILE  none (default): the model replays the\n"
     "                      recorded controls xi_deg, eta_deg, zeta_deg, throttle open\n"
     "                      loop from the recorded initial state (every state column\n"
     "                      of a jp-sim history needed; eta_deg is then an input, not\n"
@@ -80,7 +81,10 @@ static const char usage_options[] =
     "                      long record); rate or attitude: the model flies the\n"
     "                      recorded commands through that controller from the trim\n"
     "                      at the first pitch command (rate takes roll_rate_degps,\n"
-    "                      pitch_rate_degps)\n"
+    "                      pitch_rate_degps); FILE: a controller file (state feedback\n"
+    "                      with a gain schedule, as jp-design writes it:\n"
+    "                      doc/controller-files.md) flies them, read as its command\n"
+    "                      mode reads them\n"
     ;
 static const char usage_more[] =
     "  --commands linear|hold  between samples the recorded commands (or controls)\n"
@@ -140,6 +144,7 @@ int main(int argc, char **argv)
     const char *data_path = NULL, *flight_path = NULL;
     double sigma[JP_FIT_NCOL] = {0, 0, 0, 0}, fsigma[JP_FF_NCOL] = {0, 0, 0, 0, 0, 0};
     int mode = JP_CTL_NONE, by = JP_FIT_BY_PITCH_DOWN, method = M_OE, hold = 0;
+    struct ctlopt ctlr = {"--controller", 1, JP_CTL_NONE, NULL, NULL};
     double esigma[JP_EE_NEQ] = {0, 0, 0, 0, 0, 0};
     const char *columns = NULL, *plot = NULL;
     const char *sigmas[64]; /* --sigma's, read once the aircraft names the columns */
@@ -215,9 +220,8 @@ int main(int argc, char **argv)
                 cli_die(&c, "--commands %s: expected linear or hold", v);
         } else if (!strcmp(a, "--controller")) {
             const char *v = cli_value(&c, argc, argv, &i);
-            mode = jp_ctl_mode_parse(v);
-            if (mode < 0)
-                cli_die(&c, "--controller %s: expected none, rate or attitude", v);
+            ctlopt_parse(&ctlr, &c, "--controller", v, 1);
+            mode = ctlr.mode;
         } else if (!strcmp(a, "--sigma")) {
             if (nsig == (int)(sizeof sigmas / sizeof sigmas[0]))
                 cli_die(&c, "--sigma: at most %d", nsig);
@@ -239,6 +243,8 @@ int main(int argc, char **argv)
         use_e[JP_EE_UDOT] = use_e[JP_EE_WDOT] = use_e[JP_EE_QDOT] = 1;
     cli_pending(&c, c.output, NULL); /* a stop before it is written names it */
     struct jp_model *m = cli_model(&c);
+    ctlopt_load(&ctlr, &c, m);
+    const int cmode = ctlopt_command_mode(&ctlr); /* how the roll and pitch commands read */
     {
         char why[256];
         int ctl[4];
@@ -316,13 +322,13 @@ int main(int argc, char **argv)
     if (data_path)
         fit_read_trims(&c, &datacol, data_path, by, &D);
     if (flight_path) {
-        fit_read_flight(&c, &datacol, flight_path, mode, method != M_OE || mode == JP_CTL_NONE, &F);
+        fit_read_flight(&c, &datacol, flight_path, cmode, method != M_OE || mode == JP_CTL_NONE, &F);
         if (mode == JP_CTL_NONE) /* an input of the replay, not an output */
             F.has[JP_FF_ETA] = 0;
         if (mode != JP_CTL_NONE && method != M_EE) {
             /* the controller flies the recorded commands: a flight without
              * any would fly none (the commands it lacks are 0) */
-            const char *const *cn = mode == JP_CTL_ATTITUDE ? fit_att_cmd : fit_rate_cmd;
+            const char *const *cn = cmode == JP_CTL_ATTITUDE ? fit_att_cmd : fit_rate_cmd;
             char lacking[200] = "";
             size_t used = 0;
             for (int a = 0; a < 4; a++)
@@ -334,7 +340,7 @@ int main(int argc, char **argv)
                             "any of %s, %s, %s, %s (or their cmd_ names, as jp-sim's history "
                             "has them); a recorded flight without its commands is fitted open "
                             "loop (--controller none, the default)", flight_path,
-                        jp_ctl_mode_name(mode), cn[0], cn[1], cn[2], cn[3]);
+                        ctlopt_name(&ctlr), cn[0], cn[1], cn[2], cn[3]);
             if (used)
                 fprintf(stderr, "%s: note: --flight-data %s has no %s: %s 0 throughout\n", c.prog,
                         flight_path, lacking, strchr(lacking, ',') ? "each taken as" : "taken as");
@@ -422,6 +428,7 @@ int main(int argc, char **argv)
         fd.n = F.n;
         fd.dt = F.t[1] - F.t[0];
         fd.mode = mode;
+        fd.statefb = ctlr.fb;
         fd.hold = hold;
         if (mode == JP_CTL_NONE) {
             for (int a = 0; a < datacol.nu; a++) {
@@ -586,6 +593,7 @@ int main(int argc, char **argv)
     fit_flight_free(&F);
     for (int a = 0; a < JP_MAX_NU; a++)
         free(ctl[a]);
+    ctlopt_free(&ctlr);
     jp_model_free(m);
     return plot_failed ? 2 : 0; /* a figure asked for and not made */
 }

@@ -57,7 +57,7 @@ test('sweep-app', sh, args: [files('sweep_app.sh'), jp_sweep, jp_trim, jp_lin], 
 test('layout-app', sh, args: [files('layout_app.sh'), meson.project_build_root() / 'apps',
   meson.current_source_dir() / 'aircraft', meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'],
   depends: [jp_trim, jp_lin, jp_sweep, jp_sim, jp_eval, jp_fit], suite: 'apps')
-test('statefb-app', sh, args: [files('statefb_app.sh'), jp_lin, jp_sim], suite: 'apps', timeout: 120)
+test('statefb-app', sh, args: [files('statefb_app.sh'), jp_lin, jp_sim, jp_fit], suite: 'apps', timeout: 120)
 test('sim-app', sh, args: [files('sim_app.sh'), jp_sim, meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'], suite: 'apps')
 test('claims', sh, args: [files('claims.sh'), meson.project_build_root(), meson.project_source_root()],
   suite: 'apps', timeout: 300)

@@ -7,9 +7,13 @@
 # tracked, a climb-rate step held by the integral, the schedule left and
 # said); K = 0 with the trim flies as --controller none; --hq with a file;
 # a bad file is an error with file and line, status 2.
-# Usage: statefb_app.sh JP_LIN JP_SIM
+# jp-fit --controller FILE fits through it: the duct height of a flight
+# flown by the file with the ducts 5 cm lower comes back from noise-free
+# data.
+# Usage: statefb_app.sh JP_LIN JP_SIM JP_FIT
 lin=$1
 sim=$2
+fit=$3
 . "$(dirname "$0")/testlib.sh"
 command -v octave > /dev/null || { bad "octave is not installed (./quickstart installs octave and octave-control)"; finish; exit 1; }
 
@@ -107,6 +111,29 @@ sed 's/^airspeed_mps = 10$/airspeed_mps = 2/' "$tmp/lqr.ini" > "$tmp/lqr2.ini"
     && grep -q "warning: the flight left the schedule at t = [0-9.]* s (the controller file's airspeeds are 0 to 2 m/s" "$tmp/fly.err" \
     && ok || bad "the schedule left, said once: $(cat "$tmp/fly.err")"
 
+# jp-fit --controller FILE: the flight the file flies with the ducts at
+# 0.30 m (p11's 0.25), noise-free, fitted from 0.25 through the same file:
+# 0.30 again (to 1e-6 of it: the fit's own precision on data its model
+# made; 6e-10 today); the recorded commands are the file's (attitude)
+# pitch_deg, a step at a sample (--commands hold: linear ones would put a
+# ramp there, and 0.2997 comes back)
+"$sim" --set duct.position.z=0.30 --controller "$tmp/lqr.ini" --step pitch:-5:1 --duration 10 \
+    --output-step 0.05 -o "$tmp/fitfly.csv" > /dev/null 2> "$tmp/err" \
+    && "$fit" --free duct.position.z --controller "$tmp/lqr.ini" --flight-data "$tmp/fitfly.csv" \
+        --columns theta_deg,q_radps --sigma theta_deg=0.1 --sigma q_radps=0.01 --commands hold --format csv > "$tmp/fit.csv" 2> "$tmp/fit.err" \
+    && awk -F, 'NR == 2 { e = $4 - 0.30; if (e < 0) e = -e; if ($1 == "duct.position.z" && e < 3e-7) ok = 1 } END { exit !ok }' "$tmp/fit.csv" \
+    && ok || bad "jp-fit --controller FILE: $(cat "$tmp/err" "$tmp/fit.err" "$tmp/fit.csv")"
+# the same flight fitted through the paper's attitude controller instead
+# (another controller than the one that flew it) does not come back to 0.30
+"$fit" --free duct.position.z --controller attitude --flight-data "$tmp/fitfly.csv" \
+    --columns theta_deg,q_radps --sigma theta_deg=0.1 --sigma q_radps=0.01 --commands hold --format csv > "$tmp/fita.csv" 2> /dev/null
+awk -F, 'NR == 2 { e = $4 - 0.30; if (e < 0) e = -e; if (e > 1e-3) ok = 1 } END { exit !ok }' "$tmp/fita.csv" \
+    && ok || bad "the wrong controller fits the file's flight: $(cat "$tmp/fita.csv")"
+sed 's/^K.thr = \(.*\), [^,]*$/K.thr = \1/' "$tmp/lqr.ini" > "$tmp/fshort.ini"
+st=0; "$fit" --free duct.position.z --controller "$tmp/fshort.ini" --flight-data "$tmp/fitfly.csv" > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q "fshort.ini:[0-9]*: K.thr: 9 numbers, expected 10" "$tmp/err" \
+    && ok || bad "jp-fit --controller with a bad file (exit $st): $(cat "$tmp/err")"
+
 # K = 0 and the trim: the flight of --controller none, state for state
 awk '/^\[point 2\]/ { exit } /^K\./ { sub(/=.*/, "= 0, 0, 0, 0, 0, 0, 0, 0, 0, 0") } { print }' "$tmp/lqr.ini" > "$tmp/k0.ini"
 "$sim" --controller "$tmp/k0.ini" --step pitch:-5:1 --duration 5 -o "$tmp/k0.csv" > /dev/null 2> "$tmp/err" \
@@ -131,4 +158,5 @@ st=0; "$sim" --controller "$tmp/nan.ini" > /dev/null 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && grep -q "nan.ini:1: x_trim: key before any \[section\]" "$tmp/err" && ok || bad "key before a section: $(cat "$tmp/err")"
 "$sim" --help | grep -q "Any other value is the path of a controller file" && ok || bad "jp-sim --help"
 "$lin" --help | grep -q "closed-loop rate|attitude|FILE" && ok || bad "jp-lin --help"
+"$fit" --help | grep -q "controller none|rate|attitude|FILE" && ok || bad "jp-fit --help"
 finish

@@ -14,6 +14,7 @@
 
 #include "jetpack/export.h"
 #include "jetpack/model.h"
+#include "jetpack/statefb.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -81,7 +82,13 @@ struct jp_flight_data {
     int mode;                        /* the controller (control.h): rate or attitude fly
                                       * the commands from the trim at the first pitch
                                       * command; JP_CTL_NONE replays the recorded controls
-                                      * open loop from the recorded initial state */
+                                      * open loop from the recorded initial state;
+                                      * JP_CTL_STATEFB flies them through statefb */
+    const struct jp_statefb *statefb; /* JP_CTL_STATEFB: the controller file's controller
+                                      * (statefb.h), made for the base aircraft (it holds
+                                      * state and control indices, which every candidate
+                                      * shares); its command mode says how roll and pitch
+                                      * commands read */
     const double *cmd[4];            /* n values per command axis (roll, pitch, yaw rate,
                                       * climb rate; SI: rad or rad/s, rad/s, m/s), or NULL: 0 */
     const double *ctl[JP_MAX_NU];    /* JP_CTL_NONE: n values per control of the aircraft

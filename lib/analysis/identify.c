@@ -199,7 +199,9 @@ int jp_fit_simulate(const struct jp_params *base, const struct jp_fit_param *p, 
         for (int a = 0; a < nu; a++)
             tr.u[a] = f->ctl[a][0];
     } else {
-        const double theta = f->mode == JP_CTL_ATTITUDE && f->cmd[1] ? f->cmd[1][0] : 0.0;
+        const int cmode = f->mode == JP_CTL_STATEFB && f->statefb
+                              ? jp_statefb_command_mode(f->statefb) : f->mode;
+        const double theta = cmode == JP_CTL_ATTITUDE && f->cmd[1] ? f->cmd[1][0] : 0.0;
         if (jp_trim_level(m, JP_TRIM_LEVEL_PITCH, theta, NULL, NULL, &tr) != JP_TRIM_CONVERGED) {
             snprintf(why, nwhy, "no trim at the flight's start: %s", tr.reason);
             jp_model_free(m);
@@ -209,6 +211,7 @@ int jp_fit_simulate(const struct jp_params *base, const struct jp_fit_param *p, 
     struct jp_sim_config cfg;
     jp_sim_config_init(&cfg);
     cfg.mode = f->mode;
+    cfg.statefb = f->mode == JP_CTL_STATEFB ? f->statefb : NULL;
     memcpy(cfg.u_trim, tr.u, sizeof cfg.u_trim);
     struct flightctx fc = {f, pred, 0, nu, 0, 0};
     fc.pitch = axis_control(m, 0, &fc.pangle);

@@ -29,6 +29,7 @@ jetpack_sources = files(
   'analysis/identify_stats.c', # analysis: parameter identification: what a fit is worth
   'analysis/freq.c',          # analysis: frequency responses (Laub's Hessenberg method, GSL)
   'analysis/hq.c',            # analysis: handling-quality metrics (ADS-33E-PRF bandwidth, heave fit)
+  'analysis/hq_criteria.c',   # analysis: handling-quality criteria from a file, Level verdicts
 )
 
 jetpack_deps = [gsl_dep, inih_dep, nlopt_dep, lapacke_dep, m_dep, dependency('threads')]

@@ -35,7 +35,9 @@ static const char usage[] =
     "  --hq rate|attitude  also, at each --modes-at speed, that closed loop's\n"
     "                      handling-quality metrics (jp-lin --hq): least stable\n"
     "                      root, pitch and roll bandwidth, pitch phase delay, heave\n"
-    "                      T and tau\n"
+    "                      T and tau, and the mid-term columns (the least damped\n"
+    "                      oscillatory mode: name, wn, damping, and how many\n"
+    "                      modes oscillate)\n"
     "  --threads N         worker threads (default: all cores)\n"
     "  --shard K/N         run only design points K, K+N, K+2N, ... (1 <= K <= N);\n"
     "                      shard 1 alone prints the CSV header, so the shards' CSV\n"
@@ -226,6 +228,10 @@ static void parse(struct app *a, int argc, char **argv)
     trimcli_finish(&a->t, &a->c, "0:30:1", "0:28:2");
 }
 
+/* the most summary columns: 12 of the curve, per --modes-at speed 3 and
+ * with --hq 10, reason */
+#define SUMMARY_MAXCOLS (13 + JP_SWEEP_MAXMODES * 13)
+
 /* summary columns */
 static int summary_columns(const struct app *a, char **names, int *is_text)
 {
@@ -268,6 +274,13 @@ static int summary_columns(const struct app *a, char **names, int *is_text)
             for (int q = 0; q < 6; q++) {
                 snprintf(buf, sizeof buf, hqc[q], a->modes_at[k]);
                 COL(buf, 0);
+            }
+            /* jp-lin --hq's mid-term columns, named as these */
+            static const char *const mtc[] = {"midterm_mode_%gmps", "midterm_wn_%gmps_radps",
+                                              "midterm_damping_%gmps", "oscillatory_modes_%gmps"};
+            for (int q = 0; q < 4; q++) {
+                snprintf(buf, sizeof buf, mtc[q], a->modes_at[k]);
+                COL(buf, q == 0);
             }
         }
     }
@@ -313,6 +326,12 @@ static void summary_row(const struct app *a, const struct jp_sweep_point *p, dou
             v[n++] = ok ? h->pitch.tau_p : NAN;
             v[n++] = ok && h->heave_ok ? h->heave.T : NAN;
             v[n++] = ok && h->heave_ok ? h->heave.tau : NAN;
+            const struct jp_hq_midterm mt = {p->midterm_mode[k], p->midterm_wn[k],
+                                             p->midterm_damping[k], p->n_oscillatory[k]};
+            tx[n++] = ok ? p->midterm_mode[k] : "";
+            v[n++] = ok ? mt.wn : NAN;
+            v[n++] = ok ? mt.damping : NAN;
+            v[n++] = ok ? mt.n_oscillatory : NAN;
         }
     }
     tx[n++] = p->reason;
@@ -912,12 +931,12 @@ int main(int argc, char **argv)
     if (jp_sweep_run(m, &s, &pts, &n, err, sizeof err) != JP_OK)
         cli_die(c, "%s", err);
 
-    char *snames[64];
-    int stext[64];
+    char *snames[SUMMARY_MAXCOLS];
+    int stext[SUMMARY_MAXCOLS];
     const int nsc = summary_columns(&a, snames, stext);
     struct table *ts = table_new(nsc, (const char *const *)snames, stext);
-    double v[64];
-    const char *tx[64];
+    double v[SUMMARY_MAXCOLS];
+    const char *tx[SUMMARY_MAXCOLS];
     int invalid = 0, lateral = 0, warned = 0;
     long warned_trims = 0;
     for (int i = 0; i < n; i++) {

@@ -3,7 +3,7 @@
 # same, byte for byte, for 1, 2 and 4 threads and for 3 shards put
 # together; the summary agrees with the trim curve; bad input fails clearly.
 # --hq: the closed loop's metrics per design agree with jp-lin --hq's and
-# move with the swept gain.
+# move with the swept gain; its mid-term columns are jp-lin --hq's.
 # Usage: sweep_app.sh JP_SWEEP JP_TRIM JP_LIN
 sweep=$1
 trim=$2
@@ -141,6 +141,24 @@ col() { awk -F, -v c="$2" -v r="$3" 'NR == 1 { for (k = 1; k <= NF; k++) if ($k 
     && ok || bad "--hq against jp-lin --hq: $(col "$tmp/hq.csv" pitch_bw_0mps_radps 2) vs $(col "$tmp/lin.csv" pitch_bw_radps 1)"
 awk -v a="$(col "$tmp/hq.csv" pitch_bw_0mps_radps 1)" -v b="$(col "$tmp/hq.csv" pitch_bw_0mps_radps 2)" -v c="$(col "$tmp/hq.csv" pitch_bw_0mps_radps 3)" \
     'BEGIN { exit !(a < b && b < c) }' && ok || bad "the pitch bandwidth does not rise with the gain: $(cat "$tmp/hq.csv")"
+lag="--set controller.actuator_time_constant=0.05"
+# jp-sweep's mid-term columns are jp-lin's at the same design and speed
+# (one speed each: both trims cold, the same closed loop bit for bit)
+for ctl in attitude rate; do
+    for spd in 0 10; do
+        "$sweep" --param controller.attitude_gain_pitch=3 --pitch 0 --modes-at $spd --hq $ctl $lag --format csv > "$tmp/mt.csv" 2> /dev/null
+        "$lin" --closed-loop $ctl --hq --speed $spd $lag --format csv > "$tmp/mtl.csv" 2> /dev/null
+        mts="$(col "$tmp/mt.csv" midterm_mode_${spd}mps 1),$(col "$tmp/mt.csv" midterm_wn_${spd}mps_radps 1),$(col "$tmp/mt.csv" midterm_damping_${spd}mps 1),$(col "$tmp/mt.csv" oscillatory_modes_${spd}mps 1)"
+        mtl="$(col "$tmp/mtl.csv" midterm_mode 1),$(col "$tmp/mtl.csv" midterm_wn_radps 1),$(col "$tmp/mtl.csv" midterm_damping 1),$(col "$tmp/mtl.csv" oscillatory_modes 1)"
+        [ "$mts" = "$mtl" ] && [ -n "$(col "$tmp/mt.csv" midterm_wn_${spd}mps_radps 1)" ] && ok || bad "$ctl, $spd m/s: jp-sweep's mid-term '$mts', jp-lin's '$mtl'"
+    done
+done
+# the most columns: two parameters, eight speeds (12 + 8 x 13 + 1; the
+# summary had room for 64: with --hq from six speeds on the row overran it)
+"$sweep" --param controller.attitude_gain_pitch=3 --param controller.climb_gain=0.1 --pitch 0 \
+    --modes-at 0,1,2,3,4,5,6,7 --hq attitude --format csv > "$tmp/wide.csv" 2> "$tmp/err"
+awk -F, 'NR == 1 { n = NF } END { exit !(n == 12 + 8 * 13 + 1 && NR == 2) }' "$tmp/wide.csv" \
+    && ok || bad "eight speeds: $(head -c 300 "$tmp/wide.csv") $(cat "$tmp/err")"
 # what the summary's curve columns are (doc/outputs.md): the zero crossing
 # of eta is the linear interpolation between the trimmed points around it,
 # the largest trimmable pitch-down the curve's last point when all of it

@@ -86,6 +86,12 @@ struct jp_sweep_point {
     char unstable[JP_SWEEP_MAXMODES][160]; /* names of unstable modes, "; "-separated */
     struct jp_hq_point hq[JP_SWEEP_MAXMODES]; /* with hq_mode; hq_ok says where computed */
     int hq_ok[JP_SWEEP_MAXMODES];
+    /* with hq_mode where hq_ok: the closed loop's mid-term (jp_hq_midterm
+     * of its modes as jp-lin --closed-loop names them; mode "none" when no
+     * mode oscillates, wn and damping NaN then) */
+    char midterm_mode[JP_SWEEP_MAXMODES][64];
+    double midterm_wn[JP_SWEEP_MAXMODES], midterm_damping[JP_SWEEP_MAXMODES]; /* rad/s, - */
+    int n_oscillatory[JP_SWEEP_MAXMODES];
     int n_warned;                 /* trims of the curve that converged with a warning
                                    * (jp_trim_result.warning: the vortex-ring range) */
     struct jp_sweep_trim *trims;  /* n_trim (all points' in one block, jp_sweep_free

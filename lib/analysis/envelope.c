@@ -9,6 +9,7 @@
 
 #include "bigmem.h"
 #include "eig.h"
+#include "envelope_modes.h"
 
 void jp_envelope_options_init(struct jp_envelope_options *o)
 {
@@ -27,6 +28,46 @@ struct jp_envelope_point *jp_envelope_points_new(int n)
 void jp_envelope_points_free(struct jp_envelope_point *p)
 {
     jp_big_free(p);
+}
+
+/* The modes of a point's linearisation (its reduced model `which`, and a
+ * closed loop's actuator states): as jp-lin names them; with cp, an open
+ * loop's 9-state modes also give its coupling shift.  0, or -1 if the
+ * eigenvalue solver failed. */
+int jp_envelope_modes(const struct jp_model *m, const struct jp_linear *lin, enum jp_reduced which,
+                      int mode, struct jp_modes *ms, struct jp_envelope_point *cp)
+{
+    double A[JP_LIN_MAXN * JP_LIN_MAXN], E[JP_LIN_MAXN * JP_LIN_MAXN],
+        Ec[JP_LIN_MAXN * JP_LIN_MAXN], xs[JP_MAX_NX], us[JP_MAX_NU], size[JP_LIN_MAXN];
+    int xi[JP_LIN_MAXN], ui[JP_MAX_NU], nu;
+    const int nxm = jp_model_nx(m);
+    int n = jp_reduced_indices(lin, which, xi, ui, &nu);
+    for (int j = nxm; j < lin->nx; j++)
+        xi[n++] = j; /* actuator states of a closed loop */
+    jp_linear_sizes(m, xs, us);
+    const char *labels[JP_LIN_MAXN];
+    char lab[JP_LIN_MAXN][JP_NAME_LEN + 8];
+    for (int i = 0; i < n; i++) {
+        size[i] = xi[i] < nxm ? xs[xi[i]] : 0.1;
+        labels[i] = jp_sim_state_label(m, xi[i], lab[i], sizeof lab[i], NULL);
+        for (int j = 0; j < n; j++) {
+            A[i * n + j] = lin->A[xi[i]][xi[j]];
+            E[i * n + j] = lin->errA[xi[i]][xi[j]];
+        }
+    }
+    /* the coupling shift's roots are the 9-state modes' own (this A is
+     * jp_reduce's 9-state one: an open loop has no actuator states) */
+    const int coupled = cp && mode == JP_CTL_NONE && which == JP_RED_RIGID9;
+    if (coupled)
+        jp_coupling_errors(lin, n, xi, Ec);
+    double wr[JP_LIN_MAXN], wi[JP_LIN_MAXN], bc[JP_LIN_MAXN];
+    if (jp_modes_compute_full(n, A, E, coupled ? Ec : NULL, xi, labels,
+                              jp_model_layout(m)->n_engines, size, ms, wr, wi, bc) != 0)
+        return -1;
+    if (coupled)
+        cp->has_coupling = jp_coupling_shift_roots(n, xi, A, wr, wi, bc, &cp->coupling_shift,
+                                                   &cp->coupling_re, &cp->coupling_im) == 0;
+    return 0;
 }
 
 /* One operating point: trim (warm from *last if have), linearise, modes.
@@ -63,38 +104,10 @@ static int point(const struct jp_model *m, struct jp_opspec *s, double v,
         memset(ms, 0, sizeof *ms);
         return 0;
     }
-    double A[JP_LIN_MAXN * JP_LIN_MAXN], E[JP_LIN_MAXN * JP_LIN_MAXN],
-        Ec[JP_LIN_MAXN * JP_LIN_MAXN], xs[JP_MAX_NX], us[JP_MAX_NU], size[JP_LIN_MAXN];
-    int xi[JP_LIN_MAXN], ui[JP_MAX_NU], nu;
-    const int nxm = jp_model_nx(m);
-    int n = jp_reduced_indices(lin, o->which, xi, ui, &nu);
-    for (int j = nxm; j < lin->nx; j++)
-        xi[n++] = j; /* actuator states of a closed loop */
-    jp_linear_sizes(m, xs, us);
-    const char *labels[JP_LIN_MAXN];
-    char lab[JP_LIN_MAXN][JP_NAME_LEN + 8];
-    for (int i = 0; i < n; i++) {
-        size[i] = xi[i] < nxm ? xs[xi[i]] : 0.1;
-        labels[i] = jp_sim_state_label(m, xi[i], lab[i], sizeof lab[i], NULL);
-        for (int j = 0; j < n; j++) {
-            A[i * n + j] = lin->A[xi[i]][xi[j]];
-            E[i * n + j] = lin->errA[xi[i]][xi[j]];
-        }
-    }
-    /* the coupling shift's roots are the 9-state modes' own (this A is
-     * jp_reduce's 9-state one: an open loop has no actuator states) */
-    const int coupled = cp && o->mode == JP_CTL_NONE && o->which == JP_RED_RIGID9;
-    if (coupled)
-        jp_coupling_errors(lin, n, xi, Ec);
-    double wr[JP_LIN_MAXN], wi[JP_LIN_MAXN], bc[JP_LIN_MAXN];
-    if (jp_modes_compute_full(n, A, E, coupled ? Ec : NULL, xi, labels,
-                              jp_model_layout(m)->n_engines, size, ms, wr, wi, bc) != 0) {
+    if (jp_envelope_modes(m, lin, o->which, o->mode, ms, cp) != 0) {
         snprintf(why, nwhy, "the eigenvalue solver (LAPACK dgeevx) failed");
         return 0;
     }
-    if (coupled)
-        cp->has_coupling = jp_coupling_shift_roots(n, xi, A, wr, wi, bc, &cp->coupling_shift,
-                                                   &cp->coupling_re, &cp->coupling_im) == 0;
     return 1;
 }
 

@@ -14,6 +14,7 @@
 #include "jetpack/sweep.h"
 
 #include "bigmem.h"
+#include "envelope_modes.h"
 
 int jp_sweep_size(const struct jp_sweep_spec *spec, int *in_shard)
 {
@@ -256,11 +257,26 @@ static void one_design(struct jp_model *m, const struct jp_sweep_spec *s, const 
             p->max_real[k] = mr;
             p->t_double[k] = mr > 0.0 ? M_LN2 / mr : INFINITY;
             p->hq_ok[k] = 0;
+            p->midterm_mode[k][0] = '\0';
+            p->midterm_wn[k] = p->midterm_damping[k] = NAN;
+            p->n_oscillatory[k] = 0;
             if (s->hq_mode) {
                 struct jp_linear cl;
                 p->hq_ok[k] = jp_linearise_closed_loop(m, s->hq_mode, E[k].trim.x, E[k].trim.u,
                                                        &cl) == JP_OK
                               && jp_hq_point(&cl, s->hq_mode, 200, 0.01, 100.0, &p->hq[k]) == 0;
+                /* the mid-term of the closed loop's modes, named as jp-lin
+                 * --closed-loop names them (the same function) */
+                struct jp_modes cm;
+                struct jp_hq_midterm mt;
+                if (p->hq_ok[k] && jp_envelope_modes(m, &cl, JP_RED_RIGID9, s->hq_mode, &cm, NULL) == 0) {
+                    jp_hq_midterm(&cm, &mt);
+                    snprintf(p->midterm_mode[k], sizeof p->midterm_mode[k], "%s",
+                             mt.mode ? mt.mode : "none");
+                    p->midterm_wn[k] = mt.wn;
+                    p->midterm_damping[k] = mt.damping;
+                    p->n_oscillatory[k] = mt.n_oscillatory;
+                }
             }
         }
         free(E);

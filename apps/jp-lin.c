@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "hqcli.h"
 #include "linfiles.h"
 #include "numfmt.h"
 #include "trimcli.h"
@@ -67,7 +68,7 @@ static const char usage[] =
     "                      command; the plots drawn by gnuplot when it is installed,\n"
     "                      each written whole or not at all: a plot not written\n"
     "                      makes the exit status 2, and a new DIR does not appear)\n"
-    ;
+    "%s";
 static const char usage_more[] =
     "  --print modes|derivatives|both  what goes to stdout (default both as tables;\n"
     "                      with --format csv or json one table, the modes by default)\n"
@@ -109,6 +110,7 @@ struct app {
     int scale;
     int closed; /* 0 or the controller mode */
     int hq;     /* --hq: the handling-quality table */
+    struct hqcli hqc; /* --hq-criteria FILE: its Level columns */
     const char *dir;
 };
 
@@ -122,10 +124,11 @@ static void parse(struct app *a, int argc, char **argv)
     a->print_modes = a->print_derivs = 1;
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
-        if (cli_common(&a->c, argc, argv, &i) || trimcli_option(&a->t, &a->c, argc, argv, &i))
+        if (cli_common(&a->c, argc, argv, &i) || trimcli_option(&a->t, &a->c, argc, argv, &i)
+            || hqcli_option(&a->hqc, &a->c, argc, argv, &i))
             continue;
         if (!strcmp(s, "-h") || !strcmp(s, "--help")) {
-            printf(usage, trimcli_help);
+            printf(usage, trimcli_help, hqcli_help);
             printf(usage_more, cli_common_help_text_for(
                 "  -o, --output DIR       the directory of per-point files above (the table\n"
                 "                         still goes to stdout; DIR created, not its parents,\n"
@@ -206,6 +209,7 @@ static void parse(struct app *a, int argc, char **argv)
     a->dir = a->c.output;
     a->c.output = NULL;
     trimcli_finish(&a->t, &a->c, NULL, "0:28:2");
+    hqcli_load(&a->hqc, &a->c, a->hq, "--hq");
 }
 
 static const char *const hq_cols[] = {
@@ -478,7 +482,9 @@ int main(int argc, char **argv)
     /* the handling-quality table */
     struct table *th = NULL;
     if (a.hq) {
-        th = table_new(NHQ_COLS, hq_cols, hq_text);
+        const char *hcols[NHQ_COLS + 2 * JP_HQC_MAX]; /* with --hq-criteria's columns */
+        int htext[NHQ_COLS + 2 * JP_HQC_MAX];
+        th = table_new(hqcli_columns(&a.hqc, NHQ_COLS, hq_cols, hq_text, hcols, htext), hcols, htext);
         for (int k = 0; k < n; k++) {
             if (!P[k].ok)
                 continue;
@@ -487,7 +493,7 @@ int main(int argc, char **argv)
                 cli_die(c, "%s %g: the frequency response failed", a.t.have_pitch ? "pitch-down"
                         : "speed", a.t.values[k]);
             const struct jp_hq_bandwidth *b[3] = {&h.pitch, &h.roll, &h.yaw};
-            double v[NHQ_COLS] = {0, 0, 0, h.max_real};
+            double v[NHQ_COLS + 2 * JP_HQC_MAX] = {0, 0, 0, h.max_real};
             point_values(&a, m, &P[k], a.t.values[k], &v[0], &v[1]); /* as given */
             for (int q = 0; q < 3; q++) {
                 v[4 + 5 * q] = b[q]->w_bw;
@@ -505,7 +511,8 @@ int main(int argc, char **argv)
             v[24] = mt.wn;
             v[25] = mt.damping;
             v[26] = mt.n_oscillatory;
-            const char *tx[NHQ_COLS] = {NULL, NULL, jp_ctl_mode_name(a.closed), [23] = mt.mode ? mt.mode : "none"};
+            const char *tx[NHQ_COLS + 2 * JP_HQC_MAX] = {NULL, NULL, jp_ctl_mode_name(a.closed), [23] = mt.mode ? mt.mode : "none"};
+            hqcli_row(&a.hqc, &h, &mt, v + NHQ_COLS, tx + NHQ_COLS);
             table_row(th, v, tx);
         }
         if (a.dir) {
@@ -552,8 +559,10 @@ int main(int argc, char **argv)
     if (th) {
         if (c->format == FMT_TABLE)
             fprintf(fp, "== %s, %s loop, controller %s: handling-quality metrics (ADS-33E-PRF "
-                        "definitions; no Level verdicts)\n", jp_model_params(m)->name,
-                    a.closed ? "closed" : "open", jp_ctl_mode_name(a.closed));
+                        "definitions; %s%s%s)\n", jp_model_params(m)->name,
+                    a.closed ? "closed" : "open", jp_ctl_mode_name(a.closed),
+                    a.hqc.crit ? "Levels by the criteria of " : "no Level verdicts",
+                    a.hqc.crit ? a.hqc.path : "", a.hqc.crit ? ", their sources in source_NAME" : "");
         table_print(th, c->format, fp);
     } else if (c->format == FMT_TABLE) {
         if (a.print_modes) {
@@ -621,6 +630,7 @@ int main(int argc, char **argv)
     free(dtext);
     free(dcols);
     jp_envelope_points_free(P);
+    hqcli_free(&a.hqc);
     free(values);
     free(a.t.values);
     jp_model_free(m);

@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "hqcli.h"
 #include "plot.h"
 #include "trimcli.h"
 
@@ -38,6 +39,7 @@ static const char usage[] =
     "                      T and tau, and the mid-term columns (the least damped\n"
     "                      oscillatory mode: name, wn, damping, and how many\n"
     "                      modes oscillate)\n"
+    "%s"
     "  --threads N         worker threads (default: all cores)\n"
     "  --shard K/N         run only design points K, K+N, K+2N, ... (1 <= K <= N);\n"
     "                      shard 1 alone prints the CSV header, so the shards' CSV\n"
@@ -89,6 +91,7 @@ struct app {
     int n_modes_at;
     int threads, shard_k, shard_n, plot;
     int hq; /* 0 or the controller of --hq */
+    struct hqcli hqc; /* --hq-criteria FILE: its Level columns */
     const char *dir;      /* where the files go: DIR, or its staging directory */
     const char *dir_name; /* DIR as given (plots.gp's default dir) */
     const struct jp_model *model; /* the base aircraft, for names in the plots */
@@ -157,10 +160,11 @@ static void parse(struct app *a, int argc, char **argv)
     trimcli_init(&a->t);
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
-        if (cli_common(&a->c, argc, argv, &i) || trimcli_option(&a->t, &a->c, argc, argv, &i))
+        if (cli_common(&a->c, argc, argv, &i) || trimcli_option(&a->t, &a->c, argc, argv, &i)
+            || hqcli_option(&a->hqc, &a->c, argc, argv, &i))
             continue;
         if (!strcmp(s, "-h") || !strcmp(s, "--help")) {
-            printf(usage, trimcli_help, cli_common_help_text_for(
+            printf(usage, hqcli_help, trimcli_help, cli_common_help_text_for(
                 "  -o, --output DIR       the directory of summary and trim files above (the\n"
                 "                         summary still goes to stdout; DIR created, not its\n"
                 "                         parents, and written whole: nothing half-written on an\n"
@@ -226,11 +230,12 @@ static void parse(struct app *a, int argc, char **argv)
     if (a->hq && a->n_modes_at == 0)
         cli_die(&a->c, "--hq needs --modes-at LIST: the speeds of the metrics");
     trimcli_finish(&a->t, &a->c, "0:30:1", "0:28:2");
+    hqcli_load(&a->hqc, &a->c, a->hq, "--hq rate|attitude");
 }
 
 /* the most summary columns: 12 of the curve, per --modes-at speed 3 and
- * with --hq 10, reason */
-#define SUMMARY_MAXCOLS (13 + JP_SWEEP_MAXMODES * 13)
+ * with --hq 10 and a Level per criterion, a source per criterion, reason */
+#define SUMMARY_MAXCOLS (13 + JP_SWEEP_MAXMODES * (13 + JP_HQC_MAX) + JP_HQC_MAX)
 
 /* summary columns */
 static int summary_columns(const struct app *a, char **names, int *is_text)
@@ -282,8 +287,14 @@ static int summary_columns(const struct app *a, char **names, int *is_text)
                 snprintf(buf, sizeof buf, mtc[q], a->modes_at[k]);
                 COL(buf, q == 0);
             }
+            for (int q = 0; q < hqcli_n(&a->hqc); q++) {
+                snprintf(buf, sizeof buf, "%s_%gmps", a->hqc.level[q], a->modes_at[k]);
+                COL(buf, 0);
+            }
         }
     }
+    for (int q = 0; q < hqcli_n(&a->hqc); q++)
+        COL(a->hqc.source[q], 1);
     COL("reason", 1);
 #undef COL
     return n;
@@ -332,8 +343,10 @@ static void summary_row(const struct app *a, const struct jp_sweep_point *p, dou
             v[n++] = ok ? mt.wn : NAN;
             v[n++] = ok ? mt.damping : NAN;
             v[n++] = ok ? mt.n_oscillatory : NAN;
+            n += hqcli_levels(&a->hqc, ok ? h : NULL, ok ? &mt : NULL, v + n);
         }
     }
+    n += hqcli_sources(&a->hqc, tx + n);
     tx[n++] = p->reason;
 }
 
@@ -1027,6 +1040,7 @@ int main(int argc, char **argv)
         free(a.vals[k]);
     }
     free(a.modes_at);
+    hqcli_free(&a.hqc);
     free(a.t.values);
     jp_model_free(m);
     return 0;

@@ -22,10 +22,12 @@ def check(cond, what):
 
 apps = ["jp-eval", "jp-trim", "jp-lin", "jp-sweep", "jp-sim", "jp-fit"]
 trim_apps = {"jp-trim", "jp-lin", "jp-sweep", "jp-sim"}
+hq_apps = {"jp-lin", "jp-sweep"}  # apps/common/hqcli.c's --hq-criteria
 opt_re = re.compile(r'strcmp\((?:a|s), "(--?[a-z][a-z-]*)"\)')
 
 def accepted(app):
-    files = ["apps/%s.c" % app, "apps/common/cli.c"] + (["apps/common/trimcli.c"] if app in trim_apps else [])
+    files = ["apps/%s.c" % app, "apps/common/cli.c"] + (["apps/common/trimcli.c"] if app in trim_apps else []) \
+        + (["apps/common/hqcli.c"] if app in hq_apps else [])
     opts = set()
     for f in files:
         opts |= set(opt_re.findall(open(os.path.join(src, f)).read()))

@@ -39,6 +39,7 @@ test('eval-stdin', sh,
 test('trim-app', sh, args: [files('trim_app.sh'), jp_trim], suite: 'apps')
 test('lin-app', sh, args: [files('lin_app.sh'), jp_lin], suite: 'apps')
 test('sweep-app', sh, args: [files('sweep_app.sh'), jp_sweep, jp_trim, jp_lin], suite: 'apps', timeout: 120)
+test('hq-criteria-app', sh, args: [files('hq_criteria_app.sh'), jp_lin, jp_sweep], suite: 'apps', timeout: 120)
 test('layout-app', sh, args: [files('layout_app.sh'), meson.project_build_root() / 'apps',
   meson.current_source_dir() / 'aircraft', meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'],
   depends: [jp_trim, jp_lin, jp_sweep, jp_sim, jp_eval, jp_fit], suite: 'apps')

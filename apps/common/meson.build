@@ -3,11 +3,12 @@
 # tables and numfmt (the writers and their number formatter), stream (the
 # asynchronous row writer), outfile, leftovers and writeerr (output files
 # made whole or not at all), plot (the one gnuplot driver), datafile (the
-# one reader of data files), trimcli (the trim options and rows), simcmd
-# (jp-sim's command files, also read by the Python package).
+# one reader of data files), trimcli (the trim options and rows), hqcli
+# (--hq-criteria: the Level and source columns), simcmd (jp-sim's command
+# files, also read by the Python package).
 common_inc = include_directories('.')
 cli_lib = static_library('jpcli', 'cli.c', 'args.c', 'tables.c', 'stream.c', 'outfile.c', 'leftovers.c', 'writeerr.c',
-  'trimcli.c', 'numfmt.c', 'plot.c', 'datafile.c',
+  'trimcli.c', 'numfmt.c', 'plot.c', 'datafile.c', 'hqcli.c',
   include_directories: [inc, common_inc],
   c_args: ['-DJP_PLOTS_SRC_DIR="' + meson.project_source_root() / 'apps' / 'plots' + '"',
            '-DJP_PLOTS_INSTALL_DIR="' + datadir / 'plots' + '"',

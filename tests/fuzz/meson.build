@@ -6,7 +6,7 @@ if not cc.has_argument('-fsanitize=fuzzer-no-link')
   error('-Dfuzz=true needs a compiler with libFuzzer (CC=clang)')
 endif
 fuzz_args = ['-DJP_FUZZ_P11="' + aircraft_src_dir / 'p11.ini' + '"']
-foreach h : ['aircraft', 'set', 'range', 'eval', 'simcmd', 'numfmt']
+foreach h : ['aircraft', 'set', 'range', 'eval', 'simcmd', 'numfmt', 'hq_criteria']
   extra = h == 'simcmd' ? simcmd_src : []
   executable('fuzz_' + h, 'fuzz_' + h + '.c', extra,
     c_args: fuzz_args,

@@ -14,7 +14,7 @@ src=$(cd "$here/../.." && pwd)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 status=0
-for h in aircraft set range eval simcmd numfmt; do
+for h in aircraft set range eval simcmd numfmt hq_criteria; do
     bin="$build/tests/fuzz/fuzz_$h"
     [ -x "$bin" ] || { echo "run.sh: $bin not built (configure with -Dfuzz=true, CC=clang)" >&2; exit 2; }
     work="$tmp/$h"

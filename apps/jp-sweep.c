@@ -5,6 +5,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "hqcli.h"
 #include "plot.h"
 #include "trimcli.h"
 #include "cli.h"
@@ -37,7 +38,10 @@ static const char usage[] =
     "  --hq rate|attitude  also, at each --modes-at speed, that closed loop's\n"
     "                      handling-quality metrics (jp-lin --hq): least stable\n"
     "                      root, pitch and roll bandwidth, pitch phase delay, heave\n"
-    "                      T and tau\n"
+    "                      T and tau, and the mid-term columns (the least damped\n"
+    "                      oscillatory mode: name, wn, damping, and how many\n"
+    "                      modes oscillate)\n"
+    "%s"
     "  --threads N         worker threads (default: all cores)\n"
     "  --shard K/N         run only design points K, K+N, K+2N, ... (1 <= K <= N);\n"
     "                      shard 1 alone prints the CSV header, so the shards' CSV\n"
@@ -100,10 +104,11 @@ static void parse(struct sweep_app *a, int argc, char **argv)
     trimcli_init(&a->t);
     for (int i = 1; i < argc; i++) {
         const char *s = argv[i];
-        if (cli_common(&a->c, argc, argv, &i) || trimcli_option(&a->t, &a->c, argc, argv, &i))
+        if (cli_common(&a->c, argc, argv, &i) || trimcli_option(&a->t, &a->c, argc, argv, &i)
+            || hqcli_option(&a->hqc, &a->c, argc, argv, &i))
             continue;
         if (!strcmp(s, "-h") || !strcmp(s, "--help")) {
-            printf(usage, trimcli_help, cli_common_help_text_for(
+            printf(usage, hqcli_help, trimcli_help, cli_common_help_text_for(
                 "  -o, --output DIR       the directory of summary and trim files above (the\n"
                 "                         summary still goes to stdout; DIR created, not its\n"
                 "                         parents, and written whole: nothing half-written on an\n"
@@ -173,6 +178,7 @@ static void parse(struct sweep_app *a, int argc, char **argv)
     if (a->hq && a->n_modes_at == 0)
         cli_die(&a->c, "--hq needs --modes-at LIST: the speeds of the metrics");
     trimcli_finish(&a->t, &a->c, "0:30:1", "0:28:2");
+    hqcli_load(&a->hqc, &a->c, a->hq, "--hq rate|attitude");
 }
 
 int main(int argc, char **argv)
@@ -230,12 +236,12 @@ int main(int argc, char **argv)
     if (jp_sweep_run(m, &s, &pts, &n, err, sizeof err) != JP_OK)
         cli_die(c, "%s", err);
 
-    char *snames[64];
-    int stext[64];
+    char *snames[SUMMARY_MAXCOLS];
+    int stext[SUMMARY_MAXCOLS];
     const int nsc = sweep_summary_columns(&a, snames, stext);
     struct table *ts = table_new(nsc, (const char *const *)snames, stext);
-    double v[64];
-    const char *tx[64];
+    double v[SUMMARY_MAXCOLS];
+    const char *tx[SUMMARY_MAXCOLS];
     int invalid = 0, lateral = 0, warned = 0;
     long warned_trims = 0;
     for (int i = 0; i < n; i++) {
@@ -326,6 +332,7 @@ int main(int argc, char **argv)
         free(a.vals[k]);
     }
     free(a.modes_at);
+    hqcli_free(&a.hqc);
     free(a.t.values);
     jp_model_free(m);
     return 0;

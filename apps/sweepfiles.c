@@ -89,8 +89,21 @@ int sweep_summary_columns(const struct sweep_app *a, char **names, int *is_text)
                 snprintf(buf, sizeof buf, hqc[q], a->modes_at[k]);
                 COL(buf, 0);
             }
+            /* jp-lin --hq's mid-term columns, named as these */
+            static const char *const mtc[] = {"midterm_mode_%gmps", "midterm_wn_%gmps_radps",
+                                              "midterm_damping_%gmps", "oscillatory_modes_%gmps"};
+            for (int q = 0; q < 4; q++) {
+                snprintf(buf, sizeof buf, mtc[q], a->modes_at[k]);
+                COL(buf, q == 0);
+            }
+            for (int q = 0; q < hqcli_n(&a->hqc); q++) {
+                snprintf(buf, sizeof buf, "%s_%gmps", a->hqc.level[q], a->modes_at[k]);
+                COL(buf, 0);
+            }
         }
     }
+    for (int q = 0; q < hqcli_n(&a->hqc); q++)
+        COL(a->hqc.source[q], 1);
     COL("reason", 1);
 #undef COL
     return n;
@@ -133,8 +146,16 @@ void sweep_summary_row(const struct sweep_app *a, const struct jp_sweep_point *p
             v[n++] = ok ? h->pitch.tau_p : NAN;
             v[n++] = ok && h->heave_ok ? h->heave.T : NAN;
             v[n++] = ok && h->heave_ok ? h->heave.tau : NAN;
+            const struct jp_hq_midterm mt = {p->midterm_mode[k], p->midterm_wn[k],
+                                             p->midterm_damping[k], p->n_oscillatory[k]};
+            tx[n++] = ok ? p->midterm_mode[k] : "";
+            v[n++] = ok ? mt.wn : NAN;
+            v[n++] = ok ? mt.damping : NAN;
+            v[n++] = ok ? mt.n_oscillatory : NAN;
+            n += hqcli_levels(&a->hqc, ok ? h : NULL, ok ? &mt : NULL, v + n);
         }
     }
+    n += hqcli_sources(&a->hqc, tx + n);
     tx[n++] = p->reason;
 }
 

@@ -5,8 +5,13 @@
 #define JETPACK_APPS_SWEEPFILES_H
 
 #include "cli.h"
+#include "hqcli.h"
 #include "tables.h"
 #include "trimcli.h"
+
+/* the most summary columns: 12 of the curve, per --modes-at speed 3 and
+ * with --hq 10 and a Level per criterion, a source per criterion, reason */
+#define SUMMARY_MAXCOLS (13 + JP_SWEEP_MAXMODES * (13 + JP_HQC_MAX) + JP_HQC_MAX)
 
 struct sweep_app {
     struct cli c;
@@ -19,6 +24,7 @@ struct sweep_app {
     int n_modes_at;
     int threads, shard_k, shard_n, plot;
     int hq; /* 0 or the controller of --hq */
+    struct hqcli hqc; /* --hq-criteria FILE: its Level columns */
     const char *dir;      /* where the files go: DIR, or its staging directory */
     const char *dir_name; /* DIR as given (plots.gp's default dir) */
     const struct jp_model *model; /* the base aircraft, for names in the plots */

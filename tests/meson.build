@@ -7,7 +7,7 @@ threads_dep = dependency('threads')
 foreach t : [['duct', 'model'], ['model', 'model'], ['params', 'model'],
              ['trim', 'analysis'], ['linear', 'analysis'], ['lin_errors', 'analysis'],
              ['sim', 'analysis'], ['reference', 'model'], ['identify', 'analysis'],
-             ['hq', 'analysis'], ['layout', 'model'], ['statefb', 'analysis']]
+             ['hq', 'analysis'], ['layout', 'model'], ['statefb', 'analysis'], ['hq_criteria', 'analysis']]
   exe = executable('test_' + t[0], 'test_' + t[0] + '.c',
     c_args: test_args, dependencies: [jetpack_dep, inih_dep, threads_dep])
   test(t[0], exe, suite: t[1], timeout: 300)
@@ -54,6 +54,7 @@ test('eval-stdin', sh,
 test('trim-app', sh, args: [files('trim_app.sh'), jp_trim], suite: 'apps')
 test('lin-app', sh, args: [files('lin_app.sh'), jp_lin], suite: 'apps')
 test('sweep-app', sh, args: [files('sweep_app.sh'), jp_sweep, jp_trim, jp_lin], suite: 'apps', timeout: 120)
+test('hq-criteria-app', sh, args: [files('hq_criteria_app.sh'), jp_lin, jp_sweep], suite: 'apps', timeout: 120)
 test('layout-app', sh, args: [files('layout_app.sh'), meson.project_build_root() / 'apps',
   meson.current_source_dir() / 'aircraft', meson.project_source_root() / 'studies' / 'fig13' / 'command.csv'],
   depends: [jp_trim, jp_lin, jp_sweep, jp_sim, jp_eval, jp_fit], suite: 'apps')

@@ -13,6 +13,9 @@ m_dep = cc.find_library('m', required: false)
 gsl_dep = dependency('gsl')
 nlopt_dep = dependency('nlopt')
 lapacke_dep = dependency('lapacke')
+# SLICOT (Debian libslicot-dev), the Riccati solver of lib/analysis/lqr.c:
+# a Fortran library with no pkg-config file; it brings its own BLAS and LAPACK
+slicot_dep = cc.find_library('slicot')
 inih_dep = dependency('inih')
 
 datadir = get_option('prefix') / get_option('datadir') / 'jetpack'

@@ -29,9 +29,10 @@ jetpack_sources = files(
   'analysis/identify_stats.c', # analysis: parameter identification: what a fit is worth
   'analysis/freq.c',          # analysis: frequency responses (Laub's Hessenberg method, GSL)
   'analysis/hq.c',            # analysis: handling-quality metrics (ADS-33E-PRF bandwidth, heave fit)
+  'analysis/lqr.c',           # analysis: LQR (SLICOT SB02OD's Riccati solution) and loop margins
 )
 
-jetpack_deps = [gsl_dep, inih_dep, nlopt_dep, lapacke_dep, m_dep, dependency('threads')]
+jetpack_deps = [gsl_dep, inih_dep, nlopt_dep, lapacke_dep, slicot_dep, m_dep, dependency('threads')]
 # what the objects compile against, without linking any of it: each program
 # that links them says which libraries it links, and how
 jetpack_compile_deps = []
@@ -70,7 +71,9 @@ jetpack_dep = declare_dependency(link_with: libjetpack, include_directories: inc
 # and inih are linked statically too (their Debian -dev packages carry the
 # archives; pkg-config --static): a process then maps neither libgsl nor
 # libgslcblas, 0.7-0.8 ms of every start on the benchmark machine.
-# NLopt has no archive in Debian and stays shared.
+# NLopt has no archive in Debian and stays shared.  SLICOT (lqr.c, a
+# Fortran library without a pkg-config file) likewise only for the
+# programs that reach lqr.c (jp-design: slicot_dep beside lapacke_dep).
 jetpack_static_dep = declare_dependency(link_with: jetpack_objs, include_directories: inc,
   dependencies: [dependency('gsl', static: true), dependency('inih', static: true), nlopt_dep,
                  m_dep, dependency('threads')])

@@ -18,5 +18,6 @@
 #include "jetpack/identify.h"
 #include "jetpack/freq.h"
 #include "jetpack/hq.h"
+#include "jetpack/lqr.h"
 
 #endif

@@ -16,3 +16,6 @@ jp_lin = executable('jp-lin', 'jp-lin.c', 'linfiles.c', dependencies: lapack_cli
 jp_sweep = executable('jp-sweep', 'jp-sweep.c', dependencies: lapack_cli_dep, install: true)
 jp_sim = executable('jp-sim', 'jp-sim.c', simcmd_src, dependencies: cli_dep, install: true)
 jp_fit = executable('jp-fit', 'jp-fit.c', dependencies: cli_dep, install: true)
+# jp-design reaches lqr.c: LAPACKE and SLICOT
+jp_design = executable('jp-design', 'jp-design.c', 'designfiles.c', dependencies: [lapack_cli_dep, slicot_dep],
+  install: true)

@@ -161,6 +161,7 @@ void designfiles_json(FILE *fp, const struct jp_model *m, const char *model,
         }
         if (p->ok) {
             jmatrix(w, "K", p->lqr.K, nu, n);
+            jmatrix(w, "X", p->lqr.X, n, n);
             lb_str(w, ",\n     \"rcond\": ");
             jnum(w, p->lqr.rcond);
             lb_str(w, ",\n     \"eigenvalues\": [");

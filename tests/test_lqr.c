@@ -3,6 +3,7 @@
  *    Q = I gives X = [sqrt 3, 1; 1, sqrt 3], K = [1, sqrt 3] and the
  *    closed-loop roots -sqrt(3)/2 +- i/2; Q = diag(1, 0) gives
  *    K = [1, sqrt 2] and the roots (-1 +- i)/sqrt 2;
+ *  - the same with the position in units 1e5 smaller (K = [1e-5, sqrt 3]);
  *  - the scalar xdot = a x + u, cost q x^2 + r u^2: K = a + sqrt(a^2 + q/r);
  *  - the Riccati residual A'X + XA - X B R^-1 B' X + Q of a coupled
  *    3-state, 2-input design is at the rounding of its terms, X symmetric;
@@ -58,6 +59,23 @@ static void double_integrator(void)
     CHECK(isinf(mg.gm_up_db) && mg.gm_up_db > 0 && isnan(mg.w_gm_up), "gm_up %g", mg.gm_up_db);
     CHECK(isinf(mg.gm_down_db) && mg.gm_down_db < 0, "gm_down %g", mg.gm_down_db);
     CHECK(jp_lqr_margins(2, 1, A, B, o.K, 1, &mg) == -1, "channel 1 of 1");
+}
+
+/* The double integrator with its position in units 1e5 smaller (x1 = 1e5
+ * xs1, as a power in W beside an angle in rad): A = [0 1e5; 0 0],
+ * Q = diag(1e-10, 1), the same problem, K = [1e-5, sqrt 3].  Unscaled,
+ * SB02OD's X loses digits to the units; jp_lqr solves in the units its
+ * weights make 1. */
+static void badly_scaled(void)
+{
+    const double A[4] = {0, 1e5, 0, 0}, B[2] = {0, 1}, Q[4] = {1e-10, 0, 0, 1}, R[1] = {1};
+    struct jp_lqr o;
+    CHECK(jp_lqr(2, 1, A, B, Q, R, &o) == JP_LQR_OK, "status %d: %s", o.status, o.reason);
+    CHECK_REL(o.K[0], 1e-5, 1e-13, "K[0], badly scaled");
+    CHECK_REL(o.K[1], sqrt(3.0), 1e-13, "K[1], badly scaled");
+    CHECK_REL(o.X[0], sqrt(3.0) * 1e-10, 1e-13, "X11, badly scaled");
+    CHECK_REL(o.X[1], 1e-5, 1e-13, "X12, badly scaled");
+    CHECK_REL(o.X[3], sqrt(3.0), 1e-13, "X22, badly scaled");
 }
 
 static void scalar(void)
@@ -197,6 +215,7 @@ static void failures(void)
 int main(void)
 {
     double_integrator();
+    badly_scaled();
     scalar();
     third_order();
     coupled();

@@ -43,7 +43,10 @@ struct jp_lqr {
 /* The LQR design for xdot = A x + B u (A n x n, B n x m, row-major; n from 1
  * to JP_LQR_MAXN, m from 1 to JP_LQR_MAXU) with the cost integral of
  * x'Qx + u'Ru (Q n x n symmetric positive semidefinite, R m x m symmetric
- * positive definite, no cross term).  Fills out (its K, X and closed-loop
+ * positive definite, no cross term).  The equation is solved in the units
+ * the weights make 1 (each state and input scaled by the power of two
+ * nearest Q_ii^-1/2, R_jj^-1/2: exact), so that a power in W beside an
+ * angle in rad loses no digits.  Fills out (its K, X and closed-loop
  * roots where status is JP_LQR_OK, its reason always) and returns
  * out->status.  No state is kept: safe from any number of threads. */
 JP_API int jp_lqr(int n, int m, const double *A, const double *B, const double *Q,
@@ -58,7 +61,8 @@ JP_API int jp_lqr(int n, int m, const double *A, const double *B, const double *
  *    factor 1/|L| would put the loop through -1; for a stable closed loop
  *    the nearest factor above 1 is the upward gain margin, the nearest
  *    below 1 the downward one (dB: +20 log10 of the factor); w = 0 is one
- *    where L(0) = -c A^-1 b is negative (A nonsingular);
+ *    where L(0) = -c A^-1 b is negative (A has no root within
+ *    JP_MODES_ZERO of 0, modes.h: else L(0) is infinite or rounding);
  *  - gain crossovers, where |L(jw)| = 1: the phase margin is the smallest
  *    phase change, lag or lead, that puts L(jw) at -1, 180 - |arg L| (deg,
  *    from 0 to 180), the least over the crossovers.

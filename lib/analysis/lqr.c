@@ -117,20 +117,33 @@ int jp_lqr(int n, int m, const double *A, const double *B, const double *Q, cons
         return o->status;
     }
 
+    /* The problem in scaled units, x = S xs, u = T us, S and T diagonal
+     * powers of two (exact: no rounding): each state and input in the
+     * unit its weight makes 1 (s_i = 2^round(log2(Q_ii^-1/2)), 1 where
+     * Q_ii = 0; t_j from R_jj), so that a state in W and one in rad are
+     * alike.  As = S^-1 A S, Bs = S^-1 B T, Qs = S Q S, Rs = T R T; then
+     * X = S^-1 Xs S^-1 and K = T Ks S^-1.  Unscaled, an engine's power in
+     * W against angles in rad left residuals of 1e-5 of the Riccati
+     * equation's terms (the quad). */
+    double sx[NMAX], su[MMAX];
+    for (int i = 0; i < n; i++)
+        sx[i] = Q[i * n + i] > 0.0 ? exp2(round(-0.5 * log2(Q[i * n + i]))) : 1.0;
+    for (int j = 0; j < m; j++)
+        su[j] = exp2(round(-0.5 * log2(R[j * m + j])));
     /* SB02OD: continuous, B and R given, Q and R not factored, upper
      * triangles, no cross term, stable eigenvalues first */
     double a[NMAX * NMAX], b[NMAX * MMAX], q[NMAX * NMAX], r[MMAX * MMAX], x[NMAX * NMAX];
     for (int i = 0; i < n; i++) {
         for (int j = 0; j < n; j++) {
-            a[j * n + i] = A[i * n + j];
-            q[j * n + i] = Q[i * n + j];
+            a[j * n + i] = A[i * n + j] * sx[j] / sx[i];
+            q[j * n + i] = Q[i * n + j] * sx[i] * sx[j];
         }
         for (int j = 0; j < m; j++)
-            b[j * n + i] = B[i * m + j];
+            b[j * n + i] = B[i * m + j] * su[j] / sx[i];
     }
     for (int i = 0; i < m; i++)
         for (int j = 0; j < m; j++)
-            r[j * m + i] = R[i * m + j];
+            r[j * m + i] = R[i * m + j] * su[i] * su[j];
     static const double l_unused[1] = {0.0};
     const int ldl = 1, p = 1, ld2n = 2 * n, ldext = 2 * n + m;
     const int ldwork = 16 * NMAX + 3 * MMAX + 7 * (2 * NMAX + 1) + 16;
@@ -155,20 +168,26 @@ int jp_lqr(int n, int m, const double *A, const double *B, const double *Q, cons
     }
     for (int i = 0; i < n; i++)
         for (int j = 0; j < n; j++)
-            o->X[i * n + j] = x[j * n + i];
+            o->X[i * n + j] = x[j * n + i] / (sx[i] * sx[j]);
 
-    /* K = R^-1 B' X: R K = B' X by R's Cholesky factor */
-    double bx[MMAX * NMAX];
-    for (int i = 0; i < m; i++)
+    /* Ks = Rs^-1 Bs' Xs (Rs Ks = Bs' Xs by Rs's Cholesky factor), K = T Ks S^-1 */
+    double bx[MMAX * NMAX], rs[MMAX * MMAX];
+    for (int i = 0; i < m; i++) {
+        for (int j = 0; j < m; j++)
+            rs[i * m + j] = R[i * m + j] * su[i] * su[j];
         for (int j = 0; j < n; j++) {
             double acc = 0.0;
             for (int k = 0; k < n; k++)
-                acc += B[k * m + i] * o->X[k * n + j];
+                acc += B[k * m + i] * su[i] / sx[k] * x[j * n + k];
             bx[i * n + j] = acc;
         }
-    if (LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', m, n, Rc, m, bx, n) != 0)
+    }
+    if (LAPACKE_dpotrf(LAPACK_ROW_MAJOR, 'U', m, rs, m) != 0
+        || LAPACKE_dpotrs(LAPACK_ROW_MAJOR, 'U', m, n, rs, m, bx, n) != 0)
         return fail(o, JP_LQR_EINPUT, "R:", "the Cholesky solve failed");
-    memcpy(o->K, bx, sizeof(double) * (size_t)(m * n));
+    for (int i = 0; i < m; i++)
+        for (int j = 0; j < n; j++)
+            o->K[i * n + j] = su[i] * bx[i * n + j] / sx[j];
 
     /* the closed loop A - B K */
     double acl[NMAX * NMAX];
@@ -267,11 +286,17 @@ int jp_loop_margins(int n, const double *A, const double *b, const double *c, do
     /* w = 0: L(0) = -c A^-1 b, real; negative is a phase crossover (the
      * Nyquist curve starts on the negative real axis: a gain factor
      * 1/|L(0)| moves a real root through 0).  A singular (an integrator
-     * in the loop) has no L(0). */
-    double m0, p0;
+     * in the loop) has no L(0), nor has an A with a root that is 0 within
+     * JP_MODES_ZERO (the neutral yaw of a hover): its L(0) is rounding. */
+    double m0, p0, wr[JP_LIN_MAXN], wi[JP_LIN_MAXN];
     const double zero = 0.0;
-    if (jp_freq_response_ss(n, A, b, c, 0.0, &zero, 1, &m0, &p0) == 0 && fabs(fabs(p0) - 180.0) < 1e-12
-        && isfinite(m0)) {
+    if (jp_eig(n, A, wr, wi, NULL, NULL) != 0)
+        return -1;
+    int integrator = 0; /* a root within JP_MODES_ZERO of 0 (modes.h): L(0) is rounding */
+    for (int i = 0; i < n; i++)
+        integrator |= hypot(wr[i], wi[i]) < JP_MODES_ZERO;
+    if (!integrator && jp_freq_response_ss(n, A, b, c, 0.0, &zero, 1, &m0, &p0) == 0
+        && fabs(fabs(p0) - 180.0) < 1e-12 && isfinite(m0)) {
         o->n_phase_crossings++;
         if (-m0 >= 0.0) {
             o->gm_up_db = -m0;

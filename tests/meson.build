@@ -68,6 +68,9 @@ if get_option('fuzz')
 endif
 test('octave', sh, args: [files('octave.sh'), jp_lin, jp_trim, jp_sweep, jp_sim], suite: 'apps',
   timeout: 120)
+# jp-design: K against Octave's lqr, A and B against jp-lin's, the margins,
+# the controller file, the errors (tests/design_app.sh)
+test('design-app', sh, args: [files('design_app.sh'), jp_design, jp_lin], suite: 'apps', timeout: 300)
 test('figures', sh, args: [files('figures.sh'), meson.project_build_root(), meson.project_source_root()],
   suite: 'apps', timeout: 300)
 python3 = find_program('python3')

@@ -1,4 +1,4 @@
-/* jp-design's outputs: the controller file (doc/controller-files.md),
+/* jp-design's outputs: the controller file (doc/outputs.md),
  * the JSON of the design and the printed report; see designfiles.c. */
 #ifndef JETPACK_APPS_DESIGNFILES_H
 #define JETPACK_APPS_DESIGNFILES_H

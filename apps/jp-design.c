@@ -1,7 +1,7 @@
 /* jp-design: an LQR state-feedback design at each airspeed of a schedule,
  * from the trims and linearisations jp-lin makes (envelope.h), the
  * Riccati equation solved by SLICOT (lqr.h); writes the controller file
- * (doc/controller-files.md) and, with --json or --format json, every
+ * (doc/outputs.md) and, with --json or --format json, every
  * point's A, B, Q, R, K, closed-loop roots and margins. */
 #include <math.h>
 #include <stdlib.h>
@@ -64,7 +64,7 @@ static const char usage[] =
     "  jp-design --speed 10 --q theta=400,phi=400 --r thr=10 --json d.json -o d.ini\n";
 
 static const char o_help[] =
-    "  -o, --output FILE      the controller file (INI, doc/controller-files.md),\n"
+    "  -o, --output FILE      the controller file (INI, doc/outputs.md: jp-design),\n"
     "                         written whole or not at all\n";
 
 struct weight {

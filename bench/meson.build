@@ -6,11 +6,15 @@ bench_lin = executable('bench_lin', 'bench_lin.c', dependencies: [jetpack_dep])
 benchmark('lin', bench_lin, suite: 'bench', timeout: 300)
 bench_hq = executable('bench_hq', 'bench_hq.c', dependencies: [jetpack_dep])
 benchmark('hq', bench_hq, suite: 'bench', timeout: 300)
+bench_design = executable('bench_design', 'bench_design.c', dependencies: [jetpack_dep])
+benchmark('design', bench_design, suite: 'bench', timeout: 300)
 if get_option('apps')
   benchmark('jp-trim-process', find_program('bash'),
     args: [files('process.sh'), '20', jp_trim, '--pitch', '0:30:1'], suite: 'bench')
   benchmark('jp-lin-process', find_program('bash'),
     args: [files('process.sh'), '10', jp_lin, '--speed', '0:28:2'], suite: 'bench')
+  benchmark('jp-design-process', find_program('bash'),
+    args: [files('process.sh'), '10', jp_design, '--speed', '0:28:2'], suite: 'bench')
   benchmark('jp-sweep-grid', find_program('bash'),
     args: [files('process.sh'), '3', jp_sweep, '--param', 'duct.position.z=-0.4:0.4:0.02',
            '--param', 'vane.pitch.area=0.03:0.12:0.00225', '--pitch', '0:30:1'],

@@ -21,7 +21,7 @@ trap 'rm -f "$tmp"' EXIT
     echo ".fi"
     echo "[SEE ALSO]"
     first=1
-    for a in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit; do
+    for a in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit jp-design; do
         [ "$a" = "$name" ] && continue
         [ $first -eq 1 ] || printf ',\n'
         printf '.BR %s (1)' "$(echo "$a" | sed 's/-/\\-/g')"

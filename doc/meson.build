@@ -13,12 +13,14 @@ man_names = {
   'jp-sweep': 'sweep design parameters of the jetpack',
   'jp-sim': 'simulate the jetpack with its controllers',
   'jp-fit': 'identify jetpack parameters from measured trims and flights',
+  'jp-design': 'design LQR state feedback across the speed envelope',
 }
 man_pages = []
 # EXAMPLES (one unbroken line each, from --help) and SEE ALSO: man-include.sh
 man_include = files('man-include.sh')
 foreach app, exe : help2man.found() ? {'jp-eval': jp_eval, 'jp-trim': jp_trim, 'jp-lin': jp_lin,
-                    'jp-sweep': jp_sweep, 'jp-sim': jp_sim, 'jp-fit': jp_fit} : {}
+                    'jp-sweep': jp_sweep, 'jp-sim': jp_sim, 'jp-fit': jp_fit,
+                    'jp-design': jp_design} : {}
   man_h2m = custom_target(app + '.h2m',
     output: app + '.h2m',
     command: [find_program('sh'), man_include, exe, '@OUTPUT@'])

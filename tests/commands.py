@@ -137,7 +137,7 @@ def new_copy(name):
 marked, nrun = [], 0
 try:
     # the apps' --help examples
-    for app in ["jp-eval", "jp-trim", "jp-lin", "jp-sweep", "jp-sim", "jp-fit"]:
+    for app in ["jp-eval", "jp-trim", "jp-lin", "jp-sweep", "jp-sim", "jp-fit", "jp-design"]:
         h = subprocess.run([os.path.join(build, "apps", app), "--help"], capture_output=True, text=True).stdout
         m = re.search(r"^Examples?:\n((?:  .*\n?)+)", h, re.M)
         check(m is not None, "%s --help has no Examples section" % app)

@@ -20,8 +20,8 @@ def check(cond, what):
         nfail += 1
         print("FAIL:", what, file=sys.stderr)
 
-apps = ["jp-eval", "jp-trim", "jp-lin", "jp-sweep", "jp-sim", "jp-fit"]
-trim_apps = {"jp-trim", "jp-lin", "jp-sweep", "jp-sim"}
+apps = ["jp-eval", "jp-trim", "jp-lin", "jp-sweep", "jp-sim", "jp-fit", "jp-design"]
+trim_apps = {"jp-trim", "jp-lin", "jp-sweep", "jp-sim", "jp-design"}
 opt_re = re.compile(r'strcmp\((?:a|s), "(--?[a-z][a-z-]*)"\)')
 
 def accepted(app):
@@ -74,7 +74,8 @@ for app in apps:
     o_is = {"jp-lin": r"-o, --output DIR +the directory of per-point files",
             "jp-sweep": r"-o, --output DIR +the directory of summary and trim files",
             "jp-sim": r"-o, --output FILE +the time history",
-            "jp-fit": r"-o, --output FILE +the fitted aircraft file"}.get(app, r"-o, --output FILE +write the output to FILE instead of stdout")
+            "jp-fit": r"-o, --output FILE +the fitted aircraft file",
+            "jp-design": r"-o, --output FILE +the controller file"}.get(app, r"-o, --output FILE +write the output to FILE instead of stdout")
     check(re.search(o_is, helptext) is not None and len(re.findall(r"^  -o, --output", helptext, re.M)) == 1,
           "%s --help does not say what its -o is (%s)" % (app, o_is))
 

@@ -19,20 +19,23 @@ bin=$(find "$tmp/root" -type f -name jp-trim | head -n 1)
 bindir=$(dirname "$bin")
 data=$(find "$tmp/root" -type d -path '*/share/jetpack/aircraft' | head -n 1)
 [ -f "$data/p11.ini" ] && ok || bad "no installed aircraft files"
-for app in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit; do
+for app in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit jp-design; do
     env -u LD_LIBRARY_PATH -u JETPACK_AIRCRAFT_PATH "$bindir/$app" --version > "$tmp/v" 2>&1 \
         && grep -qx "$app (jetpack) $version" "$tmp/v" && ok || bad "$app --version: $(cat "$tmp/v")"
 done
 # what each installed app loads (ldd: the whole closure): LAPACK and its
-# BLAS only in the two apps that solve eigenproblems (README, doc/
+# BLAS only in the apps that solve eigenproblems, and SLICOT (Fortran) in
+# jp-design, which solves the Riccati equation (README, doc/
 # architecture.md); none of them loads libjetpack.so, GSL or inih (linked
 # statically)
-for app in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit; do
+for app in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit jp-design; do
     env -u LD_LIBRARY_PATH ldd "$bindir/$app" > "$tmp/ldd" 2>&1 || bad "ldd $app: $(cat "$tmp/ldd")"
     ! grep -q 'not found' "$tmp/ldd" && ! grep -Eq 'libjetpack|libgsl|libinih' "$tmp/ldd" && ok \
         || bad "$app loads: $(cat "$tmp/ldd")"
     case $app in
     jp-lin|jp-sweep) grep -q 'liblapack' "$tmp/ldd" && ok || bad "$app does not load LAPACK: $(cat "$tmp/ldd")" ;;
+    jp-design) grep -q 'liblapack' "$tmp/ldd" && grep -q 'libslicot' "$tmp/ldd" && ok \
+        || bad "$app does not load LAPACK and SLICOT: $(cat "$tmp/ldd")" ;;
     *) ! grep -Eq 'liblapack|libopenblas|libblas|libgfortran' "$tmp/ldd" && ok \
         || bad "$app loads LAPACK or BLAS: $(grep -E 'lapack|blas|fortran' "$tmp/ldd")" ;;
     esac
@@ -47,7 +50,7 @@ st=0; env -u LD_LIBRARY_PATH -u JETPACK_AIRCRAFT_PATH "$bindir/jp-trim" --aircra
 [ "$st" -eq 2 ] && grep -qF "$real/no-such.ini" "$tmp/err" && ! grep -q "studies/aircraft" "$tmp/err" \
     && ok || bad "unknown name: $(cat "$tmp/err")"
 # the man pages are installed and read
-for app in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit; do
+for app in jp-eval jp-trim jp-lin jp-sweep jp-sim jp-fit jp-design; do
     page=$(find "$tmp/root" -name "$app.1" | head -n 1)
     [ -n "$page" ] && man -l "$page" > "$tmp/man" 2>&1 && grep -q "$app" "$tmp/man" && ! grep -q "studies/aircraft" "$tmp/man" \
         && ok || bad "man page of $app: $page"

@@ -55,8 +55,8 @@ JP_API int jp_lqr(int n, int m, const double *A, const double *B, const double *
 /* Gain and phase margins of a single loop L(s) = c (sI - A)^-1 b under
  * negative feedback (the loop closes as A - b c), from its frequency
  * response (freq.h) on nw frequencies spaced logarithmically from w0 to w1
- * (rad/s), each crossing found between two of them refined by bisection
- * to the rounding of w:
+ * (rad/s), each crossing found between two of them refined (Illinois
+ * method, in ln w) to the rounding of w:
  *  - phase crossovers, where L(jw) is real and negative: at each the gain
  *    factor 1/|L| would put the loop through -1; for a stable closed loop
  *    the nearest factor above 1 is the upward gain margin, the nearest

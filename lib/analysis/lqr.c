@@ -242,28 +242,50 @@ static int response_at(int n, const double *A, const double *b, const double *c,
     return jp_freq_response_ss(n, A, b, c, 0.0, &w, 1, mag_db, phase_deg);
 }
 
-/* Bisection in ln w between lo and hi, where g (0: the magnitude in dB, 1:
- * sin of the phase) changes sign, to the rounding of w. */
+/* g at w: 0, the magnitude in dB; 1, sin of the phase (0 where L is real) */
+static int g_at(int n, const double *A, const double *b, const double *c, int which, double w,
+                double *g)
+{
+    double mag, ph;
+    if (response_at(n, A, b, c, w, &mag, &ph) != 0)
+        return -1;
+    *g = which ? sin(ph * M_PI / 180.0) : mag;
+    return 0;
+}
+
+/* The root of g (which) between lo and hi, where g changes sign, by the
+ * Illinois method (regula falsi with the stale end's value halved:
+ * superlinear, and the root stays bracketed) in ln w, to the rounding of
+ * w: a dozen evaluations where bisection takes fifty. */
 static int refine(int n, const double *A, const double *b, const double *c, int which,
                   double lo, double hi, double *w_out, double *mag_out, double *phase_out)
 {
-    double mag, ph;
-    if (response_at(n, A, b, c, lo, &mag, &ph) != 0)
+    double ga, gb;
+    if (g_at(n, A, b, c, which, lo, &ga) != 0 || g_at(n, A, b, c, which, hi, &gb) != 0)
         return -1;
-    const double glo = which ? sin(ph * M_PI / 180.0) : mag;
-    for (int it = 0; it < 200 && hi - lo > 4.0 * DBL_EPSILON * hi; it++) {
-        const double mid = sqrt(lo * hi);
-        if (!(mid > lo && mid < hi))
+    double ta = log(lo), tb = log(hi);
+    int side = 0;
+    for (int it = 0; it < 100 && ga != 0.0 && gb != 0.0; it++) {
+        if (fabs(exp(tb) - exp(ta)) <= 4.0 * DBL_EPSILON * fmax(exp(ta), exp(tb)))
             break;
-        if (response_at(n, A, b, c, mid, &mag, &ph) != 0)
+        double tc = tb - gb * (tb - ta) / (gb - ga);
+        /* a step that leaves the bracket's inside (rounding): bisect */
+        if (!(tc > fmin(ta, tb) && tc < fmax(ta, tb)))
+            tc = 0.5 * (ta + tb);
+        double gc;
+        if (g_at(n, A, b, c, which, exp(tc), &gc) != 0)
             return -1;
-        const double g = which ? sin(ph * M_PI / 180.0) : mag;
-        if ((g < 0.0) == (glo < 0.0))
-            lo = mid;
-        else
-            hi = mid;
+        if ((gc < 0.0) != (gb < 0.0)) {
+            ta = tb;
+            ga = gb;
+            side = 0;
+        } else if (side++) {
+            ga *= 0.5; /* the same end kept twice running: Illinois */
+        }
+        tb = tc;
+        gb = gc;
     }
-    *w_out = sqrt(lo * hi);
+    *w_out = fabs(ga) < fabs(gb) ? exp(ta) : exp(tb);
     return response_at(n, A, b, c, *w_out, mag_out, phase_out);
 }
 

@@ -48,7 +48,8 @@ struct jp_lqr {
  * nearest Q_ii^-1/2, R_jj^-1/2: exact), so that a power in W beside an
  * angle in rad loses no digits.  Fills out (its K, X and closed-loop
  * roots where status is JP_LQR_OK, its reason always) and returns
- * out->status.  No state is kept: safe from any number of threads. */
+ * out->status.  jp_lqr keeps no state of its own (SB02OD's Fortran locals
+ * are its build's: not checked for threads here). */
 JP_API int jp_lqr(int n, int m, const double *A, const double *B, const double *Q,
                   const double *R, struct jp_lqr *out);
 

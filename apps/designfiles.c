@@ -252,7 +252,7 @@ void designfiles_report(FILE *fp, const struct jp_model *m, const struct design 
         struct table *tk = table_new(d->n + 1, kcols, ktext);
         for (int j = 0; j < d->m; j++) {
             const char *tx[MAXN + 1] = {d->uname[j]};
-            double v[MAXN + 1];
+            double v[MAXN + 1] = {0};
             memcpy(v + 1, &p->lqr.K[j * d->n], sizeof(double) * (size_t)d->n);
             table_row(tk, v, tx);
         }

@@ -157,7 +157,8 @@ static void parse(struct app *a, int argc, char **argv)
             cli_die(&a->c, "--speed: the speeds must be strictly increasing (a schedule): %g "
                            "after %g", a->t.values[k], a->t.values[k - 1]);
     if (a->json && a->c.output && !strcmp(a->json, a->c.output))
-        cli_die(&a->c, "--json %s: the same file as -o", a->json);
+        cli_die(&a->c, "--json %s: the same file as -o (standard output holds one of them)",
+                a->json);
 }
 
 static int find_name(const char *const *names, int n, const char *s)

@@ -137,6 +137,9 @@ err2 "--format csv: jp-design prints tables or JSON" --format csv
 err2 "--commands phi:bank: 'phi:bank': expected a state" --commands phi:bank
 err2 "--commands phi:roll,theta:roll: theta or roll given twice" --commands phi:roll,theta:roll
 err2 "--json $tmp/bad.ini: the same file as -o" --json "$tmp/bad.ini"
+st=0; "$design" --speed 0 --json - -o - > "$tmp/out" 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && grep -q -- "--json -: the same file as -o (standard output holds one of them)" "$tmp/err" \
+    && [ ! -s "$tmp/out" ] && ok || bad "--json - -o - (exit $st): $(cat "$tmp/err")"
 # -o into a missing directory: status 2, nothing written
 st=0; "$design" --speed 0 -o "$tmp/no/such.ini" > /dev/null 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && ok || bad "-o into a missing directory (exit $st): $(cat "$tmp/err")"

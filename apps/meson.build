@@ -17,3 +17,6 @@ jp_sweep = executable('jp-sweep', 'jp-sweep.c', 'sweepfiles.c', dependencies: la
 jp_sim = executable('jp-sim', 'jp-sim.c', 'simplot.c', simcmd_src, dependencies: cli_dep, install: true)
 fit_src = files('fitdata.c', 'fitfile.c', 'fitplot.c') # jp-fit's data, fitted file and figures
 jp_fit = executable('jp-fit', 'jp-fit.c', fit_src, dependencies: cli_dep, install: true)
+# jp-design reaches lqr.c: LAPACKE and SLICOT
+jp_design = executable('jp-design', 'jp-design.c', 'designfiles.c', dependencies: [lapack_cli_dep, slicot_dep],
+  install: true)

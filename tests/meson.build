@@ -7,7 +7,7 @@ threads_dep = dependency('threads')
 foreach t : [['duct', 'model'], ['model', 'model'], ['params', 'model'],
              ['trim', 'analysis'], ['linear', 'analysis'], ['lin_errors', 'analysis'],
              ['sim', 'analysis'], ['reference', 'model'], ['identify', 'analysis'],
-             ['hq', 'analysis'], ['layout', 'model'], ['statefb', 'analysis'], ['hq_criteria', 'analysis']]
+             ['hq', 'analysis'], ['layout', 'model'], ['statefb', 'analysis'], ['hq_criteria', 'analysis'], ['lqr', 'analysis']]
   exe = executable('test_' + t[0], 'test_' + t[0] + '.c',
     c_args: test_args, dependencies: [jetpack_dep, inih_dep, threads_dep])
   test(t[0], exe, suite: t[1], timeout: 300)
@@ -86,6 +86,9 @@ if get_option('fuzz')
 endif
 test('octave', sh, args: [files('octave.sh'), jp_lin, jp_trim, jp_sweep, jp_sim], suite: 'apps',
   timeout: 120)
+# jp-design: K against Octave's lqr, A and B against jp-lin's, the margins,
+# the controller file, the errors (tests/design_app.sh)
+test('design-app', sh, args: [files('design_app.sh'), jp_design, jp_lin], suite: 'apps', timeout: 300)
 test('figures', sh, args: [files('figures.sh'), meson.project_build_root(), meson.project_source_root()],
   suite: 'apps', timeout: 300)
 python3 = find_program('python3')

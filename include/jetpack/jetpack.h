@@ -20,5 +20,6 @@
 #include "jetpack/freq.h"
 #include "jetpack/hq.h"
 #include "jetpack/hq_criteria.h"
+#include "jetpack/lqr.h"
 
 #endif

@@ -101,7 +101,7 @@ claim $R "but +0.140 at 0.02 m/s" 0.140 0.0005 "$(deriv "$tmp/d0.02.csv" Lv 3)"
 claim $R "2 (z_d - h_max) mdot / Ixx = -0.421 rad/(m s)" -0.421 0.0005 "$(deriv "$tmp/d0.csv" Lv 3)"
 # a slow pair within its error bound is neutral (README, mode name)
 "$lin" --aircraft single-duct --climb 0 --speed 1 --print modes --format csv > "$tmp/sd1.csv" 2>/dev/null
-claim $R "a slow pair of roots within their bound of 3.1e-4 1/s" 3.1e-4 0.05e-4 "$(mode "$tmp/sd1.csv" 1 "neutral coupled pitch-roll mode" err_1ps)"
+claim $R "a slow pair of roots within their bound of 6.1e-4 1/s" 6.1e-4 0.05e-4 "$(mode "$tmp/sd1.csv" 1 "neutral coupled pitch-roll mode" err_1ps)"
 truth $R "a \`neutral coupled pitch-roll mode\`" "$(awk -F, '$1 == 1 && $3 == "neutral coupled pitch-roll mode" && $6 == 0 && $7 == 0 { f = 1 } END { exit !f }' "$tmp/sd1.csv"; echo $?)"
 "$lin" --speed 0.02 -o "$tmp/lin002" --print modes > /dev/null 2>&1
 j=$(ls "$tmp"/lin002/*.json | grep -v 'modes\|derivatives' | head -n 1)
@@ -392,24 +392,28 @@ EOT
     claim $I "$phrase" "$ec" "$tc" "$(fitval $k duct.cp_height_max 4)"
     claim $I "$phrase" "$sc" "$tsc" "$(fitval $k duct.cp_height_max 5)"
 done
-# the digits are the fits' own: every noise scaled by 1 + 1e-10 (the same
-# problem) moves no estimate by 2e-5 and no standard error by 3e-4 of itself
-sc() { awk -v v="$1" 'BEGIN { printf "%.17g", v * (1 + 1e-10) }'; }
-tsig2="--sigma trim:eta_deg=$(sc 0.5) --sigma airspeed_mps=$(sc 0.3) --sigma throttle=$(sc 0.005)"
-fsig2="--sigma theta_deg=$(sc 0.2) --sigma q_radps=$(sc 0.01) --sigma flight:eta_deg=$(sc 0.5)"
+# the digits are the fits' own: every noise scaled by 1 + 1e-10 or
+# 1 - 1e-9 (the same problem) moves no estimate by 5e-5 and no standard
+# error by 2e-3 of itself (the simulations' noise floor, about 1e-3
+# standard errors: the README)
 ifree="--free duct.position.z --free vane.pitch.area --free duct.cp_height_max"
-"$build/apps/jp-fit" $ifree --trim-data "$tmp/ident/trims.csv" $tsig2 --format csv > "$tmp/ident/s-trims.csv" 2> /dev/null
-"$build/apps/jp-fit" $ifree --controller attitude --flight-data "$tmp/ident/flight.csv" --columns theta_deg,q_radps,eta_deg $fsig2 --format csv > "$tmp/ident/s-flight.csv" 2> /dev/null
-"$build/apps/jp-fit" $ifree --controller attitude --trim-data "$tmp/ident/trims.csv" --flight-data "$tmp/ident/flight.csv" \
-    --columns trim:eta_deg,trim:airspeed_mps,trim:throttle,theta_deg,q_radps,flight:eta_deg $tsig2 $fsig2 --format csv > "$tmp/ident/s-joint.csv" 2> /dev/null
 st=0
-for k in trims flight joint; do
-    awk -F, 'FNR == NR { if (FNR > 1) { e[$1] = $4; s[$1] = $5 } next }
-        FNR > 1 { n++; de = ($4 - e[$1]) / e[$1]; ds = ($5 - s[$1]) / s[$1]; if (de < 0) de = -de; if (ds < 0) ds = -ds
-                  if (!(de < 2e-5 && ds < 3e-4)) bad = 1 } END { exit bad || n != 3 }' "$tmp/ident/fit-$k.csv" "$tmp/ident/s-$k.csv" || st=1
+for scale in 1e-10 -1e-9; do
+    sc() { awk -v v="$1" -v s="$scale" 'BEGIN { printf "%.17g", v * (1 + s) }'; }
+    tsig2="--sigma trim:eta_deg=$(sc 0.5) --sigma airspeed_mps=$(sc 0.3) --sigma throttle=$(sc 0.005)"
+    fsig2="--sigma theta_deg=$(sc 0.2) --sigma q_radps=$(sc 0.01) --sigma flight:eta_deg=$(sc 0.5)"
+    "$build/apps/jp-fit" $ifree --trim-data "$tmp/ident/trims.csv" $tsig2 --format csv > "$tmp/ident/s-trims.csv" 2> /dev/null
+    "$build/apps/jp-fit" $ifree --controller attitude --flight-data "$tmp/ident/flight.csv" --columns theta_deg,q_radps,eta_deg $fsig2 --format csv > "$tmp/ident/s-flight.csv" 2> /dev/null
+    "$build/apps/jp-fit" $ifree --controller attitude --trim-data "$tmp/ident/trims.csv" --flight-data "$tmp/ident/flight.csv" \
+        --columns trim:eta_deg,trim:airspeed_mps,trim:throttle,theta_deg,q_radps,flight:eta_deg $tsig2 $fsig2 --format csv > "$tmp/ident/s-joint.csv" 2> /dev/null
+    for k in trims flight joint; do
+        awk -F, 'FNR == NR { if (FNR > 1) { e[$1] = $4; s[$1] = $5 } next }
+            FNR > 1 { n++; de = ($4 - e[$1]) / e[$1]; ds = ($5 - s[$1]) / s[$1]; if (de < 0) de = -de; if (ds < 0) ds = -ds
+                      if (!(de < 5e-5 && ds < 2e-3)) bad = 1 } END { exit bad || n != 3 }' "$tmp/ident/fit-$k.csv" "$tmp/ident/s-$k.csv" || st=1
+    done
 done
-truth $I "estimates move by less than 2e-5 and the standard errors by less than
-3e-4 of themselves" $st
+truth $I "the estimates move by less than 5e-5 and the standard errors by
+less than 2e-3 of themselves" $st
 # within two standard errors of the truth, every one
 awk -F, 'FNR > 1 { t = ($1 == "duct.position.z") ? 0.30 : (($1 == "vane.pitch.area") ? 0.07 : 0.8)
          d = $4 - t; if (d < 0) d = -d; if (d > 2 * $5) bad = 1 } END { exit bad }' "$tmp/ident"/fit-*.csv

@@ -222,12 +222,13 @@ PY
 # a point's grid value as given in its files: V24.json's airspeed is 24
 # (the trim's |V0b| was 23.999999999999996), pitch0p1.json's pitch-down
 # 0.1 (17 digits gave 0.10000000000000001); the trim's own where the
-# point is not one (a --climb trim's airspeed, a --speed trim's attitude)
+# point is not one (a --climb trim's airspeed, a --speed trim's attitude),
+# at 17 digits (its last two are f's rounding: 27.9611201265860 to 1e-13)
 "$lin" --speed 0:28:4 -o "$tmp/grid" > /dev/null 2>&1
 "$lin" --pitch 0:0.3:0.1 -o "$tmp/gridp" > /dev/null 2>&1
 grep -qx '  "airspeed_mps": 24,' "$tmp/grid/V24.json" && grep -qx '  "pitch_down_deg": 0.1,' "$tmp/gridp/pitch0p1.json" \
     && grep -q '^% jp-lin: p11 linearised at airspeed 24 m/s, pitch-down 27.9611 deg$' "$tmp/grid/V24.m" \
-    && grep -qx '  "pitch_down_deg": 27.961120126586039,' "$tmp/grid/V24.json" \
+    && grep -Eqx '  "pitch_down_deg": 27\.9611201265860[0-9]{2},' "$tmp/grid/V24.json" \
     && ok || bad "grid values in the point files: $(grep -h '_mps\|_deg' "$tmp/grid/V24.json" "$tmp/gridp/pitch0p1.json" | head -4)"
 # a DIR used again: the files of the earlier run's list (jp-lin-files.txt)
 # that this run does not write are removed (other points, an earlier

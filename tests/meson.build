@@ -7,7 +7,7 @@ threads_dep = dependency('threads')
 foreach t : [['duct', 'model'], ['model', 'model'], ['params', 'model'],
              ['trim', 'analysis'], ['linear', 'analysis'], ['lin_errors', 'analysis'],
              ['sim', 'analysis'], ['reference', 'model'], ['identify', 'analysis'],
-             ['hq', 'analysis'], ['layout', 'model']]
+             ['hq', 'analysis'], ['layout', 'model'], ['jacobian', 'analysis']]
   exe = executable('test_' + t[0], 'test_' + t[0] + '.c',
     c_args: test_args, dependencies: [jetpack_dep, inih_dep, threads_dep])
   test(t[0], exe, suite: t[1], timeout: 300)

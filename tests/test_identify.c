@@ -159,19 +159,43 @@ static void flight_fit(void)
     }
     mc_check("flight", est, se, inside, nok);
     /* the answer of noisy data does not move when every noise is scaled
-     * by 1 + 1e-10 (the weighted least-squares problem is the same): the
-     * Jacobian's differences are wide enough that the simulations' own
-     * noise does not steer the fit (forward differences at 1e-6 moved the
-     * identification study's estimates by 2e-4 and standard errors by 3 %) */
+     * by 1 +- 1e-10 ... 1e-7 (the weighted least-squares problem is the
+     * same) by more than the simulations' own noise allows: the Jacobian's
+     * differences are wide enough that the noise does not steer the fit
+     * (forward differences at 1e-6 moved the identification study's
+     * estimates by 2e-4 and standard errors by 3 %).  That noise's floor:
+     * each residual carries the integrator's 1e-10 of its value, about
+     * 1e-8 of its noise here, so chi^2 (about n = 3000 terms of size 1)
+     * is uncertain by about 2 sqrt(n) 1e-8 = 1e-6, and its minimum, where
+     * chi^2 rises by (d/se)^2, by about 1e-3 standard errors.  Measured over
+     * these seven scales: estimates moved by up to 5e-4 standard errors (1e-5
+     * of themselves) and standard errors by up to 1.6e-4 of themselves, with
+     * f's last bits as they are now and as they were before the vane
+     * tables' mirror image (a 1e-6 bound of one scale held by chance: other
+     * scales moved the old build's estimates by up to 8e-6).  The bounds:
+     * 2e-3 standard errors and 1e-3 of the standard error. */
     struct jp_fit_result R2;
     CHECK(jp_fit(&p11, fp, 3, NULL, &f, &R) == JP_FIT_OK, "noisy flight: %s", R.reason);
-    for (int c = 0; c < 5; c++)
-        f.sigma[c] = sg[c] * (1.0 + 1e-10);
-    CHECK(jp_fit(&p11, fp, 3, NULL, &f, &R2) == JP_FIT_OK, "noisy flight, noise scaled: %s", R2.reason);
-    for (int k = 0; k < 3; k++) {
-        CHECK_REL(R2.estimate[k], R.estimate[k], 1e-6, "estimate with every noise scaled by 1 + 1e-10");
-        CHECK_REL(R2.std_error[k], R.std_error[k], 1e-4, "standard error with every noise scaled by 1 + 1e-10");
+    const double scales[7] = {1 + 1e-10, 1 - 1e-10, 1 + 3e-10, 1 + 1e-9, 1 - 1e-9, 1 + 1e-8, 1 + 1e-7};
+    double worst_d = 0.0, worst_s = 0.0;
+    for (int q = 0; q < 7; q++) {
+        for (int c = 0; c < 5; c++)
+            f.sigma[c] = sg[c] * scales[q];
+        CHECK(jp_fit(&p11, fp, 3, NULL, &f, &R2) == JP_FIT_OK, "noisy flight, noise scaled: %s",
+              R2.reason);
+        for (int k = 0; k < 3; k++) {
+            const double d = fabs(R2.estimate[k] - R.estimate[k]) / R.std_error[k];
+            const double ds = fabs(R2.std_error[k] / R.std_error[k] - 1.0);
+            worst_d = fmax(worst_d, d);
+            worst_s = fmax(worst_s, ds);
+            CHECK(d <= 2e-3, "every noise scaled by %.10g: estimate %d moved by %.3g standard "
+                             "errors", scales[q], k, d);
+            CHECK(ds <= 1e-3, "every noise scaled by %.10g: standard error %d moved by %.3g of "
+                              "itself", scales[q], k, ds);
+        }
     }
+    printf("noise scaled by 1 +- 1e-10 ... 1e-7: estimates moved by up to %.3g standard errors, "
+           "standard errors by up to %.3g of themselves\n", worst_d, worst_s);
     for (int c = 0; c < 5; c++)
         f.sigma[c] = sg[c];
     /* flight data without samples is refused */

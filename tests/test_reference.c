@@ -1,21 +1,32 @@
 /* Reference data: p11's and p11-original's f on 3000 random states, their
  * trims along the Figure 12 curve, the speed envelope and general steady
- * flights, and their linearisations, as this version computes them, stored
- * in tests/reference/ (written once with --write DIR before a change that
- * should not move them: the general layouts, a faster f).  The test
- * compares every number at 1e-13 of its scale.
+ * flights, and their linearisations, stored in tests/reference/ (written
+ * with --write DIR: `build/tests/test_reference --write tests/reference`,
+ * only for a change meant to move them, with the reason in its commit).
+ * f is compared at 4e-14 of its scale (at least 1, or its largest state
+ * derivative's)
+ * and the trims at 1e-13: a faster f may move f's last bits (issue 33's
+ * decision), by 1.6e-15 of the scale when the vane tables' negative side
+ * became the positive side's mirror image.  The linearisations are not
+ * stored: the finite differences amplify f's last bits (1.6e-15 in f and
+ * the trims moved A by up to 8.7e-9 of its scale, and an entry of 5e-27,
+ * a product of the trim's near-zero quantities, by 2 % where the trim
+ * point moved by 1e-15), so a stored copy says nothing of an entry's
+ * truth; tests/test_jacobian.c checks A and B against an accurate
+ * reference Jacobian, each entry within its own error bound.
  * Usage: test_reference [--write DIR] */
 #include <string.h>
 
 #include "check.h"
 
 #define NF 3000
-#define TOL 1e-13
+#define TOL_F 4e-14 /* f */
+#define TOL 1e-13  /* the trims */
 
 static FILE *ref_fp;
 static int writing;
 static long n_compared;
-static double worst, worst_of[3]; /* f, trims, linearisations */
+static double worst, worst_of[2]; /* f, trims */
 
 /* one number: written, or read and compared (scale: the size it is
  * relative to, at least 1) */
@@ -33,10 +44,10 @@ static void num(double v, double scale, const char *what, int k)
     const double s = fmax(1.0, fmax(fabs(scale), fabs(r)));
     const double e = fabs(v - r) / s;
     worst = fmax(worst, e);
-    const int cat = what[0] == 'f' ? 0 : ((what[0] == 'A' || what[0] == 'B') ? 2 : 1);
+    const int cat = what[0] == 'f' ? 0 : 1;
     worst_of[cat] = fmax(worst_of[cat], e);
     n_compared++;
-    if (!(e <= TOL))
+    if (!(e <= (cat == 0 ? TOL_F : TOL)))
         CHECK(0, "%s %d: %.17g, reference %.17g (%.3g of its scale)", what, k, v, r, e);
 }
 
@@ -84,19 +95,6 @@ static void trims(const struct jp_model *m, enum jp_trim_kind kind, int fix_pitc
             num(r.x[i], i == JP_PE ? 1e5 : 1, what, k);
         for (int i = 0; i < JP_NU; i++)
             num(r.u[i], 1, what, k);
-        if (kind == JP_TRIM_LEVEL_SPEED && k % 3 == 0) {
-            struct jp_linear L;
-            jp_linearise(m, r.x, r.u, JP_STENCIL_4, NULL, 0, &L);
-            for (int i = 0; i < JP_NX; i++) {
-                double sc = 1.0;
-                for (int j = 0; j < JP_NX; j++)
-                    sc = fmax(sc, fabs(L.A[i][j]));
-                for (int j = 0; j < JP_NX; j++)
-                    num(L.A[i][j], sc, "A", k);
-                for (int j = 0; j < JP_NU; j++)
-                    num(L.B[i][j], fmax(sc, fabs(L.B[i][j])), "B", k);
-            }
-        }
     }
     (void)wind_y;
 }
@@ -146,7 +144,7 @@ int main(int argc, char **argv)
     aircraft("p11", dir);
     aircraft("p11-original", dir);
     if (!writing)
-        printf("reference data: %ld numbers, worst %.3g of their scale (f %.3g, trims %.3g, "
-               "linearisations %.3g)\n", n_compared, worst, worst_of[0], worst_of[1], worst_of[2]);
+        printf("reference data: %ld numbers, worst %.3g of their scale (f %.3g, trims %.3g)\n",
+               n_compared, worst, worst_of[0], worst_of[1]);
     return check_done("test_reference");
 }

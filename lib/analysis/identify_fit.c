@@ -261,8 +261,9 @@ static int lm_run(struct fitctx *c, int again, double tol)
      * polish), which forward differences at 1e-6 made 1e-4 of the
      * Jacobian: the Figure-13 flight's estimates then moved by 2e-4 and
      * their standard errors by 3 % when every noise was scaled by 1 + 1e-10
-     * (which cannot change the answer); central ones at 1e-4 hold them to
-     * 2e-5 and 3e-4 (tests/test_identify.c, tests/claims.sh) */
+     * (which cannot change the answer); central ones at 1e-4 hold them
+     * to the floor that the simulations' noise sets, about 1e-3 standard
+     * errors (tests/test_identify.c, tests/claims.sh) */
     gsl_multifit_nlinear_workspace *w =
         gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &fp, n, nf);
     gsl_multifit_nlinear_fdf fdf = {residuals, jacobian, NULL, n, nf, c, 0, 0, 0};

@@ -23,7 +23,7 @@
  * value and bound 0.  An entry whose checks fail is marked: its value comes from second-order
  * one-sided differences (at h/2 and, for their own check, h) on each side:
  * their mean where the two sides agree, the smooth side's where only one
- * is smooth, and their mean with a bound covering both where they differ
+ * is smooth (its bound reaching the two sides' mean), and their mean with a bound covering both where they differ
  * at the point itself (no derivative exists there: JP_FD_KINK).
  *
  * Steps are 1e-4 of a characteristic size per variable, 1e-7 for the
@@ -255,8 +255,13 @@ static void entry(double f0, const double *fv, double h, double delta, int stenc
         *err = 0.5 * gap + fmax(ER, EL);
         *kind = JP_FD_KINK;
     } else {
+        /* the smoother side's, with a bound that reaches the two sides'
+         * mean too: which side holds at the point is not known (a jump of
+         * f at the point itself, of rounding's size, looks like this: the
+         * yaw vane's at zeta = 0 in p11-original's hover, 2e-24 in u_dot,
+         * gave B 8e-19 +- 4e-19 where f is flat on both sides) */
         *val = ER <= EL ? R : L;
-        *err = fmin(ER, EL);
+        *err = fmin(ER, EL) + 0.5 * gap;
         *kind = JP_FD_ONE_SIDED;
     }
 }

@@ -9,7 +9,8 @@
  *   pitch q A f [-CL(eta), 0, CD(eta)]    (LH the same)
  *   yaw   q A f [+CL(zeta), 0, CD(zeta)]  (LH: lift opposite, drag the same)
  * The CL/CD table (Figure 7) is mirrored to negative deflections, CL odd
- * and CD even, and interpolated by GSL's monotone C1 Steffen method. */
+ * and CD even, and interpolated by GSL's monotone C1 Steffen method; a
+ * negative deflection takes the positive side's pieces, mirrored. */
 #include <math.h>
 
 #include <gsl/gsl_interp.h>
@@ -59,6 +60,15 @@ void jp_table_coefficients(const struct jp_table *t, double delta, double *cl, d
     if (delta == 0.0) { /* kept at build: the same bits as the lookup */
         *cl = t->cl0;
         *cd = t->cd0;
+    } else if (delta < 0.0) {
+        /* the mirror image of the positive side's pieces, CL odd and CD
+         * even to the last bit: the negative side's own pieces, which are
+         * the same cubics mathematically, ended at 0 with the rounding of
+         * their sums, a jump of about 1e-17 in CL at 0 (2.6e-16 in q_dot
+         * at p11's hover, whose trim eta is -7e-15), which the
+         * linearisation's bounds do not cover (tests/test_jacobian.c) */
+        lookup(t, -delta, cl, cd);
+        *cl = -*cl;
     } else {
         lookup(t, delta, cl, cd);
     }

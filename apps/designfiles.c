@@ -166,6 +166,8 @@ void designfiles_json(FILE *fp, const struct jp_model *m, const char *model,
             jmatrix(w, "X", p->lqr.X, n, n);
             lb_str(w, ",\n     \"rcond\": ");
             jnum(w, p->lqr.rcond);
+            lb_str(w, ", \"riccati_residual\": ");
+            jnum(w, p->lqr.residual);
             lb_str(w, ",\n     \"eigenvalues\": [");
             for (int i = 0; i < n; i++) {
                 lb_str(w, i ? ", {\"re\": " : "{\"re\": ");

@@ -16,7 +16,7 @@
 
 
 static const char usage[] =
-    "Usage: jp-design [OPTIONS] -o FILE\n"
+    "Usage: jp-design [OPTIONS] [-o FILE]\n"
     "\n"
     "Designs a linear-quadratic regulator at each airspeed: trims and linearises\n"
     "the aircraft as jp-lin does (the same trims, steps and matrices, bit for bit),\n"
@@ -117,6 +117,35 @@ static void weights(struct app *a, const char *opt, const char *v, struct weight
         cli_die(&a->c, "%s '%s': expected NAME=WEIGHT,...", opt, v);
 }
 
+/* s without the entry of option opt (its line and the more indented ones
+ * after it) and with its first "table|csv|json" as "table|json": the
+ * shared help texts, as jp-design takes them (no --pitch: it schedules
+ * on airspeed; no CSV) */
+static char *own_help(const char *s, const char *opt)
+{
+    char *out = malloc(strlen(s) + 1), *w = out;
+    if (!out)
+        return NULL;
+    for (int skip = 0; *s;) {
+        const char *e = strchr(s, '\n');
+        const size_t n = e ? (size_t)(e - s) + 1 : strlen(s);
+        if (!strncmp(s, opt, strlen(opt)))
+            skip = 1;
+        else if (strncmp(s, "                      ", 22))
+            skip = 0; /* the next entry or heading */
+        if (!skip) {
+            memcpy(w, s, n);
+            w += n;
+        }
+        s += n;
+    }
+    *w = '\0';
+    char *f = strstr(out, "table|csv|json");
+    if (f)
+        memmove(f + 5, f + 9, strlen(f + 9) + 1); /* "table|" + "json..." */
+    return out;
+}
+
 static void parse(struct app *a, int argc, char **argv)
 {
     cli_init(&a->c, argv[0]);
@@ -127,7 +156,11 @@ static void parse(struct app *a, int argc, char **argv)
         if (cli_common(&a->c, argc, argv, &i) || trimcli_option(&a->t, &a->c, argc, argv, &i))
             continue;
         if (!strcmp(s, "-h") || !strcmp(s, "--help")) {
-            printf(usage, trimcli_help, cli_common_help_text_for(o_help, "", "s"));
+            char *t = own_help(trimcli_help, "  --pitch "),
+                 *h = own_help(cli_common_help_text_for(o_help, "", "s"), "  --pitch ");
+            printf(usage, t ? t : trimcli_help, h ? h : "");
+            free(t);
+            free(h);
             exit(0);
         } else if (!strcmp(s, "--model")) {
             const char *v = cli_value(&a->c, argc, argv, &i);
@@ -349,6 +382,11 @@ int main(int argc, char **argv)
         if (!pt[k].ok)
             fprintf(stderr, "%s: speed %g: no design: %s\n", c->prog, a.t.values[k],
                     pt[k].reason);
+        else if (!(pt[k].lqr.residual <= 1e-8))
+            fprintf(stderr, "%s: warning: speed %g: the Riccati solution is loose: its residual "
+                            "is %.2g of its terms (rcond %.2g), K as far off; the weights span "
+                            "too many orders of magnitude\n", c->prog, a.t.values[k],
+                    pt[k].lqr.residual, pt[k].lqr.rcond);
         nok += pt[k].ok;
     }
     if (!have_design) { /* as jp-lin's failed points: status 1, not an input error */

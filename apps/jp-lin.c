@@ -11,7 +11,7 @@
 #include "ctlopt.h"
 #include "hqcli.h"
 #include "linfiles.h"
-#include "numfmt.h"
+#include "linmodes.h"
 #include "trimcli.h"
 #include "cli.h"
 #include "args.h"
@@ -50,8 +50,8 @@ static const char usage[] =
     "  --closed-loop rate|attitude|FILE  linearise the aircraft with its controller\n"
     "                      ([controller] gains, trim feed-forward): the modes of\n"
     "                      the closed loop; B is then over the commands (roll,\n"
-    "                      pitch, yaw rate, climb rate) and the control\n"
-    "                      derivatives are left out.\n"
+    "                      pitch, yaw rate, climb rate); the derivative table\n"
+    "                      stays the open loop's (the aircraft's own).\n"
     "%s"
     "                      linearised with its gains and trims at the trim's\n"
     "                      airspeed, its integral states closed-loop states\n"
@@ -233,12 +233,6 @@ static const char *const hq_cols[] = {
 #define NHQ_COLS 27
 static const int hq_text[NHQ_COLS] = {0, 0, 1, [23] = 1};
 
-static const char *const mode_cols[] = {
-    "airspeed_mps", "pitch_down_deg", "mode", "kind", "track", "re_1ps", "im_radps", "damping",
-    "wn_radps", "wd_radps", "period_s", "tau_s", "t_half_s", "t_double_s", "err_1ps", "dominant"};
-static const int mode_text[] = {0, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1};
-#define NMODE_COLS 16
-
 /* The airspeed and pitch-down of a point: the one given (given, in the
  * user's units) as given, the other as trimmed; join keys with jp-trim and
  * jp-sweep then match exactly. */
@@ -247,37 +241,6 @@ static void point_values(const struct app *a, const struct jp_model *m,
 {
     *V = a->t.have_speed && !a->t.general ? given : linfiles_airspeed(m, &P->trim);
     *pd = a->t.have_pitch ? given : -P->trim.x[JP_THETA] / DEG;
-}
-
-static void mode_rows(struct table *t, const struct app *a, const struct jp_model *m,
-                      const struct jp_envelope_point *P, double given)
-{
-    double V, pd;
-    point_values(a, m, P, given, &V, &pd);
-    for (int k = 0; k < P->modes.n_modes; k++) {
-        const struct jp_mode *md = &P->modes.mode[k];
-        /* "u(0.87) w(0.12)", cut where it fills dom (cli_join cuts as
-         * snprintf does and returns the uncut length) */
-        char dom[96] = "";
-        size_t used = 0;
-        for (int q = 0; q < md->n_dominant && used < sizeof dom; q++) {
-            const double part = md->participation[md->dominant[q]];
-            char num[NUMFMT_MAX];
-            if (numfmt_f(num, part, 2) < 0)
-                snprintf(num, sizeof num, "%.2f", part);
-            used += (size_t)cli_join(dom + used, sizeof dom - used, q ? " " : "",
-                                     P->modes.label[md->dominant[q]], "(");
-            if (used < sizeof dom)
-                used += (size_t)cli_join(dom + used, sizeof dom - used, num, ")", "");
-        }
-        const double v[NMODE_COLS] = {V, pd, 0, 0, md->id, md->re, md->im, md->d.damping,
-                                      md->d.wn, md->d.wd, md->d.period, md->d.tau,
-                                      md->d.t_half, md->d.t_double, md->err, 0};
-        const char *tx[NMODE_COLS] = {NULL, NULL, md->name, jp_mode_kind(md->re, md->im),
-                                      NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL,
-                                      NULL, NULL, NULL, dom};
-        table_row(t, v, tx);
-    }
 }
 
 int main(int argc, char **argv)
@@ -369,10 +332,13 @@ int main(int argc, char **argv)
                 a.t.have_pitch ? "pitch-down" : "speed", a.t.values[kwarn], P[kwarn].trim.warning);
 
     /* the modal table */
-    struct table *tm = table_new(NMODE_COLS, mode_cols, mode_text);
+    struct table *tm = linmodes_table();
     for (int k = 0; k < n; k++)
-        if (P[k].ok)
-            mode_rows(tm, &a, m, &P[k], a.t.values[k]);
+        if (P[k].ok) {
+            double V, pd;
+            point_values(&a, m, &P[k], a.t.values[k], &V, &pd);
+            linmodes_rows(tm, &P[k], V, pd);
+        }
     /* the derivative table: rows derivatives, columns points */
     static struct jp_derivative_table dtab; /* the aircraft's derivatives */
     jp_derivative_table(m, &dtab);
@@ -561,8 +527,10 @@ int main(int argc, char **argv)
                         -P[k].trim.x[JP_THETA] / DEG, P[k].trim.value[JP_TV_THR], coupling);
                 if (P[k].trim.warning[0])
                     fprintf(fp, "   warning: %s\n", P[k].trim.warning);
-                struct table *one = table_new(NMODE_COLS, mode_cols, mode_text);
-                mode_rows(one, &a, m, &P[k], a.t.values[k]);
+                struct table *one = linmodes_table();
+                double V, pd;
+                point_values(&a, m, &P[k], a.t.values[k], &V, &pd);
+                linmodes_rows(one, &P[k], V, pd);
                 table_print(one, FMT_TABLE, fp);
                 table_free(one);
                 fputc('\n', fp);

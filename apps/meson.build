@@ -12,7 +12,7 @@ lapack_cli_dep = [cli_dep, lapacke_dep]
 
 jp_eval = executable('jp-eval', 'jp-eval.c', dependencies: cli_dep, install: true)
 jp_trim = executable('jp-trim', 'jp-trim.c', dependencies: cli_dep, install: true)
-jp_lin = executable('jp-lin', 'jp-lin.c', 'linfiles.c', 'linbode.c', dependencies: lapack_cli_dep, install: true)
+jp_lin = executable('jp-lin', 'jp-lin.c', 'linfiles.c', 'linbode.c', 'linmodes.c', dependencies: lapack_cli_dep, install: true)
 jp_sweep = executable('jp-sweep', 'jp-sweep.c', 'sweepfiles.c', dependencies: lapack_cli_dep, install: true)
 jp_sim = executable('jp-sim', 'jp-sim.c', 'simplot.c', simcmd_src, dependencies: cli_dep, install: true)
 fit_src = files('fitdata.c', 'fitfile.c', 'fitplot.c') # jp-fit's data, fitted file and figures

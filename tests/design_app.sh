@@ -147,4 +147,14 @@ st=0; "$design" --speed 0 -o "$tmp/no/such.ini" > /dev/null 2> "$tmp/err" || st=
 "$design" --speed 10 --model long -o "$tmp/long.ini" > /dev/null 2>&1 \
     && grep -q '^states = u, w, q, theta, Pe$' "$tmp/long.ini" && grep -q '^commands = theta:pitch$' "$tmp/long.ini" \
     && grep -q '^K.xi = 0, 0, 0, 0, 0$' "$tmp/long.ini" && ok || bad "--model long: $(cat "$tmp/long.ini")"
+# the Riccati solution's residual: about 1e-13 across p11's envelope, no
+# warning; a weight of 1e30 beside Bryson's (allowed) leaves it loose at
+# 5e-3, said (a K 0.75 % off was printed silently before)
+"$design" --speed 0:28:14 --json "$tmp/res.json" > /dev/null 2> "$tmp/err" \
+    && ! grep -q "loose" "$tmp/err" \
+    && /usr/bin/python3 -c 'import json,sys; r=[p["riccati_residual"] for p in json.load(open(sys.argv[1]))["points"]]; sys.exit(not (len(r) == 3 and max(r) < 1e-11))' "$tmp/res.json" \
+    && ok || bad "the residual across the envelope: $(cat "$tmp/err")"
+"$design" --speed 10 --q theta=1e30 > /dev/null 2> "$tmp/err" \
+    && grep -q "warning: speed 10: the Riccati solution is loose: its residual is 0.00[0-9]* of its terms" "$tmp/err" \
+    && ok || bad "a weight of 1e30: $(cat "$tmp/err")"
 finish

@@ -31,7 +31,11 @@ def accepted(app):
     opts = set()
     for f in files:
         opts |= set(opt_re.findall(open(os.path.join(src, f)).read()))
-    return opts
+    return opts - refused.get(app, set())
+
+# the shared options an app refuses with its own message (jp-design
+# schedules on airspeed: its help leaves --pitch out, and it says so)
+refused = {"jp-design": {"--pitch"}}
 
 every = set()
 for app in apps:

@@ -220,5 +220,12 @@ st=0; JETPACK_PLOT_PATH="$tmp/style" sweep_run -o rf --plot > /dev/null 2> "$tmp
 [ "$st" -eq 2 ] && [ ! -e rf ] && [ -z "$(ls | grep '^rf')" ] && grep -q "nosuchfunction" "$tmp/err" \
     && grep -q -- "--plot .*trim-curves.png: not written (gnuplot failed" "$tmp/err" \
     && ok || bad "jp-sweep --plot, a broken style: $st $(cat "$tmp/err")"
+# a style that plots nothing: the images empty, said so (not "it is not a
+# PNG; is the disk full", which the old message said)
+printf 'print "nothing drawn"\n' > "$tmp/style/sim-history.gp"
+st=0; JETPACK_PLOT_PATH="$tmp/style" sim_run -o rn.csv --plot theta_deg > /dev/null 2> "$tmp/err" || st=$?
+[ "$st" -eq 2 ] && [ ! -e rn.png ] && grep -q -- "--plot rn.png: not written (gnuplot left it empty: its style drew nothing" "$tmp/err" \
+    && ! grep -q "not a PNG" "$tmp/err" \
+    && ok || bad "jp-sim --plot, a style that plots nothing: $st $(cat "$tmp/err")"
 cd / || exit 1
 finish

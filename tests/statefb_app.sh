@@ -111,6 +111,12 @@ sed 's/^airspeed_mps = 10$/airspeed_mps = 2/' "$tmp/lqr.ini" > "$tmp/lqr2.ini"
     && grep -q "warning: the flight left the schedule at t = [0-9.]* s (the controller file's airspeeds are 0 to 2 m/s" "$tmp/fly.err" \
     && ok || bad "the schedule left, said once: $(cat "$tmp/fly.err")"
 
+# a long decimal (0.000...01, 203 characters) is a number (it was "not a
+# number" past 127 characters)
+awk -v z="0.$(printf '%0200d' 0)1" '/^K.thr/ { sub(/= [^,]*/, "= " z) } { print }' "$tmp/lqr.ini" > "$tmp/long.ini"
+grep -q "^K.thr = 0\.0\{200\}1," "$tmp/long.ini" && "$lin" --speed 0 --closed-loop "$tmp/long.ini" --print modes > /dev/null 2> "$tmp/err" \
+    && ok || bad "a 203-character number in a controller file: $(cat "$tmp/err")"
+
 # jp-fit --controller FILE: the flight the file flies with the ducts at
 # 0.30 m (p11's 0.25), noise-free, fitted from 0.25 through the same file:
 # 0.30 again (to 1e-6 of it: the fit's own precision on data its model

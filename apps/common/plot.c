@@ -310,12 +310,21 @@ static int ends_with(const char *s, const char *sfx)
     return a >= b && !strcmp(s + a - b, sfx);
 }
 
+static const char empty_why[] = "gnuplot left it empty: its style drew nothing into it (a style of "
+                                 "$JETPACK_PLOT_PATH that plots nothing?), or the disk is full or a "
+                                 "file size limit (ulimit -f) reached";
+
 /* NULL if output k is whole, else why not */
 static const char *whole(const struct plot *p, int k)
 {
     FILE *f = fopen(out_name(&p->out[k]), "rbe");
     if (!f)
         return "gnuplot did not write it";
+    if (fgetc(f) == EOF && !ferror(f)) {
+        fclose(f);
+        return empty_why; /* a style that plots nothing, or a full disk */
+    }
+    rewind(f);
     const char *t = p->target[k];
     const char *why = ends_with(t, ".png") ? png_whole(f)
                       : ends_with(t, ".svg") ? svg_whole(f) : text_whole(f);
@@ -445,8 +454,8 @@ int plot_run(struct plot *p)
     for (int k = 0; k < p->n; k++) {
         const char *bad = whole(p, k);
         if (bad) {
-            snprintf(why, sizeof why, "%s; is the disk full or a file size limit (ulimit -f) "
-                                      "reached?", bad);
+            snprintf(why, sizeof why, "%s%s", bad, bad == empty_why ? "" : "; is the disk full or a file "
+                                                              "size limit (ulimit -f) reached?");
             give_up(p, k, why);
             return -1;
         }

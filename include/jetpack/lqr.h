@@ -38,6 +38,10 @@ struct jp_lqr {
     double K[JP_LQR_MAXU * JP_LQR_MAXN]; /* the gain, m x n row-major */
     double cl_re[JP_LQR_MAXN], cl_im[JP_LQR_MAXN]; /* eig(A - B K), LAPACK dgeev's order */
     double max_real;             /* their largest real part (1/s) */
+    double residual;             /* the Riccati equation's residual at X, its largest entry
+                                  * against the sum of that entry's terms' magnitudes
+                                  * (about 1e-13 normally; loose, 1e-3, for weights many
+                                  * orders of magnitude apart); NaN before K */
 };
 
 /* The LQR design for xdot = A x + B u (A n x n, B n x m, row-major; n from 1

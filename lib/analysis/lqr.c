@@ -72,6 +72,7 @@ int jp_lqr(int n, int m, const double *A, const double *B, const double *Q, cons
     o->n = n;
     o->m = m;
     o->max_real = NAN;
+    o->residual = NAN;
     if (n < 1 || n > NMAX || m < 1 || m > MMAX) {
         o->status = JP_LQR_EINPUT;
         snprintf(o->reason, sizeof o->reason,
@@ -188,6 +189,39 @@ int jp_lqr(int n, int m, const double *A, const double *B, const double *Q, cons
     for (int i = 0; i < m; i++)
         for (int j = 0; j < n; j++)
             o->K[i * n + j] = su[i] * bx[i * n + j] / sx[j];
+
+    /* the Riccati residual A'X + XA - XBK + Q (X B R^-1 B' X = X B K), each
+     * entry (i, j) against sqrt(s_ii s_jj), s the sum of an entry's terms'
+     * magnitudes (the units of states i and j, as the weights set them;
+     * an off-diagonal entry's own terms can all be rounding's): weights
+     * many orders of magnitude apart leave SB02OD's X loose (1e-3 for a
+     * weight of 1e30 beside 1), which the caller says */
+    double res[NMAX * NMAX], sz[NMAX * NMAX];
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            double r = Q[i * n + j], t = fabs(Q[i * n + j]);
+            for (int k = 0; k < n; k++) {
+                const double ax = A[k * n + i] * o->X[k * n + j], xa = o->X[i * n + k] * A[k * n + j];
+                r += ax + xa;
+                t += fabs(ax) + fabs(xa);
+            }
+            for (int k = 0; k < m; k++) {
+                double xb = 0.0;
+                for (int q = 0; q < n; q++)
+                    xb += o->X[i * n + q] * B[q * m + k];
+                r -= xb * o->K[k * n + j];
+                t += fabs(xb * o->K[k * n + j]);
+            }
+            res[i * n + j] = r;
+            sz[i * n + j] = t;
+        }
+    o->residual = 0.0;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            const double d = sqrt(sz[i * n + i] * sz[j * n + j]);
+            if (d > 0.0)
+                o->residual = fmax(o->residual, fabs(res[i * n + j]) / d);
+        }
 
     /* the closed loop A - B K */
     double acl[NMAX * NMAX];

@@ -218,7 +218,10 @@ int jp_loader_numbers(const char *value, double *out, int cap, char *bad, size_t
         const char *end = s;
         while (end > start && isspace((unsigned char)end[-1]))
             end--;
-        char tok[128];
+        /* a number's digits: any a decimal can have that a double tells
+         * apart (a long one, 0.000...01, is read, not refused as "not a
+         * number" as at 128 characters) */
+        char tok[1024];
         size_t l = (size_t)(end - start);
         const int too_long = l >= sizeof tok;
         if (too_long)
@@ -227,7 +230,8 @@ int jp_loader_numbers(const char *value, double *out, int cap, char *bad, size_t
         tok[l] = '\0';
         double v;
         if (l == 0 || too_long || jp_loader_decimal(tok, &v) != 0) {
-            snprintf(bad, badlen, "%.120s%s", tok, too_long ? "..." : "");
+            snprintf(bad, badlen, "%.100s%s", tok,
+                     too_long ? "... (longer than 1,023 characters)" : l > 100 ? "..." : "");
             return -1;
         }
         if (n >= cap)

@@ -148,7 +148,8 @@ static inline __attribute__((always_inline)) int f_sc(const struct jp_model *m,
         memset(xdot, 0, (size_t)m->nx * sizeof xdot[0]);
         return JP_ENONFINITE;
     }
-    const int st = eval(m, x, u, wind, sc, xdot, bd);
+    /* two copies of eval: without the breakdown its stores and tests go */
+    const int st = bd ? eval(m, x, u, wind, sc, xdot, bd) : eval(m, x, u, wind, sc, xdot, NULL);
     const int fin = m->nx == JP_NX ? all_finite(xdot, JP_NX) : all_finite(xdot, m->nx);
     if (st == JP_OK && !fin) {
         /* finite input that overflowed inside the model: never an OK NaN */
@@ -273,13 +274,15 @@ static inline __attribute__((always_inline)) int eval(const struct jp_model *m,
         memset(xdot, 0, (size_t)m->nx * sizeof xdot[0]);
         return st;
     }
-    struct jp_breakdown local;
-    struct jp_breakdown *b = bd ? bd : &local;
+    /* the breakdown is written only when the caller asks for it (bd):
+     * each load is computed into a local and summed from there */
     const struct jp_params *p = &m->p;
     const struct jp_layout *L = &m->L;
-    b->n_ducts = L->n_ducts;
-    b->n_vanes = L->n_vanes;
-    b->n_engines = L->n_engines;
+    if (bd) {
+        bd->n_ducts = L->n_ducts;
+        bd->n_vanes = L->n_vanes;
+        bd->n_engines = L->n_engines;
+    }
 
     double C[3][3];
     jp_dcm_sc(sf, cf, stt, ct, sp, cp, C);
@@ -300,83 +303,102 @@ static inline __attribute__((always_inline)) int eval(const struct jp_model *m,
     }
     if (bd)
         for (int v = 0; v < L->n_vanes; v++)
-            b->deflection[v] = dl[m->vane[v].group];
+            bd->deflection[v] = dl[m->vane[v].group];
 
+    /* each duct's flow, CP load and heights (a duct alike an earlier one
+     * that sees the CG airspeed takes that one's: the same bits) */
+    struct jp_duct_flow flow[JP_MAX_DUCTS];
+    struct jp_load cpl[JP_MAX_DUCTS];
+    double cph[JP_MAX_DUCTS][2];
     struct jp_load duct_total;
     for (int d = 0; d < L->n_ducts; d++) {
         const struct jp_duct_m *dm = &m->duct[d];
         const double *l_d = dm->l;
-        struct jp_duct_info *info = &b->duct[d];
+        double V0d[3];
         if (p->local_velocity) {
             double wl[3];
             jp_cross(omega, l_d, wl);
             for (int i = 0; i < 3; i++)
-                info->V0b[i] = V0b[i] + wl[i];
+                V0d[i] = V0b[i] + wl[i];
         } else {
             for (int i = 0; i < 3; i++)
-                info->V0b[i] = V0b[i];
+                V0d[i] = V0b[i];
         }
         const double Pe = x[JP_PE + dm->engine];
+        int src = d;
         if (dm->same_flow >= 0 && !p->local_velocity) {
             /* ducts alike that see the CG airspeed: the same flow and CP, the same bits */
-            const int e = dm->same_flow;
-            info->flow = b->duct[e].flow;
-            info->cp_height[0] = b->duct[e].cp_height[0];
-            info->cp_height[1] = b->duct[e].cp_height[1];
-            b->cp[d] = b->cp[e];
+            src = dm->same_flow;
         } else {
-            const double V1 = dm->aligned ? -info->V0b[2]
-                : -(dm->a[0] * info->V0b[0] + dm->a[1] * info->V0b[1] + dm->a[2] * info->V0b[2]);
-            jp_duct_momentum(p->density, dm->area, dm->eps, dm->kpow * Pe, V1, &info->flow);
-            jp_duct_cp(m, dm, info->V0b, &info->flow, &b->cp[d], info->cp_height);
+            const double V1 = dm->aligned ? -V0d[2]
+                : -(dm->a[0] * V0d[0] + dm->a[1] * V0d[1] + dm->a[2] * V0d[2]);
+            jp_duct_momentum(p->density, dm->area, dm->eps, dm->kpow * Pe, V1, &flow[d]);
+            jp_duct_cp(m, dm, V0d, &flow[d], &cpl[d], cph[d]);
         }
+        const struct jp_duct_flow *fl = &flow[src];
+        struct jp_load thrust, drag, tq;
         if (dm->aligned) {
-            const double Ft[3] = {0.0, 0.0, -info->flow.Td};
-            jp_load_at(&b->thrust[d], l_d, Ft);
+            const double Ft[3] = {0.0, 0.0, -fl->Td};
+            jp_load_at(&thrust, l_d, Ft);
         } else {
-            const double Td = info->flow.Td;
+            const double Td = fl->Td;
             const double Ft[3] = {-Td * dm->a[0], -Td * dm->a[1], -Td * dm->a[2]};
-            jp_load_at(&b->thrust[d], l_d, Ft);
+            jp_load_at(&thrust, l_d, Ft);
         }
-        jp_duct_momentum_drag(dm, info->V0b, &info->flow, &b->momentum_drag[d]);
-        struct jp_load *tq = &b->torque[d];
+        jp_duct_momentum_drag(dm, V0d, fl, &drag);
         if (dm->torque_k != 0.0) {
             for (int i = 0; i < 3; i++) {
-                tq->F[i] = 0.0;
-                tq->M[i] = dm->torque_k * Pe * dm->a[i];
+                tq.F[i] = 0.0;
+                tq.M[i] = dm->torque_k * Pe * dm->a[i];
             }
-        } else if (bd) {
-            *tq = (struct jp_load){{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
+        } else {
+            tq = (struct jp_load){{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}};
         }
         /* each duct is summed on its own, then the ducts are added: in
          * symmetric flight the moments of a mirrored pair then cancel
          * exactly, bit for bit, and the longitudinal and lateral Jacobian
          * blocks decouple exactly */
-        duct_total = b->thrust[d];
-        jp_load_add(&duct_total, &b->momentum_drag[d]);
-        jp_load_add(&duct_total, &b->cp[d]);
-        jp_duct_vanes(m, d, info->flow.V4, cl, cd, b->vane, &duct_total);
+        duct_total = thrust;
+        jp_load_add(&duct_total, &drag);
+        jp_load_add(&duct_total, &cpl[src]);
+        jp_duct_vanes(m, d, fl->V4, cl, cd, bd ? bd->vane : NULL, &duct_total);
         if (dm->torque_k != 0.0)
-            jp_load_add(&duct_total, tq);
+            jp_load_add(&duct_total, &tq);
         if (d == 0)
             total = duct_total;
         else
             jp_load_add(&total, &duct_total);
+        if (bd) {
+            struct jp_duct_info *info = &bd->duct[d];
+            for (int i = 0; i < 3; i++)
+                info->V0b[i] = V0d[i];
+            info->flow = *fl;
+            info->cp_height[0] = cph[src][0];
+            info->cp_height[1] = cph[src][1];
+            bd->thrust[d] = thrust;
+            bd->momentum_drag[d] = drag;
+            bd->cp[d] = cpl[src];
+            bd->torque[d] = tq;
+        }
     }
 
-    jp_body_drag(m, V0b, &b->body);
-    jp_load_add(&total, &b->body);
+    struct jp_load body, gyro;
+    jp_body_drag(m, V0b, &body);
+    jp_load_add(&total, &body);
 
-    b->n_gear = jp_gear(m, x, (const double(*)[3])C, b->gear);
-    for (int i = 0; i < b->n_gear; i++)
-        jp_load_add(&total, &b->gear[i]);
+    const int n_gear = jp_gear(m, x, (const double(*)[3])C, bd ? bd->gear : NULL, &total);
 
-    jp_gyro(m, omega, &b->gyro);
-    jp_load_add(&total, &b->gyro);
-    b->total = total;
-    for (int i = 0; i < 3; i++)
-        b->V0b[i] = V0b[i];
-    b->airspeed = sqrt(V0b[0] * V0b[0] + V0b[1] * V0b[1] + V0b[2] * V0b[2]);
+    jp_gyro(m, omega, &gyro);
+    jp_load_add(&total, &gyro);
+    if (bd) {
+        bd->body = body;
+        bd->n_gear = n_gear;
+        bd->gyro = gyro;
+        bd->total = total;
+        for (int i = 0; i < 3; i++)
+            bd->V0b[i] = V0b[i];
+        bd->airspeed = sqrt(V0b[0] * V0b[0] + V0b[1] * V0b[1] + V0b[2] * V0b[2]);
+    }
 
     /* translational: [u,v,w]_dot = F/m - omega x V + C [0, 0, g] */
     double wV[3];
@@ -407,7 +429,8 @@ static inline __attribute__((always_inline)) int eval(const struct jp_model *m,
 
     for (int e = 0; e < L->n_engines; e++) {
         const double thr = jp_mix_eval(&m->engine_mix[e], u);
-        b->throttle[e] = thr;
+        if (bd)
+            bd->throttle[e] = thr;
         xdot[JP_PE + e] = jp_engine_rate(&L->engine[e], x[JP_PE + e], thr);
     }
     return JP_OK;

@@ -157,7 +157,7 @@ void jp_duct_cp(const struct jp_model *m, const struct jp_duct_m *d, const doubl
 
 /* vanes.c: the coefficients of table t at a deflection, and the loads of
  * duct d's vanes in its slipstream of exit velocity V4 (coefficients by
- * vane group), each written to out[vane] and added to sum. */
+ * vane group), each written to out[vane] (if not NULL) and added to sum. */
 void jp_table_coefficients(const struct jp_table *t, double delta, double *cl, double *cd);
 void jp_table_keep_zero(struct jp_table *t);
 
@@ -165,9 +165,10 @@ void jp_table_keep_zero(struct jp_table *t);
 /* body_drag.c (40), (41) */
 void jp_body_drag(const struct jp_model *m, const double V0b[3], struct jp_load *out);
 
-/* gear.c (42)-(47): returns the number of points written. */
+/* gear.c (42)-(47): each point's load added to sum in turn and written
+ * to out[] (if not NULL); returns the number of points. */
 int jp_gear(const struct jp_model *m, const double x[JP_NX], const double C[3][3],
-            struct jp_load out[JP_MAX_GEAR]);
+            struct jp_load *out, struct jp_load *sum);
 
 /* gyro.c (48) */
 void jp_gyro(const struct jp_model *m, const double omega[3], struct jp_load *out);
@@ -200,13 +201,15 @@ static inline void jp_duct_vanes(const struct jp_model *m, int d, double V4, con
         const double *r = vm->l;
         const double M0 = r[1] * F[2] - r[2] * F[1], M1 = r[2] * F[0] - r[0] * F[2],
                      M2 = r[0] * F[1] - r[1] * F[0];
-        struct jp_load *o = &out[vm->index];
-        o->F[0] = F[0];
-        o->F[1] = F[1];
-        o->F[2] = F[2];
-        o->M[0] = M0;
-        o->M[1] = M1;
-        o->M[2] = M2;
+        if (out) {
+            struct jp_load *o = &out[vm->index];
+            o->F[0] = F[0];
+            o->F[1] = F[1];
+            o->F[2] = F[2];
+            o->M[0] = M0;
+            o->M[1] = M1;
+            o->M[2] = M2;
+        }
         s0 += F[0];
         s1 += F[1];
         s2 += F[2];

@@ -11,7 +11,9 @@
 
 #include "internal.h"
 
-double jp_cp_height(double mdot, double rho, double V0, double Vn, double V1, double hmax)
+/* jp_cp_height's body given r (or 0: computed here, once, into *r) */
+static inline double cp_height_r(double mdot, double rho, double V0, double Vn, double V1,
+                                 double hmax, double *r_)
 {
     if (V0 <= 0.0)
         return hmax;
@@ -21,10 +23,18 @@ double jp_cp_height(double mdot, double rho, double V0, double Vn, double V1, do
     const double an = fabs(Vn);
     if (an == 0.0 && V1 >= 0.0)
         return 0.0; /* axial inflow (or none along this axis): alpha = 0 */
-    const double r = sqrt(mdot / (M_PI * rho * V0));
+    if (*r_ == 0.0)
+        *r_ = sqrt(mdot / (M_PI * rho * V0));
+    const double r = *r_;
     const double hyp = sqrt(an * an + V1 * V1); /* airspeeds: no overflow */
     const double t = V1 >= 0.0 ? an / (hyp + V1) : (an > 0.0 ? (hyp - V1) / an : INFINITY);
     return hmax * tanh(r * t / hmax);
+}
+
+double jp_cp_height(double mdot, double rho, double V0, double Vn, double V1, double hmax)
+{
+    double r = 0.0;
+    return cp_height_r(mdot, rho, V0, Vn, V1, hmax, &r);
 }
 
 /* the duct frame's components of a body vector and back */
@@ -99,8 +109,9 @@ void jp_duct_cp(const struct jp_model *m, const struct jp_duct_m *d, const doubl
     }
     const double mdot = flow->mdot;
     const double rho = m->p.density, hmax = d->hmax;
-    const double hx = jp_cp_height(mdot, rho, V0, V0b[0], flow->V1, hmax);
-    const double hy = jp_cp_height(mdot, rho, V0, V0b[1], flow->V1, hmax);
+    double r = 0.0; /* the stream tube's radius, once for both axes */
+    const double hx = cp_height_r(mdot, rho, V0, V0b[0], flow->V1, hmax, &r);
+    const double hy = cp_height_r(mdot, rho, V0, V0b[1], flow->V1, hmax, &r);
     cp_height[0] = hx;
     cp_height[1] = hy;
     cp->F[0] = cp->F[1] = cp->F[2] = 0.0;

@@ -159,8 +159,12 @@ static inline __attribute__((always_inline)) int f_sc(const struct jp_model *m,
     return st;
 }
 
-int jp_f_wind(const struct jp_model *m, const double x[JP_NX], const double u[JP_NU],
-              const double wind[3], double xdot[JP_NX], struct jp_breakdown *bd)
+/* flatten: the force sources' functions inlined into it (jp_f_wind_sc, the
+ * simulations' f, keeps its calls: flattening it made fig13 about 1 ms
+ * slower, doc/performance.md) */
+__attribute__((flatten)) int jp_f_wind(const struct jp_model *m, const double x[JP_NX],
+                                       const double u[JP_NU], const double wind[3],
+                                       double xdot[JP_NX], struct jp_breakdown *bd)
 {
     return f_sc(m, x, u, wind, NULL, xdot, bd);
 }

@@ -11,6 +11,21 @@
 
 #include "internal.h"
 
+/* tanh(z) for z >= 0 by glibc's own formulas (s_tanh.c: z below 2^-55
+ * is its own tanh, above 22 it is 1, between them from expm1), the same
+ * bits as its tanh without its argument's sign and range tests */
+static inline double tanh_pos(double z)
+{
+    if (!(z < 22.0))
+        return z == z ? 1.0 : z;
+    if (z < 0x1p-55)
+        return z;
+    if (z >= 1.0)
+        return 1.0 - 2.0 / (expm1(2.0 * z) + 2.0);
+    const double t = expm1(-2.0 * z);
+    return -t / (t + 2.0);
+}
+
 /* jp_cp_height's body given r (or 0: computed here, once, into *r) */
 static inline double cp_height_r(double mdot, double rho, double V0, double Vn, double V1,
                                  double hmax, double *r_)
@@ -28,7 +43,7 @@ static inline double cp_height_r(double mdot, double rho, double V0, double Vn, 
     const double r = *r_;
     const double hyp = sqrt(an * an + V1 * V1); /* airspeeds: no overflow */
     const double t = V1 >= 0.0 ? an / (hyp + V1) : (an > 0.0 ? (hyp - V1) / an : INFINITY);
-    return hmax * tanh(r * t / hmax);
+    return hmax * tanh_pos(r * t / hmax);
 }
 
 double jp_cp_height(double mdot, double rho, double V0, double Vn, double V1, double hmax)

@@ -66,6 +66,13 @@ int jp_duct_momentum(double rho, double Ar, double eps, double Pd, double V1,
 {
     if (bad_args(rho, Ar, eps, Pd, V1))
         return JP_EPARAM;
+    jp_duct_momentum_valid(rho, Ar, eps, Pd, V1, out);
+    return JP_OK;
+}
+
+void jp_duct_momentum_valid(double rho, double Ar, double eps, double Pd, double V1,
+                            struct jp_duct_flow *out)
+{
     /* The exit-velocity form g(V4) = V4^3 - V1^2 V4 - 2 Pd / k = 0 has one
      * root with V4 >= |V1| (doc/model.md 4: the physical one, the smallest
      * admissible root of the cubic in Td).  With a = |V1|, c^3 = 2 Pd / k
@@ -103,7 +110,6 @@ int jp_duct_momentum(double rho, double Ar, double eps, double Pd, double V1,
     out->Vr = eps * V4;
     out->mdot = k * V4;
     out->Td = k * V4 * (V1 >= 0.0 ? d : 2.0 * a + d);
-    return JP_OK;
 }
 
 int jp_duct_momentum_cubic(double rho, double Ar, double eps, double Pd, double V1,

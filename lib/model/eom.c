@@ -336,7 +336,7 @@ static inline __attribute__((always_inline)) int eval(const struct jp_model *m,
         } else {
             const double V1 = dm->aligned ? -V0d[2]
                 : -(dm->a[0] * V0d[0] + dm->a[1] * V0d[1] + dm->a[2] * V0d[2]);
-            jp_duct_momentum(p->density, dm->area, dm->eps, dm->kpow * Pe, V1, &flow[d]);
+            jp_duct_momentum_valid(p->density, dm->area, dm->eps, dm->kpow * Pe, V1, &flow[d]);
             jp_duct_cp(m, dm, V0d, &flow[d], &cpl[d], cph[d]);
         }
         const struct jp_duct_flow *fl = &flow[src];

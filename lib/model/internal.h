@@ -162,6 +162,12 @@ void jp_table_coefficients(const struct jp_table *t, double delta, double *cl, d
 void jp_table_keep_zero(struct jp_table *t);
 
 
+/* duct_thrust.c: jp_duct_momentum for arguments known to be valid (a
+ * model's duct, f's checked input: Pd >= 0 and V1 finite), without their
+ * tests; library-internal, so that f can inline it */
+void jp_duct_momentum_valid(double rho, double Ar, double eps, double Pd, double V1,
+                            struct jp_duct_flow *out);
+
 /* body_drag.c (40), (41) */
 void jp_body_drag(const struct jp_model *m, const double V0b[3], struct jp_load *out);
 

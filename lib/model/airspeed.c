@@ -26,6 +26,13 @@ void jp_airspeed(const double wind[3], const double x[JP_NX], const double C[3][
                  double V0b[3])
 {
     const double *w = wind;
+    if (w[0] == 0.0 && w[1] == 0.0 && w[2] == 0.0) {
+        /* still air: the same bits as below, but for the sign of a zero
+         * V0b (x - (+0) is x; -0 - (-0) would be +0) */
+        for (int i = 0; i < 3; i++)
+            V0b[i] = x[JP_U + i] - 0.0;
+        return;
+    }
     for (int i = 0; i < 3; i++)
         V0b[i] = x[JP_U + i] - (C[i][0] * w[0] + C[i][1] * w[1] + C[i][2] * w[2]);
 }

@@ -2,6 +2,7 @@
  * along the curve and from cold, in us per point and f evaluations per
  * trim.  Run: meson test -C build --benchmark -v */
 #include <math.h>
+#include <string.h>
 #include <stdio.h>
 #include <time.h>
 
@@ -15,6 +16,34 @@ int main(int argc, char **argv)
     struct jp_model *m = bench_model(ac);
     struct jp_opspec s;
     jp_opspec_init(&s, m, JP_TRIM_LEVEL_PITCH);
+    if (argc > 2) {
+        /* bench_trim AIRCRAFT warm|warmonly|cold N: N curves, untimed, for
+         * valgrind --tool=callgrind --toggle-collect=jp_trim (what a trim
+         * costs beyond its f evaluations); warmonly: each curve's first
+         * point warm from the last curve's first (the first curve's cold) */
+        const int cold = strcmp(argv[2], "cold") == 0, only = strcmp(argv[2], "warmonly") == 0;
+        const long N = argc > 3 ? atol(argv[3]) : 10;
+        long fe = 0, n = 0;
+        struct jp_trim_result first;
+        for (long rep = 0; rep < N; rep++) {
+            struct jp_trim_result r, last;
+            for (int d = 0; d <= 30; d++) {
+                s.theta = -d * M_PI / 180.0;
+                const struct jp_trim_result *w = d && !cold ? &last
+                    : (only && rep ? &first : NULL);
+                jp_trim(m, &s, w, &r);
+                if (d == 0)
+                    first = r;
+                last = r;
+                fe += r.fevals;
+                n++;
+            }
+        }
+        printf("%ld %s trims, %.2f f evaluations per trim\n", n, cold ? "cold" : "warm",
+               (double)fe / n);
+        jp_model_free(m);
+        return 0;
+    }
     for (int cold = 0; cold < 2; cold++) {
         double best = 1e30;
         long fe = 0, n = 0;

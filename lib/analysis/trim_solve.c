@@ -111,9 +111,48 @@ static void clamp(const struct problem *P, double *z)
         z[i] = fmin(fmax(z[i], P->lo[i]), P->hi[i]);
 }
 
+/* Solves the m x m system J x = b (J row-major, both overwritten) by
+ * Gaussian elimination with partial pivoting, on the stack (GSL's LU
+ * allocates and frees a permutation work vector at each call: a fifth of
+ * a warm trim's instructions); -1 for a zero pivot (singular). */
+static int lu_solve(double *J, int m, double *b, double *x)
+{
+    for (int k = 0; k < m; k++) {
+        int p = k;
+        for (int i = k + 1; i < m; i++)
+            if (fabs(J[i * m + k]) > fabs(J[p * m + k]))
+                p = i;
+        if (!(J[p * m + k] != 0.0))
+            return -1; /* zero or NaN pivot */
+        if (p != k) {
+            for (int j = k; j < m; j++) {
+                const double t = J[k * m + j];
+                J[k * m + j] = J[p * m + j];
+                J[p * m + j] = t;
+            }
+            const double t = b[k];
+            b[k] = b[p];
+            b[p] = t;
+        }
+        for (int i = k + 1; i < m; i++) {
+            const double l = J[i * m + k] / J[k * m + k];
+            for (int j = k + 1; j < m; j++)
+                J[i * m + j] -= l * J[k * m + j];
+            b[i] -= l * b[k];
+        }
+    }
+    for (int i = m - 1; i >= 0; i--) {
+        double v = b[i];
+        for (int j = i + 1; j < m; j++)
+            v -= J[i * m + j] * x[j];
+        x[i] = v / J[i * m + i];
+    }
+    return 0;
+}
+
 /* The Newton step of a square subsystem at z: the forward-difference
  * Jacobian of the residuals ri[] in the variables vi[] (step scaled by
- * the bound range, away from the upper bound), solved with GSL's LU
+ * the bound range, away from the upper bound), solved by lu_solve
  * against r (the m residuals at z).  Writes dz (z moves by -dz); returns 0,
  * or -1 for a singular Jacobian. */
 static int newton_step(struct problem *P, const double *z, int m, const int *vi, const int *ri,
@@ -132,16 +171,7 @@ static int newton_step(struct problem *P, const double *z, int m, const int *vi,
             J[i * m + jj] = (rt[ri[i]] - r[i]) / h;
     }
     memcpy(b, r, sizeof(double) * (size_t)m);
-    gsl_matrix_view A = gsl_matrix_view_array(J, (size_t)m, (size_t)m);
-    gsl_vector_view bv = gsl_vector_view_array(b, (size_t)m);
-    gsl_vector_view d = gsl_vector_view_array(dz, (size_t)m);
-    size_t pdata[NMAX];
-    gsl_permutation perm = {(size_t)m, pdata};
-    int sgn;
-    if (gsl_linalg_LU_decomp(&A.matrix, &perm, &sgn) != 0
-        || gsl_linalg_LU_solve(&A.matrix, &perm, &bv.vector, &d.vector) != 0)
-        return -1;
-    return 0;
+    return lu_solve(J, m, b, dz);
 }
 
 /* Damped Newton on a square subsystem: the m free variables vi[] (indices

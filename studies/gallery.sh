@@ -14,7 +14,7 @@ out=${3:-}
 if [ -z "$out" ]; then
     out="$build/studies"
     mkdir -p "$out"
-    for s in fig12 fig13 modes takeoff duct-height vane-area duct-height-vane-area identification hq layouts; do
+    for s in fig12 fig13 modes takeoff duct-height vane-area duct-height-vane-area identification hq layouts control-design; do
         sh "$here/$s/run.sh" "$build" "$out/$s" > /dev/null
     done
 fi
@@ -31,4 +31,5 @@ cp "$out/identification/identification.png" "$gallery/identification.png"
 cp "$out/identification/joint-flight.png" "$gallery/identification-joint-flight.png"
 cp "$out/hq/hq.png" "$gallery/hq.png"
 cp "$out/layouts/layouts.png" "$gallery/layouts.png"
+cp "$out/control-design/control-design.png" "$gallery/control-design.png"
 echo "Written: $gallery/*.png"

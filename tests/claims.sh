@@ -492,6 +492,84 @@ claim $Y "carry 450 kg on 198 W/kg" 198 0.5 "$(cmp_v quad hover_power_W_per_kg)"
 claim $Y "-0.529 and -0.611 (more thrust" -0.529 0.0005 "$(cmp_v tandem pitch_control_10mps)"
 claim $Y "-0.529 and -0.611 (more thrust" -0.611 0.0005 "$(cmp_v quad pitch_control_10mps)"
 
+# --- studies/control-design ---------------------------------------------------
+D=studies/control-design/README.md
+sh "$src/studies/control-design/run.sh" "$build" "$tmp/cd" > /dev/null 2>&1 || bad "control-design study failed"
+hu() { # a stated figure: half a unit of its last digit
+    awk -v x="$1" 'BEGIN { d = index(x, ".") ? length(x) - index(x, ".") : 0; print 0.5 * 10 ^ -d }'
+}
+cd_v() { # aircraft, controller, column of summary.csv: the value
+    awk -F, -v a="$1" -v c="$2" -v n="$3" 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == n) i = k; next }
+        $1 == a && $2 == c { print $i }' "$tmp/cd/summary.csv"
+}
+# one row of the table per aircraft and controller: each number against the rerun
+for row in "p11|attitude|p11, attitude|-0.0612|13.93|15.45|none|0.831|0.219|1.906|13.80|0.598|0.29|eta 16.37 deg" \
+           "p11|lqr|p11, LQR|-0.4537|74.08|87.01|none|none|none|2.213|13.21|1.152|0.59|eta 11.29 deg" \
+           "quad|attitude|quad, attitude|-0.1170|5.862|4.109|0.0330|0.623|0.0483|3.619|14.73|1.320|0.22|dpitch 0.831" \
+           "quad|lqr|quad, LQR|-0.4724|11.31|10.81|0.00533|none|none|2.418|14.13|1.164|0.66|dpitch 0.4905"; do
+    IFS='|' read -r a c lab re bw0 bwn tp T tau rms pk slow t63 ctl <<EOT
+$row
+EOT
+    cv=${ctl#* }; cv=${cv% deg}
+    if [ "$T" = none ]; then heave=none; else heave="$T s, $tau s"; fi
+    if [ "$tp" = none ]; then tps=none; else tps="$tp s"; fi
+    phrase="| $lab | $re 1/s | $bw0 / $bwn rad/s | $tps | $heave | $rms deg, $pk deg | $slow deg | $t63 s | $ctl |"
+    claim $D "$phrase" "$re" "$(hu $re)" "$(cd_v $a $c envelope_max_re_1ps)"
+    claim $D "$phrase" "$bw0" "$(hu $bw0)" "$(cd_v $a $c pitch_bw_hover_radps)"
+    claim $D "$phrase" "$bwn" "$(hu $bwn)" "$(cd_v $a $c pitch_bw_top_radps)"
+    # "none": the metric is NaN (no -180 deg frequency; no climb-rate channel)
+    for pair in "$tp|pitch_tau_p_hover_s" "$T|heave_T_hover_s" "$tau|heave_tau_hover_s"; do
+        IFS='|' read -r want name <<EOT
+$pair
+EOT
+        got=$(cd_v $a $c $name)
+        if [ "$want" = none ]; then [ "$got" = nan ] || [ "$got" = NaN ]; truth $D "$phrase" $?
+        else claim $D "$phrase" "$want" "$(hu $want)" "$got"; fi
+    done
+    claim $D "$phrase" "$rms" "$(hu $rms)" "$(cd_v $a $c fig13_rms_err_deg)"
+    claim $D "$phrase" "$pk" "$(hu $pk)" "$(cd_v $a $c fig13_peak_err_deg)"
+    claim $D "$phrase" "$slow" "$(hu $slow)" "$(cd_v $a $c fig13_slow_peak_err_deg)"
+    claim $D "$phrase" "$t63" "$(hu $t63)" "$(cd_v $a $c fig13_t63_s)"
+    claim $D "$phrase" "$cv" "$(hu $cv)" "$(cd_v $a $c fig13_peak_pitch_control)"
+    [ "$(cd_v $a $c fig13_status)" = done ]
+    truth $D "$phrase" $?
+done
+# the least stable roots' modes and where they are
+rt() { awk -F, -v a="$1" -v c="$2" -v v="$3" -v k="$4" '$1 == a && $2 == c && $3 == v { print $k }' "$tmp/cd/roots.csv"; }
+[ "$(rt p11 attitude 2 5)" = "sideslip subsidence" ] && [ "$(rt quad attitude 0 5)" = "yaw subsidence" ] \
+    && [ "$(rt p11 lqr 28 5)" = "pitch oscillation" ] && [ "$(rt p11 lqr 0 5)" = "coupled pitch-roll oscillation (theta u phi v)" ] \
+    && [ "$(rt quad lqr 20 5)" = "pitch oscillation" ]
+truth $D "its slowest roots are the pitch oscillation at speed and the coupled pitch-roll oscillation at hover" $?
+awk -F, 'NR > 1 && $2 == "lqr" { if ($4 > -0.45 || $4 < -0.85) bad = 1; n++ } NR > 1 && $4 >= 0 { bad = 1 }
+    END { exit bad || n != 26 }' "$tmp/cd/roots.csv"
+truth $D "to between -0.45 and -0.85 1/s" $?
+# the overshoots: the quad's attitude loop to -27 deg for -15; the LQR's none
+mn=$(awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next } $1 >= 44.2 && $1 < 48.2 && (m == "" || $c["theta_deg"] < m) { m = $c["theta_deg"] } END { printf "%.0f", m }' "$tmp/cd/quad-attitude-fig13.csv")
+claim $D "to -27 deg for -15" -27 0 "$mn"
+os() { # the largest overshoot of a Figure-13 flight, deg
+    awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
+        { t = $c["theta_deg"]; m = $c["cmd_pitch_deg"]; s = $1; n++ }
+        # while a step is held (36.2-40, 44.2-48, 52.2-55 s): beyond it;
+        # after each return to level (40.2-44, 48.2-52, 55.2-60 s): above 0
+        (s >= 36.2 && s <= 40) || (s >= 44.2 && s <= 48) || (s >= 52.2 && s <= 55) { if (m - t > o) o = m - t }
+        (s >= 40.2 && s <= 44) || (s >= 48.2 && s <= 52) || s >= 55.2 { if (t > o) o = t }
+        END { if (n > 5000) printf "%.6f", o }' "$tmp/cd/$1-fig13.csv"
+}
+claim $D "by up to 3.16 deg on p11" 3.16 0.005 "$(os p11-attitude)"
+claim $D "the LQR overshoots by at most 0.032 deg" 0.032 0.0005 "$(os quad-lqr)"
+claim $D "0.013 deg on p11)" 0.013 0.0005 "$(os p11-lqr)"
+# no climb-rate channel: the commands in the file, no integrals, the heave fit NaN
+grep -q '^commands = phi:roll, theta:pitch, r:yaw_rate$' "$tmp/cd/p11-lqr.ini" && ! grep -q '^integrals' "$tmp/cd/p11-lqr.ini" \
+    && ! grep -q '^integrals' "$tmp/cd/quad-lqr.ini" && ! "$build/apps/jp-design" --help | grep -q -- '--integrals'
+truth $D "it writes no integral states" $?
+# the takeoff with the LQR schedule
+to() { sed -n 's/^diverged: at t = \([0-9.]*\) s: .*/\1/p' "$tmp/cd/$1-lqr-takeoff.txt"; }
+claim $D "p11 diverges at t = 15.250 s" 15.250 0.0005 "$(to p11)"
+claim $D "the quad at t = 19.100 s" 19.100 0.0005 "$(to quad)"
+alt() { awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) if ($k == "altitude_m") i = k; next } $1 == 11 { printf "%.2f", $i }' "$tmp/cd/$1-lqr-takeoff.csv"; }
+claim $D "(p11 at 1.08 m, the quad at 0.97 m)" 1.08 0 "$(alt p11)"
+claim $D "(p11 at 1.08 m, the quad at 0.97 m)" 0.97 0 "$(alt quad)"
+
 # doc/model.md 13, other layouts: what the code does, each rerun
 M=doc/model.md
 ev=$build/apps/jp-eval

@@ -9,7 +9,7 @@ command -v gnuplot > /dev/null || { bad "gnuplot is not installed (the quick sta
 png() { # a PNG of some size
     [ -s "$1" ] && [ "$(head -c 4 "$1" | od -An -c | tr -d ' ')" = "211PNG" ] && [ "$(wc -c < "$1")" -gt 10000 ]
 }
-for s in fig12 fig13 modes takeoff duct-height vane-area duct-height-vane-area identification hq layouts; do
+for s in fig12 fig13 modes takeoff duct-height vane-area duct-height-vane-area identification hq layouts control-design; do
     sh "$src/studies/$s/run.sh" "$build" "$tmp/$s" > "$tmp/$s.out" 2> "$tmp/$s.err" && ok || bad "study $s failed: $(tail -n 3 "$tmp/$s.err")"
     # (gnuplot's warnings; not the apps' of a flight or trim outside the
     # model's validity, the vortex-ring range of a descent)
@@ -20,7 +20,7 @@ for f in fig12/fig12-p11.png fig12/fig12-p11-original.png fig13/fig13.png modes/
          vane-area/p11/trim-curves.png vane-area/p11/summary.png vane-area/p11-original/summary.png \
          duct-height-vane-area/trim-curves.png duct-height-vane-area/summary.png duct-height-vane-area/margin-map.png \
          identification/identification.png identification/joint-trims.png identification/joint-flight.png hq/hq.png \
-         layouts/layouts.png; do
+         layouts/layouts.png control-design/control-design.png; do
     png "$tmp/$f" && ok || bad "no image $f"
 done
 # the committed gallery is what the studies draw now (the committed

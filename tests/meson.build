@@ -90,6 +90,11 @@ test('octave', sh, args: [files('octave.sh'), jp_lin, jp_trim, jp_sweep, jp_sim]
 # jp-design: K against Octave's lqr, A and B against jp-lin's, the margins,
 # the controller file, the errors (tests/design_app.sh)
 test('design-app', sh, args: [files('design_app.sh'), jp_design, jp_lin], suite: 'apps', timeout: 300)
+# the design loop closed: jp-design's schedules for the four layouts,
+# jp-lin --closed-loop FILE's roots against Octave's eig(A - B*K) from the
+# design's JSON, every point stable, the Figure-13 command flown by the
+# p11 and quad schedules (tests/design_loop.sh)
+test('design-loop', sh, args: [files('design_loop.sh'), jp_design, jp_lin, jp_sim], suite: 'apps', timeout: 120)
 test('figures', sh, args: [files('figures.sh'), meson.project_build_root(), meson.project_source_root()],
   suite: 'apps', timeout: 300)
 python3 = find_program('python3')

@@ -1,0 +1,118 @@
+#!/bin/sh
+# The design loop closed: jp-design's LQR schedules for p11 (0:28:2 m/s),
+# the quad (0:20:2), the single duct (0:22:2, --climb 0) and the tandem
+# (0:24:2, --climb 0), each layout as far as it trims (the single duct's
+# pitch vane saturates from 24 m/s, the tandem runs out of power from 26,
+# the quad's rear-left motor from 21, tests/claims.sh's layouts section),
+# every point designed;
+#  - jp-lin --closed-loop FILE at the scheduled airspeeds: its roots equal
+#    Octave's eig(A - B*K) from jp-design's own JSON A, B, K to 1e-6
+#    relative, each root matched to its nearest both ways and as many of
+#    them (the controller implemented is the controller designed; no
+#    aircraft file sets controller.actuator_time_constant, and the files
+#    have no integral states, so the closed loop has the design model's
+#    states and no others: the count checks that too);
+#  - every closed-loop root of every point has a negative real part;
+#  - jp-sim flies the Figure-13 command (studies/fig13/command.csv, 60 s)
+#    with the p11 and the quad schedule: status done, the schedule not
+#    left, and the tracking error theta - theta_cmd bounded (below).
+# Usage: design_loop.sh JP_DESIGN JP_LIN JP_SIM
+design=$1
+lin=$2
+sim=$3
+. "$(dirname "$0")/testlib.sh"
+here=$(cd "$(dirname "$0")" && pwd)
+command -v octave > /dev/null || { bad "octave is not installed (./quickstart installs octave and octave-control)"; finish; exit 1; }
+set -- "p11|0:28:2|" "quad|0:20:2|" "single-duct|0:22:2|--climb 0" "tandem|0:24:2|--climb 0"
+for row in "$@"; do
+    IFS='|' read -r a sp climb <<EOT
+$row
+EOT
+    # shellcheck disable=SC2086
+    "$design" --aircraft $a --speed $sp $climb -o "$tmp/$a.ini" --json "$tmp/$a.json" > /dev/null 2> "$tmp/err" \
+        && ok || bad "jp-design $a $sp $climb (every point designed): $(cat "$tmp/err")"
+    # shellcheck disable=SC2086
+    "$lin" --aircraft $a --speed $sp $climb --closed-loop "$tmp/$a.ini" --print modes --format csv \
+        > "$tmp/$a-cl.csv" 2> "$tmp/err" && ok || bad "jp-lin --closed-loop $a: $(cat "$tmp/err")"
+done
+# Octave: eig(A - B*K) of every point, one root of each conjugate pair (as
+# jp-lin lists them), at 17 digits
+cat > "$tmp/loop_eig.m" << 'EOF2'
+for name = {'p11', 'quad', 'single-duct', 'tandem'}
+  d = jsondecode(fileread([name{1} '.json']));
+  P = d.points;
+  if iscell(P), P = [P{:}]; end
+  f = fopen([name{1} '-eig.txt'], 'w');
+  for k = 1:numel(P)
+    p = P(k);
+    if ~strcmp(p.status, 'ok'), continue; end
+    e = eig(p.A - p.B * p.K);
+    for i = 1:numel(e)
+      if imag(e(i)) >= 0
+        fprintf(f, '%.17g %.17g %.17g\n', p.airspeed_mps, real(e(i)), imag(e(i)));
+      end
+    end
+  end
+  fclose(f);
+end
+EOF2
+(cd "$tmp" && octave --no-gui --quiet --norc loop_eig.m) > "$tmp/oct.out" 2>&1 && ok || bad "octave eig: $(cat "$tmp/oct.out")"
+# each Octave root to its nearest jp-lin root at the same airspeed, and
+# each jp-lin root to its nearest Octave root: within 1e-6 of |root|
+for row in "p11|15" "quad|11" "single-duct|12" "tandem|13"; do
+    a=${row%|*}; npt=${row#*|}
+    awk -F, -v npt="$npt" -v lab="$a" 'NR == FNR { split($0, f, " "); n++; v[n] = f[1]; re[n] = f[2]; im[n] = f[3]; next }
+        FNR > 1 { m++; V[m] = $1; R[m] = $6; I[m] = $7; if ($6 >= 0) { print "unstable: " $1 " m/s, " $3 " " $6 " 1/s"; bad = 1 } }
+        function near(x, y) { return (x - y) ^ 2 < 1e-18 }
+        function worst(na, va, ra, ia, nb, vb, rb, ib,    i, j, d, best, w, s) {
+            w = 0
+            for (i = 1; i <= na; i++) {
+                best = 1e300
+                for (j = 1; j <= nb; j++) if (near(va[i], vb[j])) { d = (ra[i] - rb[j]) ^ 2 + (ia[i] - ib[j]) ^ 2; if (d < best) best = d }
+                s = sqrt(best / (ra[i] ^ 2 + ia[i] ^ 2)); if (s > w) { w = s; wv = va[i]; wr = ra[i]; wi = ia[i] }
+            }
+            return w
+        }
+        END {
+            for (i = 1; i <= n; i++) if (!(v[i] in pts)) { pts[v[i]] = 1; np++ }
+            if (np != npt) { print np " points from octave, expected " npt; exit 1 }
+            if (m != n) { print m " roots from jp-lin, " n " from octave"; exit 1 }
+            w1 = worst(n, v, re, im, m, V, R, I)
+            if (w1 > 1e-6) { print "octave root " wr "+" wi "i at " wv " m/s: the nearest jp-lin root off by " w1 " relative"; bad = 1 }
+            w2 = worst(m, V, R, I, n, v, re, im)
+            if (w2 > 1e-6) { print "jp-lin root " wr "+" wi "i at " wv " m/s: the nearest octave root off by " w2 " relative"; bad = 1 }
+            if (!bad) printf "%s: %d roots at %d points, worst %.2g and %.2g relative\n", lab, n, np, w1, w2
+            exit bad
+        }' "$tmp/$a-eig.txt" "$tmp/$a-cl.csv" > "$tmp/cmp" 2>&1 && { ok; cat "$tmp/cmp" >> "$tmp/summary"; } || bad "$a: jp-lin --closed-loop FILE against octave's eig(A - B*K): $(cat "$tmp/cmp")"
+done
+# jp-sim flies Figure 13's command with the p11 and the quad schedule.  The
+# bounds, against these flights' 2.21 and 2.42 deg RMS, 13.2 and 14.1 deg
+# peak, 1.15 and 1.16 deg on the slow ramps (studies/control-design):
+#  - the peak |theta - theta_cmd| at most 15 deg: the command jumps by up
+#    to 15 deg in 0.2 s, so the error can reach nearly that at a jump; a
+#    loop that left the command (an overshoot, a divergence) exceeds it;
+#  - the RMS over the 60 s at most 3 deg (the paper's attitude controller
+#    on p11: 1.91 deg, on the quad with p11's gains 3.62 deg);
+#  - over the slow ramps of the first 30 s (at most 0.67 deg/s) at most
+#    1.5 deg: the schedule's pitch-rate weight makes the attitude follow as
+#    a first-order lag of about 0.6 s (0.4 deg on the ramp), and regulating
+#    u to the trim's lets the accelerating aircraft lag by as much again;
+#  - at 60 s, 4.8 s after the last return to level, theta within 0.5 deg of
+#    0 and the altitude within 2 m of the 100 m start (w is held at 0).
+for a in p11 quad; do
+    "$sim" --aircraft $a --controller "$tmp/$a.ini" --command "$here/../studies/fig13/command.csv" --duration 60 \
+        --output-step 0.01 -o "$tmp/$a-fig13.csv" > "$tmp/fly.out" 2> "$tmp/fly.err" \
+        && grep -q "^done: ran to t = 60.000 s ($tmp/$a.ini)$" "$tmp/fly.out" \
+        && ! grep -q "left the schedule" "$tmp/fly.out" "$tmp/fly.err" \
+        && ok || bad "jp-sim $a --controller FILE, Figure 13: $(cat "$tmp/fly.out" "$tmp/fly.err")"
+    awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
+        { e = $c["theta_deg"] - $c["cmd_pitch_deg"]; s += e * e; n++; if (e < 0) e = -e; if (e > pk) pk = e
+          if ($1 <= 30 && e > ps) ps = e; t = $1; th = $c["theta_deg"]; h = $c["altitude_m"] }
+        END { rms = sqrt(s / n); dh = h - 100; if (dh < 0) dh = -dh; if (th < 0) th = -th
+              printf "rows %d, RMS %.3f, peak %.3f, slow peak %.3f deg, at %g s theta %.3f deg, altitude off by %.3f m\n", n, rms, pk, ps, t, th, dh
+              exit !(n == 6001 && t == 60 && pk <= 15 && rms <= 3 && ps <= 1.5 && th <= 0.5 && dh <= 2) }' \
+        "$tmp/$a-fig13.csv" > "$tmp/trk" && { ok; echo "$a Figure 13: $(cat "$tmp/trk")" >> "$tmp/summary"; } \
+        || bad "$a Figure 13 tracking with the schedule: $(cat "$tmp/trk")"
+done
+cat "$tmp/summary" 2> /dev/null
+finish

@@ -151,6 +151,8 @@ void designfiles_json(FILE *fp, const struct jp_model *m, const char *model,
         lb_json_string(w, p->status);
         lb_str(w, ", \"reason\": ");
         lb_json_string(w, p->reason);
+        lb_str(w, ", \"speed_mps\": ");
+        jnum(w, p->speed);
         lb_str(w, ",\n     \"states\": ");
         jnames(w, d->sname, n);
         lb_str(w, ", \"inputs\": ");

@@ -26,7 +26,8 @@ struct point {
     int ok;                 /* designed */
     const char *status;     /* "ok", "no_trim", "no_design" */
     char reason[300];
-    double V;               /* airspeed, m/s */
+    double V;               /* airspeed, m/s (NaN where a general trim failed) */
+    double speed;           /* the point's --speed value, m/s */
     double A[MAXN * MAXN], B[MAXN * MAXU], Q[MAXN * MAXN], R[MAXU * MAXU];
     struct jp_lqr lqr;
     struct jp_modes modes;

@@ -52,9 +52,11 @@ static const char usage[] =
     "                      each at most once), or none (default: those of\n"
     "                      phi:roll, theta:pitch, r:yaw_rate in the model)\n"
     "  --json FILE         also write the design as JSON (per point airspeed_mps,\n"
-    "                      states, inputs, A, B, Q, R, K, the closed-loop\n"
-    "                      eigenvalues and modes, the margins, status and reason;\n"
-    "                      null for an infinite margin and its frequency)\n"
+    "                      speed_mps (the --speed value), states, inputs, A, B,\n"
+    "                      Q, R, K, the closed-loop eigenvalues and modes, the\n"
+    "                      margins, status and reason; null for an infinite\n"
+    "                      margin and its frequency, and for the airspeed of a\n"
+    "                      general trim that failed)\n"
     "\n"
     "%s"
     "\n"
@@ -335,6 +337,7 @@ int main(int argc, char **argv)
         struct jp_trim_extras e;
         jp_trim_extras(m, &P[k].trim, &e);
         pt[k].V = a.t.have_speed && !a.t.general ? a.t.values[k] : e.airspeed;
+        pt[k].speed = a.t.values[k];
         if (!P[k].ok) {
             pt[k].status = "no_trim";
             snprintf(pt[k].reason, sizeof pt[k].reason, "no linearisation: %s", P[k].reason);

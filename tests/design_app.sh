@@ -114,6 +114,12 @@ st=0; "$design" --aircraft tandem --speed 0:2:2 -o "$tmp/t.ini" --json "$tmp/t.j
     && grep -q '"airspeed_mps": 2, "status": "no_trim", "reason": "no linearisation: not converged' "$tmp/t.json" \
     && ok || bad "a point that does not trim (exit $st): $(cat "$tmp/err")"
 "$design" --aircraft tandem --speed 0:2:2 --keep-going -o "$tmp/t.ini" > /dev/null 2>&1 && ok || bad "--keep-going"
+# a general trim that fails has no airspeed (null): the point's speed_mps,
+# its --speed value, names it (the tandem runs out of power from 26 m/s)
+"$design" --aircraft tandem --climb 0 --speed 24:26:2 --keep-going --json "$tmp/t2.json" > /dev/null 2>&1 \
+    && grep -q '"airspeed_mps": 23.99[0-9]*, "status": "ok", "reason": "ok", "speed_mps": 24,' "$tmp/t2.json" \
+    && grep -q '"airspeed_mps": null, "status": "no_trim", "reason": "no linearisation: infeasible: .*", "speed_mps": 26,' "$tmp/t2.json" \
+    && ok || bad "a general trim that fails, its speed_mps: $(grep -o '"airspeed_mps[^[]*' "$tmp/t2.json")"
 # option errors: status 2, the option and the value named
 err2() { # EXPECTED-MESSAGE ARGS...
     want=$1; shift

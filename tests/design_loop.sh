@@ -15,7 +15,10 @@
 #  - every closed-loop root of every point has a negative real part;
 #  - jp-sim flies the Figure-13 command (studies/fig13/command.csv, 60 s)
 #    with the p11 and the quad schedule: status done, the schedule not
-#    left, and the tracking error theta - theta_cmd bounded (below).
+#    left, and the tracking error theta - theta_cmd bounded (below);
+#  - a climb-rate command, which these files do not fly (no integral of
+#    climb_rate), is said on stderr.  (Nor can they fly studies/takeoff: it
+#    climbs on a climb-rate command; studies/control-design/README.md.)
 # Usage: design_loop.sh JP_DESIGN JP_LIN JP_SIM
 design=$1
 lin=$2
@@ -104,6 +107,7 @@ for a in p11 quad; do
         --output-step 0.01 -o "$tmp/$a-fig13.csv" > "$tmp/fly.out" 2> "$tmp/fly.err" \
         && grep -q "^done: ran to t = 60.000 s ($tmp/$a.ini)$" "$tmp/fly.out" \
         && ! grep -q "left the schedule" "$tmp/fly.out" "$tmp/fly.err" \
+        && ! grep -q "does not fly" "$tmp/fly.err" \
         && ok || bad "jp-sim $a --controller FILE, Figure 13: $(cat "$tmp/fly.out" "$tmp/fly.err")"
     awk -F, 'NR == 1 { for (k = 1; k <= NF; k++) c[$k] = k; next }
         { e = $c["theta_deg"] - $c["cmd_pitch_deg"]; s += e * e; n++; if (e < 0) e = -e; if (e > pk) pk = e
@@ -114,5 +118,15 @@ for a in p11 quad; do
         "$tmp/$a-fig13.csv" > "$tmp/trk" && { ok; echo "$a Figure 13: $(cat "$tmp/trk")" >> "$tmp/summary"; } \
         || bad "$a Figure 13 tracking with the schedule: $(cat "$tmp/trk")"
 done
+# a command the file does not fly is said, not silently left out: the
+# schedule has no integral of the climb rate (jp-design writes none), so a
+# climb-rate step reaches no control
+"$sim" --controller "$tmp/p11.ini" --step climb_rate:1:2 --duration 3 > "$tmp/fly.out" 2> "$tmp/fly.err" \
+    && [ "$(grep -c "does not fly" "$tmp/fly.err")" -eq 1 ] \
+    && grep -q "^jp-sim: warning: the controller $tmp/p11.ini does not fly the climb-rate command (no integral of climb_rate): its change from t = 2.000 s is left out$" "$tmp/fly.err" \
+    && ok || bad "a climb-rate command the file does not fly: $(cat "$tmp/fly.err")"
+# and a yaw-rate step, which it flies (r:yaw_rate), is not said
+"$sim" --controller "$tmp/p11.ini" --step yaw_rate:5:1 --step pitch:-3:1 --duration 3 > "$tmp/fly.out" 2> "$tmp/fly.err" \
+    && ! grep -q "does not fly" "$tmp/fly.err" && ok || bad "a yaw-rate step with r:yaw_rate: $(cat "$tmp/fly.err")"
 cat "$tmp/summary" 2> /dev/null
 finish

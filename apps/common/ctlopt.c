@@ -1,5 +1,6 @@
 /* The apps' controller options; see ctlopt.h. */
 #include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
@@ -85,4 +86,49 @@ int ctlopt_integral_longitudinal(const struct jp_statefb *fb, int k)
         return 1;
     const int s = fb->state[j];
     return !(s == JP_V || s == JP_P || s == JP_R || s == JP_PHI || s == JP_PSI || s == JP_YG);
+}
+
+/* A controller file flies only the commands it names (its commands'
+ * states, an integral of the climb rate): a command that moves on a
+ * channel the file does not fly is said once on stderr, with where it
+ * first moves (sampled at the output step, or finer, over the flight),
+ * rather than silently left out. */
+void ctlopt_unflown(const char *prog, const struct jp_statefb *fb,
+                    void (*command)(void *ctx, double t, struct jp_command *cmd), void *cc,
+                    double duration, double dt)
+{
+    int used[4] = {0, 0, 0, 0}; /* roll, pitch, yaw rate, climb rate */
+    for (int i = 0; i < fb->ns; i++)
+        if (fb->cmd[i] >= 0 && fb->cmd[i] < 3)
+            used[fb->cmd[i]] = 1;
+    for (int k = 0; k < fb->nz; k++)
+        used[3] |= fb->z_state[k] < 0;
+    if (used[0] && used[1] && used[2] && used[3])
+        return;
+    static const char *const name[4] = {"roll", "pitch", "yaw-rate", "climb-rate"};
+    static const char *const how[4] = {"no state commanded by roll", "no state commanded by pitch",
+                                       "no state commanded by yaw_rate",
+                                       "no integral of climb_rate"};
+    struct jp_command c0, c;
+    command(cc, 0.0, &c0);
+    double step = fmin(dt, 0.01);
+    if (duration / step > 1e6)
+        step = duration / 1e6;
+    double first[4] = {NAN, NAN, NAN, NAN};
+    for (long j = 0;; j++) {
+        const double t = fmin(j * step, duration);
+        command(cc, t, &c);
+        const double d[4] = {c.roll - c0.roll, c.pitch - c0.pitch, c.yaw_rate - c0.yaw_rate,
+                             c.climb_rate - c0.climb_rate};
+        for (int q = 0; q < 4; q++)
+            if (!used[q] && isnan(first[q]) && fabs(d[q]) > 1e-12)
+                first[q] = t;
+        if (t >= duration)
+            break;
+    }
+    for (int q = 0; q < 4; q++)
+        if (!isnan(first[q]))
+            fprintf(stderr, "%s: warning: the controller %s does not fly the %s command (%s): "
+                            "its change from t = %.3f s is left out\n",
+                    prog, fb->path, name[q], how[q], first[q]);
 }

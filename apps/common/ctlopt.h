@@ -9,6 +9,7 @@
 
 struct jp_statefb;
 struct jp_sim_result;
+struct jp_command;
 
 struct ctlopt {
     const char *opt;        /* the option, for messages */
@@ -46,6 +47,15 @@ void ctlopt_report(const struct ctlopt *o, const struct cli *c, const struct jp_
 /* 1 if integral state k of fb belongs to the longitudinal model (the
  * climb rate's, or of u, w, q, theta, xg, zg or an engine), else 0 */
 int ctlopt_integral_longitudinal(const struct jp_statefb *fb, int k);
+
+/* A controller file flies only the commands it names (its commands'
+ * states, an integral of the climb rate): a command (command(cc, t, ...),
+ * e.g. simcmd_command of a command file) that moves on a channel fb does not fly is said once on
+ * stderr, with the time it first moves (sampled at dt, at most 0.01 s,
+ * over the duration). */
+void ctlopt_unflown(const char *prog, const struct jp_statefb *fb,
+                    void (*command)(void *ctx, double t, struct jp_command *cmd), void *cc,
+                    double duration, double dt);
 
 void ctlopt_free(struct ctlopt *o);
 

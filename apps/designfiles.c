@@ -43,7 +43,7 @@ void designfiles_controller(const struct cli *c, const struct jp_model *m, const
     lb_str(w, "\n[controller]\ntype = state_feedback\naircraft = ");
     ini_text(w, c->aircraft);
     lb_str(w, "\nstates = ");
-    for (int i = 0; i < d->n; i++)
+    for (int i = 0; i < d->ns; i++)
         lb_printf(w, "%s%s", i ? ", " : "", d->sname[i]);
     lb_str(w, "\ninputs = ");
     for (int c = 0; c < nu_all; c++)
@@ -55,6 +55,8 @@ void designfiles_controller(const struct cli *c, const struct jp_model *m, const
             lb_printf(w, "%s%s:%s", k ? ", " : "", d->sname[d->cmd_state[k]], d->cmd_name[k]);
         lb_put(w, "\n", 1);
     }
+    if (d->nz) /* K's last column: the integral of (command - climb rate) */
+        lb_str(w, "integrals = climb_rate\n");
     lb_str(w, "schedule = airspeed_mps\n");
     int num = 0;
     for (int k = 0; k < np; k++) {
@@ -64,9 +66,9 @@ void designfiles_controller(const struct cli *c, const struct jp_model *m, const
         lb_number17(w, pt[k].V + 0.0);
         lb_str(w, "\nx_trim = ");
         double x[MAXN];
-        for (int i = 0; i < d->n; i++)
+        for (int i = 0; i < d->ns; i++)
             x[i] = P[k].trim.x[d->xi[i]];
-        ini_numbers(w, x, d->n);
+        ini_numbers(w, x, d->ns);
         lb_str(w, "u_trim = ");
         ini_numbers(w, P[k].trim.u, nu_all);
         for (int c = 0; c < nu_all; c++) {
@@ -130,6 +132,8 @@ void designfiles_json(FILE *fp, const struct jp_model *m, const char *model,
     lb_json_string(w, jp_model_params(m)->name);
     lb_str(w, ",\n \"model\": ");
     lb_json_string(w, model);
+    if (d->nz) /* the last state, int_climb_rate: A's last row is -C of climb_rate */
+        lb_str(w, ",\n \"integrals\": [\"climb_rate\"]");
     lb_str(w, ",\n \"state_ranges\": [");
     for (int i = 0; i < d->n; i++) {
         lb_str(w, i ? ", " : "");

@@ -10,9 +10,12 @@
 
 /* The design model of the aircraft: its states and inputs (indices into
  * the model's), names and Bryson ranges, the weights Q, R (diagonal),
- * and the commanded states. */
+ * and the commanded states.  n counts the design's states: the model's ns
+ * (xi), then nz integral states (0, or 1: climb_rate, dz/dt = command -
+ * climb rate; its xi the model's state count, as jp-lin numbers a closed
+ * loop's integrals). */
 struct design {
-    int n, m, xi[MAXN], ui[MAXU];
+    int n, ns, nz, m, xi[MAXN], ui[MAXU];
     const char *sname[MAXN], *uname[MAXU], *sunit[MAXN], *uunit[MAXU];
     char sbuf[MAXN][JP_NAME_LEN + 8];
     double srange[MAXN], urange[MAXU], qw[MAXN], rw[MAXU];

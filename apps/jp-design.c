@@ -85,6 +85,7 @@ struct app {
     struct weight q[MAXN], r[MAXU];
     int nq, nr;
     const char *json, *commands;
+    int integrals; /* 1: --integrals climb_rate */
 };
 
 static void weights(struct app *a, const char *opt, const char *v, struct weight *w, int *nw,
@@ -182,6 +183,14 @@ static void parse(struct app *a, int argc, char **argv)
             a->json = cli_value(&a->c, argc, argv, &i);
         } else if (!strcmp(s, "--commands")) {
             a->commands = cli_value(&a->c, argc, argv, &i);
+        } else if (!strcmp(s, "--integrals")) {
+            const char *v = cli_value(&a->c, argc, argv, &i);
+            if (!strcmp(v, "climb_rate"))
+                a->integrals = 1;
+            else if (!strcmp(v, "none"))
+                a->integrals = 0;
+            else
+                cli_die(&a->c, "--integrals %s: expected climb_rate or none", v);
         } else {
             cli_die(&a->c, "unknown option '%s' (see --help)", s);
         }
@@ -195,6 +204,10 @@ static void parse(struct app *a, int argc, char **argv)
         if (!(a->t.values[k] > a->t.values[k - 1]))
             cli_die(&a->c, "--speed: the speeds must be strictly increasing (a schedule): %g "
                            "after %g", a->t.values[k], a->t.values[k - 1]);
+    if (a->integrals && a->which == JP_RED_LAT)
+        cli_die(&a->c, "--integrals climb_rate: the lat model has no climb rate (v p r phi: at "
+                       "a level trim its C row of climb_rate is 0, the integral unreachable); "
+                       "use --model rigid or long");
     if (a->json && a->c.output && !strcmp(a->json, a->c.output))
         cli_die(&a->c, "--json %s: the same file as -o (standard output holds one of them)",
                 a->json);
@@ -220,13 +233,25 @@ static void design_setup(struct app *a, const struct jp_model *m, const struct j
                          struct design *d)
 {
     const struct jp_layout *lay = jp_model_layout(m);
-    d->n = jp_reduced_indices(L, a->which, d->xi, d->ui, &d->m);
-    for (int i = 0; i < d->n; i++) {
+    d->n = d->ns = jp_reduced_indices(L, a->which, d->xi, d->ui, &d->m);
+    d->nz = a->integrals;
+    for (int i = 0; i < d->ns; i++) {
         const int s = d->xi[i];
         d->sname[i] = jp_sim_state_label(m, s, d->sbuf[i], sizeof d->sbuf[i], &d->sunit[i]);
         d->srange[i] = s <= JP_W ? 1.0 : s < JP_PSI ? 0.1
                        : 0.1 * lay->engine[s - JP_PE].power_max; /* u v w; p q r phi theta; Pe */
         d->qw[i] = (1.0 / d->srange[i]) * (1.0 / d->srange[i]); /* 100 for 0.1 */
+    }
+    if (d->nz) { /* the integral of (climb-rate command - climb rate), in m: an altitude
+                  * error of 0.1 m (1 m leaves p11 grazing its gear, tipped over by it:
+                  * doc/outputs.md) */
+        const int i = d->n++;
+        d->xi[i] = jp_model_nx(m);
+        snprintf(d->sbuf[i], sizeof d->sbuf[i], "int_climb_rate");
+        d->sname[i] = d->sbuf[i];
+        d->sunit[i] = "m";
+        d->srange[i] = 0.1;
+        d->qw[i] = (1.0 / d->srange[i]) * (1.0 / d->srange[i]);
     }
     for (int j = 0; j < d->m; j++) {
         const struct jp_control_def *cd = &lay->control[d->ui[j]];
@@ -259,7 +284,7 @@ static void design_setup(struct app *a, const struct jp_model *m, const struct j
     d->ncmd = 0;
     if (!a->commands) {
         for (int k = 0; k < 3; k++) {
-            const int i = find_name(d->sname, d->n, dflt[k]);
+            const int i = find_name(d->sname, d->ns, dflt[k]);
             if (i >= 0) {
                 d->cmd_state[d->ncmd] = i;
                 d->cmd_name[d->ncmd++] = cmds[k];
@@ -276,7 +301,7 @@ static void design_setup(struct app *a, const struct jp_model *m, const struct j
             if (!colon)
                 cli_die(&a->c, "--commands %s: '%s' is not STATE:COMMAND", a->commands, tok);
             *colon = '\0';
-            const int i = find_name(d->sname, d->n, tok);
+            const int i = find_name(d->sname, d->ns, tok);
             int k = 0;
             while (k < 3 && strcmp(colon + 1, cmds[k]))
                 k++;
@@ -296,17 +321,25 @@ static void design_setup(struct app *a, const struct jp_model *m, const struct j
 static void design_point(const struct jp_model *m, const struct design *d,
                          const struct jp_envelope_point *P, struct point *o)
 {
-    const int n = d->n, nu = d->m;
+    const int n = d->n, ns = d->ns, nu = d->m;
     const struct jp_linear *L = &P->lin;
+    memset(o->A, 0, sizeof o->A);
+    memset(o->B, 0, sizeof o->B);
     memset(o->Q, 0, sizeof o->Q);
     memset(o->R, 0, sizeof o->R);
-    for (int i = 0; i < n; i++) {
-        for (int j = 0; j < n; j++)
+    for (int i = 0; i < ns; i++) {
+        for (int j = 0; j < ns; j++)
             o->A[i * n + j] = L->A[d->xi[i]][d->xi[j]];
         for (int j = 0; j < nu; j++)
             o->B[i * nu + j] = L->B[d->xi[i]][d->ui[j]];
-        o->Q[i * n + i] = d->qw[i];
     }
+    /* the integral's row: dz/dt = cmd - climb_rate, so -C (output 0, the
+     * climb rate) over the model's states, 0 in its own column and in B */
+    for (int i = ns; i < n; i++)
+        for (int j = 0; j < ns; j++)
+            o->A[i * n + j] = 0.0 - L->C[i - ns][d->xi[j]];
+    for (int i = 0; i < n; i++)
+        o->Q[i * n + i] = d->qw[i];
     for (int j = 0; j < nu; j++)
         o->R[j * nu + j] = d->rw[j];
     if (jp_lqr(n, nu, o->A, o->B, o->Q, o->R, &o->lqr) != JP_LQR_OK) {
@@ -324,7 +357,7 @@ static void design_point(const struct jp_model *m, const struct design *d,
         }
     jp_linear_sizes(m, xs, us);
     for (int i = 0; i < n; i++)
-        size[i] = xs[d->xi[i]];
+        size[i] = i < ns ? xs[d->xi[i]] : 0.1; /* an integral's: as jp-lin's closed loop */
     if (jp_modes_compute_ex(n, Acl, d->xi, d->sname, jp_model_layout(m)->n_engines, size,
                             &o->modes) != 0) {
         o->status = "no_design";
@@ -361,6 +394,11 @@ int main(int argc, char **argv)
     struct jp_envelope_options eo;
     jp_envelope_options_init(&eo);
     eo.which = a.which;
+    static const char *const climb[1] = {"climb_rate"};
+    if (a.integrals) { /* C of the climb rate (A and B as without: the same perturbations) */
+        eo.outputs = climb;
+        eo.ny = 1;
+    }
     jp_envelope_run(m, &base, a.t.values, n, &eo, P);
     static struct design d;
     int have_design = 0, nok = 0;

@@ -9,6 +9,13 @@
 #  - the controller file: the agreed sections and keys, one row of K per
 #    control of the aircraft, as long as the states; a point that has no
 #    design (no trim, or no stabilising solution) is left out and says why;
+#  - --integrals climb_rate (p11 and the quad): the design model augmented
+#    by the integral of (climb-rate command - climb rate), int_climb_rate:
+#    the JSON's A and B are jp-lin's in their first rows and columns, bit
+#    for bit, A's last row -C of climb_rate (jp-lin --outputs climb_rate's
+#    C, bit for bit) and 0, B's 0; its range 0.1 m (weight 100); the
+#    controller file's integrals = climb_rate and K rows of the states'
+#    gains then the integral's; Octave's lqr on the augmented matrices;
 #  - option errors: status 2 and a message naming the option and value.
 # Usage: design_app.sh JP_DESIGN JP_LIN
 design=$1
@@ -23,6 +30,13 @@ py=/usr/bin/python3
     && ok || bad "jp-design quad 0:20:2: $(cat "$tmp/err")"
 "$lin" --speed 0:28:2 -o "$tmp/lin" > /dev/null 2>&1 && ok || bad "jp-lin p11 -o"
 "$lin" --aircraft quad --speed 0:20:2 -o "$tmp/linq" > /dev/null 2>&1 && ok || bad "jp-lin quad -o"
+# with the climb rate's integral
+"$design" --speed 0:28:2 --integrals climb_rate -o "$tmp/p11i.ini" --json "$tmp/p11i.json" > "$tmp/p11i.txt" 2> "$tmp/err" \
+    && ok || bad "jp-design p11 --integrals climb_rate: $(cat "$tmp/err")"
+"$design" --aircraft quad --speed 0:20:2 --integrals climb_rate -o "$tmp/quadi.ini" --json "$tmp/quadi.json" > /dev/null 2> "$tmp/err" \
+    && ok || bad "jp-design quad --integrals climb_rate: $(cat "$tmp/err")"
+"$lin" --speed 0:28:2 --outputs climb_rate -o "$tmp/lini" > /dev/null 2>&1 && ok || bad "jp-lin p11 --outputs climb_rate -o"
+"$lin" --aircraft quad --speed 0:20:2 --outputs climb_rate -o "$tmp/linqi" > /dev/null 2>&1 && ok || bad "jp-lin quad --outputs climb_rate -o"
 # the same JSON on stdout with --format json
 "$design" --speed 0:28:2 --format json > "$tmp/stdout.json" 2> /dev/null && cmp -s "$tmp/stdout.json" "$tmp/p11.json" \
     && ok || bad "--format json differs from --json FILE"
@@ -33,8 +47,12 @@ fails = []
 def check(c, what):
     if not c:
         fails.append(what)
-for name, lindir, n in (("p11", "lin", 15), ("quad", "linq", 11)):
+for name, lindir, n in (("p11", "lin", 15), ("quad", "linq", 11), ("p11i", "lini", 15), ("quadi", "linqi", 11)):
     d = json.load(open(os.path.join(tmp, name + ".json")))
+    integ = name.endswith("i")
+    check(d.get("integrals") == (["climb_rate"] if integ else None), "%s: integrals %s" % (name, d.get("integrals")))
+    if integ:
+        check(d["state_ranges"][-1] == 0.1, "%s: the integral's range %s" % (name, d["state_ranges"]))
     pts = d["points"]
     check(len(pts) == n, "%s: %d points" % (name, len(pts)))
     for p in pts:
@@ -47,10 +65,15 @@ for name, lindir, n in (("p11", "lin", 15), ("quad", "linq", 11)):
         L = json.load(open(os.path.join(tmp, lindir, "V%g.json" % p["airspeed_mps"])))
         xi = L["index"]["rigid"]["states"]
         ui = L["index"]["rigid"]["inputs"]
-        check([L["states"][i] for i in xi] == p["states"], "%s: states %s" % (lab, p["states"]))
+        check([L["states"][i] for i in xi] + (["int_climb_rate"] if integ else []) == p["states"], "%s: states %s" % (lab, p["states"]))
         check([L["inputs"][j] for j in ui] == p["inputs"], "%s: inputs %s" % (lab, p["inputs"]))
         A = [[L["A"][i][j] for j in xi] for i in xi]
         B = [[L["B"][i][j] for j in ui] for i in xi]
+        if integ: # dz/dt = cmd - climb_rate: the row -C, B's 0
+            check(L["outputs"] == ["climb_rate"], "%s: jp-lin's outputs %s" % (lab, L["outputs"]))
+            A = [r + [0.0] for r in A] + [[-L["C"][0][j] + 0.0 for j in xi] + [0.0]]
+            B = B + [[0.0] * len(ui)]
+            check(p["Q"][-1][-1] == 100, "%s: the integral's weight %s" % (lab, p["Q"][-1][-1]))
         check(A == p["A"], "%s: A is not jp-lin's" % lab)
         check(B == p["B"], "%s: B is not jp-lin's" % lab)
         # the margins: LQR's (the loop at each input, R diagonal) at least 60 deg
@@ -64,7 +87,8 @@ for name, lindir, n in (("p11", "lin", 15), ("quad", "linq", 11)):
     check(c["type"] == "state_feedback" and c["schedule"] == "airspeed_mps", "%s: [controller] %s" % (name, dict(c)))
     states = [s.strip() for s in c["states"].split(",")]
     inputs = [s.strip() for s in c["inputs"].split(",")]
-    check(states == pts[0]["states"], "%s: states %s" % (name, states))
+    check(states + (["int_climb_rate"] if integ else []) == pts[0]["states"], "%s: states %s" % (name, states))
+    check(c.get("integrals") == ("climb_rate" if integ else None), "%s: integrals %s" % (name, c.get("integrals")))
     check(c["commands"] == "phi:roll, theta:pitch, r:yaw_rate", "%s: commands %s" % (name, c["commands"]))
     secs = [s for s in cf.sections() if s != "controller"]
     check(secs == ["point %d" % (k + 1) for k in range(n)], "%s: sections %s" % (name, secs))
@@ -79,7 +103,7 @@ for name, lindir, n in (("p11", "lin", 15), ("quad", "linq", 11)):
         check(sorted(P.keys()) == sorted(["airspeed_mps", "x_trim", "u_trim"] + ["K." + u for u in inputs]), "%s: [%s] keys %s" % (name, s, list(P.keys())))
         for u in inputs:
             row = [float(v) for v in P["K." + u].split(",")]
-            want = pts[k]["K"][pts[k]["inputs"].index(u)] if u in pts[k]["inputs"] else [0.0] * len(states)
+            want = pts[k]["K"][pts[k]["inputs"].index(u)] if u in pts[k]["inputs"] else [0.0] * len(pts[k]["states"])
             check(row == want, "%s: [%s] K.%s is not the JSON's" % (name, s, u))
 if fails:
     print("\n".join(fails))
@@ -87,7 +111,7 @@ if fails:
 PYEOF
 # Octave: K, the eigenvalues, the margins
 command -v octave > /dev/null || { bad "octave is not installed (./quickstart installs octave and octave-control)"; finish; exit 1; }
-(cd "$tmp" && JP_DESIGN_FILES="$tmp/p11.json:$tmp/quad.json" JP_DESIGN_MARGINS="$tmp/p11.json" \
+(cd "$tmp" && JP_DESIGN_FILES="$tmp/p11.json:$tmp/quad.json:$tmp/p11i.json:$tmp/quadi.json" JP_DESIGN_MARGINS="$tmp/p11.json:$tmp/p11i.json" \
     octave --no-gui --quiet --norc "$here/design_check.m") > "$tmp/out" 2> "$tmp/err"
 st=$?
 grep -q '^design-octave: [0-9]* passed, 0 failed$' "$tmp/out" && [ "$st" -eq 0 ] && ok \
@@ -95,6 +119,10 @@ grep -q '^design-octave: [0-9]* passed, 0 failed$' "$tmp/out" && [ "$st" -eq 0 ]
 # the report: every weight, and per point K, the modes, the margins
 grep -q '^   Q Pe  *4.4958.*(range 14914 W)$' "$tmp/p11.txt" && grep -q '^   R thr  *4  *(range 0.5 -)$' "$tmp/p11.txt" \
     && [ "$(grep -c '^   [QR] ' "$tmp/p11.txt")" -eq 13 ] && ok || bad "the weights: $(grep '^   [QR]' "$tmp/p11.txt")"
+grep -q '^== p11: LQR design over u v w p q r phi theta Pe int_climb_rate ' "$tmp/p11i.txt" \
+    && grep -q '^   Q int_climb_rate 100  *(range 0.1 m)$' "$tmp/p11i.txt" \
+    && [ "$(grep -c '^input .* Pe  *int_climb_rate$' "$tmp/p11i.txt")" -eq 15 ] \
+    && ok || bad "the report with the integral: $(head -14 "$tmp/p11i.txt")"
 [ "$(grep -c '^   gain K:$' "$tmp/p11.txt")" -eq 15 ] && [ "$(grep -c '^   closed-loop modes:$' "$tmp/p11.txt")" -eq 15 ] \
     && [ "$(grep -c '^   margins' "$tmp/p11.txt")" -eq 15 ] && ok || bad "the report's sections"
 "$design" --speed 10 --q theta=400,phi=400 --r thr=10 > "$tmp/given.txt" 2>&1 \
@@ -143,6 +171,10 @@ err2 "--format csv: jp-design prints tables or JSON" --format csv
 err2 "--commands phi:bank: 'phi:bank': expected a state" --commands phi:bank
 err2 "--commands phi:roll,theta:roll: theta or roll given twice" --commands phi:roll,theta:roll
 err2 "--json $tmp/bad.ini: the same file as -o" --json "$tmp/bad.ini"
+err2 "--integrals altitude: expected climb_rate or none" --speed 0 --integrals altitude
+err2 "--integrals climb_rate: the lat model has no climb rate" --speed 0 --model lat --integrals climb_rate
+err2 "--commands int_climb_rate:pitch: 'int_climb_rate:pitch': expected a state" --speed 0 --integrals climb_rate --commands int_climb_rate:pitch
+err2 "--q: 'int_climb_rate' is not a state of the design model (u v w p q r phi theta Pe)" --speed 0 --q int_climb_rate=1
 st=0; "$design" --speed 0 --json - -o - > "$tmp/out" 2> "$tmp/err" || st=$?
 [ "$st" -eq 2 ] && grep -q -- "--json -: the same file as -o (standard output holds one of them)" "$tmp/err" \
     && [ ! -s "$tmp/out" ] && ok || bad "--json - -o - (exit $st): $(cat "$tmp/err")"

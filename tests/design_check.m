@@ -1,6 +1,7 @@
 % jp-design's JSON against Octave's control package (tests/design_app.sh
-% writes the files; JP_DESIGN_FILES lists them, JP_DESIGN_MARGINS the one
-% whose margins are checked):
+% writes the files; JP_DESIGN_FILES lists them, JP_DESIGN_MARGINS those
+% whose margins are checked, both ':'-separated; a design with the climb
+% rate's integral is checked on its augmented A, B as any other):
 %  - K equals Octave's lqr on the file's own A, B, Q, R to 1e-8 relative:
 %    the problem given to lqr in the units of the design's ranges
 %    (x = S xs, u = T us, S and T the diagonal of state_ranges and
@@ -71,7 +72,7 @@ for f = 1:numel(files)
     end
     [npass, nfail] = check(npass, nfail, worst <= 1e-8 && numel(e) == rows(A), sprintf('%s: eigenvalues against eig(A - B K): %.3g relative', lab, worst));
     [npass, nfail] = check(npass, nfail, max([p.eigenvalues.re]) < 0, sprintf('%s: closed loop not stable', lab));
-    if ~strcmp(files{f}, getenv('JP_DESIGN_MARGINS')), continue; end
+    if ~any(strcmp(files{f}, strsplit(getenv('JP_DESIGN_MARGINS'), ':'))), continue; end
     for i = 1:columns(B)
       m = p.margins(i);
       Ai = A - B * K + B(:, i) * K(i, :);

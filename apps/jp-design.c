@@ -51,6 +51,15 @@ static const char usage[] =
     "                      STATE:COMMAND pairs (COMMAND roll, pitch or yaw_rate,\n"
     "                      each at most once), or none (default: those of\n"
     "                      phi:roll, theta:pitch, r:yaw_rate in the model)\n"
+    "  --integrals climb_rate|none  climb_rate: a climb-rate channel, the design\n"
+    "                      model augmented by the integral of (climb-rate command\n"
+    "                      - climb rate), the state int_climb_rate (m): dz/dt =\n"
+    "                      cmd - C x, C the linearisation's row of the output\n"
+    "                      climb_rate; Bryson range 0.1 m of altitude error\n"
+    "                      (weight 100; --q int_climb_rate=W); the file's\n"
+    "                      integrals = climb_rate and a last gain in each K row\n"
+    "                      (default none; not with --model lat: no climb rate\n"
+    "                      among its states)\n"
     "  --json FILE         also write the design as JSON (per point airspeed_mps,\n"
     "                      speed_mps (the --speed value), states, inputs, A, B,\n"
     "                      Q, R, K, the closed-loop eigenvalues and modes, the\n"
@@ -67,6 +76,7 @@ static const char usage[] =
     "Examples:\n"
     "  jp-design --speed 0:28:2 -o p11-lqr.ini\n"
     "  jp-design --aircraft quad --climb 0 --speed 0:20:2 -o quad-lqr.ini\n"
+    "  jp-design --speed 0:28:2 --integrals climb_rate -o p11-lqr-climb.ini\n"
     "  jp-design --speed 10 --q theta=400,phi=400 --r thr=10 --json d.json -o d.ini\n";
 
 static const char o_help[] =

@@ -560,7 +560,7 @@ claim $D "the LQR overshoots by at most 0.032 deg" 0.032 0.0005 "$(os quad-lqr)"
 claim $D "0.013 deg on p11)" 0.013 0.0005 "$(os p11-lqr)"
 # no climb-rate channel: the commands in the file, no integrals, the heave fit NaN
 grep -q '^commands = phi:roll, theta:pitch, r:yaw_rate$' "$tmp/cd/p11-lqr.ini" && ! grep -q '^integrals' "$tmp/cd/p11-lqr.ini" \
-    && ! grep -q '^integrals' "$tmp/cd/quad-lqr.ini" && ! "$build/apps/jp-design" --help | grep -q -- '--integrals'
+    && ! grep -q '^integrals' "$tmp/cd/quad-lqr.ini" && "$build/apps/jp-design" --help | grep -q -- '(default none; not with'
 truth $D "it writes no integral states" $?
 # the takeoff with the LQR schedule
 to() { sed -n 's/^diverged: at t = \([0-9.]*\) s: .*/\1/p' "$tmp/cd/$1-lqr-takeoff.txt"; }

@@ -181,6 +181,61 @@ static void parse(struct sweep_app *a, int argc, char **argv)
     hqcli_load(&a->hqc, &a->c, a->hq, "--hq rate|attitude");
 }
 
+/* the outputs a sweep streams to */
+struct run {
+    struct sweep_app *a;
+    const struct jp_sweep_spec *s;
+    char *snames[SUMMARY_MAXCOLS];
+    int stext[SUMMARY_MAXCOLS];
+    int nsc, off;
+    struct table *ts, *tt;     /* the columns of the summary and the trims */
+    struct tstream *out;       /* stdout */
+    struct tstream *fs[4];     /* DIR/summary.csv, summary.json, trims.csv, trims.json */
+    struct out o[4];
+    char path[4][1200];
+    struct sweep_plot P;
+    int n, invalid, lateral, warned;
+    long warned_trims;
+};
+
+/* jp_sweep_stream's emit: design point p's rows, in design order */
+static int emit_point(void *ctx, const struct jp_sweep_point *p)
+{
+    struct run *R = ctx;
+    const struct sweep_app *a = R->a;
+    double v[SUMMARY_MAXCOLS];
+    const char *tx[SUMMARY_MAXCOLS];
+    memset(tx, 0, sizeof tx);
+    sweep_summary_row(a, p, v, tx);
+    tstream_row(R->out, v, tx);
+    R->n++;
+    R->invalid += !p->valid;
+    /* the reason of a valid design: a lateral residual (sweep.c's
+     * words), trims with a warning (n_warned), or both */
+    R->lateral += p->valid && strstr(p->reason, "leave a lateral residual") != NULL;
+    R->warned += p->valid && p->n_warned > 0;
+    R->warned_trims += p->valid ? p->n_warned : 0;
+    if (!a->dir)
+        return 0;
+    tstream_row(R->fs[0], v, tx);
+    tstream_row(R->fs[1], v, tx);
+    for (int k = 0; k < R->s->n_trim; k++) {
+        double rv[32];
+        const char *rt[32] = {0};
+        rv[0] = p->design;
+        for (int q = 0; q < a->n_axes; q++)
+            rv[1 + q] = p->value[q];
+        trimcli_row_values(a->model, a->t.general, a->t.values[k], a->t.have_pitch,
+                           a->t.have_speed && !a->t.general, &p->trims[k].r, &p->trims[k].e,
+                           rv + R->off, rt + R->off);
+        tstream_row(R->fs[2], rv, rt);
+        tstream_row(R->fs[3], rv, rt);
+    }
+    if (a->plot)
+        sweep_plot_point(a, &R->P, p, R->s->n_trim);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     struct sweep_app a;
@@ -231,83 +286,59 @@ int main(int argc, char **argv)
     if (stage)
         a.dir = stage;
 
-    struct jp_sweep_point *pts;
-    int n;
-    if (jp_sweep_run(m, &s, &pts, &n, err, sizeof err) != JP_OK)
-        cli_die(c, "%s", err);
-
-    char *snames[SUMMARY_MAXCOLS];
-    int stext[SUMMARY_MAXCOLS];
-    const int nsc = sweep_summary_columns(&a, snames, stext);
-    struct table *ts = table_new(nsc, (const char *const *)snames, stext);
-    double v[SUMMARY_MAXCOLS];
-    const char *tx[SUMMARY_MAXCOLS];
-    int invalid = 0, lateral = 0, warned = 0;
-    long warned_trims = 0;
-    for (int i = 0; i < n; i++) {
-        memset(tx, 0, sizeof tx);
-        sweep_summary_row(&a, &pts[i], v, tx);
-        table_row(ts, v, tx);
-        invalid += !pts[i].valid;
-        /* the reason of a valid design: a lateral residual (sweep.c's
-         * words), trims with a warning (n_warned), or both */
-        lateral += pts[i].valid && strstr(pts[i].reason, "leave a lateral residual") != NULL;
-        warned += pts[i].valid && pts[i].n_warned > 0;
-        warned_trims += pts[i].valid ? pts[i].n_warned : 0;
-    }
-    /* per-trim rows */
-    struct table *tt = NULL;
+    /* the design points streamed to the outputs in design order as they
+     * are done (jp_sweep_stream): nothing per design point stays in
+     * memory (but --plot's small record) */
+    struct run R;
+    memset(&R, 0, sizeof R);
+    R.a = &a;
+    R.s = &s;
+    R.nsc = sweep_summary_columns(&a, R.snames, R.stext);
+    R.ts = table_new(R.nsc, (const char *const *)R.snames, R.stext);
+    const int header = s.shard_n <= 1 || s.shard_k == 1;
     if (a.dir) {
         const char *tnames[32];
         int ttext[32];
         tnames[0] = "design";
         ttext[0] = 0;
         for (int k = 0; k < a.n_axes; k++) {
-            tnames[1 + k] = snames[1 + k];
+            tnames[1 + k] = R.snames[1 + k];
             ttext[1 + k] = 0;
         }
-        const int off = 1 + a.n_axes;
-        const int ntc = trimcli_columns(m, a.t.general, tnames + off, ttext + off);
-        tt = table_new(off + ntc, tnames, ttext);
-        for (int i = 0; i < n; i++)
-            for (int k = 0; k < s.n_trim; k++) {
-                double rv[32];
-                const char *rt[32] = {0};
-                rv[0] = pts[i].design;
-                for (int q = 0; q < a.n_axes; q++)
-                    rv[1 + q] = pts[i].value[q];
-                trimcli_row_values(m, a.t.general, a.t.values[k], a.t.have_pitch,
-                                   a.t.have_speed && !a.t.general, &pts[i].trims[k].r,
-                                   &pts[i].trims[k].e, rv + off, rt + off);
-                table_row(tt, rv, rt);
-            }
-        const int header = s.shard_n <= 1 || s.shard_k == 1;
-        if (header) {
-            sweep_write_table(&a, ts, "summary.csv", FMT_CSV);
-            sweep_write_table(&a, tt, "trims.csv", FMT_CSV);
-        } else {
-            char path[1200];
-            struct out o;
-            cli_path(c, path, sizeof path, a.dir, "/summary.csv", "");
-            sweep_csv_no_header(ts, out_open_path(&o, c, path));
-            if (out_commit(&o, c))
-                exit(2);
-            cli_path(c, path, sizeof path, a.dir, "/trims.csv", "");
-            sweep_csv_no_header(tt, out_open_path(&o, c, path));
-            if (out_commit(&o, c))
+        R.off = 1 + a.n_axes;
+        const int ntc = trimcli_columns(m, a.t.general, tnames + R.off, ttext + R.off);
+        R.tt = table_new(R.off + ntc, tnames, ttext);
+        static const char *const file[4] = {"summary.csv", "summary.json", "trims.csv", "trims.json"};
+        for (int f = 0; f < 4; f++) {
+            cli_path(c, R.path[f], sizeof R.path[f], a.dir, "/", file[f]);
+            FILE *fp = out_open_path(&R.o[f], c, R.path[f]);
+            out_unlock(&R.o[f]); /* the sweep's threads write it (one at a time) */
+            R.fs[f] = tstream_open(f < 2 ? R.ts : R.tt, f % 2 ? FMT_JSON : FMT_CSV, fp,
+                                   f % 2 || header, 0);
+        }
+        if (a.plot)
+            sweep_plot_begin(&a, &R.P);
+    }
+    R.out = tstream_open(R.ts, c->format, stdout,
+                         !(c->format == FMT_CSV && s.shard_n > 1 && s.shard_k > 1), 0);
+    if (!R.out || (a.dir && (!R.fs[0] || !R.fs[1] || !R.fs[2] || !R.fs[3])))
+        cli_die(c, "out of memory");
+    if (jp_sweep_stream(m, &s, emit_point, &R, err, sizeof err) != JP_OK)
+        cli_die(c, "%s", err);
+    const int n = R.n, invalid = R.invalid, lateral = R.lateral, warned = R.warned;
+    const long warned_trims = R.warned_trims;
+    if (a.dir) {
+        for (int f = 0; f < 4; f++) {
+            tstream_close(R.fs[f], 1);
+            if (out_commit(&R.o[f], c))
                 exit(2);
         }
-        sweep_write_table(&a, ts, "summary.json", FMT_JSON);
-        sweep_write_table(&a, tt, "trims.json", FMT_JSON);
         if (a.plot)
-            sweep_write_plots(&a, pts, n, s.n_trim);
+            sweep_plot_finish(&a, &R.P);
         if (cli_stage_commit(c) != 0) /* also a DIR that was there: its end */
             exit(2);
     }
-    if (c->format == FMT_CSV && s.shard_n > 1 && s.shard_k > 1)
-        sweep_csv_no_header(ts, stdout);
-    else
-        table_print(ts, c->format, stdout);
+    tstream_close(R.out, 1);
     if (invalid)
         fprintf(stderr, "%s: %d of %d design points are not physical aircraft (status invalid)\n",
                 c->prog, invalid, n);
@@ -321,11 +352,10 @@ int main(int argc, char **argv)
                         "-2 <= V1/v_h < 0, where momentum theory is not valid (the reason "
                         "column; with -o DIR, trims.csv's warning column)\n",
                 c->prog, warned, n, warned_trims);
-    table_free(ts);
-    table_free(tt);
-    for (int k = 0; k < nsc; k++)
-        free(snames[k]);
-    jp_sweep_free(pts, n);
+    table_free(R.ts);
+    table_free(R.tt);
+    for (int k = 0; k < R.nsc; k++)
+        free(R.snames[k]);
     free(tv);
     for (int k = 0; k < a.n_axes; k++) {
         free(a.names[k]);

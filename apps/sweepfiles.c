@@ -196,7 +196,7 @@ static void label_of(const char *name, char *out, size_t n)
 }
 
 /* summary-curve.dat's column col (2-7) of design point p, as written */
-static double summary_value(const struct sweep_app *a, const struct jp_sweep_point *p, int col)
+static double summary_value(const struct sweep_app *a, const struct sweep_plot_pt *p, int col)
 {
     switch (col) {
     case 2: return p->eta_max_abs / a->pitch_scale;
@@ -220,45 +220,108 @@ static void dat(FILE *fp, int first, double v)
 /* Data files for gnuplot beside the CSV: reading the full trims.csv once
  * per curve is slow for big sweeps, so the curves to draw get their own
  * blocks (one gnuplot index each): every design point's trim curve (with
- * its parameter values), and the summary per design point. */
-static void write_plot_data(const struct sweep_app *a, const struct jp_sweep_point *pts, int n,
-                            int n_trim)
+ * its parameter values), and the summary per design point.  trim-curves.dat
+ * and margin-grid.dat are written as the points come (design order);
+ * summary-curve.dat, by the second parameter, at the end from the points'
+ * records. */
+void sweep_plot_begin(const struct sweep_app *a, struct sweep_plot *P)
 {
-    char path[1200];
-    struct out o;
-    cli_path(&a->c, path, sizeof path, a->dir, "/trim-curves.dat", "");
-    FILE *fp = out_open_path(&o, &a->c, path);
+    memset(P, 0, sizeof *P);
+    P->pd_lo = P->pc_lo = P->sp_lo = INFINITY;
+    P->pd_hi = P->pc_hi = P->sp_hi = -INFINITY;
     const char *du = a->pitch_angle ? "_deg" : ""; /* as the CSV's columns */
     /* the swept parameters' columns named as summary.csv names them */
-    char *c1 = unit_suffix(a->names[0]), *c2 = a->n_axes == 2 ? unit_suffix(a->names[1]) : NULL;
-    if (!c1 || (a->n_axes == 2 && !c2))
+    P->c1 = unit_suffix(a->names[0]);
+    P->c2 = a->n_axes == 2 ? unit_suffix(a->names[1]) : NULL;
+    if (!P->c1 || (a->n_axes == 2 && !P->c2))
         cli_die(&a->c, "out of memory");
+    cli_path(&a->c, P->path_tc, sizeof P->path_tc, a->dir, "/trim-curves.dat", "");
+    FILE *fp = out_open_path(&P->tc, &a->c, P->path_tc);
+    out_unlock(&P->tc); /* the sweep's threads write it (one at a time) */
     fprintf(fp, "# pitch_down_deg %s%s airspeed_mps %s%s%s, one block per design point\n",
-            a->pitch, du, c1, c2 ? " " : "", c2 ? c2 : "");
-    for (int i = 0; i < n; i++) {
-        fprintf(fp, "# design %d\n", pts[i].design);
-        int any = 0;
-        for (int k = 0; k < n_trim; k++) {
-            const struct jp_trim_result *r = &pts[i].trims[k].r;
-            if (r->status != JP_TRIM_CONVERGED)
-                continue;
-            dat(fp, 1, -r->x[JP_THETA] / DEG);
-            dat(fp, 0, r->value[JP_TV_ETA] / a->pitch_scale);
-            dat(fp, 0, pts[i].trims[k].e.airspeed);
-            dat(fp, 0, pts[i].value[0]);
-            if (a->n_axes == 2)
-                dat(fp, 0, pts[i].value[1]);
-            fputc('\n', fp);
-            any = 1;
-        }
-        if (!any) /* an empty block would end the index count: a point off the plot */
-            fputs("NaN NaN NaN NaN NaN\n", fp);
-        fputs("\n\n", fp);
+            a->pitch, du, P->c1, P->c2 ? " " : "", P->c2 ? P->c2 : "");
+    if (a->n_axes == 2) {
+        cli_path(&a->c, P->path_mg, sizeof P->path_mg, a->dir, "/margin-grid.dat", "");
+        fp = out_open_path(&P->mg, &a->c, P->path_mg);
+        out_unlock(&P->mg);
+        fprintf(fp, "# %s %s control_margin%s %s_max_abs%s, blank lines between rows of %s\n",
+                P->c1, P->c2, du, a->pitch, du, P->c1);
     }
-    if (out_commit(&o, &a->c))
+}
+
+void sweep_plot_point(const struct sweep_app *a, struct sweep_plot *P, const struct jp_sweep_point *p,
+                      int n_trim)
+{
+    FILE *fp = P->tc.fp;
+    fprintf(fp, "# design %d\n", p->design);
+    int got = 0;
+    for (int k = 0; k < n_trim; k++) {
+        const struct jp_trim_result *r = &p->trims[k].r;
+        if (r->status != JP_TRIM_CONVERGED)
+            continue;
+        dat(fp, 1, -r->x[JP_THETA] / DEG);
+        dat(fp, 0, r->value[JP_TV_ETA] / a->pitch_scale);
+        dat(fp, 0, p->trims[k].e.airspeed);
+        dat(fp, 0, p->value[0]);
+        if (a->n_axes == 2)
+            dat(fp, 0, p->value[1]);
+        fputc('\n', fp);
+        got++;
+        /* the trims' extent: the ranges of a trim-curve panel with no trim in it */
+        P->pd_lo = fmin(P->pd_lo, -r->x[JP_THETA] / DEG);
+        P->pd_hi = fmax(P->pd_hi, -r->x[JP_THETA] / DEG);
+        P->pc_lo = fmin(P->pc_lo, r->value[JP_TV_ETA] / a->pitch_scale);
+        P->pc_hi = fmax(P->pc_hi, r->value[JP_TV_ETA] / a->pitch_scale);
+        P->sp_lo = fmin(P->sp_lo, p->trims[k].e.airspeed);
+        P->sp_hi = fmax(P->sp_hi, p->trims[k].e.airspeed);
+    }
+    P->most = got > P->most ? got : P->most;
+    if (!got) /* an empty block would end the index count: a point off the plot */
+        fputs("NaN NaN NaN NaN NaN\n", fp);
+    fputs("\n\n", fp);
+    if (P->n == P->cap) {
+        P->cap = P->cap ? 2 * P->cap : 1024;
+        P->pts = realloc(P->pts, sizeof *P->pts * (size_t)P->cap);
+        if (!P->pts)
+            cli_die(&a->c, "out of memory for the plots' %d design points", P->n);
+    }
+    struct sweep_plot_pt *q = &P->pts[P->n];
+    q->value[0] = p->value[0];
+    q->value[1] = a->n_axes == 2 ? p->value[1] : 0.0;
+    q->eta_max_abs = p->eta_max_abs;
+    q->margin = p->margin;
+    q->eta_zero_cross = p->eta_zero_cross;
+    q->max_trimmable = p->max_trimmable;
+    q->hover_throttle = p->hover_throttle;
+    q->airspeed_at_max = p->airspeed_at_max;
+    q->any_trim = got > 0;
+    if (a->n_axes == 2) {
+        fp = P->mg.fp;
+        if (P->n > 0 && p->value[0] != P->pts[P->n - 1].value[0])
+            fputc('\n', fp);
+        dat(fp, 1, p->value[0]);
+        dat(fp, 0, p->value[1]);
+        dat(fp, 0, p->margin / a->pitch_scale);
+        dat(fp, 0, summary_value(a, q, 2));
+        fputc('\n', fp);
+    }
+    P->n++;
+}
+
+static void write_plot_data(const struct sweep_app *a, struct sweep_plot *P)
+{
+    if (out_commit(&P->tc, &a->c))
         exit(2);
+    if (a->n_axes == 2 && out_commit(&P->mg, &a->c))
+        exit(2);
+    const struct sweep_plot_pt *pts = P->pts;
+    const int n = P->n;
+    const char *du = a->pitch_angle ? "_deg" : "";
+    const char *c1 = P->c1, *c2 = P->c2;
+    char path[1200];
+    struct out o;
     cli_path(&a->c, path, sizeof path, a->dir, "/summary-curve.dat", "");
-    fp = out_open_path(&o, &a->c, path);
+    FILE *fp = out_open_path(&o, &a->c, path);
     fprintf(fp, "# %s %s_max_abs%s control_margin%s %s_zero_cross_pitch_down_deg "
             "max_trimmable_pitch_down_deg hover_throttle airspeed_at_max_trimmable_mps%s%s%s%s\n",
             c1, a->pitch, du, du, a->pitch, c2 ? " " : "", c2 ? c2 : "",
@@ -272,7 +335,7 @@ static void write_plot_data(const struct sweep_app *a, const struct jp_sweep_poi
         if (!first)
             continue;
         for (int i = 0; i < n; i++) {
-            const struct jp_sweep_point *p = &pts[i];
+            const struct sweep_plot_pt *p = &pts[i];
             if (a->n_axes == 2 && p->value[1] != pts[j].value[1])
                 continue;
             dat(fp, 1, p->value[0]);
@@ -286,25 +349,6 @@ static void write_plot_data(const struct sweep_app *a, const struct jp_sweep_poi
     }
     if (out_commit(&o, &a->c))
         exit(2);
-    if (a->n_axes == 2) {
-        cli_path(&a->c, path, sizeof path, a->dir, "/margin-grid.dat", "");
-        fp = out_open_path(&o, &a->c, path);
-        fprintf(fp, "# %s %s control_margin%s %s_max_abs%s, blank lines between rows of %s\n", c1, c2,
-                du, a->pitch, du, c1);
-        for (int i = 0; i < n; i++) {
-            if (i > 0 && pts[i].value[0] != pts[i - 1].value[0])
-                fputc('\n', fp);
-            dat(fp, 1, pts[i].value[0]);
-            dat(fp, 0, pts[i].value[1]);
-            dat(fp, 0, pts[i].margin / a->pitch_scale);
-            dat(fp, 0, summary_value(a, &pts[i], 2));
-            fputc('\n', fp);
-        }
-        if (out_commit(&o, &a->c))
-            exit(2);
-    }
-    free(c1);
-    free(c2);
 }
 
 /* A variable of the figures' script: a string (plot_string), or a number
@@ -341,7 +385,7 @@ static void gv_range(FILE *gp, const char *name, int on, double lo, double hi)
  * axis drawn when a curve is on it; an axis whose curves are flat gets a
  * range around them, one with no curve [0:1] (gnuplot would stop at
  * "all points undefined"). */
-static void summary_axes(FILE *gp, const struct sweep_app *a, const struct jp_sweep_point *pts,
+static void summary_axes(FILE *gp, const struct sweep_app *a, const struct sweep_plot_pt *pts,
                          int n, int panel, const int *cols, const int *y2, int nc)
 {
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
@@ -380,8 +424,10 @@ static void summary_axes(FILE *gp, const struct sweep_app *a, const struct jp_sw
  * the user); else the app's own run, dir where the files are, the
  * outputs gnuplot writes to their temporaries, kept in run. */
 static void plot_vars(FILE *gp, struct plot *run, const struct sweep_app *a,
-                      const struct jp_sweep_point *pts, int n, int n_trim)
+                      const struct sweep_plot *P)
 {
+    const struct sweep_plot_pt *pts = P->pts;
+    const int n = P->n;
     if (!run) {
         fputs("# jp-sweep plots: gnuplot plots.gp (from this directory or with dir set)\n", gp);
         fputs("if (!exists('dir')) dir = ", gp);
@@ -457,26 +503,9 @@ static void plot_vars(FILE *gp, struct plot *run, const struct sweep_app *a,
         snprintf(kind, sizeof kind, "steady-flight (climb %g m/s, turn %g deg/s)", a->t.climb,
                  a->t.turn_rate);
     gv_s(gp, "kind", kind);
-    /* the trims' extent: the ranges of a trim-curve panel with no trim in it */
-    double pd_lo = INFINITY, pd_hi = -INFINITY, pc_lo = INFINITY, pc_hi = -INFINITY,
-           sp_lo = INFINITY, sp_hi = -INFINITY;
-    int most = 0; /* the most trims of one design point: 1 draws points, not lines */
-    for (int i = 0; i < n; i++) {
-        int got = 0;
-        for (int k = 0; k < n_trim; k++) {
-            const struct jp_sweep_trim *t = &pts[i].trims[k];
-            if (t->r.status != JP_TRIM_CONVERGED)
-                continue;
-            got++;
-            pd_lo = fmin(pd_lo, -t->r.x[JP_THETA] / DEG);
-            pd_hi = fmax(pd_hi, -t->r.x[JP_THETA] / DEG);
-            pc_lo = fmin(pc_lo, t->r.value[JP_TV_ETA] / a->pitch_scale);
-            pc_hi = fmax(pc_hi, t->r.value[JP_TV_ETA] / a->pitch_scale);
-            sp_lo = fmin(sp_lo, t->e.airspeed);
-            sp_hi = fmax(sp_hi, t->e.airspeed);
-        }
-        most = got > most ? got : most;
-    }
+    const double pd_lo = P->pd_lo, pd_hi = P->pd_hi, pc_lo = P->pc_lo, pc_hi = P->pc_hi,
+                 sp_lo = P->sp_lo, sp_hi = P->sp_hi;
+    const int most = P->most; /* the most trims of one design point: 1 draws points, not lines */
     const int any_trim = most > 0;
     fprintf(gp, "trim_most = %d\n", most);
     /* an axis over which every trim has one value (a hover point, one
@@ -498,8 +527,7 @@ static void plot_vars(FILE *gp, struct plot *run, const struct sweep_app *a,
                 if (fabs(pts[i].value[1] - want) < fabs(best - want))
                     best = pts[i].value[1];
             for (int i = 0; i < n && !some; i++)
-                for (int k = 0; k < n_trim && pts[i].value[1] == best; k++)
-                    some |= pts[i].trims[k].r.status == JP_TRIM_CONVERGED;
+                some |= pts[i].value[1] == best && pts[i].any_trim;
         }
         char b[32];
         snprintf(b, sizeof b, "panel_value_%d", q + 1);
@@ -559,23 +587,22 @@ static void plot_vars(FILE *gp, struct plot *run, const struct sweep_app *a,
 /* --plot: the data files, plots.gp (kept, for the user to draw again), and
  * the plots drawn by gnuplot, each written whole (plot.h); a plot that is
  * not written is an error: status 2, and a new DIR does not appear. */
-void sweep_write_plots(const struct sweep_app *a, const struct jp_sweep_point *pts, int n,
-                       int n_trim)
+void sweep_plot_finish(const struct sweep_app *a, struct sweep_plot *P)
 {
-    write_plot_data(a, pts, n, n_trim);
+    write_plot_data(a, P);
     char path[1200];
     struct out o;
     cli_path(&a->c, path, sizeof path, a->dir, "/plots.gp", "");
     FILE *fp = out_open_path(&o, &a->c, path);
-    plot_vars(fp, NULL, a, pts, n, n_trim);
+    plot_vars(fp, NULL, a, P);
     plot_style_copy(fp, &a->c, "--plot", "sweep-maps.gp");
     if (out_commit(&o, &a->c))
         exit(2);
-    struct plot P;
-    plot_begin(&P, &a->c, "--plot");
-    plot_vars(P.fp, &P, a, pts, n, n_trim);
-    plot_style(&P, "sweep-maps.gp");
-    if (plot_run(&P) != 0) {
+    struct plot R;
+    plot_begin(&R, &a->c, "--plot");
+    plot_vars(R.fp, &R, a, P);
+    plot_style(&R, "sweep-maps.gp");
+    if (plot_run(&R) != 0) {
         if (a->dir != a->dir_name)
             fprintf(stderr, "%s: --plot: the plots are not drawn: -o %s is not made\n", a->c.prog,
                     a->dir_name);
@@ -584,4 +611,7 @@ void sweep_write_plots(const struct sweep_app *a, const struct jp_sweep_point *p
                             "written\n", a->c.prog, a->dir_name);
         exit(2);
     }
+    free(P->pts);
+    free(P->c1);
+    free(P->c2);
 }

@@ -8,6 +8,7 @@
 #include "hqcli.h"
 #include "tables.h"
 #include "trimcli.h"
+#include "outfile.h"
 
 /* the most summary columns: 12 of the curve, per --modes-at speed 3 and
  * with --hq 10 and a Level per criterion, a source per criterion, reason */
@@ -56,10 +57,29 @@ void sweep_write_table(const struct sweep_app *a, struct table *t, const char *f
 /* A CSV table without its header line (for shards after the first). */
 void sweep_csv_no_header(const struct table *t, FILE *fp);
 
-/* --plot: the data files, plots.gp (kept, for the user to draw again), and
- * the plots drawn by gnuplot, each written whole (plot.h); a plot that is
- * not written is an error: status 2, and a new DIR does not appear. */
-void sweep_write_plots(const struct sweep_app *a, const struct jp_sweep_point *pts, int n,
-                       int n_trim);
+/* --plot, streamed: sweep_plot_begin opens the data files written as the
+ * design points come (trim-curves.dat, margin-grid.dat), sweep_plot_point
+ * adds one (in design order; it keeps a record of 72 bytes for the
+ * summary curves and the figures' ranges), and sweep_plot_finish writes
+ * summary-curve.dat, plots.gp (kept, for the user to draw again) and the
+ * plots drawn by gnuplot, each written whole (plot.h); a plot that is not
+ * written is an error: status 2, and a new DIR does not appear. */
+struct sweep_plot_pt {
+    double value[2];
+    double eta_max_abs, margin, eta_zero_cross, max_trimmable, hover_throttle, airspeed_at_max;
+    int any_trim; /* some trim of the design converged */
+};
+struct sweep_plot {
+    struct out tc, mg;
+    char path_tc[1200], path_mg[1200];
+    char *c1, *c2;
+    struct sweep_plot_pt *pts;
+    int n, cap, most;
+    double pd_lo, pd_hi, pc_lo, pc_hi, sp_lo, sp_hi;
+};
+void sweep_plot_begin(const struct sweep_app *a, struct sweep_plot *P);
+void sweep_plot_point(const struct sweep_app *a, struct sweep_plot *P,
+                      const struct jp_sweep_point *p, int n_trim);
+void sweep_plot_finish(const struct sweep_app *a, struct sweep_plot *P);
 
 #endif

@@ -264,7 +264,8 @@ kill -INT $pid 2> /dev/null; st=0; wait $pid || st=$?
 rm -rf "$tmp/theres" && mkdir "$tmp/theres"
 "$sweep" --param duct.position.z=-0.4:0.4:0.0005 -o "$tmp/theres" > /dev/null 2> "$tmp/err" & pid=$!
 caught $pid 15; c=$found
-[ -z "$(ls -A "$tmp/theres")" ] || c="$c, with files"
+# (its files are streamed: their temporaries are there while it computes,
+# and gone after the stop)
 kill -TERM $pid 2> /dev/null; st=0; wait $pid || st=$?
 [ "$c" = 1 ] && [ "$st" -eq 143 ] && [ -z "$(ls -A "$tmp/theres")" ] \
     && grep -q -- "^jp-sweep: -o $tmp/theres: not written (stopped by SIGTERM; the files written so far are in it" "$tmp/err" \

@@ -173,17 +173,25 @@ awk -F, 'FNR == 1 { for (i = 1; i <= NF; i++) h[FILENAME, $i] = i; next }
           exit !(n == 4 && nt == 4 && mt == p[n] && d <= 1e-9 * (1 + want) && (ma == 0 || ma == 10 || ma == 20 || ma == 30)) }' \
     "$tmp/zc/trims.csv" "$tmp/zc/summary.csv" \
     && ok || bad "summary curve columns: $(cat "$tmp/zc/summary.csv")"
-# a sweep larger than memory: 1e8 designs of 30,001 trims each (their
-# trims alone beyond the 128 TB address space, whatever the overcommit
-# policy) fails at once, naming the count and the way out (--shard), and
-# leaves no DIR; it printed a stale buffer (the aircraft's path) before.
-# (ASan would report the failed allocation instead of returning NULL.)
-st=0
-ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}allocator_may_return_null=1" \
-    "$sweep" --param duct.position.z=0:1:0.0001 --param vane.pitch.area=0.03:0.13:0.00001 \
-    --pitch 0:30:0.001 -o "$tmp/huge" > /dev/null 2> "$tmp/err" || st=$?
-[ "$st" -eq 2 ] && grep -q "^jp-sweep: out of memory for 100020001 design points.*--shard K/N splits the sweep)$" "$tmp/err" \
-    && [ -z "$(ls -A "$tmp" | grep '^huge')" ] && ok || bad "a sweep larger than memory: status $st, $(cat "$tmp/err")"
+# a sweep larger than memory streams: its rows go to the outputs in design
+# order as they are done, so that its peak resident memory does not grow
+# with the number of designs: 22,500 designs with -o DIR (the old build
+# kept about 5 KB each until the end: 120 MB) in under 40 MB, its summary
+# the same as stdout's and the rows in design order.  (AddressSanitizer's
+# shadow memory is no measure of the app's: the size not checked there.)
+python3 -c 'import resource, subprocess, sys
+with open(sys.argv[1], "w") as out:
+    r = subprocess.run(sys.argv[2:], stdout=out, stderr=subprocess.DEVNULL)
+print(r.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)' "$tmp/big.csv" \
+    "$sweep" --param duct.position.z=-0.149:0:0.001 --param vane.pitch.area=0.03:0.179:0.001 \
+    --pitch 0:0:1 --format csv -o "$tmp/big" > "$tmp/rss"
+read -r bst brss < "$tmp/rss"
+asan=0; grep -q __asan_init "$sweep" 2> /dev/null && asan=1
+[ "$bst" -eq 0 ] && { [ "$asan" -eq 1 ] || [ "$brss" -lt 40000 ]; } \
+    && [ "$(wc -l < "$tmp/big/summary.csv")" -eq 22501 ] && cmp -s "$tmp/big.csv" "$tmp/big/summary.csv" \
+    && awk -F, 'NR > 1 && $1 != NR - 1 { exit 1 }' "$tmp/big/trims.csv" \
+    && ok || bad "a sweep of 22,500 designs: status $bst, peak RSS $brss KB (at most 40000)"
+rm -rf "$tmp/big"
 # trims outside the model's validity (the vortex-ring range of a descent):
 # each design's reason says how many, and one stderr line for the sweep;
 # a level sweep says nothing of it (nothing did before but trims.csv)

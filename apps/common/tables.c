@@ -453,3 +453,156 @@ void table_print(const struct table *t, enum cli_format f, FILE *out)
         free(w);
     }
 }
+
+/* streamed tables ------------------------------------------------------- */
+
+struct tstream {
+    const struct table *t; /* the columns (its rows unused) */
+    enum cli_format f;
+    FILE *out;
+    long rows;             /* rows written (or there before, for JSON's commas) */
+    FILE *spool;           /* the aligned table's cells until the end */
+    int *w;
+};
+
+struct tstream *tstream_open(const struct table *t, enum cli_format f, FILE *out, int header,
+                             long rows_before)
+{
+    struct tstream *s = calloc(1, sizeof *s);
+    if (!s)
+        return NULL;
+    s->t = t;
+    s->f = f;
+    s->out = out;
+    s->rows = rows_before;
+    if (f == FMT_TABLE) {
+        /* the widths need every row: the cells wait in a file of their
+         * own, removed at once (in $TMPDIR, else /tmp) */
+        const char *dir = getenv("TMPDIR");
+        char path[4200];
+        snprintf(path, sizeof path, "%s/jetpack-table.XXXXXX", dir && dir[0] ? dir : "/tmp");
+        const int fd = mkstemp(path);
+        if (fd >= 0)
+            unlink(path);
+        s->spool = fd >= 0 ? fdopen(fd, "w+") : NULL;
+        s->w = calloc((size_t)t->ncol, sizeof(int));
+        if (!s->spool || !s->w) {
+            fprintf(stderr, "cannot make a temporary file for the table in %s: %s\n",
+                    dir && dir[0] ? dir : "/tmp", strerror(errno));
+            exit(2);
+        }
+        for (int i = 0; i < t->ncol; i++)
+            s->w[i] = (int)strlen(t->names[i]);
+        return s;
+    }
+    struct lbuf l;
+    lb_init(&l, out);
+    if (f == FMT_CSV && header) {
+        for (int i = 0; i < t->ncol; i++) {
+            if (i)
+                lb_put(&l, ",", 1);
+            lb_str(&l, t->names[i]);
+        }
+        lb_put(&l, "\n", 1);
+    } else if (f == FMT_JSON && header) {
+        lb_str(&l, "[\n");
+    }
+    lb_flush(&l);
+    return s;
+}
+
+void tstream_row(struct tstream *s, const double *values, const char *const *texts)
+{
+    const struct table *t = s->t;
+    const int nc = t->ncol;
+    if (s->f == FMT_TABLE) {
+        char cell[64];
+        for (int i = 0; i < nc; i++) {
+            const char *c = cell;
+            int len;
+            if (t->is_text[i]) {
+                c = texts && texts[i] ? texts[i] : "";
+                len = (int)strlen(c);
+            } else {
+                len = fmt_cell(cell, sizeof cell, values[i]);
+            }
+            if (len > s->w[i])
+                s->w[i] = len;
+            fwrite(c, 1, (size_t)len + 1, s->spool);
+        }
+        s->rows++;
+        return;
+    }
+    struct lbuf l;
+    lb_init(&l, s->out);
+    if (s->f == FMT_CSV) {
+        for (int i = 0; i < nc; i++) {
+            if (i)
+                lb_put(&l, ",", 1);
+            if (t->is_text[i]) {
+                csv_text(&l, texts && texts[i] ? texts[i] : "");
+            } else {
+                char b[NUMFMT_MAX];
+                lb_put(&l, b, (size_t)cli_csv_cell(b, values[i]));
+            }
+        }
+        lb_put(&l, "\n", 1);
+    } else {
+        /* table_print's rows: "  {...}" with ",\n" before all but the first */
+        lb_str(&l, s->rows ? ",\n  {" : "  {");
+        for (int i = 0; i < nc; i++) {
+            lb_json_key(&l, i, t->names[i]);
+            if (t->is_text[i])
+                lb_json_string(&l, texts && texts[i] ? texts[i] : "");
+            else
+                lb_json_number(&l, values[i]);
+        }
+        lb_str(&l, "}");
+    }
+    lb_flush(&l);
+    s->rows++;
+}
+
+long tstream_rows(const struct tstream *s) { return s->rows; }
+
+void tstream_close(struct tstream *s, int finish)
+{
+    if (!s)
+        return;
+    const struct table *t = s->t;
+    if (finish && s->f == FMT_JSON) {
+        struct lbuf l;
+        lb_init(&l, s->out);
+        lb_str(&l, s->rows ? "\n]\n" : "]\n");
+        lb_flush(&l);
+    } else if (finish && s->f == FMT_TABLE) {
+        struct lbuf l;
+        lb_init(&l, s->out);
+        for (int i = 0; i < t->ncol; i++)
+            padded(&l, i, t->is_text[i] ? -s->w[i] : s->w[i], t->names[i]);
+        lb_put(&l, "\n", 1);
+        if (fflush(s->spool) != 0 || fseek(s->spool, 0, SEEK_SET) != 0) {
+            fprintf(stderr, "the table's temporary file: %s\n", strerror(errno));
+            exit(2);
+        }
+        char *cell = NULL;
+        size_t cap = 0;
+        for (long r = 0; r < s->rows; r++) {
+            for (int i = 0; i < t->ncol; i++) {
+                if (getdelim(&cell, &cap, '\0', s->spool) < 0) {
+                    fprintf(stderr, "the table's temporary file: %s\n",
+                            ferror(s->spool) ? strerror(errno) : "cut short");
+                    exit(2);
+                }
+                padded(&l, i, t->is_text[i] ? -s->w[i] : s->w[i], cell);
+            }
+            lb_put(&l, "\n", 1);
+        }
+        lb_flush(&l);
+        free(cell);
+    }
+    if (s->spool)
+        fclose(s->spool);
+    free(s->w);
+    free(s);
+}

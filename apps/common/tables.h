@@ -21,6 +21,19 @@ void table_row(struct table *t, const double *values, const char *const *texts);
 int table_rows(const struct table *t);
 void table_print(const struct table *t, enum cli_format f, FILE *out);
 
+/* A table streamed row by row, in the bytes table_print writes (t gives
+ * the columns): CSV (its header line with header), JSON ("[\n" with
+ * header; rows_before rows already written before this run's, for the
+ * commas), or the aligned table, whose rows wait in a temporary file (the
+ * widths need all of them) until tstream_close.  tstream_close with
+ * finish writes the end (JSON's bracket, the aligned table) and frees. */
+struct tstream;
+struct tstream *tstream_open(const struct table *t, enum cli_format f, FILE *out, int header,
+                             long rows_before);
+void tstream_row(struct tstream *s, const double *values, const char *const *texts);
+long tstream_rows(const struct tstream *s);
+void tstream_close(struct tstream *s, int finish);
+
 /* A number for CSV: the shortest form that reads back exactly, NaN, Inf. */
 void cli_csv_number(FILE *out, double v);
 /* A finite number as printf's "%.17g" of v + 0.0 writes it (17 digits,

@@ -49,9 +49,13 @@ struct jp_sweep_spec {
                                                    trim); 0: their trims too */
     int threads;                                /* 0: all online cores */
     int shard_k, shard_n;                       /* run designs d with d % n == k - 1 (1-based k) */
-    /* called from one thread at a time, may be NULL */
+    /* called from one thread at a time, may be NULL; done and total
+     * count the shard's design points, skip included */
     void (*progress)(void *ctx, int done, int total);
     void *progress_ctx;
+    int skip;                                   /* the shard's first skip design points
+                                                   are done (a resumed sweep): run the
+                                                   rest */
 };
 
 struct jp_sweep_trim {
@@ -113,6 +117,17 @@ JP_API int jp_sweep_size(const struct jp_sweep_spec *spec, int *in_shard);
  * jp_sweep_check / JP_ENOMEM. */
 JP_API int jp_sweep_run(const struct jp_model *m, const struct jp_sweep_spec *spec,
                         struct jp_sweep_point **out, int *n_out, char *err, size_t errlen);
+
+/* Runs the sweep in constant memory: emit(ctx, p) gets each of the
+ * shard's design points (after spec.skip) in design order as soon as it
+ * and those before it are done, from one thread at a time, while the
+ * others go on with the next (a reorder window of a few points per
+ * thread); p and its trims are valid during the call only.  A nonzero
+ * return of emit stops the sweep: jp_sweep_stream then returns it.
+ * Returns JP_OK or an error from jp_sweep_check / JP_ENOMEM. */
+typedef int (*jp_sweep_emit_fn)(void *ctx, const struct jp_sweep_point *p);
+JP_API int jp_sweep_stream(const struct jp_model *m, const struct jp_sweep_spec *spec,
+                           jp_sweep_emit_fn emit, void *ctx, char *err, size_t errlen);
 
 JP_API void jp_sweep_free(struct jp_sweep_point *p, int n);
 

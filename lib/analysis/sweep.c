@@ -2,7 +2,6 @@
  * access, trim and envelope modules. */
 #include <math.h>
 #include <pthread.h>
-#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -119,11 +118,25 @@ struct shared {
      * results do not depend on the threads or the shards); NULL: cold */
     struct jp_trim_result first, hover;
     const struct jp_trim_result *first_start, *hover_start;
-    struct jp_sweep_point *pts;
+    /* the reorder window: the shard's point i is computed into slot
+     * i % W (its trims at trims + (i % W) * n_trim) once the points before
+     * i - W + 1 are emitted, and emitted in order as they are done: at
+     * most W points live at a time, whatever the number of designs */
+    struct jp_sweep_point *slot;
+    struct jp_sweep_trim *trims;
+    unsigned char *ready;
+    int W;
     int n;             /* points of this shard */
-    atomic_int next;   /* next point to take */
-    atomic_int done;
+    int next;          /* next point to take (under lock) */
+    int emitted;       /* points before it emitted (under lock) */
+    int emitting;      /* 1: a thread is emitting (the lock released) */
+    int stop;          /* emit failed, or a worker found no memory */
+    int emit_status;
+    int done;
+    jp_sweep_emit_fn emit;
+    void *emit_ctx;
     pthread_mutex_t lock;
+    pthread_cond_t freed;  /* a slot became free, or stop */
     int last_reported;
 };
 
@@ -301,12 +314,24 @@ static void *worker(void *arg)
         }
     }
     for (;;) {
-        const int i = atomic_fetch_add(&S->next, 1);
-        if (i >= S->n)
+        pthread_mutex_lock(&S->lock);
+        const int i = S->next;
+        if (i >= S->n || S->stop) {
+            pthread_mutex_unlock(&S->lock);
             break;
-        struct jp_sweep_point *p = &S->pts[i];
+        }
+        S->next++;
+        while (i - S->emitted >= S->W && !S->stop)
+            pthread_cond_wait(&S->freed, &S->lock);
+        const int stop = S->stop;
+        pthread_mutex_unlock(&S->lock);
+        if (stop)
+            break;
+        struct jp_sweep_point *p = &S->slot[i % S->W];
+        memset(p, 0, sizeof *p);
+        p->trims = s->summary_only ? NULL : S->trims + (size_t)(i % S->W) * (size_t)s->n_trim;
         struct jp_sweep_trim *trims = s->summary_only ? scratch : p->trims;
-        const int d = design_of(s, i);
+        const int d = design_of(s, s->skip + i);
         p->design = d + 1;
         /* the axis values: the first axis is the outer loop */
         int rem = d;
@@ -344,15 +369,33 @@ static void *worker(void *arg)
         } else {
             one_design(m, s, S, p, trims);
         }
-        const int done = atomic_fetch_add(&S->done, 1) + 1;
-        if (s->progress) {
-            pthread_mutex_lock(&S->lock);
-            if (done > S->last_reported) {
-                S->last_reported = done;
-                s->progress(s->progress_ctx, done, S->n);
+        /* done: emit it and every done point after it, in order, unless
+         * another thread is emitting (that one takes it) */
+        pthread_mutex_lock(&S->lock);
+        S->ready[i % S->W] = 1;
+        if (!S->emitting) {
+            S->emitting = 1;
+            while (!S->stop && S->emitted < S->n && S->ready[S->emitted % S->W]) {
+                const int e = S->emitted;
+                pthread_mutex_unlock(&S->lock);
+                const int st = S->emit(S->emit_ctx, &S->slot[e % S->W]);
+                pthread_mutex_lock(&S->lock);
+                S->ready[e % S->W] = 0;
+                S->emitted++;
+                S->done++;
+                if (st) {
+                    S->stop = 1;
+                    S->emit_status = st;
+                }
+                if (s->progress && S->done > S->last_reported) {
+                    S->last_reported = S->done;
+                    s->progress(s->progress_ctx, s->skip + S->done, s->skip + S->n);
+                }
+                pthread_cond_broadcast(&S->freed);
             }
-            pthread_mutex_unlock(&S->lock);
+            S->emitting = 0;
         }
+        pthread_mutex_unlock(&S->lock);
     }
     free(scratch);
     jp_model_free(m);
@@ -368,6 +411,120 @@ static void bytes_text(char *b, size_t n, double bytes)
         snprintf(b, n, "%.0f MB", fmax(bytes / 1e6, 1.0));
 }
 
+/* the window's points per thread, and the most memory it takes (a
+ * design of many trims gets fewer slots, at least one) */
+#define WINDOW_PER_THREAD 8
+#define WINDOW_BYTES (64.0 * 1024 * 1024)
+
+int jp_sweep_stream(const struct jp_model *m, const struct jp_sweep_spec *spec,
+                    jp_sweep_emit_fn emit, void *ctx, char *err, size_t errlen)
+{
+    int st = jp_sweep_check(m, spec, err, errlen);
+    if (st != JP_OK)
+        return st;
+    int n;
+    jp_sweep_size(spec, &n);
+    if (spec->skip < 0 || spec->skip > n) {
+        snprintf(err, errlen, "%d design points done of the shard's %d", spec->skip, n);
+        return JP_EPARAM;
+    }
+    n -= spec->skip;
+    int nt = spec->threads > 0 ? spec->threads : (int)sysconf(_SC_NPROCESSORS_ONLN);
+    if (nt < 1)
+        nt = 1;
+    if (nt > n)
+        nt = n > 0 ? n : 1;
+    const size_t per_trims = spec->summary_only ? 0 : (size_t)spec->n_trim * sizeof(struct jp_sweep_trim);
+    const double per = (double)sizeof(struct jp_sweep_point) + (double)per_trims;
+    double w = fmin((double)WINDOW_PER_THREAD * nt, floor(WINDOW_BYTES / per));
+    w = fmin(fmax(w, 1.0), (double)(n > 0 ? n : 1));
+    struct shared S;
+    memset(&S, 0, sizeof S);
+    S.W = (int)w;
+    S.slot = malloc(sizeof *S.slot * (size_t)S.W);
+    S.ready = calloc((size_t)S.W, 1);
+    S.trims = per_trims ? malloc(per_trims * (size_t)S.W) : NULL;
+    if (!S.slot || !S.ready || (per_trims && !S.trims)) {
+        free(S.slot);
+        free(S.ready);
+        free(S.trims);
+        char size[32];
+        bytes_text(size, sizeof size, per * S.W);
+        snprintf(err, errlen, "out of memory for the sweep's %d design points in progress (%s, "
+                 "%d trims each)", S.W, size, spec->n_trim);
+        return JP_ENOMEM;
+    }
+    S.base = m;
+    S.spec = spec;
+    S.first_start = S.hover_start = NULL;
+    if (spec->n_trim > 0 && !spec->cold) {
+        struct jp_opspec f = spec->trim, h;
+        jp_opspec_set_value(&f, spec->trim_values[0]);
+        jp_trim(m, &f, NULL, &S.first);
+        if (jp_trim_can_start(&S.first))
+            S.first_start = &S.first;
+        hover_spec(m, spec, &h);
+        if (same_spec(&f, &h)) {
+            S.hover_start = S.first_start;
+        } else {
+            jp_trim(m, &h, NULL, &S.hover);
+            if (jp_trim_can_start(&S.hover))
+                S.hover_start = &S.hover;
+        }
+    }
+    S.n = n;
+    S.emit = emit;
+    S.emit_ctx = ctx;
+    pthread_mutex_init(&S.lock, NULL);
+    pthread_cond_init(&S.freed, NULL);
+    pthread_t *th = malloc(sizeof *th * (size_t)nt);
+    int started = 0;
+    for (int t = 1; t < nt && th; t++)
+        if (pthread_create(&th[t], NULL, worker, &S) == 0)
+            started = t;
+        else
+            break;
+    worker(&S); /* this thread works too */
+    for (int t = 1; t <= started; t++)
+        pthread_join(th[t], NULL);
+    free(th);
+    pthread_cond_destroy(&S.freed);
+    pthread_mutex_destroy(&S.lock);
+    free(S.slot);
+    free(S.ready);
+    free(S.trims);
+    if (S.emit_status) {
+        snprintf(err, errlen, "the output of design point %d failed", spec->skip + S.done);
+        return S.emit_status;
+    }
+    /* a worker that could not get its model or buffer takes no points:
+     * where none could, points are left undone, not reported as results */
+    if (S.done < n) {
+        snprintf(err, errlen, "out of memory for the sweep's workers (%d of %d design points done)",
+                 S.done, n);
+        return JP_ENOMEM;
+    }
+    return JP_OK;
+}
+
+/* jp_sweep_run's emit: the point and its trims copied into the array */
+struct collect {
+    struct jp_sweep_point *pts;
+    int n_trim, k;
+};
+
+static int collect_point(void *ctx, const struct jp_sweep_point *p)
+{
+    struct collect *C = ctx;
+    struct jp_sweep_point *q = &C->pts[C->k++];
+    struct jp_sweep_trim *keep = q->trims;
+    *q = *p;
+    q->trims = keep;
+    if (keep && p->trims)
+        memcpy(keep, p->trims, sizeof *keep * (size_t)C->n_trim);
+    return 0;
+}
+
 int jp_sweep_run(const struct jp_model *m, const struct jp_sweep_spec *spec,
                  struct jp_sweep_point **out, int *n_out, char *err, size_t errlen)
 {
@@ -378,6 +535,7 @@ int jp_sweep_run(const struct jp_model *m, const struct jp_sweep_spec *spec,
         return st;
     int n;
     jp_sweep_size(spec, &n);
+    n -= spec->skip > 0 && spec->skip <= n ? spec->skip : 0;
     /* the points, and every point's trims in one block after them (on
      * huge pages: 52 MB for the 41 x 41 x 31 sweep, bigmem.c) */
     struct jp_sweep_point *pts = jp_big_calloc((size_t)(n > 0 ? n : 1), sizeof *pts);
@@ -401,55 +559,11 @@ int jp_sweep_run(const struct jp_model *m, const struct jp_sweep_spec *spec,
         for (int i = 0; i < n; i++)
             pts[i].trims = all + (size_t)i * (size_t)spec->n_trim;
     }
-    struct shared S;
-    S.base = m;
-    S.spec = spec;
-    S.first_start = S.hover_start = NULL;
-    if (spec->n_trim > 0 && !spec->cold) {
-        struct jp_opspec f = spec->trim, h;
-        jp_opspec_set_value(&f, spec->trim_values[0]);
-        jp_trim(m, &f, NULL, &S.first);
-        if (jp_trim_can_start(&S.first))
-            S.first_start = &S.first;
-        hover_spec(m, spec, &h);
-        if (same_spec(&f, &h)) {
-            S.hover_start = S.first_start;
-        } else {
-            jp_trim(m, &h, NULL, &S.hover);
-            if (jp_trim_can_start(&S.hover))
-                S.hover_start = &S.hover;
-        }
-    }
-    S.pts = pts;
-    S.n = n;
-    atomic_init(&S.next, 0);
-    atomic_init(&S.done, 0);
-    pthread_mutex_init(&S.lock, NULL);
-    S.last_reported = 0;
-    int nt = spec->threads > 0 ? spec->threads : (int)sysconf(_SC_NPROCESSORS_ONLN);
-    if (nt < 1)
-        nt = 1;
-    if (nt > n)
-        nt = n > 0 ? n : 1;
-    pthread_t *th = malloc(sizeof *th * (size_t)nt);
-    int started = 0;
-    for (int t = 1; t < nt && th; t++)
-        if (pthread_create(&th[t], NULL, worker, &S) == 0)
-            started = t;
-        else
-            break;
-    worker(&S); /* this thread works too */
-    for (int t = 1; t <= started; t++)
-        pthread_join(th[t], NULL);
-    free(th);
-    pthread_mutex_destroy(&S.lock);
-    /* a worker that could not get its model or buffer takes no points:
-     * where none could, points are left undone, not reported as results */
-    if (atomic_load(&S.done) < n) {
+    struct collect C = {pts, spec->n_trim, 0};
+    st = jp_sweep_stream(m, spec, collect_point, &C, err, errlen);
+    if (st != JP_OK) {
         jp_sweep_free(pts, n);
-        snprintf(err, errlen, "out of memory for the sweep's workers (%d of %d design points done)",
-                 atomic_load(&S.done), n);
-        return JP_ENOMEM;
+        return st;
     }
     *out = pts;
     *n_out = n;

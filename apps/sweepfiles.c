@@ -159,30 +159,6 @@ void sweep_summary_row(const struct sweep_app *a, const struct jp_sweep_point *p
     tx[n++] = p->reason;
 }
 
-void sweep_write_table(const struct sweep_app *a, struct table *t, const char *file,
-                       enum cli_format f)
-{
-    char path[1200];
-    cli_path(&a->c, path, sizeof path, a->dir, "/", file);
-    struct out o;
-    table_print(t, f, out_open_path(&o, &a->c, path));
-    if (out_commit(&o, &a->c))
-        exit(2);
-}
-
-/* prints a CSV table without its header line (for shards after the first) */
-void sweep_csv_no_header(const struct table *t, FILE *fp)
-{
-    char *buf = NULL;
-    size_t len = 0;
-    FILE *mem = open_memstream(&buf, &len);
-    table_print(t, FMT_CSV, mem);
-    fclose(mem);
-    const char *nl = strchr(buf, '\n');
-    fputs(nl ? nl + 1 : "", fp);
-    free(buf);
-}
-
 /* A parameter's name in words with its unit: "duct position z [m]". */
 static void label_of(const char *name, char *out, size_t n)
 {

@@ -50,13 +50,6 @@ int sweep_summary_columns(const struct sweep_app *a, char **names, int *is_text)
 void sweep_summary_row(const struct sweep_app *a, const struct jp_sweep_point *p, double *v,
                        const char **tx);
 
-/* Table t as DIR/file in format f, written whole; exits 2 on a failure. */
-void sweep_write_table(const struct sweep_app *a, struct table *t, const char *file,
-                       enum cli_format f);
-
-/* A CSV table without its header line (for shards after the first). */
-void sweep_csv_no_header(const struct table *t, FILE *fp);
-
 /* --plot, streamed: sweep_plot_begin opens the data files written as the
  * design points come (trim-curves.dat, margin-grid.dat), sweep_plot_point
  * adds one (in design order; it keeps a record of 72 bytes for the

@@ -192,6 +192,18 @@ asan=0; grep -q __asan_init "$sweep" 2> /dev/null && asan=1
     && awk -F, 'NR > 1 && $1 != NR - 1 { exit 1 }' "$tmp/big/trims.csv" \
     && ok || bad "a sweep of 22,500 designs: status $bst, peak RSS $brss KB (at most 40000)"
 rm -rf "$tmp/big"
+# an invalid design after 19 valid ones (its window slot used before, with
+# 1 and 2 threads): its trims' rows as those of the invalid design alone
+# (a slot's trims were reused without clearing: the rows showed the last
+# design's residuals)
+"$sweep" --param vane.pitch.area=-0.01 --pitch 0:30:10 -o "$tmp/inv1" > /dev/null 2>&1
+for th in 1 2; do
+    "$sweep" --param vane.pitch.area=0.030,0.035,0.040,0.045,0.050,0.055,0.060,0.065,0.070,0.075,0.080,0.085,0.090,0.095,0.100,0.105,0.110,0.115,0.120,-0.01 --pitch 0:30:10 --threads $th -o "$tmp/inv20" > /dev/null 2>&1
+    [ "$(grep -c invalid "$tmp/inv20/trims.csv")" -eq 4 ] \
+        && [ "$(grep invalid "$tmp/inv20/trims.csv" | cut -d, -f3-)" = "$(grep invalid "$tmp/inv1/trims.csv" | cut -d, -f3-)" ] \
+        && ok || bad "an invalid design after valid ones, $th threads: $(grep invalid "$tmp/inv20/trims.csv" | head -2)"
+    rm -rf "$tmp/inv20"
+done
 # trims outside the model's validity (the vortex-ring range of a descent):
 # each design's reason says how many, and one stderr line for the sweep;
 # a level sweep says nothing of it (nothing did before but trims.csv)

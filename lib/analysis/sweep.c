@@ -331,6 +331,10 @@ static void *worker(void *arg)
         memset(p, 0, sizeof *p);
         p->trims = s->summary_only ? NULL : S->trims + (size_t)(i % S->W) * (size_t)s->n_trim;
         struct jp_sweep_trim *trims = s->summary_only ? scratch : p->trims;
+        /* a slot's trims as new (an invalid design sets only some fields;
+         * nothing of the slot's last design may show) */
+        if (!s->summary_only)
+            memset(trims, 0, sizeof *trims * (size_t)s->n_trim);
         const int d = design_of(s, s->skip + i);
         p->design = d + 1;
         /* the axis values: the first axis is the outer loop */

@@ -12,6 +12,7 @@
 #include <sys/stat.h>
 
 #include "jetpack/hq_criteria.h"
+#include "../model/loader.h"
 
 static const char *const metric_names[JP_HQ_NMETRICS] = {
     "max_real_1ps",
@@ -237,7 +238,8 @@ static char *trim(char *s)
     return s;
 }
 
-/* a coordinate: a decimal number (no hex, inf or nan), |v| <= 1e12 */
+/* a coordinate: a decimal number (jp_loader_decimal's: no hex, inf or
+ * nan), |v| <= 1e12; -1 not a number, -2 out of range (an overflow too) */
 static int coord(const char *t, size_t len, double *v)
 {
     char buf[64];
@@ -245,33 +247,8 @@ static int coord(const char *t, size_t len, double *v)
         return -1;
     memcpy(buf, t, len);
     buf[len] = '\0';
-    const char *q = buf;
-    if (*q == '+' || *q == '-')
-        q++;
-    int digits = 0;
-    while (isdigit((unsigned char)*q)) {
-        q++;
-        digits++;
-    }
-    if (*q == '.')
-        for (q++; isdigit((unsigned char)*q); q++)
-            digits++;
-    if (!digits)
-        return -1;
-    if (*q == 'e' || *q == 'E') {
-        q++;
-        if (*q == '+' || *q == '-')
-            q++;
-        if (!isdigit((unsigned char)*q))
-            return -1;
-        while (isdigit((unsigned char)*q))
-            q++;
-    }
-    if (*q)
-        return -1;
-    errno = 0;
-    *v = strtod(buf, NULL);
-    return isfinite(*v) && fabs(*v) <= MAX_COORD ? 0 : -2;
+    const int st = jp_loader_decimal(buf, v);
+    return st != 0 ? st : fabs(*v) <= MAX_COORD ? 0 : -2;
 }
 
 /* "x,y x,y ..." (pairs) or one number (want_pairs 0) into b; 0 or -1

@@ -171,7 +171,8 @@ static char *reader(char *str, int num, void *stream)
 
 /* A decimal number only ([+-]digits[.digits][e[+-]digits]: the file
  * documents decimal SI values; no hex, inf or nan); a subnormal is a
- * number, an overflow is not.  0 on success. */
+ * number, an overflow is not.  0 on success, -1 for what is not a
+ * decimal, -2 for a decimal that overflows. */
 int jp_loader_decimal(const char *tok, double *v)
 {
     const char *q = tok;
@@ -200,7 +201,7 @@ int jp_loader_decimal(const char *tok, double *v)
         return -1;
     errno = 0;
     *v = strtod(tok, NULL);
-    return isfinite(*v) && !(errno == ERANGE && fabs(*v) > 1.0) ? 0 : -1;
+    return isfinite(*v) && !(errno == ERANGE && fabs(*v) > 1.0) ? 0 : -2;
 }
 
 /* Parses comma-separated numbers; returns the count or -1 (bad token in

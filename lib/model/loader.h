@@ -72,7 +72,7 @@ int jp_loader_values(struct jp_loader *L, const char *src, int line, const char 
  * (n bytes, NUL-terminated), cut where it is full: for messages */
 void jp_loader_list_add(char *out, size_t n, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
-int jp_loader_decimal(const char *tok, double *v); /* one decimal number: 0, or -1 */
+int jp_loader_decimal(const char *tok, double *v); /* one decimal number: 0, -1 (not one), -2 (it overflows) */
 /* a key of a twin-form or common section, by the parameter table */
 void jp_loader_entry(struct jp_loader *L, const char *src, int line, const char *section,
                      const char *name, const char *value);

@@ -176,15 +176,7 @@ static void parse(struct app *a, int argc, char **argv)
             free(h);
             exit(0);
         } else if (!strcmp(s, "--model")) {
-            const char *v = cli_value(&a->c, argc, argv, &i);
-            if (!strcmp(v, "rigid"))
-                a->which = JP_RED_RIGID9;
-            else if (!strcmp(v, "long"))
-                a->which = JP_RED_LONG;
-            else if (!strcmp(v, "lat"))
-                a->which = JP_RED_LAT;
-            else
-                cli_die(&a->c, "--model %s: expected rigid, long or lat", v);
+            a->which = trimcli_model(&a->c, cli_value(&a->c, argc, argv, &i));
         } else if (!strcmp(s, "--q")) {
             weights(a, s, cli_value(&a->c, argc, argv, &i), a->q, &a->nq, MAXN, 0);
         } else if (!strcmp(s, "--r")) {

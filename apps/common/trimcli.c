@@ -261,3 +261,14 @@ void trimcli_row_values(const struct jp_model *m, int general, double input_valu
         texts[11] = ok ? r->warning : "";
     }
 }
+
+enum jp_reduced trimcli_model(const struct cli *c, const char *v)
+{
+    if (!strcmp(v, "rigid"))
+        return JP_RED_RIGID9;
+    if (!strcmp(v, "long"))
+        return JP_RED_LONG;
+    if (!strcmp(v, "lat"))
+        return JP_RED_LAT;
+    cli_die(c, "--model %s: expected rigid, long or lat", v);
+}

@@ -28,6 +28,9 @@ int trimcli_option(struct trimcli *t, struct cli *c, int argc, char **argv, int 
 /* Checks the combination and fills the defaults (default_pitch e.g. "0:30:1"). */
 void trimcli_finish(struct trimcli *t, struct cli *c, const char *default_pitch,
                     const char *default_speed);
+/* --model's value: rigid, long or lat as the reduced model (linear.h),
+ * or dies naming them (jp-lin's and jp-design's option). */
+enum jp_reduced trimcli_model(const struct cli *c, const char *v);
 /* Applies --wind to the model (environment.wind). */
 void trimcli_apply(const struct trimcli *t, const struct cli *c, struct jp_model *m);
 /* The operating-point specification of point k. */
